@@ -1,0 +1,1 @@
+//! Peers of screwkin for side-by-side benchmarks; filled by the subproblem and chain work.

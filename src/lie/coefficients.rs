@@ -1,0 +1,212 @@
+//! The scalar coefficient functions of the SO(3) and SE(3) exponential, logarithm and
+//! Jacobians, each accurate to a few ulp for every angle, with a Taylor branch near zero.
+//!
+//! Every closed form here divides a difference that vanishes at `theta = 0` by a power of
+//! `theta`, so evaluated directly it loses digits as `theta -> 0` (the
+//! `(1 - theta^2/2 - cos theta)/theta^4` of the SE(3) Jacobian loses all of them below about
+//! `1e-4`). Below [`SERIES_THRESHOLD`] each function is therefore summed from its Taylor
+//! series instead, with enough terms that the truncation error is below `f64::EPSILON`
+//! relative at the threshold; above it the closed form's cancellation error is at most
+//! `eps / SERIES_THRESHOLD^2 = 4 eps`, so the two branches meet within a few ulp and every
+//! function is continuous across the threshold to working precision (the tests step one ulp
+//! either side of it).
+//!
+//! Notation follows Solà, Deray & Atchuthan (2018), "A micro Lie theory for state estimation
+//! in robotics", Appendices B (SO(3)) and D (SE(3)).
+
+use crate::backend::Real;
+
+/// Below this angle (radians) every coefficient is summed from its Taylor series.
+///
+/// One threshold for all coefficients and both scalar types keeps the branch structure
+/// simple to test: at `theta = 0.5` twelve terms of each series are exact to below
+/// `1e-20` relative, and the closed forms have lost at most two bits.
+pub const SERIES_THRESHOLD: f64 = 0.5;
+
+/// Number of Taylor terms summed below [`SERIES_THRESHOLD`].
+const TERMS: usize = 12;
+
+/// `sum_{k>=0} (-1)^k t^k / (2k + n)!` for `t = theta^2`, by the term recurrence
+/// `term_{k+1} = -term_k t / ((2k+n+1)(2k+n+2))`, summed from the smallest term up.
+fn factorial_series<T: Real>(theta_sq: T, n: u32) -> T {
+    let mut first = T::one();
+    for i in 2..=n {
+        first /= T::lit(f64::from(i));
+    }
+    let mut terms = [T::zero(); TERMS];
+    terms[0] = first;
+    for k in 1..TERMS {
+        let m = f64::from(2 * (k as u32 - 1) + n);
+        terms[k] = -terms[k - 1] * theta_sq / T::lit((m + 1.0) * (m + 2.0));
+    }
+    terms.iter().rev().fold(T::zero(), |acc, &x| acc + x)
+}
+
+fn in_series_branch<T: Real>(theta: T) -> bool {
+    theta.abs() < T::lit(SERIES_THRESHOLD)
+}
+
+/// `sin(theta) / theta` (1 at `theta = 0`).
+pub fn sin_over_theta<T: Real>(theta: T) -> T {
+    if in_series_branch(theta) {
+        factorial_series(theta * theta, 1)
+    } else {
+        theta.sin() / theta
+    }
+}
+
+/// `(1 - cos(theta)) / theta^2` (1/2 at `theta = 0`).
+pub fn one_minus_cos_over_theta_sq<T: Real>(theta: T) -> T {
+    if in_series_branch(theta) {
+        factorial_series(theta * theta, 2)
+    } else {
+        // 1 - cos = 2 sin^2(theta/2) has no cancellation.
+        let s = (theta / T::lit(2.0)).sin();
+        T::lit(2.0) * s * s / (theta * theta)
+    }
+}
+
+/// `(theta - sin(theta)) / theta^3` (1/6 at `theta = 0`).
+pub fn theta_minus_sin_over_theta_cubed<T: Real>(theta: T) -> T {
+    if in_series_branch(theta) {
+        factorial_series(theta * theta, 3)
+    } else {
+        (theta - theta.sin()) / (theta * theta * theta)
+    }
+}
+
+/// `(1 - theta^2/2 - cos(theta)) / theta^4` (-1/24 at `theta = 0`), a coefficient of the
+/// SE(3) Jacobian block `Q` (Solà et al. 2018, eq. 180).
+pub fn se3_q_coefficient_4<T: Real>(theta: T) -> T {
+    if in_series_branch(theta) {
+        -factorial_series(theta * theta, 4)
+    } else {
+        let t2 = theta * theta;
+        (T::one() - t2 / T::lit(2.0) - theta.cos()) / (t2 * t2)
+    }
+}
+
+/// `(theta - sin(theta) - theta^3/6) / theta^5` (-1/120 at `theta = 0`), a coefficient of the
+/// SE(3) Jacobian block `Q` (Solà et al. 2018, eq. 180).
+pub fn se3_q_coefficient_5<T: Real>(theta: T) -> T {
+    if in_series_branch(theta) {
+        -factorial_series(theta * theta, 5)
+    } else {
+        let t2 = theta * theta;
+        (theta - theta.sin() - t2 * theta / T::lit(6.0)) / (t2 * t2 * theta)
+    }
+}
+
+/// Taylor coefficients of [`inverse_jacobian_coefficient`] in powers of `theta^2`:
+/// `(-1)^k B_{2k+2} / (2k+2)!` with `B` the Bernoulli numbers (exact fractions; the script
+/// `proofs/series_coefficients.py` re-derives them with sympy).
+const INVERSE_JACOBIAN_SERIES: [f64; 10] = [
+    1.0 / 12.0,
+    1.0 / 720.0,
+    1.0 / 30240.0,
+    1.0 / 1209600.0,
+    1.0 / 47900160.0,
+    691.0 / 1307674368000.0,
+    1.0 / 74724249600.0,
+    3617.0 / 10670622842880000.0,
+    43867.0 / 5109094217170944000.0,
+    174611.0 / 802857662698291200000.0,
+];
+
+/// `1/theta^2 - (1 + cos(theta)) / (2 theta sin(theta))` (1/12 at `theta = 0`), the
+/// coefficient of `[phi]x^2` in the inverse SO(3) Jacobians (Solà et al. 2018, eqs. 144
+/// and 146).
+///
+/// Evaluated as `1/theta^2 - cot(theta/2) / (2 theta)`, which is the same function but finite
+/// at `theta = pi` (where the printed form is 0/0); it is singular at `theta = 2 pi`, outside
+/// the range `[0, pi]` that [`crate::lie::SO3::log`] returns.
+pub fn inverse_jacobian_coefficient<T: Real>(theta: T) -> T {
+    if in_series_branch(theta) {
+        let t2 = theta * theta;
+        INVERSE_JACOBIAN_SERIES
+            .iter()
+            .rev()
+            .fold(T::zero(), |acc, &c| acc * t2 + T::lit(c))
+    } else {
+        let half = theta / T::lit(2.0);
+        T::one() / (theta * theta) - half.cos() / (T::lit(2.0) * theta * half.sin())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reference values from a 50-digit mpmath evaluation of the closed forms at
+    /// theta = 0.3 (series branch) and 1.7 (closed-form branch), printed to 17 digits.
+    #[test]
+    fn both_branches_match_50_digit_values() {
+        let cases: [(fn(f64) -> f64, f64, f64); 12] = [
+            (sin_over_theta, 0.3, 0.98506735553779858),
+            (sin_over_theta, 1.7, 0.5833322414426286),
+            (one_minus_cos_over_theta_sq, 0.3, 0.49626123193771089),
+            (one_minus_cos_over_theta_sq, 1.7, 0.39060363124412619),
+            (theta_minus_sin_over_theta_cubed, 0.3, 0.16591827180223796),
+            (theta_minus_sin_over_theta_cubed, 1.7, 0.14417569500255066),
+            (se3_q_coefficient_4, 0.3, -0.041541867358767857),
+            (se3_q_coefficient_4, 1.7, -0.037853414794420004),
+            (se3_q_coefficient_5, 0.3, -0.0083154984936523067),
+            (se3_q_coefficient_5, 1.7, -0.0077823431363723212),
+            (inverse_jacobian_coefficient, 0.3, 0.083458601794527613),
+            (inverse_jacobian_coefficient, 1.7, 0.087644942259788925),
+        ];
+        for (f, theta, expected) in cases {
+            let got = f(theta);
+            let rel = ((got - expected) / expected).abs();
+            assert!(
+                rel <= 8.0 * f64::EPSILON,
+                "theta {theta}: got {got}, expected {expected}"
+            );
+            let got32 = f(theta as f32 as f64) as f32;
+            assert!(((got32 as f64 - expected) / expected).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn every_coefficient_is_continuous_across_the_series_threshold() {
+        let fs: [fn(f64) -> f64; 6] = [
+            sin_over_theta,
+            one_minus_cos_over_theta_sq,
+            theta_minus_sin_over_theta_cubed,
+            se3_q_coefficient_4,
+            se3_q_coefficient_5,
+            inverse_jacobian_coefficient,
+        ];
+        let t = SERIES_THRESHOLD;
+        for f in fs {
+            let (below, at, above) = (f(t.next_down_ulp()), f(t), f(t.next_up_ulp()));
+            assert!(
+                ((below - at) / at).abs() < 8.0 * f64::EPSILON,
+                "{below} vs {at}"
+            );
+            assert!(
+                ((above - at) / at).abs() < 8.0 * f64::EPSILON,
+                "{above} vs {at}"
+            );
+        }
+        let t = SERIES_THRESHOLD as f32;
+        for f in [
+            sin_over_theta::<f32>,
+            se3_q_coefficient_5::<f32>,
+            inverse_jacobian_coefficient::<f32>,
+        ] {
+            let (below, above) = (f(t.next_down_ulp()), f(t));
+            assert!(
+                ((below - above) / above).abs() < 8.0 * f32::EPSILON,
+                "{below} vs {above}"
+            );
+        }
+    }
+
+    #[test]
+    fn inverse_jacobian_coefficient_is_finite_at_pi() {
+        let pi = std::f64::consts::PI;
+        // 1/pi^2 - cot(pi/2)/(2 pi) = 1/pi^2.
+        assert!((inverse_jacobian_coefficient(pi) - 1.0 / (pi * pi)).abs() < 1e-16);
+    }
+}

@@ -1,0 +1,246 @@
+//! Tangent vectors and the linear maps between tangent spaces (Jacobians, adjoints), as the
+//! generic law suite and the group code see them.
+//!
+//! [`TangentVector`] and [`SquareMatrix`] are the two small traits through which code that is
+//! generic over the group (the law suite in `screwkin::testing`, geodesic interpolation)
+//! reads and builds tangents and Jacobians. The concrete types are
+//! [`crate::lie::SO3Tangent`] and [`crate::twist::Twist`] for tangents, and [`Mat3`],
+//! [`Mat4`] and [`Mat6`] for matrices.
+
+use crate::backend::{Backend, Real};
+use num_traits::{Float, One, Zero};
+use std::fmt::Debug;
+
+/// A vector of a Lie algebra in coordinates: `DIM` scalars with vector-space operations.
+pub trait TangentVector: Clone + Debug + Send + Sync {
+    /// The scalar type.
+    type Scalar: Real;
+    /// The number of coordinates (the group's degrees of freedom).
+    const DIM: usize;
+
+    /// The vector whose coordinate `i` is `f(i)`.
+    fn from_fn(f: impl FnMut(usize) -> Self::Scalar) -> Self;
+    /// Coordinate `i` (`i < DIM`).
+    fn coord(&self, i: usize) -> Self::Scalar;
+
+    /// The zero vector.
+    fn zero() -> Self {
+        Self::from_fn(|_| Self::Scalar::zero())
+    }
+    /// `self + other`.
+    fn add(&self, other: &Self) -> Self {
+        Self::from_fn(|i| self.coord(i) + other.coord(i))
+    }
+    /// `self - other`.
+    fn sub(&self, other: &Self) -> Self {
+        Self::from_fn(|i| self.coord(i) - other.coord(i))
+    }
+    /// `s self`.
+    fn scale(&self, s: Self::Scalar) -> Self {
+        Self::from_fn(|i| self.coord(i) * s)
+    }
+    /// The Euclidean norm of the coordinates.
+    fn norm(&self) -> Self::Scalar {
+        (0..Self::DIM)
+            .map(|i| self.coord(i) * self.coord(i))
+            .sum::<Self::Scalar>()
+            .sqrt()
+    }
+    /// The coordinates as a vector.
+    fn to_vec(&self) -> Vec<Self::Scalar> {
+        (0..Self::DIM).map(|i| self.coord(i)).collect()
+    }
+    /// The largest absolute coordinate difference.
+    fn max_abs_diff(&self, other: &Self) -> Self::Scalar {
+        (0..Self::DIM).fold(Self::Scalar::zero(), |m, i| {
+            m.max((self.coord(i) - other.coord(i)).abs())
+        })
+    }
+}
+
+/// A real square matrix of size `DIM` with the operations the law suite needs.
+pub trait SquareMatrix: Clone + Debug + Send + Sync {
+    /// The scalar type.
+    type Scalar: Real;
+    /// Rows (= columns).
+    const DIM: usize;
+
+    /// The matrix whose entry `(i, j)` is `f(i, j)`.
+    fn from_fn(f: impl FnMut(usize, usize) -> Self::Scalar) -> Self;
+    /// Entry `(i, j)`.
+    fn entry(&self, i: usize, j: usize) -> Self::Scalar;
+    /// The product `self other`.
+    fn mul(&self, other: &Self) -> Self {
+        Self::from_fn(|i, j| {
+            (0..Self::DIM)
+                .map(|k| self.entry(i, k) * other.entry(k, j))
+                .sum()
+        })
+    }
+    /// The identity.
+    fn identity() -> Self {
+        Self::from_fn(|i, j| {
+            if i == j {
+                Self::Scalar::one()
+            } else {
+                Self::Scalar::zero()
+            }
+        })
+    }
+    /// `self - other`.
+    fn sub(&self, other: &Self) -> Self {
+        Self::from_fn(|i, j| self.entry(i, j) - other.entry(i, j))
+    }
+    /// The transpose.
+    fn transpose(&self) -> Self {
+        Self::from_fn(|i, j| self.entry(j, i))
+    }
+    /// The matrix-vector product `self v`, for a tangent vector of the same dimension.
+    fn apply<V: TangentVector<Scalar = Self::Scalar>>(&self, v: &V) -> V {
+        V::from_fn(|i| (0..Self::DIM).map(|j| self.entry(i, j) * v.coord(j)).sum())
+    }
+    /// The largest absolute entry.
+    fn max_abs(&self) -> Self::Scalar {
+        let mut m = Self::Scalar::zero();
+        for i in 0..Self::DIM {
+            for j in 0..Self::DIM {
+                m = m.max(self.entry(i, j).abs());
+            }
+        }
+        m
+    }
+    /// The largest absolute entry-wise difference.
+    fn max_abs_diff(&self, other: &Self) -> Self::Scalar {
+        self.sub(other).max_abs()
+    }
+    /// The rows, as nested vectors (for printing and serialisation).
+    fn to_rows(&self) -> Vec<Vec<Self::Scalar>> {
+        (0..Self::DIM)
+            .map(|i| (0..Self::DIM).map(|j| self.entry(i, j)).collect())
+            .collect()
+    }
+}
+
+/// A 3x3 matrix of the backend `B`: the SO(3) Jacobians and adjoints, and the elements of
+/// so(3).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mat3<B: Backend>(pub B::Mat3);
+
+/// A 4x4 matrix of the backend `B`: homogeneous transforms and the elements of se(3).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mat4<B: Backend>(pub B::Mat4);
+
+/// A 6x6 matrix as a 2x2 grid of 3x3 blocks of the backend `B`, in the tangent order
+/// `[v; w]`: the SE(3) Jacobians and adjoints.
+///
+/// `blocks[0][0]` maps `v` to `v`, `blocks[0][1]` maps `w` to `v`, `blocks[1][0]` maps `v`
+/// to `w`, `blocks[1][1]` maps `w` to `w`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mat6<B: Backend> {
+    /// The four 3x3 blocks, row-major.
+    pub blocks: [[B::Mat3; 2]; 2],
+}
+
+impl<B: Backend> Mat3<B> {
+    /// The matrix with the given rows.
+    pub fn from_rows(rows: [[B::Scalar; 3]; 3]) -> Self {
+        Mat3(B::mat3_from_rows(rows))
+    }
+    /// The rows.
+    pub fn rows(&self) -> [[B::Scalar; 3]; 3] {
+        B::mat3_to_rows(&self.0)
+    }
+}
+
+impl<B: Backend> Mat4<B> {
+    /// The matrix with the given rows.
+    pub fn from_rows(rows: [[B::Scalar; 4]; 4]) -> Self {
+        Mat4(B::mat4_from_rows(rows))
+    }
+    /// The rows.
+    pub fn rows(&self) -> [[B::Scalar; 4]; 4] {
+        B::mat4_to_rows(&self.0)
+    }
+}
+
+impl<B: Backend> Mat6<B> {
+    /// The block matrix `[[a, b], [c, d]]`.
+    pub fn from_blocks(a: B::Mat3, b: B::Mat3, c: B::Mat3, d: B::Mat3) -> Self {
+        Mat6 {
+            blocks: [[a, b], [c, d]],
+        }
+    }
+    /// The block-upper-triangular matrix `[[a, b], [0, a]]`, the shape of every SE(3)
+    /// adjoint and Jacobian.
+    pub fn upper(a: B::Mat3, b: B::Mat3) -> Self {
+        let zero = B::mat3_scale(&a, B::Scalar::zero());
+        Self::from_blocks(a.clone(), b, zero, a)
+    }
+}
+
+impl<B: Backend> SquareMatrix for Mat3<B> {
+    type Scalar = B::Scalar;
+    const DIM: usize = 3;
+    fn from_fn(mut f: impl FnMut(usize, usize) -> B::Scalar) -> Self {
+        Mat3(B::mat3_from_rows(std::array::from_fn(|i| {
+            std::array::from_fn(|j| f(i, j))
+        })))
+    }
+    fn entry(&self, i: usize, j: usize) -> B::Scalar {
+        B::mat3_to_rows(&self.0)[i][j]
+    }
+    fn mul(&self, other: &Self) -> Self {
+        Mat3(B::mat3_mul(&self.0, &other.0))
+    }
+    fn identity() -> Self {
+        Mat3(B::mat3_identity())
+    }
+    fn sub(&self, other: &Self) -> Self {
+        Mat3(B::mat3_sub(&self.0, &other.0))
+    }
+    fn transpose(&self) -> Self {
+        Mat3(B::mat3_transpose(&self.0))
+    }
+}
+
+impl<B: Backend> SquareMatrix for Mat4<B> {
+    type Scalar = B::Scalar;
+    const DIM: usize = 4;
+    fn from_fn(mut f: impl FnMut(usize, usize) -> B::Scalar) -> Self {
+        Mat4(B::mat4_from_rows(std::array::from_fn(|i| {
+            std::array::from_fn(|j| f(i, j))
+        })))
+    }
+    fn entry(&self, i: usize, j: usize) -> B::Scalar {
+        B::mat4_to_rows(&self.0)[i][j]
+    }
+    fn mul(&self, other: &Self) -> Self {
+        Mat4(B::mat4_mul(&self.0, &other.0))
+    }
+}
+
+impl<B: Backend> SquareMatrix for Mat6<B> {
+    type Scalar = B::Scalar;
+    const DIM: usize = 6;
+    fn from_fn(mut f: impl FnMut(usize, usize) -> B::Scalar) -> Self {
+        let mut block = |bi: usize, bj: usize| {
+            B::mat3_from_rows(std::array::from_fn(|i| {
+                std::array::from_fn(|j| f(3 * bi + i, 3 * bj + j))
+            }))
+        };
+        let (a, b, c, d) = (block(0, 0), block(0, 1), block(1, 0), block(1, 1));
+        Self::from_blocks(a, b, c, d)
+    }
+    fn entry(&self, i: usize, j: usize) -> B::Scalar {
+        B::mat3_to_rows(&self.blocks[i / 3][j / 3])[i % 3][j % 3]
+    }
+    fn mul(&self, o: &Self) -> Self {
+        let p = |i: usize, j: usize| {
+            B::mat3_add(
+                &B::mat3_mul(&self.blocks[i][0], &o.blocks[0][j]),
+                &B::mat3_mul(&self.blocks[i][1], &o.blocks[1][j]),
+            )
+        };
+        Self::from_blocks(p(0, 0), p(0, 1), p(1, 0), p(1, 1))
+    }
+}

@@ -1,0 +1,108 @@
+//! Matrix Lie groups: the rotation group SO(3) and the rigid-motion group SE(3), behind one
+//! [`LieGroup`] trait.
+//!
+//! Group and tangent are separate types (as in manif): [`SO3`] with [`SO3Tangent`] (a
+//! rotation vector `phi = theta w`), and [`SE3`] with [`crate::twist::Twist`] (the thesis's
+//! `xi = (v, w)`, eq. [2]). Every formula is written once against the linear-algebra
+//! [`crate::backend::Backend`] trait, so `SO3<Nalgebra<f64>>`, `SO3<Faer<f32>>` and so on are
+//! all the same code.
+//!
+//! The conventions are those of Solà, Deray & Atchuthan (2018), "A micro Lie theory for state
+//! estimation in robotics" (cited as Solà + equation number):
+//! right plus `X ⊕ τ = X exp(τ)`, right minus `Y ⊖ X = log(X⁻¹ Y)`, right Jacobian
+//! `exp(τ + δ) ≈ exp(τ) exp(J_r(τ) δ)`, left Jacobian `exp(τ + δ) ≈ exp(J_l(τ) δ) exp(τ)`,
+//! adjoint `X exp(τ) X⁻¹ = exp(Ad(X) τ)`.
+
+pub mod coefficients;
+pub mod matrix;
+pub mod se3;
+pub mod so3;
+
+pub use matrix::{Mat3, Mat4, Mat6, SquareMatrix, TangentVector};
+pub use se3::SE3;
+pub use so3::{SO3Tangent, SO3};
+
+use crate::backend::Real;
+use std::fmt::Debug;
+
+/// A matrix Lie group acting on points of 3-space, with its tangent space in coordinates.
+///
+/// Implemented by [`SO3`] and [`SE3`]; a user's own group implements it to be checked by the
+/// generic law suite (`screwkin::testing::laws`, feature `testing`).
+pub trait LieGroup: Clone + Debug + Send + Sync + Sized {
+    /// The scalar type.
+    type Scalar: Real;
+    /// The tangent space (Lie algebra) in coordinates.
+    type Tangent: TangentVector<Scalar = Self::Scalar>;
+    /// Linear maps of the tangent space: adjoints and Jacobians.
+    type Jacobian: SquareMatrix<Scalar = Self::Scalar>;
+    /// The matrix representation of group elements and of the algebra (3x3 for SO(3), 4x4
+    /// homogeneous for SE(3)).
+    type Matrix: SquareMatrix<Scalar = Self::Scalar>;
+    /// A point of 3-space the group acts on.
+    type Point: Clone + Debug;
+
+    /// A short name for reports, for example `"SO(3)"`.
+    const NAME: &'static str;
+
+    /// The identity element.
+    fn identity() -> Self;
+    /// The group product `self other`.
+    fn compose(&self, other: &Self) -> Self;
+    /// The inverse element.
+    fn inverse(&self) -> Self;
+    /// The action on a point, `self · p`.
+    fn act(&self, p: &Self::Point) -> Self::Point;
+    /// The exponential map from tangent coordinates to the group.
+    fn exp(tau: &Self::Tangent) -> Self;
+    /// The logarithm, the inverse of [`LieGroup::exp`] on its principal branch (rotation
+    /// angle in `[0, pi]`).
+    fn log(&self) -> Self::Tangent;
+    /// The algebra element `tau^` as a matrix.
+    fn hat(tau: &Self::Tangent) -> Self::Matrix;
+    /// The coordinates of an algebra matrix (the inverse of [`LieGroup::hat`]; the entries
+    /// that an algebra element has fixed are not read).
+    fn vee(m: &Self::Matrix) -> Self::Tangent;
+    /// The element as a matrix.
+    fn to_matrix(&self) -> Self::Matrix;
+    /// The adjoint `Ad(X)`, with `X exp(tau) X⁻¹ = exp(Ad(X) tau)`.
+    fn adjoint(&self) -> Self::Jacobian;
+    /// The small adjoint `ad(tau)`, with `ad(a) b = [a^, b^]^∨` (the Lie bracket).
+    fn small_adjoint(tau: &Self::Tangent) -> Self::Jacobian;
+    /// The right Jacobian `J_r(tau)`.
+    fn right_jacobian(tau: &Self::Tangent) -> Self::Jacobian;
+    /// The inverse of the right Jacobian.
+    fn right_jacobian_inverse(tau: &Self::Tangent) -> Self::Jacobian;
+    /// A uniformly distributed random element (SE(3): translation uniform in a cube of half
+    /// side 1).
+    fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self;
+
+    /// The left Jacobian, `J_l(tau) = J_r(-tau)` (Solà Sec. IV-B).
+    fn left_jacobian(tau: &Self::Tangent) -> Self::Jacobian {
+        Self::right_jacobian(&tau.scale(-Self::Scalar::one()))
+    }
+    /// The inverse of the left Jacobian, `J_l⁻¹(tau) = J_r⁻¹(-tau)`.
+    fn left_jacobian_inverse(tau: &Self::Tangent) -> Self::Jacobian {
+        Self::right_jacobian_inverse(&tau.scale(-Self::Scalar::one()))
+    }
+    /// Right plus, `X ⊕ tau = X exp(tau)` (Solà eq. 25).
+    fn plus(&self, tau: &Self::Tangent) -> Self {
+        self.compose(&Self::exp(tau))
+    }
+    /// Right minus, `self ⊖ x = log(x⁻¹ self)` (Solà eq. 26): the tangent at `x` that
+    /// reaches `self`.
+    fn minus(&self, x: &Self) -> Self::Tangent {
+        x.inverse().compose(self).log()
+    }
+    /// The geodesic from `self` (at `t = 0`) to `other` (at `t = 1`):
+    /// `self ⊕ t (other ⊖ self)`.
+    fn interpolate(&self, other: &Self, t: Self::Scalar) -> Self {
+        self.plus(&other.minus(self).scale(t))
+    }
+    /// The largest entry-wise difference of the two elements' matrices.
+    fn max_abs_diff(&self, other: &Self) -> Self::Scalar {
+        self.to_matrix().max_abs_diff(&other.to_matrix())
+    }
+}
+
+use num_traits::One;

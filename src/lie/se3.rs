@@ -1,0 +1,267 @@
+//! The rigid-motion group SE(3), stored as a rotation and a translation, with the twist
+//! [`Twist`] as its tangent in the order `[v; w]` of the thesis (eq. [2]).
+//!
+//! Tangent order: screwkin, the thesis, Pinocchio, Sophus and manif write a twist as
+//! `(v, w)`, linear part first; Modern Robotics (Lynch & Park) and pytransform3d write
+//! `(w, v)`. [`Twist::to_wv_array`] and [`Twist::from_wv_array`] convert; the 6x6 matrices
+//! of this module ([`Mat6`]) are in the `[v; w]` order.
+
+use super::matrix::{Mat4, Mat6, TangentVector};
+use super::so3::{self, skew, unskew, SO3Tangent, SO3};
+use super::LieGroup;
+use crate::backend::{Backend, Real};
+use crate::error::{Error, Result};
+use crate::lie::coefficients::{
+    se3_q_coefficient_4, se3_q_coefficient_5, theta_minus_sin_over_theta_cubed,
+};
+use crate::twist::Twist;
+use num_traits::{One, Zero};
+
+/// A rigid motion `g = (R, p)`: `g · x = R x + p`, the homogeneous matrix `[[R, p], [0, 1]]`
+/// (thesis eq. [1]).
+///
+/// ```
+/// use screwkin::backend::Nalgebra;
+/// use screwkin::lie::{LieGroup, SE3, SO3};
+/// type G = SE3<Nalgebra<f64>>;
+/// let g = G::from_rotation_translation(SO3::identity(), [2.5, 0.0, -19.0]).unwrap();
+/// let foot = g.act(&nalgebra::Vector3::zeros());
+/// assert_eq!(foot, nalgebra::Vector3::new(2.5, 0.0, -19.0));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct SE3<B: Backend> {
+    rotation: SO3<B>,
+    translation: B::Vec3,
+}
+
+impl<B: Backend> SE3<B> {
+    /// The motion with this rotation and translation (checked: translation finite).
+    pub fn from_rotation_translation(
+        rotation: SO3<B>,
+        translation: [B::Scalar; 3],
+    ) -> Result<Self> {
+        so3::check_finite("the translation", &translation)?;
+        Ok(Self::from_parts(
+            rotation,
+            B::vec3(translation[0], translation[1], translation[2]),
+        ))
+    }
+
+    /// The motion with this rotation and translation vector (not checked).
+    pub fn from_parts(rotation: SO3<B>, translation: B::Vec3) -> Self {
+        SE3 {
+            rotation,
+            translation,
+        }
+    }
+
+    /// The motion of a homogeneous 4x4 matrix (rows), checked: finite, rotation block
+    /// orthonormal within [`so3::default_tolerance`] with determinant +1, bottom row
+    /// `[0, 0, 0, 1]` exactly.
+    pub fn from_matrix(rows: [[B::Scalar; 4]; 4]) -> Result<Self> {
+        so3::check_finite("the homogeneous matrix", rows.as_flattened())?;
+        let (z, o) = (B::Scalar::zero(), B::Scalar::one());
+        if rows[3] != [z, z, z, o] {
+            return Err(Error::NotHomogeneous {
+                row: rows[3].map(|x| x.to_f64_lossless()),
+            });
+        }
+        let r = std::array::from_fn(|i| [rows[i][0], rows[i][1], rows[i][2]]);
+        let rotation = SO3::from_matrix(r)?;
+        Ok(Self::from_parts(
+            rotation,
+            B::vec3(rows[0][3], rows[1][3], rows[2][3]),
+        ))
+    }
+
+    /// The pure translation by `p` (checked: finite).
+    pub fn from_translation(p: [B::Scalar; 3]) -> Result<Self> {
+        Self::from_rotation_translation(SO3::identity(), p)
+    }
+
+    /// The rotation part `R`.
+    pub fn rotation(&self) -> &SO3<B> {
+        &self.rotation
+    }
+
+    /// The translation part `p`.
+    pub fn translation(&self) -> &B::Vec3 {
+        &self.translation
+    }
+
+    /// The homogeneous matrix, row-major.
+    pub fn rows(&self) -> [[B::Scalar; 4]; 4] {
+        let r = self.rotation.rows();
+        let p = B::to_array3(&self.translation);
+        let (z, o) = (B::Scalar::zero(), B::Scalar::one());
+        [
+            [r[0][0], r[0][1], r[0][2], p[0]],
+            [r[1][0], r[1][1], r[1][2], p[1]],
+            [r[2][0], r[2][1], r[2][2], p[2]],
+            [z, z, z, o],
+        ]
+    }
+}
+
+/// The block `Q(rho, phi)` of the SE(3) left Jacobian (Solà eq. 180; Barfoot & Furgale 2014,
+/// eq. 102), coefficients with series branches near 0.
+fn q_block<B: Backend>(rho: &B::Vec3, phi: &B::Vec3) -> B::Mat3 {
+    let theta = B::norm(phi);
+    let (p, w) = (skew::<B>(rho), skew::<B>(phi));
+    let m = |a: &B::Mat3, b: &B::Mat3| B::mat3_mul(a, b);
+    let add = |a: &B::Mat3, b: &B::Mat3| B::mat3_add(a, b);
+    let wp = m(&w, &p);
+    let pw = m(&p, &w);
+    let wpw = m(&wp, &w);
+    let wwp = m(&w, &wp);
+    let pww = m(&pw, &w);
+    let wpww = m(&wpw, &w);
+    let wwpw = m(&w, &wpw);
+    let c3 = theta_minus_sin_over_theta_cubed(theta);
+    let c4 = se3_q_coefficient_4(theta);
+    let c5 = se3_q_coefficient_5(theta);
+    let half = B::Scalar::lit(0.5);
+    let three = B::Scalar::lit(3.0);
+    let t1 = B::mat3_scale(&p, half);
+    let t2 = B::mat3_scale(&add(&add(&wp, &pw), &wpw), c3);
+    let t3 = B::mat3_scale(
+        &B::mat3_sub(&add(&wwp, &pww), &B::mat3_scale(&wpw, three)),
+        -c4,
+    );
+    let t4 = B::mat3_scale(&add(&wpww, &wwpw), -half * (c4 - three * c5));
+    add(&add(&t1, &t2), &add(&t3, &t4))
+}
+
+/// `[[J, Q], [0, J]]` and its inverse `[[J⁻¹, -J⁻¹ Q J⁻¹], [0, J⁻¹]]`.
+fn jacobian_blocks<B: Backend>(j: B::Mat3, q: B::Mat3, inverse: Option<B::Mat3>) -> Mat6<B> {
+    match inverse {
+        None => Mat6::upper(j, q),
+        Some(ji) => {
+            let corner = B::mat3_scale(&B::mat3_mul(&B::mat3_mul(&ji, &q), &ji), -B::Scalar::one());
+            Mat6::upper(ji, corner)
+        }
+    }
+}
+
+impl<B: Backend> LieGroup for SE3<B> {
+    type Scalar = B::Scalar;
+    type Tangent = Twist<B>;
+    type Jacobian = Mat6<B>;
+    type Matrix = Mat4<B>;
+    type Point = B::Vec3;
+    const NAME: &'static str = "SE(3)";
+
+    fn identity() -> Self {
+        Self::from_parts(
+            SO3::identity(),
+            B::vec3(Zero::zero(), Zero::zero(), Zero::zero()),
+        )
+    }
+
+    /// `(R1, p1)(R2, p2) = (R1 R2, R1 p2 + p1)`.
+    fn compose(&self, o: &Self) -> Self {
+        Self::from_parts(
+            self.rotation.compose(&o.rotation),
+            B::add3(&self.rotation.act(&o.translation), &self.translation),
+        )
+    }
+
+    /// `(R, p)⁻¹ = (R^T, -R^T p)`.
+    fn inverse(&self) -> Self {
+        let ri = self.rotation.inverse();
+        let p = B::scale3(&ri.act(&self.translation), -B::Scalar::one());
+        Self::from_parts(ri, p)
+    }
+
+    fn act(&self, x: &B::Vec3) -> B::Vec3 {
+        B::add3(&self.rotation.act(x), &self.translation)
+    }
+
+    /// `exp((v, w)) = (exp(w), J_l(w) v)`, where the SO(3) left Jacobian is the `V(theta)` of
+    /// Solà eqs. 172 and 174 (Lynch & Park 2017, eq. 3.88, in the order `(w, v)`).
+    fn exp(tau: &Twist<B>) -> Self {
+        Self::from_parts(
+            SO3::exp(&SO3Tangent(tau.w.clone())),
+            B::mat3_mul_vec(&so3::left_jacobian::<B>(&tau.w), &tau.v),
+        )
+    }
+
+    /// `log(R, p) = (J_l⁻¹(phi) p, phi)` with `phi = log(R)` in `[0, pi]` (Solà Appendix D; Lynch & Park 2017, Sec. 3.3.3.2).
+    fn log(&self) -> Twist<B> {
+        let phi = self.rotation.log().0;
+        let v = B::mat3_mul_vec(&so3::left_jacobian_inverse::<B>(&phi), &self.translation);
+        Twist { v, w: phi }
+    }
+
+    /// `xi^ = [[w^, v], [0, 0]]` (thesis eq. [6]; Solà eq. 169).
+    fn hat(tau: &Twist<B>) -> Mat4<B> {
+        tau.hat()
+    }
+
+    fn vee(m: &Mat4<B>) -> Twist<B> {
+        Twist::vee(m)
+    }
+
+    fn to_matrix(&self) -> Mat4<B> {
+        Mat4::from_rows(self.rows())
+    }
+
+    /// `Ad(R, p) = [[R, p^ R], [0, R]]` in the `[v; w]` order (Murray, Li & Sastry 1994,
+    /// eq. 2.58; Solà Appendix D, in its order).
+    fn adjoint(&self) -> Mat6<B> {
+        let r = self.rotation.matrix().clone();
+        let pr = B::mat3_mul(&skew::<B>(&self.translation), &r);
+        Mat6::upper(r, pr)
+    }
+
+    /// `ad(v, w) = [[w^, v^], [0, w^]]`.
+    fn small_adjoint(tau: &Twist<B>) -> Mat6<B> {
+        Mat6::upper(skew::<B>(&tau.w), skew::<B>(&tau.v))
+    }
+
+    /// `J_r(v, w) = [[J_r(w), Q(-v, -w)], [0, J_r(w)]]` (Solà eq. 179 and the note after
+    /// it).
+    fn right_jacobian(tau: &Twist<B>) -> Mat6<B> {
+        let neg = tau.scale(-B::Scalar::one());
+        let j = SO3::<B>::right_jacobian(&SO3Tangent(tau.w.clone())).0;
+        jacobian_blocks(j, q_block::<B>(&neg.v, &neg.w), None)
+    }
+
+    /// The inverse of [`LieGroup::right_jacobian`], blockwise.
+    fn right_jacobian_inverse(tau: &Twist<B>) -> Mat6<B> {
+        let neg = tau.scale(-B::Scalar::one());
+        let ji = SO3::<B>::right_jacobian_inverse(&SO3Tangent(tau.w.clone())).0;
+        jacobian_blocks(ji.clone(), q_block::<B>(&neg.v, &neg.w), Some(ji))
+    }
+
+    /// `J_l(v, w) = [[J_l(w), Q(v, w)], [0, J_l(w)]]` (Solà eqs. 179-180), computed directly.
+    fn left_jacobian(tau: &Twist<B>) -> Mat6<B> {
+        jacobian_blocks(
+            so3::left_jacobian::<B>(&tau.w),
+            q_block::<B>(&tau.v, &tau.w),
+            None,
+        )
+    }
+
+    /// The inverse of [`LieGroup::left_jacobian`], blockwise.
+    fn left_jacobian_inverse(tau: &Twist<B>) -> Mat6<B> {
+        let ji = so3::left_jacobian_inverse::<B>(&tau.w);
+        jacobian_blocks(ji.clone(), q_block::<B>(&tau.v, &tau.w), Some(ji))
+    }
+
+    fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self {
+        let rotation = SO3::random(rng);
+        let mut u = || B::Scalar::lit(2.0 * rng.random::<f64>() - 1.0);
+        let t = B::vec3(u(), u(), u());
+        Self::from_parts(rotation, t)
+    }
+}
+
+/// The `[v; w]` coordinates of an se(3) matrix `[[w^, v], [0, 0]]`.
+pub(crate) fn vee4<B: Backend>(m: &Mat4<B>) -> (B::Vec3, B::Vec3) {
+    let r = m.rows();
+    let w = unskew::<B>(&B::mat3_from_rows(std::array::from_fn(|i| {
+        [r[i][0], r[i][1], r[i][2]]
+    })));
+    (B::vec3(r[0][3], r[1][3], r[2][3]), w)
+}

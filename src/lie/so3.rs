@@ -1,0 +1,502 @@
+//! The rotation group SO(3), stored as a rotation matrix, with its tangent [`SO3Tangent`]
+//! (the rotation vector `phi = theta w`, `w` a unit axis).
+
+use super::coefficients::{
+    inverse_jacobian_coefficient, one_minus_cos_over_theta_sq, sin_over_theta,
+    theta_minus_sin_over_theta_cubed,
+};
+use super::matrix::{Mat3, SquareMatrix, TangentVector};
+use super::LieGroup;
+use crate::backend::{Backend, Real};
+use crate::error::{Error, Result};
+use num_traits::{Float, FloatConst, One, Zero};
+
+/// The skew-symmetric matrix `[v]x` with `[v]x u = v x u`: the hat of so(3)
+/// (Murray, Li & Sastry 1994, Sec. 2.2; Solà Example 3).
+///
+/// ```
+/// use screwkin::backend::{Backend, Nalgebra};
+/// use screwkin::lie::so3::skew;
+/// type B = Nalgebra<f64>;
+/// let (v, u) = (B::vec3(1.0, 2.0, 3.0), B::vec3(-1.0, 0.5, 2.0));
+/// assert_eq!(B::mat3_mul_vec(&skew::<B>(&v), &u), B::cross(&v, &u));
+/// ```
+pub fn skew<B: Backend>(v: &B::Vec3) -> B::Mat3 {
+    let [x, y, z] = B::to_array3(v);
+    let o = B::Scalar::zero();
+    B::mat3_from_rows([[o, -z, y], [z, o, -x], [-y, x, o]])
+}
+
+/// The vector of a skew-symmetric matrix, the inverse of [`skew`] (reads the entries
+/// `(2,1)`, `(0,2)` and `(1,0)`; the other entries are not checked).
+pub fn unskew<B: Backend>(m: &B::Mat3) -> B::Vec3 {
+    let r = B::mat3_to_rows(m);
+    B::vec3(r[2][1], r[0][2], r[1][0])
+}
+
+/// Rodrigues' formula for a unit axis `w` and angle `theta`:
+/// `e^{[w]x theta} = I + [w]x sin(theta) + [w]x^2 (1 - cos(theta))`
+/// (thesis eq. [9]; Murray, Li & Sastry 1994, eq. 2.14; Lynch & Park 2017, eq. 3.51).
+///
+/// The thesis prints the second term as `w w^ sin(theta)`; the formula of its sources, used
+/// here, has `w^ sin(theta)`. The axis is assumed to be of unit length (use
+/// [`SO3::from_axis_angle`] for a checked version).
+pub fn rodrigues<B: Backend>(w: &B::Vec3, theta: B::Scalar) -> B::Mat3 {
+    let k = skew::<B>(w);
+    let k2 = B::mat3_mul(&k, &k);
+    let one = B::Scalar::one();
+    B::mat3_add(
+        &B::mat3_identity(),
+        &B::mat3_add(
+            &B::mat3_scale(&k, theta.sin()),
+            &B::mat3_scale(&k2, one - theta.cos()),
+        ),
+    )
+}
+
+/// The default tolerance of the validating constructors: `sqrt(epsilon)` (about `1.5e-8`
+/// for `f64`, `3.5e-4` for `f32`). Inputs within it are accepted and re-normalised.
+pub fn default_tolerance<T: Real>() -> T {
+    T::EPSILON.sqrt()
+}
+
+/// Checks that every value is finite; names `what` in the error.
+pub(crate) fn check_finite<T: Real>(what: &'static str, values: &[T]) -> Result<()> {
+    match values.iter().find(|x| !x.is_finite()) {
+        Some(x) => Err(Error::NonFinite {
+            what,
+            value: x.to_f64_lossless(),
+        }),
+        None => Ok(()),
+    }
+}
+
+/// Checks that `axis` is finite and of unit length within `tolerance`, and returns it
+/// re-normalised.
+pub(crate) fn unit_axis<B: Backend>(
+    what: &'static str,
+    axis: [B::Scalar; 3],
+    tolerance: B::Scalar,
+) -> Result<B::Vec3> {
+    check_finite(what, &axis)?;
+    let v = B::vec3(axis[0], axis[1], axis[2]);
+    let n = B::norm(&v);
+    if n <= B::Scalar::EPSILON {
+        return Err(Error::ZeroAxis { what });
+    }
+    if (n - B::Scalar::one()).abs() > tolerance {
+        return Err(Error::NonUnitAxis {
+            what,
+            norm: n.to_f64_lossless(),
+            tolerance: tolerance.to_f64_lossless(),
+        });
+    }
+    Ok(B::scale3(&v, B::Scalar::one() / n))
+}
+
+/// A tangent vector of SO(3): the rotation vector `phi = theta w`, an element of so(3) in
+/// coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SO3Tangent<B: Backend>(pub B::Vec3);
+
+impl<B: Backend> SO3Tangent<B> {
+    /// The rotation vector with these components (not checked; see
+    /// [`SO3::from_rotation_vector`] for the checked route to a rotation).
+    pub fn new(x: B::Scalar, y: B::Scalar, z: B::Scalar) -> Self {
+        SO3Tangent(B::vec3(x, y, z))
+    }
+    /// The components.
+    pub fn to_array(&self) -> [B::Scalar; 3] {
+        B::to_array3(&self.0)
+    }
+    /// The rotation angle `|phi|`.
+    pub fn angle(&self) -> B::Scalar {
+        B::norm(&self.0)
+    }
+}
+
+impl<B: Backend> TangentVector for SO3Tangent<B> {
+    type Scalar = B::Scalar;
+    const DIM: usize = 3;
+    fn from_fn(mut f: impl FnMut(usize) -> B::Scalar) -> Self {
+        SO3Tangent(B::vec3(f(0), f(1), f(2)))
+    }
+    fn coord(&self, i: usize) -> B::Scalar {
+        B::to_array3(&self.0)[i]
+    }
+    fn add(&self, o: &Self) -> Self {
+        SO3Tangent(B::add3(&self.0, &o.0))
+    }
+    fn sub(&self, o: &Self) -> Self {
+        SO3Tangent(B::sub3(&self.0, &o.0))
+    }
+    fn scale(&self, s: B::Scalar) -> Self {
+        SO3Tangent(B::scale3(&self.0, s))
+    }
+    fn norm(&self) -> B::Scalar {
+        B::norm(&self.0)
+    }
+}
+
+/// A rotation of 3-space, stored as its orthonormal matrix.
+///
+/// ```
+/// use screwkin::backend::Nalgebra;
+/// use screwkin::lie::{LieGroup, SO3, SO3Tangent, TangentVector};
+/// type R = SO3<Nalgebra<f64>>;
+/// let quarter = R::from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
+/// let p = quarter.act(&nalgebra::Vector3::new(1.0, 0.0, 0.0));
+/// assert!((p - nalgebra::Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-15);
+/// assert!((quarter.log().angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct SO3<B: Backend> {
+    r: B::Mat3,
+}
+
+/// The cosine below which [`SO3::log`] reads the axis from the symmetric part of the matrix
+/// instead of its skew part: `cos(theta) < -1/2`, i.e. `theta > 2 pi / 3`.
+pub const LOG_SYMMETRIC_BRANCH_COS: f64 = -0.5;
+
+impl<B: Backend> SO3<B> {
+    /// Wraps a matrix known to be a rotation (not checked: for matrices produced by this
+    /// library's own operations).
+    pub(crate) fn from_matrix_unchecked(r: B::Mat3) -> Self {
+        SO3 { r }
+    }
+
+    /// The rotation with this matrix (rows), checked: every entry finite, orthonormal within
+    /// [`default_tolerance`], determinant +1. The stored matrix is re-orthonormalised.
+    pub fn from_matrix(rows: [[B::Scalar; 3]; 3]) -> Result<Self> {
+        Self::from_matrix_with_tolerance(rows, default_tolerance())
+    }
+
+    /// [`SO3::from_matrix`] with an explicit tolerance on `max |R^T R - I|`; the matrix is
+    /// then projected onto SO(3) by Newton-Schulz iterations `R <- R (3I - R^T R) / 2`.
+    pub fn from_matrix_with_tolerance(
+        rows: [[B::Scalar; 3]; 3],
+        tolerance: B::Scalar,
+    ) -> Result<Self> {
+        check_finite("the rotation matrix", rows.as_flattened())?;
+        let mut r = B::mat3_from_rows(rows);
+        let deviation = orthonormality_error::<B>(&r);
+        if !(deviation <= tolerance) {
+            return Err(Error::NotOrthonormal {
+                deviation: deviation.to_f64_lossless(),
+                tolerance: tolerance.to_f64_lossless(),
+            });
+        }
+        let det = B::determinant3(&r);
+        if det < B::Scalar::zero() {
+            return Err(Error::Reflection {
+                determinant: det.to_f64_lossless(),
+            });
+        }
+        let three = B::mat3_scale(&B::mat3_identity(), B::Scalar::lit(3.0));
+        for _ in 0..8 {
+            if orthonormality_error::<B>(&r) <= B::Scalar::lit(2.0) * B::Scalar::EPSILON {
+                break;
+            }
+            let rtr = B::mat3_mul(&B::mat3_transpose(&r), &r);
+            r = B::mat3_scale(
+                &B::mat3_mul(&r, &B::mat3_sub(&three, &rtr)),
+                B::Scalar::lit(0.5),
+            );
+        }
+        Ok(SO3 { r })
+    }
+
+    /// The rotation by `angle` radians about the unit `axis` (checked: finite, unit within
+    /// [`default_tolerance`]), by Rodrigues' formula [9].
+    pub fn from_axis_angle(axis: [B::Scalar; 3], angle: B::Scalar) -> Result<Self> {
+        let w = unit_axis::<B>("the rotation axis", axis, default_tolerance())?;
+        check_finite("the rotation angle", &[angle])?;
+        Ok(SO3 {
+            r: rodrigues::<B>(&w, angle),
+        })
+    }
+
+    /// The rotation `exp(phi)` for a rotation vector of any length (checked: finite).
+    pub fn from_rotation_vector(phi: [B::Scalar; 3]) -> Result<Self> {
+        check_finite("the rotation vector", &phi)?;
+        Ok(Self::exp(&SO3Tangent::new(phi[0], phi[1], phi[2])))
+    }
+
+    /// The rotation of the unit quaternion `(w, x, y, z)` (checked: finite, unit within
+    /// [`default_tolerance`]).
+    pub fn from_quaternion_wxyz(q: [B::Scalar; 4]) -> Result<Self> {
+        check_finite("the quaternion", &q)?;
+        let n = q.iter().map(|x| *x * *x).sum::<B::Scalar>().sqrt();
+        if n <= B::Scalar::EPSILON {
+            return Err(Error::ZeroAxis {
+                what: "the quaternion",
+            });
+        }
+        if (n - B::Scalar::one()).abs() > default_tolerance() {
+            return Err(Error::NonUnitAxis {
+                what: "the quaternion",
+                norm: n.to_f64_lossless(),
+                tolerance: default_tolerance::<B::Scalar>().to_f64_lossless(),
+            });
+        }
+        let [w, x, y, z] = q.map(|c| c / n);
+        let (one, two) = (B::Scalar::one(), B::Scalar::lit(2.0));
+        Ok(SO3 {
+            r: B::mat3_from_rows([
+                [
+                    one - two * (y * y + z * z),
+                    two * (x * y - w * z),
+                    two * (x * z + w * y),
+                ],
+                [
+                    two * (x * y + w * z),
+                    one - two * (x * x + z * z),
+                    two * (y * z - w * x),
+                ],
+                [
+                    two * (x * z - w * y),
+                    two * (y * z + w * x),
+                    one - two * (x * x + y * y),
+                ],
+            ]),
+        })
+    }
+
+    /// The rotation for three numbers uniform in `[0, 1)`, by Shoemake's method (Graphics
+    /// Gems III, 1992): uniform samples give a rotation uniform in the Haar measure.
+    pub fn from_uniform_samples(u1: B::Scalar, u2: B::Scalar, u3: B::Scalar) -> Self {
+        let one = B::Scalar::one();
+        let tau = B::Scalar::TAU();
+        let (a, b) = ((one - u1).sqrt(), u1.sqrt());
+        let q = [
+            b * (tau * u3).cos(),
+            a * (tau * u2).sin(),
+            a * (tau * u2).cos(),
+            b * (tau * u3).sin(),
+        ];
+        Self::from_quaternion_wxyz(q).unwrap_or_else(|_| Self::identity())
+    }
+
+    /// The rotation matrix.
+    pub fn matrix(&self) -> &B::Mat3 {
+        &self.r
+    }
+
+    /// The rows of the rotation matrix.
+    pub fn rows(&self) -> [[B::Scalar; 3]; 3] {
+        B::mat3_to_rows(&self.r)
+    }
+
+    /// `max |R^T R - I|`, the departure from orthonormality (0 up to rounding).
+    pub fn orthonormality_error(&self) -> B::Scalar {
+        orthonormality_error::<B>(&self.r)
+    }
+
+    /// The rotation angle in `[0, pi]`.
+    pub fn angle(&self) -> B::Scalar {
+        self.log().angle()
+    }
+}
+
+/// Projects a matrix that is orthonormal up to rounding back onto SO(3): the first two rows
+/// `x`, `y` share their error of orthogonality `e = x . y` (`x <- x - e y / 2`,
+/// `y <- y - e x / 2`), the third row is `x x y`, and every row is normalised. The change is
+/// of the size of the input's departure from orthonormality (a few ulp after a product).
+pub fn reorthonormalize<B: Backend>(m: &B::Mat3) -> B::Mat3 {
+    let [x, y, _] = B::mat3_to_rows(m);
+    let (x, y) = (B::vec3(x[0], x[1], x[2]), B::vec3(y[0], y[1], y[2]));
+    let half_e = B::dot(&x, &y) * B::Scalar::lit(0.5);
+    let x1 = B::sub3(&x, &B::scale3(&y, half_e));
+    let y1 = B::sub3(&y, &B::scale3(&x, half_e));
+    let z1 = B::cross(&x1, &y1);
+    let unit = |v: &B::Vec3| B::to_array3(&B::scale3(v, B::Scalar::one() / B::norm(v)));
+    B::mat3_from_rows([unit(&x1), unit(&y1), unit(&z1)])
+}
+
+fn orthonormality_error<B: Backend>(r: &B::Mat3) -> B::Scalar {
+    let rtr = Mat3::<B>(B::mat3_mul(&B::mat3_transpose(r), r));
+    rtr.max_abs_diff(&Mat3::identity())
+}
+
+/// `I + a [phi]x + b [phi]x^2`.
+fn quadratic_in_skew<B: Backend>(k: &B::Mat3, a: B::Scalar, b: B::Scalar) -> B::Mat3 {
+    let k2 = B::mat3_mul(k, k);
+    B::mat3_add(
+        &B::mat3_identity(),
+        &B::mat3_add(&B::mat3_scale(k, a), &B::mat3_scale(&k2, b)),
+    )
+}
+
+/// The SO(3) left Jacobian `J_l(phi) = I + (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3
+/// [phi]x^2` (Solà eq. 145); it is also the `V` of the SE(3) exponential (Solà eq. 174).
+pub fn left_jacobian<B: Backend>(phi: &B::Vec3) -> B::Mat3 {
+    let theta = B::norm(phi);
+    quadratic_in_skew::<B>(
+        &skew::<B>(phi),
+        one_minus_cos_over_theta_sq(theta),
+        theta_minus_sin_over_theta_cubed(theta),
+    )
+}
+
+/// The inverse SO(3) left Jacobian `J_l⁻¹(phi) = I - [phi]x / 2 + (1/theta^2 - (1 + cos) /
+/// (2 theta sin)) [phi]x^2` (Solà eq. 146).
+pub fn left_jacobian_inverse<B: Backend>(phi: &B::Vec3) -> B::Mat3 {
+    let theta = B::norm(phi);
+    quadratic_in_skew::<B>(
+        &skew::<B>(phi),
+        -B::Scalar::lit(0.5),
+        inverse_jacobian_coefficient(theta),
+    )
+}
+
+impl<B: Backend> LieGroup for SO3<B> {
+    type Scalar = B::Scalar;
+    type Tangent = SO3Tangent<B>;
+    type Jacobian = Mat3<B>;
+    type Matrix = Mat3<B>;
+    type Point = B::Vec3;
+    const NAME: &'static str = "SO(3)";
+
+    fn identity() -> Self {
+        SO3 {
+            r: B::mat3_identity(),
+        }
+    }
+
+    /// The matrix product, re-orthonormalised (see [`reorthonormalize`]) so that a long
+    /// chain of compositions stays on SO(3) to working precision instead of drifting by
+    /// about one ulp per product.
+    fn compose(&self, other: &Self) -> Self {
+        SO3 {
+            r: reorthonormalize::<B>(&B::mat3_mul(&self.r, &other.r)),
+        }
+    }
+
+    fn inverse(&self) -> Self {
+        SO3 {
+            r: B::mat3_transpose(&self.r),
+        }
+    }
+
+    fn act(&self, p: &B::Vec3) -> B::Vec3 {
+        B::mat3_mul_vec(&self.r, p)
+    }
+
+    /// `exp(phi) = I + sin(theta)/theta [phi]x + (1 - cos(theta))/theta^2 [phi]x^2`
+    /// (Solà eq. 132, Rodrigues' formula [9] with `phi = theta w`), series near 0.
+    fn exp(tau: &SO3Tangent<B>) -> Self {
+        let theta = tau.angle();
+        SO3 {
+            r: quadratic_in_skew::<B>(
+                &skew::<B>(&tau.0),
+                sin_over_theta(theta),
+                one_minus_cos_over_theta_sq(theta),
+            ),
+        }
+    }
+
+    /// The rotation vector `theta w` with `theta` in `[0, pi]` (Solà Appendix B; Lynch & Park
+    /// 2017, Sec. 3.2.3.3).
+    ///
+    /// The angle is `atan2(sin, cos)` with `cos = (tr R - 1)/2`, accurate at every angle.
+    /// For `cos >= -1/2` the axis is the skew part `(R - R^T)^∨ / 2 = sin(theta) w`, divided
+    /// by `sin(theta)/theta` (series near 0). Above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`])
+    /// it is read from the symmetric part `(R + R^T)/2 - cos I = (1 - cos) w w^T`, whose
+    /// column of largest diagonal is accurate up to `theta = pi`; the skew part then only
+    /// gives the sign. **At exactly `theta = pi`**, where `w` and `-w` are the same rotation
+    /// and the skew part is zero, the returned axis is the one whose component of largest
+    /// magnitude is positive (the first such component on a tie).
+    fn log(&self) -> SO3Tangent<B> {
+        let r = B::mat3_to_rows(&self.r);
+        let (one, half) = (B::Scalar::one(), B::Scalar::lit(0.5));
+        let c = ((r[0][0] + r[1][1] + r[2][2] - one) * half)
+            .max(-one)
+            .min(one);
+        let skew_part = B::scale3(
+            &B::vec3(r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]),
+            half,
+        );
+        if c >= B::Scalar::lit(LOG_SYMMETRIC_BRANCH_COS) {
+            let s = B::norm(&skew_part);
+            let theta = s.atan2(c);
+            return SO3Tangent(B::scale3(&skew_part, one / sin_over_theta(theta)));
+        }
+        let sym = |i: usize, j: usize| {
+            let d = if i == j { c } else { B::Scalar::zero() };
+            (r[i][j] + r[j][i]) * half - d
+        };
+        let k = (0..3)
+            .reduce(|best, i| if sym(i, i) > sym(best, best) { i } else { best })
+            .unwrap_or(0);
+        let col = B::vec3(sym(0, k), sym(1, k), sym(2, k));
+        let mut w = B::scale3(&col, one / B::norm(&col));
+        let mut s = B::dot(&w, &skew_part);
+        if s < B::Scalar::zero() {
+            w = B::scale3(&w, -one);
+            s = -s;
+        }
+        let theta = s.atan2(c);
+        SO3Tangent(B::scale3(&w, theta))
+    }
+
+    fn hat(tau: &SO3Tangent<B>) -> Mat3<B> {
+        Mat3(skew::<B>(&tau.0))
+    }
+
+    fn vee(m: &Mat3<B>) -> SO3Tangent<B> {
+        SO3Tangent(unskew::<B>(&m.0))
+    }
+
+    fn to_matrix(&self) -> Mat3<B> {
+        Mat3(self.r.clone())
+    }
+
+    /// `Ad(R) = R` (Solà Appendix B).
+    fn adjoint(&self) -> Mat3<B> {
+        Mat3(self.r.clone())
+    }
+
+    /// `ad(phi) = [phi]x`.
+    fn small_adjoint(tau: &SO3Tangent<B>) -> Mat3<B> {
+        Mat3(skew::<B>(&tau.0))
+    }
+
+    /// `J_r(phi) = I - (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3 [phi]x^2`
+    /// (Solà eq. 143).
+    fn right_jacobian(tau: &SO3Tangent<B>) -> Mat3<B> {
+        let theta = tau.angle();
+        Mat3(quadratic_in_skew::<B>(
+            &skew::<B>(&tau.0),
+            -one_minus_cos_over_theta_sq(theta),
+            theta_minus_sin_over_theta_cubed(theta),
+        ))
+    }
+
+    /// `J_r⁻¹(phi) = I + [phi]x / 2 + (1/theta^2 - (1 + cos)/(2 theta sin)) [phi]x^2`
+    /// (Solà eq. 144).
+    fn right_jacobian_inverse(tau: &SO3Tangent<B>) -> Mat3<B> {
+        let theta = tau.angle();
+        Mat3(quadratic_in_skew::<B>(
+            &skew::<B>(&tau.0),
+            B::Scalar::lit(0.5),
+            inverse_jacobian_coefficient(theta),
+        ))
+    }
+
+    /// Solà eq. 145, computed directly (not as `J_r(-phi)`), so that the law
+    /// `J_l(tau) = J_r(-tau)` is a check.
+    fn left_jacobian(tau: &SO3Tangent<B>) -> Mat3<B> {
+        Mat3(left_jacobian::<B>(&tau.0))
+    }
+
+    /// Solà eq. 146, computed directly.
+    fn left_jacobian_inverse(tau: &SO3Tangent<B>) -> Mat3<B> {
+        Mat3(left_jacobian_inverse::<B>(&tau.0))
+    }
+
+    fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self {
+        let mut u = || B::Scalar::lit(rng.random::<f64>());
+        let (u1, u2, u3) = (u(), u(), u());
+        Self::from_uniform_samples(u1, u2, u3)
+    }
+}

@@ -1,0 +1,38 @@
+//! The generic Lie-group law suite and its proptest strategies (feature `testing`).
+//!
+//! Written once, generic over the group, the backend and the scalar, the way Sophus's
+//! `LieGroupTests<G>` is. screwkin runs it for SO(3) and SE(3) on both backends in `f64` and
+//! `f32`; a user checks a group or backend of their own with one call:
+//!
+//! ```
+//! use screwkin::prelude::*;
+//! use screwkin::testing::{check_laws, LawConfig};
+//! check_laws::<SO3<Nalgebra<f64>>>(&LawConfig { cases: 8, ..LawConfig::default() }).unwrap();
+//! ```
+//!
+//! A group takes part by implementing [`TestableGroup`]: strategies for its elements and
+//! tangents, a tangent at a given rotation angle, and the angles at which its formulas
+//! switch branch. The edge cases are listed explicitly ([`edge_angles`]) and always run
+//! before the random cases: `theta = 0`, `1e-12`, each branch threshold and one ulp either
+//! side of it, `pi - 1e-9` and `pi`.
+
+pub mod laws;
+pub mod strategies;
+
+pub use laws::{check_laws, LawConfig, LawFailure, LAWS};
+pub use strategies::TestableGroup;
+
+use crate::backend::Real;
+use num_traits::{FloatConst, Zero};
+
+/// The tangent angles every law is checked at, whatever the random cases: 0, 1e-12, each
+/// branch threshold of `G` and one ulp either side, `pi - 1e-9` and `pi`.
+pub fn edge_angles<G: TestableGroup>() -> Vec<G::Scalar> {
+    let mut angles = vec![G::Scalar::zero(), G::Scalar::lit(1e-12)];
+    for t in G::branch_thresholds() {
+        angles.extend([t.next_down_ulp(), t, t.next_up_ulp()]);
+    }
+    let pi = G::Scalar::PI();
+    angles.extend([pi - G::Scalar::lit(1e-9), pi]);
+    angles
+}

@@ -1,0 +1,47 @@
+//! The generic law suite for SO(3) and SE(3) x {nalgebra, faer} x {f64, f32}.
+
+use screwkin::prelude::*;
+use screwkin::testing::{check_laws, LawConfig, TestableGroup};
+
+fn assert_laws<G: TestableGroup>(cases: u32) {
+    let config = LawConfig {
+        cases,
+        ..LawConfig::default()
+    };
+    if let Err(failure) = check_laws::<G>(&config) {
+        panic!("{failure}");
+    }
+}
+
+#[test]
+fn so3_nalgebra_f64() {
+    assert_laws::<SO3<Nalgebra<f64>>>(256);
+}
+#[test]
+fn so3_nalgebra_f32() {
+    assert_laws::<SO3<Nalgebra<f32>>>(256);
+}
+#[test]
+fn so3_faer_f64() {
+    assert_laws::<SO3<Faer<f64>>>(64);
+}
+#[test]
+fn so3_faer_f32() {
+    assert_laws::<SO3<Faer<f32>>>(64);
+}
+#[test]
+fn se3_nalgebra_f64() {
+    assert_laws::<SE3<Nalgebra<f64>>>(256);
+}
+#[test]
+fn se3_nalgebra_f32() {
+    assert_laws::<SE3<Nalgebra<f32>>>(256);
+}
+#[test]
+fn se3_faer_f64() {
+    assert_laws::<SE3<Faer<f64>>>(64);
+}
+#[test]
+fn se3_faer_f32() {
+    assert_laws::<SE3<Faer<f32>>>(64);
+}
