@@ -129,7 +129,8 @@ impl<B: Backend> Twist<B> {
     ///
     /// The thesis prints the last term as `w w^ v theta`; its source has `w w^T v theta`,
     /// used here. `I - e^{w^ theta}` is formed as `-(sin [w]x + (1 - cos) [w]x^2)`, not by
-    /// subtracting the rotation from `I`, so that a small `|w|` loses no digits.
+    /// subtracting the rotation from `I`, and `1 - cos` as `2 sin^2(theta/2)`
+    /// ([`so3::one_minus_cos`]), so that small angles and a small `|w|` lose no digits.
     pub fn exp(&self, theta: B::Scalar) -> SE3<B> {
         let n = B::norm(&self.w);
         if n == B::Scalar::zero() {
@@ -141,7 +142,7 @@ impl<B: Backend> Twist<B> {
         let i_minus_r = B::mat3_scale(
             &B::mat3_add(
                 &B::mat3_scale(&k, th.sin()),
-                &B::mat3_scale(&B::mat3_mul(&k, &k), B::Scalar::one() - th.cos()),
+                &B::mat3_scale(&B::mat3_mul(&k, &k), so3::one_minus_cos(th)),
             ),
             -B::Scalar::one(),
         );

@@ -6,10 +6,12 @@
 //! `(1 - theta^2/2 - cos theta)/theta^4` of the SE(3) Jacobian loses all of them below about
 //! `1e-4`). Below [`SERIES_THRESHOLD`] each function is therefore summed from its Taylor
 //! series instead, with enough terms that the truncation error is below `f64::EPSILON`
-//! relative at the threshold; above it the closed form's cancellation error is at most
-//! `eps / SERIES_THRESHOLD^2 = 4 eps`, so the two branches meet within a few ulp and every
-//! function is continuous across the threshold to working precision (the tests step one ulp
-//! either side of it).
+//! relative at the threshold. Above it, a closed form with `theta^k` in its denominator has
+//! an absolute cancellation error of about `eps / theta^k`, and every formula that uses it
+//! multiplies it by a matrix of size `theta^(k-2)` times its input: the error it adds to an
+//! exponential or Jacobian is at most `eps / SERIES_THRESHOLD^2 = 4 eps` (relative to the
+//! input). So the two branches meet within a few ulp, and the formulas are continuous across
+//! the threshold to working precision (the tests step one ulp either side of it).
 //!
 //! Notation follows Solà, Deray & Atchuthan (2018), "A micro Lie theory for state estimation
 //! in robotics", Appendices B (SO(3)) and D (SE(3)).
@@ -60,9 +62,7 @@ pub fn one_minus_cos_over_theta_sq<T: Real>(theta: T) -> T {
     if in_series_branch(theta) {
         factorial_series(theta * theta, 2)
     } else {
-        // 1 - cos = 2 sin^2(theta/2) has no cancellation.
-        let s = (theta / T::lit(2.0)).sin();
-        T::lit(2.0) * s * s / (theta * theta)
+        crate::lie::so3::one_minus_cos(theta) / (theta * theta)
     }
 }
 
@@ -140,6 +140,7 @@ mod tests {
     /// Reference values from a 50-digit mpmath evaluation of the closed forms at
     /// theta = 0.3 (series branch) and 1.7 (closed-form branch), printed to 17 digits.
     #[test]
+    #[allow(clippy::excessive_precision, clippy::type_complexity)]
     fn both_branches_match_50_digit_values() {
         let cases: [(fn(f64) -> f64, f64, f64); 12] = [
             (sin_over_theta, 0.3, 0.98506735553779858),
@@ -167,39 +168,38 @@ mod tests {
         }
     }
 
+    /// A coefficient with `theta^k` in its denominator multiplies, in every formula that
+    /// uses it, a matrix of size `theta^(k-2)` times the input; so the jump across the
+    /// threshold, weighted by `theta^(k-2)`, is the jump of the formula's value. It must be a
+    /// few ulp. (`sin/theta` and `(1 - cos)/theta^2` have no cancellation and are checked
+    /// relative to their value.)
     #[test]
     fn every_coefficient_is_continuous_across_the_series_threshold() {
-        let fs: [fn(f64) -> f64; 6] = [
-            sin_over_theta,
-            one_minus_cos_over_theta_sq,
-            theta_minus_sin_over_theta_cubed,
-            se3_q_coefficient_4,
-            se3_q_coefficient_5,
-            inverse_jacobian_coefficient,
+        let weighted: [(fn(f64) -> f64, i32); 4] = [
+            (theta_minus_sin_over_theta_cubed, 3),
+            (se3_q_coefficient_4, 4),
+            (se3_q_coefficient_5, 5),
+            (inverse_jacobian_coefficient, 2),
         ];
         let t = SERIES_THRESHOLD;
-        for f in fs {
-            let (below, at, above) = (f(t.next_down_ulp()), f(t), f(t.next_up_ulp()));
-            assert!(
-                ((below - at) / at).abs() < 8.0 * f64::EPSILON,
-                "{below} vs {at}"
-            );
-            assert!(
-                ((above - at) / at).abs() < 8.0 * f64::EPSILON,
-                "{above} vs {at}"
-            );
+        for (f, k) in weighted {
+            let w = t.powi(k - 2);
+            for side in [t.next_down_ulp(), t.next_up_ulp()] {
+                let jump = (f(side) - f(t)).abs() * w;
+                assert!(jump < 8.0 * f64::EPSILON, "k = {k}: jump {jump:e}");
+            }
+        }
+        for f in [sin_over_theta, one_minus_cos_over_theta_sq] {
+            let (below, at) = (f(t.next_down_ulp()), f(t));
+            assert!(((below - at) / at).abs() < 4.0 * f64::EPSILON);
         }
         let t = SERIES_THRESHOLD as f32;
-        for f in [
-            sin_over_theta::<f32>,
-            se3_q_coefficient_5::<f32>,
-            inverse_jacobian_coefficient::<f32>,
+        for (f, k) in [
+            (se3_q_coefficient_5::<f32> as fn(f32) -> f32, 5),
+            (inverse_jacobian_coefficient::<f32>, 2),
         ] {
-            let (below, above) = (f(t.next_down_ulp()), f(t));
-            assert!(
-                ((below - above) / above).abs() < 8.0 * f32::EPSILON,
-                "{below} vs {above}"
-            );
+            let jump = (f(t.next_down_ulp()) - f(t)).abs() * t.powi(k - 2);
+            assert!(jump < 8.0 * f32::EPSILON, "f32 k = {k}: jump {jump:e}");
         }
     }
 

@@ -39,19 +39,25 @@ pub fn unskew<B: Backend>(m: &B::Mat3) -> B::Vec3 {
 /// (thesis eq. [9]; Murray, Li & Sastry 1994, eq. 2.14; Lynch & Park 2017, eq. 3.51).
 ///
 /// The thesis prints the second term as `w w^ sin(theta)`; the formula of its sources, used
-/// here, has `w^ sin(theta)`. The axis is assumed to be of unit length (use
+/// here, has `w^ sin(theta)`. `1 - cos(theta)` is formed by [`one_minus_cos`]. The axis is assumed to be of unit length (use
 /// [`SO3::from_axis_angle`] for a checked version).
 pub fn rodrigues<B: Backend>(w: &B::Vec3, theta: B::Scalar) -> B::Mat3 {
     let k = skew::<B>(w);
     let k2 = B::mat3_mul(&k, &k);
-    let one = B::Scalar::one();
     B::mat3_add(
         &B::mat3_identity(),
         &B::mat3_add(
             &B::mat3_scale(&k, theta.sin()),
-            &B::mat3_scale(&k2, one - theta.cos()),
+            &B::mat3_scale(&k2, one_minus_cos(theta)),
         ),
     )
+}
+
+/// `1 - cos(theta)`, as `2 sin^2(theta / 2)`: the direct difference keeps only about
+/// `16 + 2 log10(theta)` digits for small angles (at `theta = 1e-6`, ten).
+pub fn one_minus_cos<T: Real>(theta: T) -> T {
+    let s = (theta * T::lit(0.5)).sin();
+    T::lit(2.0) * s * s
 }
 
 /// The default tolerance of the validating constructors: `sqrt(epsilon)` (about `1.5e-8`
@@ -180,7 +186,8 @@ impl<B: Backend> SO3<B> {
         check_finite("the rotation matrix", rows.as_flattened())?;
         let mut r = B::mat3_from_rows(rows);
         let deviation = orthonormality_error::<B>(&r);
-        if !(deviation <= tolerance) {
+        // NaN-safe: a NaN deviation (or tolerance) is rejected too.
+        if deviation.is_nan() || tolerance.is_nan() || deviation > tolerance {
             return Err(Error::NotOrthonormal {
                 deviation: deviation.to_f64_lossless(),
                 tolerance: tolerance.to_f64_lossless(),

@@ -173,7 +173,7 @@ where
     } else {
         TestRunner::new(config)
     };
-    runner.run(&strategy, |v| check(v)).map_err(|e| match e {
+    runner.run(&strategy, check).map_err(|e| match e {
         TestError::Fail(reason, case) => failure::<G>(law, format!("{reason} for input {case:?}")),
         TestError::Abort(reason) => failure::<G>(law, format!("aborted: {reason}")),
     })
