@@ -174,6 +174,7 @@ mod tests {
     /// few ulp. (`sin/theta` and `(1 - cos)/theta^2` have no cancellation and are checked
     /// relative to their value.)
     #[test]
+    #[allow(clippy::type_complexity)]
     fn every_coefficient_is_continuous_across_the_series_threshold() {
         let weighted: [(fn(f64) -> f64, i32); 4] = [
             (theta_minus_sin_over_theta_cubed, 3),
