@@ -1,1 +1,142 @@
-fn main() {}
+//! exp, log, compose and act for SO(3) and SE(3) on both backends, beside nalgebra's own
+//! `UnitQuaternion`, `Rotation3` and `Isometry3` doing the same job, in one run.
+//!
+//! nalgebra has no se(3) exponential; for SE(3) exp and log its nearest operations are
+//! `Isometry3::new(translation, scaled_axis)` (an exponential of the rotation only) and
+//! reading back `(translation, scaled_axis)`; they are listed as such.
+//!
+//! Every routine takes its inputs by value from `iter_batched` (setup not timed), so that
+//! no implementation can have its work hoisted out of the timing loop.
+//!
+//! Run: `cargo bench --bench lie_groups`, then `python3 benches/ratios.py nalgebra-`.
+
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use nalgebra::{Isometry3, Point3, Rotation3, UnitQuaternion, Vector3};
+use screwkin::prelude::*;
+use std::time::Duration;
+
+/// Times `op` on a fresh clone of `input`, as `name` in the group `group` (one group per
+/// operation, so that screwkin and nalgebra land side by side in
+/// `target/criterion/<group>/<name>`).
+fn bench<I: Clone, O>(c: &mut Criterion, group: &str, name: &str, input: I, op: impl Fn(I) -> O) {
+    c.benchmark_group(group).bench_function(name, |b| {
+        b.iter_batched(|| input.clone(), &op, BatchSize::SmallInput)
+    });
+}
+
+const PHI: [f64; 3] = [0.3, -1.1, 0.8];
+const PHI2: [f64; 3] = [-0.4, 0.2, 1.3];
+const RHO: [f64; 3] = [2.5, 0.4, -19.0];
+const RHO2: [f64; 3] = [1.0, 2.0, 3.0];
+const POINT: [f64; 3] = [1.0, -2.0, 0.5];
+
+fn so3_benches<B: Backend<Scalar = f64>>(c: &mut Criterion) {
+    let name = format!("screwkin-{}", B::NAME);
+    let tau = SO3Tangent::<B>::new(PHI[0], PHI[1], PHI[2]);
+    let g = SO3::<B>::exp(&tau);
+    let h = SO3::<B>::exp(&SO3Tangent::new(PHI2[0], PHI2[1], PHI2[2]));
+    let p = B::vec3(POINT[0], POINT[1], POINT[2]);
+    bench(c, "SO3 exp", &name, tau, |t| SO3::<B>::exp(&t));
+    bench(c, "SO3 log", &name, g.clone(), |g| g.log());
+    bench(c, "SO3 compose", &name, (g.clone(), h), |(g, h)| {
+        g.compose(&h)
+    });
+    bench(c, "SO3 act", &name, (g, p), |(g, p)| g.act(&p));
+}
+
+fn se3_benches<B: Backend<Scalar = f64>>(c: &mut Criterion) {
+    let name = format!("screwkin-{}", B::NAME);
+    let xi = Twist::<B>::from_vw_array([RHO[0], RHO[1], RHO[2], PHI[0], PHI[1], PHI[2]]);
+    let g = SE3::<B>::exp(&xi);
+    let h = SE3::<B>::exp(&Twist::from_vw_array([
+        RHO2[0], RHO2[1], RHO2[2], PHI2[0], PHI2[1], PHI2[2],
+    ]));
+    let p = B::vec3(POINT[0], POINT[1], POINT[2]);
+    bench(c, "SE3 exp", &name, xi, |x| SE3::<B>::exp(&x));
+    bench(c, "SE3 log", &name, g.clone(), |g| g.log());
+    bench(c, "SE3 compose", &name, (g.clone(), h), |(g, h)| {
+        g.compose(&h)
+    });
+    bench(c, "SE3 act", &name, (g, p), |(g, p)| g.act(&p));
+}
+
+fn nalgebra_benches(c: &mut Criterion) {
+    let (phi, phi2) = (Vector3::from(PHI), Vector3::from(PHI2));
+    let q = UnitQuaternion::from_scaled_axis(phi);
+    let q2 = UnitQuaternion::from_scaled_axis(phi2);
+    let r = Rotation3::from_scaled_axis(phi);
+    let r2 = Rotation3::from_scaled_axis(phi2);
+    let p = Point3::from(POINT);
+    bench(
+        c,
+        "SO3 exp",
+        "nalgebra-UnitQuaternion",
+        phi,
+        UnitQuaternion::from_scaled_axis,
+    );
+    bench(
+        c,
+        "SO3 exp",
+        "nalgebra-Rotation3",
+        phi,
+        Rotation3::from_scaled_axis,
+    );
+    bench(c, "SO3 log", "nalgebra-UnitQuaternion", q, |q| {
+        q.scaled_axis()
+    });
+    bench(c, "SO3 log", "nalgebra-Rotation3", r, |r| r.scaled_axis());
+    bench(
+        c,
+        "SO3 compose",
+        "nalgebra-UnitQuaternion",
+        (q, q2),
+        |(a, b)| a * b,
+    );
+    bench(c, "SO3 compose", "nalgebra-Rotation3", (r, r2), |(a, b)| {
+        a * b
+    });
+    bench(c, "SO3 act", "nalgebra-UnitQuaternion", (q, p), |(a, p)| {
+        a * p
+    });
+    bench(c, "SO3 act", "nalgebra-Rotation3", (r, p), |(a, p)| a * p);
+
+    let t = Vector3::from(RHO);
+    let iso = Isometry3::new(t, phi);
+    let iso2 = Isometry3::new(Vector3::from(RHO2), phi2);
+    bench(
+        c,
+        "SE3 exp",
+        "nalgebra-Isometry3-new",
+        (t, phi),
+        |(t, w)| Isometry3::new(t, w),
+    );
+    bench(c, "SE3 log", "nalgebra-Isometry3-parts", iso, |i| {
+        (i.translation.vector, i.rotation.scaled_axis())
+    });
+    bench(
+        c,
+        "SE3 compose",
+        "nalgebra-Isometry3",
+        (iso, iso2),
+        |(a, b)| a * b,
+    );
+    bench(c, "SE3 act", "nalgebra-Isometry3", (iso, p), |(a, p)| a * p);
+}
+
+fn all(c: &mut Criterion) {
+    nalgebra_benches(c);
+    so3_benches::<Nalgebra<f64>>(c);
+    so3_benches::<Faer<f64>>(c);
+    se3_benches::<Nalgebra<f64>>(c);
+    se3_benches::<Faer<f64>>(c);
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .sample_size(40);
+    targets = all
+}
+criterion_main!(benches);

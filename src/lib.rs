@@ -23,6 +23,7 @@
 
 pub mod backend;
 pub mod error;
+pub mod experiments;
 pub mod lie;
 #[cfg(feature = "testing")]
 pub mod testing;

@@ -14,6 +14,7 @@
 //! adjoint `X exp(τ) X⁻¹ = exp(Ad(X) τ)`.
 
 pub mod coefficients;
+pub mod convert;
 pub mod matrix;
 pub mod se3;
 pub mod so3;

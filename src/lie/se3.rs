@@ -74,6 +74,17 @@ impl<B: Backend> SE3<B> {
         ))
     }
 
+    /// The motion that rotates by `angle` about the unit `axis` through the origin, then
+    /// translates by `translation` (checked like [`SO3::from_axis_angle`] and
+    /// [`SE3::from_rotation_translation`]).
+    pub fn from_axis_angle(
+        axis: [B::Scalar; 3],
+        angle: B::Scalar,
+        translation: [B::Scalar; 3],
+    ) -> Result<Self> {
+        Self::from_rotation_translation(SO3::from_axis_angle(axis, angle)?, translation)
+    }
+
     /// The pure translation by `p` (checked: finite).
     pub fn from_translation(p: [B::Scalar; 3]) -> Result<Self> {
         Self::from_rotation_translation(SO3::identity(), p)

@@ -160,6 +160,10 @@ pub struct SO3<B: Backend> {
     r: B::Mat3,
 }
 
+/// [`SO3::log`] treats a rotation as a rotation by exactly pi when its `sin(theta)` is at
+/// most this many machine epsilons (`8.9e-16` in `f64`).
+pub const LOG_PI_SIN_TOLERANCE_EPS: f64 = 4.0;
+
 /// The cosine below which [`SO3::log`] reads the axis from the symmetric part of the matrix
 /// instead of its skew part: `cos(theta) < -1/2`, i.e. `theta > 2 pi / 3`.
 pub const LOG_SYMMETRIC_BRANCH_COS: f64 = -0.5;
@@ -305,18 +309,23 @@ impl<B: Backend> SO3<B> {
     }
 }
 
-/// Projects a matrix that is orthonormal up to rounding back onto SO(3): the first two rows
-/// `x`, `y` share their error of orthogonality `e = x . y` (`x <- x - e y / 2`,
-/// `y <- y - e x / 2`), the third row is `x x y`, and every row is normalised. The change is
-/// of the size of the input's departure from orthonormality (a few ulp after a product).
+/// Projects a matrix that is orthonormal up to rounding (as a product of rotations is) back
+/// onto SO(3): the first two rows `x`, `y` share their error of orthogonality `e = x . y`
+/// (`x <- x - e y / 2`, `y <- y - e x / 2`), the third row is `x x y`, and every row `r` is
+/// normalised by the first-order factor `(3 - r . r) / 2`, which equals `1 / |r|` to within
+/// `(|r| - 1)^2`. The change is of the size of the input's departure from orthonormality
+/// (a few ulp after a product); for a matrix far from a rotation use
+/// [`SO3::from_matrix_with_tolerance`], which iterates.
 pub fn reorthonormalize<B: Backend>(m: &B::Mat3) -> B::Mat3 {
     let [x, y, _] = B::mat3_to_rows(m);
     let (x, y) = (B::vec3(x[0], x[1], x[2]), B::vec3(y[0], y[1], y[2]));
-    let half_e = B::dot(&x, &y) * B::Scalar::lit(0.5);
+    let half = B::Scalar::lit(0.5);
+    let half_e = B::dot(&x, &y) * half;
     let x1 = B::sub3(&x, &B::scale3(&y, half_e));
     let y1 = B::sub3(&y, &B::scale3(&x, half_e));
     let z1 = B::cross(&x1, &y1);
-    let unit = |v: &B::Vec3| B::to_array3(&B::scale3(v, B::Scalar::one() / B::norm(v)));
+    let three = B::Scalar::lit(3.0);
+    let unit = |v: &B::Vec3| B::to_array3(&B::scale3(v, (three - B::dot(v, v)) * half));
     B::mat3_from_rows([unit(&x1), unit(&y1), unit(&z1)])
 }
 
@@ -406,13 +415,16 @@ impl<B: Backend> LieGroup for SO3<B> {
     /// 2017, Sec. 3.2.3.3).
     ///
     /// The angle is `atan2(sin, cos)` with `cos = (tr R - 1)/2`, accurate at every angle.
-    /// For `cos >= -1/2` the axis is the skew part `(R - R^T)^∨ / 2 = sin(theta) w`, divided
-    /// by `sin(theta)/theta` (series near 0). Above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`])
+    /// For `cos >= -1/2` the axis is the skew part `(R - R^T)^∨ / 2 = sin(theta) w`, scaled
+    /// by `theta / sin(theta)`. Above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`])
     /// it is read from the symmetric part `(R + R^T)/2 - cos I = (1 - cos) w w^T`, whose
     /// column of largest diagonal is accurate up to `theta = pi`; the skew part then only
-    /// gives the sign. **At exactly `theta = pi`**, where `w` and `-w` are the same rotation
-    /// and the skew part is zero, the returned axis is the one whose component of largest
-    /// magnitude is positive (the first such component on a tie).
+    /// gives the sign. **At `theta = pi`**, where `w` and `-w` are the same rotation, the
+    /// returned axis is the one whose component of largest magnitude is positive (the first
+    /// such component on a tie). "At pi" means to working precision: `sin(theta)` at most
+    /// [`LOG_PI_SIN_TOLERANCE_EPS`] ulp of 1, where the sign of the skew part is decided by
+    /// the rounding of the matrix entries rather than by the rotation (for example a matrix
+    /// built from the `f64` constant `PI`, whose sine is `1.2e-16`).
     fn log(&self) -> SO3Tangent<B> {
         let r = B::mat3_to_rows(&self.r);
         let (one, half) = (B::Scalar::one(), B::Scalar::lit(0.5));
@@ -424,9 +436,14 @@ impl<B: Backend> LieGroup for SO3<B> {
             half,
         );
         if c >= B::Scalar::lit(LOG_SYMMETRIC_BRANCH_COS) {
+            // skew_part = sin(theta) w, so phi = skew_part * theta / sin(theta); theta / s is
+            // accurate for every angle of this branch (theta <= 2 pi / 3).
             let s = B::norm(&skew_part);
+            if s == B::Scalar::zero() {
+                return SO3Tangent(skew_part);
+            }
             let theta = s.atan2(c);
-            return SO3Tangent(B::scale3(&skew_part, one / sin_over_theta(theta)));
+            return SO3Tangent(B::scale3(&skew_part, theta / s));
         }
         let sym = |i: usize, j: usize| {
             let d = if i == j { c } else { B::Scalar::zero() };
@@ -438,10 +455,12 @@ impl<B: Backend> LieGroup for SO3<B> {
         let col = B::vec3(sym(0, k), sym(1, k), sym(2, k));
         let mut w = B::scale3(&col, one / B::norm(&col));
         let mut s = B::dot(&w, &skew_part);
-        if s < B::Scalar::zero() {
+        // Within rounding of pi the sign of s is noise: keep the canonical axis.
+        if s < -B::Scalar::lit(LOG_PI_SIN_TOLERANCE_EPS) * B::Scalar::EPSILON {
             w = B::scale3(&w, -one);
             s = -s;
         }
+        let s = s.abs();
         let theta = s.atan2(c);
         SO3Tangent(B::scale3(&w, theta))
     }

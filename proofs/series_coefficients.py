@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""Symbolic checks (sympy) of the coefficient functions in src/lie/coefficients.rs.
+
+1. The Taylor coefficients that the Rust code uses: the factorial series
+   sum_k (-1)^k theta^(2k) / (2k+n)! for sin(t)/t (n=1), (1-cos t)/t^2 (n=2),
+   (t - sin t)/t^3 (n=3), and minus it for (1 - t^2/2 - cos t)/t^4 (n=4) and
+   (t - sin t - t^3/6)/t^5 (n=5); and the table INVERSE_JACOBIAN_SERIES, read from the Rust
+   source, against the series of 1/t^2 - (1 + cos t)/(2 t sin t).
+2. 1/t^2 - (1 + cos t)/(2 t sin t) == 1/t^2 - cot(t/2)/(2t) (the form evaluated at pi).
+3. The last coefficient of Q in Solà (eq. 180), -(c4 - 3 c5)/2, equals Barfoot & Furgale's
+   (2t - 3 sin t + t cos t)/(2 t^5).
+
+Usage: python3 proofs/series_coefficients.py   (needs sympy; exits non-zero on a mismatch)
+"""
+
+import pathlib
+import re
+import sys
+
+import sympy as sp
+
+t = sp.symbols("t", positive=True)
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+failures = []
+
+
+def check(name, ok):
+    print(("ok   " if ok else "FAIL ") + name)
+    if not ok:
+        failures.append(name)
+
+
+closed = {
+    1: sp.sin(t) / t,
+    2: (1 - sp.cos(t)) / t**2,
+    3: (t - sp.sin(t)) / t**3,
+    4: (1 - t**2 / 2 - sp.cos(t)) / t**4,
+    5: (t - sp.sin(t) - t**3 / 6) / t**5,
+}
+sign = {1: 1, 2: 1, 3: 1, 4: -1, 5: -1}
+for n, f in closed.items():
+    series = sp.series(f, t, 0, 24).removeO()
+    expected = sum(sign[n] * (-1) ** k * t ** (2 * k) / sp.factorial(2 * k + n) for k in range(12))
+    check(f"factorial series n={n}", sp.simplify(series - expected) == 0)
+
+jinv = 1 / t**2 - (1 + sp.cos(t)) / (2 * t * sp.sin(t))
+source = (ROOT / "src/lie/coefficients.rs").read_text()
+table = re.search(r"INVERSE_JACOBIAN_SERIES: \[f64; 10\] = \[(.*?)\];", source, re.S).group(1)
+fractions = [sp.Rational(a) / sp.Rational(b) for a, b in re.findall(r"([\d.]+)\s*/\s*([\d.]+)", table)]
+series = sp.Poly(sp.series(jinv, t, 0, 20).removeO(), t)
+coeffs = [series.coeff_monomial(t ** (2 * k)) for k in range(10)]
+check("INVERSE_JACOBIAN_SERIES has 10 entries", len(fractions) == 10)
+check("INVERSE_JACOBIAN_SERIES equals the Taylor series", fractions == coeffs)
+
+cot_form = 1 / t**2 - sp.cot(t / 2) / (2 * t)
+check("(1 + cos)/(2 t sin) = cot(t/2)/(2t)", sp.simplify((jinv - cot_form).rewrite(sp.tan)) == 0)
+
+barfoot = (2 * t - 3 * sp.sin(t) + t * sp.cos(t)) / (2 * t**5)
+sola = -(closed[4] - 3 * closed[5]) / 2
+check("Solà's last Q coefficient equals Barfoot's", sp.simplify(barfoot - sola) == 0)
+
+sys.exit(1 if failures else 0)
