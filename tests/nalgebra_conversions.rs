@@ -10,7 +10,7 @@ type B = Nalgebra<f64>;
 
 proptest! {
     #[test]
-    fn so3_exp_matches_nalgebra(phi in rotation_vector::<B>(3.14)) {
+    fn so3_exp_matches_nalgebra(phi in rotation_vector::<B>(std::f64::consts::PI)) {
         let ours = SO3::<B>::exp(&phi);
         let theirs = UnitQuaternion::from_scaled_axis(phi.0);
         prop_assert!(ours.to_unit_quaternion().angle_to(&theirs) < 1e-14);
