@@ -1,10 +1,10 @@
-//! Twists `xi = (v, w)`, the elements of se(3) (thesis eq. [2]): the joint screws of a
+//! Twists `xi = (v, w)`, the elements of se(3) (thesis eq. \[2\]): the joint screws of a
 //! kinematic chain, and the tangent of [`SE3`].
 //!
 //! A revolute joint with unit axis `w` through the point `r` has the twist
-//! `xi = (-w x r, w)` (thesis eq. [15]; Murray, Li & Sastry 1994, eq. 2.38); a prismatic
+//! `xi = (-w x r, w)` (thesis eq. \[15\]; Murray, Li & Sastry 1994, eq. 2.38); a prismatic
 //! joint along the unit direction `d` has `xi = (d, 0)`. The exponential `exp(xi^ theta)`
-//! (eq. [7]) moves a body by the joint's motion through `theta`; the logarithm (eq. [8])
+//! (eq. \[7\]) moves a body by the joint's motion through `theta`; the logarithm (eq. \[8\])
 //! recovers `(xi, theta)` from a motion.
 
 use crate::backend::Backend;
@@ -15,7 +15,7 @@ use crate::lie::so3::{self, skew, SO3};
 use crate::lie::{LieGroup, SE3};
 use num_traits::{Float, One, Zero};
 
-/// A twist `xi = (v, w)`: linear part `v`, angular part `w`, in the thesis's order (eq. [2]).
+/// A twist `xi = (v, w)`: linear part `v`, angular part `w`, in the thesis's order (eq. \[2\]).
 ///
 /// As the tangent of [`SE3`] its coordinates are `[v; w]`: coordinate `i < 3` is `v[i]`,
 /// coordinate `3 + i` is `w[i]`.
@@ -49,7 +49,7 @@ impl<B: Backend> Twist<B> {
     }
 
     /// The twist of a revolute joint with unit `axis` through `point`: `(-w x r, w)`
-    /// (thesis eq. [15]). Checked: finite, axis not zero and of unit length within
+    /// (thesis eq. \[15\]). Checked: finite, axis not zero and of unit length within
     /// [`so3::default_tolerance`] (it is then re-normalised).
     pub fn revolute(axis: [B::Scalar; 3], point: [B::Scalar; 3]) -> Result<Self> {
         let w = so3::unit_axis::<B>("the joint axis", axis, so3::default_tolerance())?;
@@ -99,7 +99,7 @@ impl<B: Backend> Twist<B> {
         [w[0], w[1], w[2], v[0], v[1], v[2]]
     }
 
-    /// `xi^ = [[w^, v], [0, 0]]`, the twist as a 4x4 matrix of se(3) (thesis eq. [6]).
+    /// `xi^ = [[w^, v], [0, 0]]`, the twist as a 4x4 matrix of se(3) (thesis eq. \[6\]).
     pub fn hat(&self) -> Mat4<B> {
         let k = B::mat3_to_rows(&skew::<B>(&self.w));
         let v = B::to_array3(&self.v);
@@ -119,10 +119,10 @@ impl<B: Backend> Twist<B> {
         Twist { v, w }
     }
 
-    /// The motion `exp(xi^ theta)` by the thesis's eq. [7] (Murray, Li & Sastry 1994,
+    /// The motion `exp(xi^ theta)` by the thesis's eq. \[7\] (Murray, Li & Sastry 1994,
     /// eqs. 2.32 and 2.36):
     ///
-    /// - `w != 0`: rotation `e^{w^ theta}` (Rodrigues [9]) and translation
+    /// - `w != 0`: rotation `e^{w^ theta}` (Rodrigues \[9\]) and translation
     ///   `(I - e^{w^ theta})(w x v) + w w^T v theta`, for unit `w`. A twist with `|w| != 1` is
     ///   first written as `|w|` times a unit twist, so any `w != 0` is valid.
     /// - `w = 0`: the pure translation `v theta`.
@@ -154,7 +154,7 @@ impl<B: Backend> Twist<B> {
         SE3::from_parts(rotation, p)
     }
 
-    /// The logarithm of a motion (thesis eq. [8]; Murray, Li & Sastry 1994, Prop. 2.9):
+    /// The logarithm of a motion (thesis eq. \[8\]; Murray, Li & Sastry 1994, Prop. 2.9):
     /// the twist `xi` and magnitude `theta >= 0` with `exp(xi^ theta) = g`.
     ///
     /// - A rotation (angle in `(0, pi]`): `|w| = 1` and `theta` the rotation angle.

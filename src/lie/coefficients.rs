@@ -119,7 +119,7 @@ const INVERSE_JACOBIAN_SERIES: [f64; 10] = [
 ///
 /// Evaluated as `1/theta^2 - cot(theta/2) / (2 theta)`, which is the same function but finite
 /// at `theta = pi` (where the printed form is 0/0); it is singular at `theta = 2 pi`, outside
-/// the range `[0, pi]` that [`crate::lie::SO3::log`] returns.
+/// the range `[0, pi]` that `SO3::log` returns.
 pub fn inverse_jacobian_coefficient<T: Real>(theta: T) -> T {
     if in_series_branch(theta) {
         let t2 = theta * theta;

@@ -3,7 +3,7 @@
 //!
 //! Group and tangent are separate types (as in manif): [`SO3`] with [`SO3Tangent`] (a
 //! rotation vector `phi = theta w`), and [`SE3`] with [`crate::twist::Twist`] (the thesis's
-//! `xi = (v, w)`, eq. [2]). Every formula is written once against the linear-algebra
+//! `xi = (v, w)`, eq. \[2\]). Every formula is written once against the linear-algebra
 //! [`crate::backend::Backend`] trait, so `SO3<Nalgebra<f64>>`, `SO3<Faer<f32>>` and so on are
 //! all the same code.
 //!

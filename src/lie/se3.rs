@@ -1,5 +1,5 @@
 //! The rigid-motion group SE(3), stored as a rotation and a translation, with the twist
-//! [`Twist`] as its tangent in the order `[v; w]` of the thesis (eq. [2]).
+//! [`Twist`] as its tangent in the order `[v; w]` of the thesis (eq. \[2\]).
 //!
 //! Tangent order: screwkin, the thesis, Pinocchio, Sophus and manif write a twist as
 //! `(v, w)`, linear part first; Modern Robotics (Lynch & Park) and pytransform3d write
@@ -18,7 +18,7 @@ use crate::twist::Twist;
 use num_traits::{One, Zero};
 
 /// A rigid motion `g = (R, p)`: `g · x = R x + p`, the homogeneous matrix `[[R, p], [0, 1]]`
-/// (thesis eq. [1]).
+/// (thesis eq. \[1\]).
 ///
 /// ```
 /// use screwkin::backend::Nalgebra;
@@ -204,7 +204,7 @@ impl<B: Backend> LieGroup for SE3<B> {
         Twist { v, w: phi }
     }
 
-    /// `xi^ = [[w^, v], [0, 0]]` (thesis eq. [6]; Solà eq. 169).
+    /// `xi^ = [[w^, v], [0, 0]]` (thesis eq. \[6\]; Solà eq. 169).
     fn hat(tau: &Twist<B>) -> Mat4<B> {
         tau.hat()
     }

@@ -36,7 +36,7 @@ pub fn unskew<B: Backend>(m: &B::Mat3) -> B::Vec3 {
 
 /// Rodrigues' formula for a unit axis `w` and angle `theta`:
 /// `e^{[w]x theta} = I + [w]x sin(theta) + [w]x^2 (1 - cos(theta))`
-/// (thesis eq. [9]; Murray, Li & Sastry 1994, eq. 2.14; Lynch & Park 2017, eq. 3.51).
+/// (thesis eq. \[9\]; Murray, Li & Sastry 1994, eq. 2.14; Lynch & Park 2017, eq. 3.51).
 ///
 /// The thesis prints the second term as `w w^ sin(theta)`; the formula of its sources, used
 /// here, has `w^ sin(theta)`. `1 - cos(theta)` is formed by [`one_minus_cos`]. The axis is assumed to be of unit length (use
@@ -218,7 +218,7 @@ impl<B: Backend> SO3<B> {
     }
 
     /// The rotation by `angle` radians about the unit `axis` (checked: finite, unit within
-    /// [`default_tolerance`]), by Rodrigues' formula [9].
+    /// [`default_tolerance`]), by Rodrigues' formula \[9\].
     pub fn from_axis_angle(axis: [B::Scalar; 3], angle: B::Scalar) -> Result<Self> {
         let w = unit_axis::<B>("the rotation axis", axis, default_tolerance())?;
         check_finite("the rotation angle", &[angle])?;
@@ -399,7 +399,7 @@ impl<B: Backend> LieGroup for SO3<B> {
     }
 
     /// `exp(phi) = I + sin(theta)/theta [phi]x + (1 - cos(theta))/theta^2 [phi]x^2`
-    /// (Solà eq. 132, Rodrigues' formula [9] with `phi = theta w`), series near 0.
+    /// (Solà eq. 132, Rodrigues' formula \[9\] with `phi = theta w`), series near 0.
     fn exp(tau: &SO3Tangent<B>) -> Self {
         let theta = tau.angle();
         SO3 {
