@@ -80,8 +80,10 @@ proptest! {
         prop_assert!(diff(&SE3::small_adjoint(&tn), &SE3::small_adjoint(&tf)) == 0.0);
         prop_assert!(diff(&SE3::<N>::hat(&tn), &SE3::<F>::hat(&tf)) == 0.0);
         prop_assert!(diff(&tn.exp(0.7).to_matrix(), &tf.exp(0.7).to_matrix()) <= TOL);
+        // A twist's linear part is |p| / theta, large for small angles: compare relatively.
         let ((ln, an), (lf, af)) = (Twist::log(&gn), Twist::log(&gf));
-        prop_assert!(tdiff(&ln, &lf) <= TOL && (an - af).abs() <= TOL);
+        let size = 1.0 + ln.to_vw_array().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        prop_assert!(tdiff(&ln, &lf) <= TOL * size && (an - af).abs() <= TOL);
         let (rn, rf) = (gn.rotation(), gf.rotation());
         prop_assert!(diff(&SO3::<N>::right_jacobian(&rn.log()), &SO3::<F>::right_jacobian(&rf.log())) <= TOL);
         prop_assert!(diff(&gn.interpolate(&hn, 0.3).to_matrix(), &gf.interpolate(&hf, 0.3).to_matrix()) <= TOL);
