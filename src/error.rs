@@ -69,6 +69,55 @@ pub enum Error {
         /// How many were given.
         got: usize,
     },
+    /// A subproblem of two rotations was given parallel axes.
+    #[error("the two rotation axes are parallel (|w1 x w2| = {sine:e}); the subproblem needs axes that intersect at one point")]
+    ParallelAxes {
+        /// `|w1 x w2|`.
+        sine: f64,
+    },
+    /// A subproblem of two rotations was given axes that do not meet.
+    #[error("the two rotation axes do not intersect (they pass {distance:e} apart); the subproblem needs axes that meet at a point")]
+    AxesDoNotIntersect {
+        /// The distance between the two lines.
+        distance: f64,
+    },
+    /// A rotation subproblem was given a twist without rotation.
+    #[error("the twist has no rotation (w = 0); a rotation subproblem needs a revolute twist with a unit axis")]
+    NotRevolute,
+    /// A joint angle outside its limits.
+    #[error("joint {joint} ({name}) at {value_deg:.4} deg is outside its limits [{lower_deg}, {upper_deg}] deg")]
+    JointLimit {
+        /// The joint's number, from 1.
+        joint: usize,
+        /// The joint's name.
+        name: String,
+        /// The angle (degrees; for a prismatic joint, the displacement).
+        value_deg: f64,
+        /// The lower limit (degrees).
+        lower_deg: f64,
+        /// The upper limit (degrees).
+        upper_deg: f64,
+    },
+    /// Joint limits with the lower limit above the upper one, or not finite.
+    #[error("joint {joint} has invalid limits [{lower}, {upper}]; they must be finite with lower <= upper")]
+    InvalidLimits {
+        /// The joint's number, from 1.
+        joint: usize,
+        /// The lower limit.
+        lower: f64,
+        /// The upper limit.
+        upper: f64,
+    },
+    /// A name that is not one of the known ones.
+    #[error("unknown {what} `{name}`; valid: {valid}")]
+    UnknownName {
+        /// What was named.
+        what: &'static str,
+        /// The name given.
+        name: String,
+        /// The valid names.
+        valid: String,
+    },
 }
 
 /// Shorthand for results whose error is [`Error`].

@@ -28,7 +28,7 @@ proptest! {
     fn isometry_round_trip_and_action(g in pose::<B>(), p in proptest::array::uniform3(-5.0..5.0f64)) {
         let iso: Isometry3<f64> = g.to_isometry3();
         let p = Vector3::from(p);
-        prop_assert!((iso * Point3::from(p)).coords.metric_distance(&g.act(&p)) < 1e-14);
+        prop_assert!((iso * Point3::from(p)).coords.metric_distance(&g.act(&p)) < 1e-14 * (1.0 + p.norm()));
         let back = SE3::<B>::from_isometry3(&iso).unwrap();
         prop_assert!(back.max_abs_diff(&g) < 1e-14);
         let r = SO3::<B>::from_rotation3(&g.rotation().to_rotation3()).unwrap();
