@@ -108,6 +108,16 @@ pub enum Error {
         /// The upper limit.
         upper: f64,
     },
+    /// A number outside the range it must lie in.
+    #[error("{what} is {value}; it must be {valid}")]
+    OutOfRange {
+        /// Which input.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+        /// The valid range, in words.
+        valid: &'static str,
+    },
     /// A name that is not one of the known ones.
     #[error("unknown {what} `{name}`; valid: {valid}")]
     UnknownName {

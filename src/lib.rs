@@ -25,6 +25,7 @@ pub mod backend;
 pub mod error;
 pub mod experiments;
 pub mod lie;
+pub mod subproblems;
 #[cfg(feature = "testing")]
 pub mod testing;
 pub mod twist;

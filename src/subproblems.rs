@@ -1,0 +1,455 @@
+//! The Paden-Kahan subproblems: closed-form inverse kinematics of one or two rotations,
+//! written once on the backend trait.
+//!
+//! - [`pk1`]: the angle of a rotation about one axis that takes `p` to `k`,
+//!   `exp(xi^ theta) p = k` (thesis eqs. \[10\], \[11\]; Murray, Li & Sastry 1994, Sec. 3.2.2,
+//!   subproblem 1).
+//! - [`pk2`]: the angles of two successive rotations about intersecting axes,
+//!   `exp(xi1^ theta1) exp(xi2^ theta2) p = k` (subproblem 2).
+//! - [`pk3`]: the angles of a rotation that brings `p` to the distance `delta` from `k`,
+//!   `|exp(xi^ theta) p - k| = delta` (subproblem 3).
+//!
+//! Each returns its solutions together with whether they are exact or least squares (in the
+//! manner of IK-Geo), and names its degenerate cases. When no exact solution exists the
+//! least-squares answer is the one that brings `p` as close as possible to `k` (PK1, PK2) or
+//! the distance as close as possible to `delta` (PK3) — the thesis's "closest reachable
+//! point" (4.1.2). Angles are in radians, in `(-pi, pi]`.
+//!
+//! "Exact" is decided with the tolerance [`TOLERANCE_EPS`] `eps` times the size of the
+//! problem (`1 + |u| + |v|`), about `4e-12` cm for the Robonova leg in `f64`.
+
+use crate::backend::{Backend, Real};
+use crate::error::{Error, Result};
+use crate::lie::so3::{check_finite, default_tolerance, unit_axis};
+use crate::twist::Twist;
+use num_traits::{Float, FloatConst, One, Zero};
+
+/// The exactness tolerance of the subproblems, in machine epsilons relative to the size of
+/// the problem.
+pub const TOLERANCE_EPS: f64 = 1000.0;
+
+/// A rotation axis: a unit direction `w` through a point `r`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RotationAxis<B: Backend> {
+    /// The unit direction.
+    pub w: B::Vec3,
+    /// A point on the axis.
+    pub r: B::Vec3,
+}
+
+impl<B: Backend> RotationAxis<B> {
+    /// The axis with unit direction `w` through `r` (checked: finite, `w` of unit length
+    /// within the default tolerance; it is re-normalised).
+    pub fn new(w: [B::Scalar; 3], r: [B::Scalar; 3]) -> Result<Self> {
+        let w = unit_axis::<B>("the rotation axis", w, default_tolerance())?;
+        check_finite("the point on the rotation axis", &r)?;
+        Ok(RotationAxis {
+            w,
+            r: B::vec3(r[0], r[1], r[2]),
+        })
+    }
+
+    /// The axis of a revolute twist `(v, w)`, `|w| = 1`: the point `r = w x v` is the point
+    /// of the axis nearest the origin (the inverse of thesis eq. \[15\]).
+    pub fn from_twist(xi: &Twist<B>) -> Result<Self> {
+        let w = B::to_array3(&xi.w);
+        if B::norm(&xi.w) == B::Scalar::zero() {
+            return Err(Error::NotRevolute);
+        }
+        let w = unit_axis::<B>("the twist's rotation axis", w, default_tolerance())?;
+        check_finite("the twist", &B::to_array3(&xi.v))?;
+        let r = B::cross(&w, &xi.v);
+        Ok(RotationAxis { w, r })
+    }
+}
+
+/// Up to two solutions, without allocation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Solutions<S> {
+    items: [S; 2],
+    len: usize,
+}
+
+impl<S: Copy> Solutions<S> {
+    fn one(a: S) -> Self {
+        Solutions {
+            items: [a, a],
+            len: 1,
+        }
+    }
+    fn two(a: S, b: S) -> Self {
+        Solutions {
+            items: [a, b],
+            len: 2,
+        }
+    }
+    /// The solutions.
+    pub fn as_slice(&self) -> &[S] {
+        &self.items[..self.len]
+    }
+    /// How many (1 or 2).
+    pub fn len(&self) -> usize {
+        self.len
+    }
+    /// Always false: every subproblem returns at least one (possibly least-squares) answer.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+    /// The first solution.
+    pub fn first(&self) -> S {
+        self.items[0]
+    }
+}
+
+/// The degenerate cases of PK1 and PK3.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RotationCase {
+    /// `p` and `k` both off the axis: one definite angle.
+    Regular,
+    /// `p` lies on the axis (`u' = 0`): no rotation moves it, every angle is a solution
+    /// (exact if `p = k`); `0` is returned.
+    PointOnAxis,
+    /// `k` projects onto the axis (`v' = 0`) but `p` does not: every angle leaves `p` at the
+    /// same distance from `k`; `0` is returned, least squares unless that distance is the
+    /// one asked for (PK3).
+    TargetOnAxis,
+}
+
+/// The solution of [`pk1`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pk1<T> {
+    /// The angle, in `(-pi, pi]`.
+    pub theta: T,
+    /// `false`: `exp(xi^ theta) p = k` holds (to the tolerance). `true`: no angle reaches
+    /// `k`, and `theta` brings `p` as close to it as possible.
+    pub is_least_squares: bool,
+    /// Which case the geometry is.
+    pub case: RotationCase,
+    /// `|u'| - |v'|`: the difference of the distances of `p` and `k` from the axis (zero when
+    /// `k` is reachable).
+    pub radius_gap: T,
+    /// `w . (k - p)`: the difference of their components along the axis (zero when `k` is
+    /// reachable).
+    pub axial_gap: T,
+}
+
+fn tolerance<T: Real>(size: T) -> T {
+    T::lit(TOLERANCE_EPS) * T::EPSILON * (T::one() + size)
+}
+
+/// `x - w (w . x)`: the projection of `x` onto the plane normal to the unit `w`.
+fn project<B: Backend>(w: &B::Vec3, x: &B::Vec3) -> B::Vec3 {
+    B::sub3(x, &B::scale3(w, B::dot(w, x)))
+}
+
+/// The signed angle about the unit `w` from `a` to `b`, both normal to `w`:
+/// `atan2(w . (a x b), a . b)` (thesis eq. \[11\]).
+fn signed_angle<B: Backend>(w: &B::Vec3, a: &B::Vec3, b: &B::Vec3) -> B::Scalar {
+    B::dot(w, &B::cross(a, b)).atan2(B::dot(a, b))
+}
+
+/// Paden-Kahan subproblem 1: the angle `theta` of the rotation about `axis` with
+/// `exp(xi^ theta) p = k` (thesis eqs. \[10\], \[11\]; Murray, Li & Sastry 1994, Sec. 3.2.2).
+///
+/// With `u = p - r`, `v = k - r` and their projections `u'`, `v'` onto the plane normal to
+/// `w`, `theta = atan2(w . (u' x v'), u' . v')`. The thesis prints `w^T (u x v')`; with `u`
+/// unprojected the value is the same, since `w . (w x v') = 0`.
+///
+/// Returns an error for a non-finite point. Every geometry has an answer: see
+/// [`Pk1::is_least_squares`] and [`RotationCase`].
+///
+/// ```
+/// use screwkin::backend::{Backend, Nalgebra};
+/// use screwkin::subproblems::{pk1, RotationAxis};
+/// type B = Nalgebra<f64>;
+/// // Thesis 4.1.1: the hip roll takes the foot (2.5, 0, -19) to (21.5, 0, 0) at -90 deg.
+/// let hip = RotationAxis::<B>::new([0.0, 1.0, 0.0], [2.5, 0.0, 0.0]).unwrap();
+/// let s = pk1(&hip, &B::vec3(2.5, 0.0, -19.0), &B::vec3(21.5, 0.0, 0.0)).unwrap();
+/// assert!((s.theta.to_degrees() + 90.0).abs() < 1e-12 && !s.is_least_squares);
+/// ```
+pub fn pk1<B: Backend>(axis: &RotationAxis<B>, p: &B::Vec3, k: &B::Vec3) -> Result<Pk1<B::Scalar>> {
+    check_finite("the point p", &B::to_array3(p))?;
+    check_finite("the target point k", &B::to_array3(k))?;
+    let (u, v) = (B::sub3(p, &axis.r), B::sub3(k, &axis.r));
+    let (up, vp) = (project::<B>(&axis.w, &u), project::<B>(&axis.w, &v));
+    let (nu, nv) = (B::norm(&up), B::norm(&vp));
+    let tol = tolerance(B::norm(&u) + B::norm(&v));
+    let radius_gap = nu - nv;
+    let axial_gap = B::dot(&axis.w, &B::sub3(&v, &u));
+    let off = radius_gap.abs() > tol || axial_gap.abs() > tol;
+    let zero = B::Scalar::zero();
+    let (theta, case) = if nu <= tol {
+        (zero, RotationCase::PointOnAxis)
+    } else if nv <= tol {
+        (zero, RotationCase::TargetOnAxis)
+    } else {
+        (signed_angle::<B>(&axis.w, &up, &vp), RotationCase::Regular)
+    };
+    Ok(Pk1 {
+        theta,
+        is_least_squares: off,
+        case,
+        radius_gap,
+        axial_gap,
+    })
+}
+
+/// The degenerate cases of PK2.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pk2Case {
+    /// Two solutions (the circles of `p` about the second axis and of `k` about the first
+    /// cross twice).
+    TwoSolutions,
+    /// One solution: the circles touch (or, least squares, do not meet).
+    OneSolution,
+    /// `p` is the intersection point of the axes: no rotation moves it, every pair of angles
+    /// is a solution (exact if `k` is there too); `(0, 0)` is returned.
+    PointAtIntersection,
+    /// `k` is the intersection point but `p` is not: every pair of angles leaves `p` at the
+    /// same distance; `(0, 0)` is returned, least squares.
+    TargetAtIntersection,
+}
+
+/// The solution of [`pk2`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pk2<T> {
+    /// The pairs `(theta1, theta2)`.
+    pub solutions: Solutions<(T, T)>,
+    /// `true`: no pair reaches `k`; the one returned brings `p` as close to it as possible.
+    pub is_least_squares: bool,
+    /// Which case the geometry is.
+    pub case: Pk2Case,
+}
+
+/// The intersection point of two axes, or why there is none.
+fn intersection<B: Backend>(a: &RotationAxis<B>, b: &RotationAxis<B>) -> Result<B::Vec3> {
+    let n = B::cross(&a.w, &b.w);
+    let s = B::norm(&n);
+    let d = B::sub3(&b.r, &a.r);
+    let size = B::norm(&a.r) + B::norm(&b.r);
+    if s <= B::Scalar::lit(TOLERANCE_EPS) * B::Scalar::EPSILON {
+        return Err(Error::ParallelAxes {
+            sine: s.to_f64_lossless(),
+        });
+    }
+    let distance = (B::dot(&d, &n) / s).abs();
+    if distance > tolerance(size) {
+        return Err(Error::AxesDoNotIntersect {
+            distance: distance.to_f64_lossless(),
+        });
+    }
+    let t = B::dot(&B::cross(&d, &b.w), &n) / (s * s);
+    Ok(B::add3(&a.r, &B::scale3(&a.w, t)))
+}
+
+/// Paden-Kahan subproblem 2: the angles of two rotations about intersecting axes with
+/// `exp(xi1^ theta1) exp(xi2^ theta2) p = k` (Murray, Li & Sastry 1994, Sec. 3.2.2).
+///
+/// With the intersection `r`, `u = p - r`, `v = k - r`, the intermediate point
+/// `c = r + z`, `z = alpha w1 + beta w2 + gamma (w1 x w2)`, lies on the circle of `p` about
+/// `w2` and the circle of `k` about `w1`:
+/// `alpha = ((w1.w2) w2.u - w1.v) / ((w1.w2)^2 - 1)`,
+/// `beta = ((w1.w2) w1.v - w2.u) / ((w1.w2)^2 - 1)`,
+/// `gamma^2 = (|u|^2 - alpha^2 - beta^2 - 2 alpha beta w1.w2) / |w1 x w2|^2`;
+/// then `theta2 = PK1(w2, p -> c)` and `theta1 = PK1(w1, c -> k)`.
+///
+/// Least squares, when `|u| != |v|` or the circles do not meet: the problem is solved for the
+/// directions `u/|u|`, `v/|v|` (the distance `|exp exp p - k|` depends only on the angle
+/// between them), and when the circles do not meet, `c` is the point of the circle of `p`
+/// nearest the circle of `k`, both taken on the great circle through `w1` and `w2`.
+///
+/// Errors: a non-finite point, parallel axes, axes that do not intersect.
+pub fn pk2<B: Backend>(
+    axis1: &RotationAxis<B>,
+    axis2: &RotationAxis<B>,
+    p: &B::Vec3,
+    k: &B::Vec3,
+) -> Result<Pk2<B::Scalar>> {
+    check_finite("the point p", &B::to_array3(p))?;
+    check_finite("the target point k", &B::to_array3(k))?;
+    let r = intersection(axis1, axis2)?;
+    let (u, v) = (B::sub3(p, &r), B::sub3(k, &r));
+    let (nu, nv) = (B::norm(&u), B::norm(&v));
+    let tol = tolerance(nu + nv);
+    let zero = B::Scalar::zero();
+    let one = B::Scalar::one();
+    if nu <= tol {
+        return Ok(Pk2 {
+            solutions: Solutions::one((zero, zero)),
+            is_least_squares: nv > tol,
+            case: Pk2Case::PointAtIntersection,
+        });
+    }
+    if nv <= tol {
+        return Ok(Pk2 {
+            solutions: Solutions::one((zero, zero)),
+            is_least_squares: true,
+            case: Pk2Case::TargetAtIntersection,
+        });
+    }
+    let (w1, w2) = (&axis1.w, &axis2.w);
+    let (uh, vh) = (B::scale3(&u, one / nu), B::scale3(&v, one / nv));
+    let a = B::dot(w1, w2);
+    let n = B::cross(w1, w2);
+    let s2 = B::dot(&n, &n);
+    let (h1, h2) = (B::dot(w1, &vh), B::dot(w2, &uh));
+    let alpha = (a * h2 - h1) / (a * a - one);
+    let beta = (a * h1 - h2) / (a * a - one);
+    let gamma_sq =
+        (one - alpha * alpha - beta * beta - B::Scalar::lit(2.0) * alpha * beta * a) / s2;
+    let radius_mismatch = (nu - nv).abs() > tol;
+    let unit_tol = tolerance::<B::Scalar>(one);
+    let angles = |c: &B::Vec3| {
+        let t2 = signed_angle::<B>(w2, &project::<B>(w2, &uh), &project::<B>(w2, c));
+        let t1 = signed_angle::<B>(w1, &project::<B>(w1, c), &project::<B>(w1, &vh));
+        (t1, t2)
+    };
+    let base = B::add3(&B::scale3(w1, alpha), &B::scale3(w2, beta));
+    if gamma_sq > unit_tol {
+        let g = gamma_sq.sqrt();
+        let c_plus = B::add3(&base, &B::scale3(&n, g));
+        let c_minus = B::sub3(&base, &B::scale3(&n, g));
+        return Ok(Pk2 {
+            solutions: Solutions::two(angles(&c_plus), angles(&c_minus)),
+            is_least_squares: radius_mismatch,
+            case: Pk2Case::TwoSolutions,
+        });
+    }
+    if gamma_sq >= -unit_tol {
+        return Ok(Pk2 {
+            solutions: Solutions::one(angles(&base)),
+            is_least_squares: radius_mismatch,
+            case: Pk2Case::OneSolution,
+        });
+    }
+    // The circles do not meet: work on the great circle through w1 and w2, parametrised
+    // x(phi) = cos(phi) w1 + sin(phi) e2 with e2 = (w2 - a w1) / |w1 x w2|.
+    let sin12 = s2.sqrt();
+    let e2 = B::scale3(&B::sub3(w2, &B::scale3(w1, a)), one / sin12);
+    let psi = sin12.atan2(a);
+    let rho1 = h1.max(-one).min(one).acos();
+    let rho2 = h2.max(-one).min(one).acos();
+    let wrap = |x: B::Scalar| {
+        let tau = B::Scalar::TAU();
+        let y = x - tau * (x / tau).round();
+        y.abs()
+    };
+    let mut best = (B::Scalar::infinity(), zero, zero);
+    for phi1 in [rho1, -rho1] {
+        for phi2 in [psi + rho2, psi - rho2] {
+            let d = wrap(phi1 - phi2);
+            if d < best.0 {
+                best = (d, phi1, phi2);
+            }
+        }
+    }
+    let x = |phi: B::Scalar| B::add3(&B::scale3(w1, phi.cos()), &B::scale3(&e2, phi.sin()));
+    let (c1, c2) = (x(best.1), x(best.2));
+    let t2 = signed_angle::<B>(w2, &project::<B>(w2, &uh), &project::<B>(w2, &c2));
+    let t1 = signed_angle::<B>(w1, &project::<B>(w1, &c1), &project::<B>(w1, &vh));
+    Ok(Pk2 {
+        solutions: Solutions::one((t1, t2)),
+        is_least_squares: true,
+        case: Pk2Case::OneSolution,
+    })
+}
+
+/// The solution of [`pk3`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pk3<T> {
+    /// The angles (one or two), in `(-pi, pi]`.
+    pub solutions: Solutions<T>,
+    /// `true`: no angle gives the distance `delta`; the one returned gives the distance
+    /// closest to it.
+    pub is_least_squares: bool,
+    /// Which case the geometry is.
+    pub case: RotationCase,
+}
+
+/// Paden-Kahan subproblem 3: the angles of the rotation about `axis` that bring `p` to the
+/// distance `delta` from `k`, `|exp(xi^ theta) p - k| = delta` (Murray, Li & Sastry 1994,
+/// Sec. 3.2.2).
+///
+/// With `u'`, `v'` as in [`pk1`] and `delta'^2 = delta^2 - (w . (p - k))^2`:
+/// `theta = theta0 ± acos((|u'|^2 + |v'|^2 - delta'^2) / (2 |u'| |v'|))`,
+/// `theta0 = atan2(w . (u' x v'), u' . v')`. When the cosine falls outside `[-1, 1]` (or
+/// `delta'^2 < 0`) the answer is least squares: `theta0` (the nearest approach) or
+/// `theta0 + pi` (the farthest), whichever distance is closer to `delta`.
+///
+/// Errors: a non-finite point, a negative or non-finite `delta`.
+pub fn pk3<B: Backend>(
+    axis: &RotationAxis<B>,
+    p: &B::Vec3,
+    k: &B::Vec3,
+    delta: B::Scalar,
+) -> Result<Pk3<B::Scalar>> {
+    check_finite("the point p", &B::to_array3(p))?;
+    check_finite("the point k", &B::to_array3(k))?;
+    check_finite("the distance delta", &[delta])?;
+    if delta < B::Scalar::zero() {
+        return Err(Error::OutOfRange {
+            what: "the distance delta",
+            value: delta.to_f64_lossless(),
+            valid: "zero or positive",
+        });
+    }
+    let (u, v) = (B::sub3(p, &axis.r), B::sub3(k, &axis.r));
+    let (up, vp) = (project::<B>(&axis.w, &u), project::<B>(&axis.w, &v));
+    let (nu, nv) = (B::norm(&up), B::norm(&vp));
+    let axial = B::dot(&axis.w, &B::sub3(&u, &v));
+    let size = B::norm(&u) + B::norm(&v) + delta;
+    let tol = tolerance(size);
+    let zero = B::Scalar::zero();
+    let two = B::Scalar::lit(2.0);
+    if nu <= tol || nv <= tol {
+        // Every angle gives the same distance.
+        let d = (axial * axial + (nu - nv) * (nu - nv)).sqrt();
+        let case = if nu <= tol {
+            RotationCase::PointOnAxis
+        } else {
+            RotationCase::TargetOnAxis
+        };
+        return Ok(Pk3 {
+            solutions: Solutions::one(zero),
+            is_least_squares: (d - delta).abs() > tol,
+            case,
+        });
+    }
+    let theta0 = signed_angle::<B>(&axis.w, &up, &vp);
+    let delta_sq = delta * delta - axial * axial;
+    let cos_phi = (nu * nu + nv * nv - delta_sq) / (two * nu * nv);
+    let cos_tol = tol * (B::Scalar::one() + size) / (nu * nv).max(B::Scalar::EPSILON);
+    let wrap = |x: B::Scalar| {
+        let (pi, tau) = (B::Scalar::PI(), B::Scalar::TAU());
+        let y = x - tau * ((x + pi) / tau).floor();
+        if y <= -pi {
+            y + tau
+        } else {
+            y
+        }
+    };
+    if cos_phi > B::Scalar::one() + cos_tol || cos_phi < -B::Scalar::one() - cos_tol {
+        // Too close (cos > 1) -> nearest approach theta0; too far (cos < -1) -> farthest.
+        let theta = if cos_phi > B::Scalar::one() {
+            theta0
+        } else {
+            wrap(theta0 + B::Scalar::PI())
+        };
+        return Ok(Pk3 {
+            solutions: Solutions::one(theta),
+            is_least_squares: true,
+            case: RotationCase::Regular,
+        });
+    }
+    let phi = cos_phi.max(-B::Scalar::one()).min(B::Scalar::one()).acos();
+    let solutions = if phi <= cos_tol.sqrt() || (B::Scalar::PI() - phi) <= cos_tol.sqrt() {
+        Solutions::one(wrap(theta0 + phi))
+    } else {
+        Solutions::two(wrap(theta0 + phi), wrap(theta0 - phi))
+    };
+    Ok(Pk3 {
+        solutions,
+        is_least_squares: false,
+        case: RotationCase::Regular,
+    })
+}

@@ -1,0 +1,239 @@
+//! The Paden-Kahan subproblems on random geometry: round trips, least squares that cannot
+//! be improved, the degenerate cases, and the thesis's 4.1.1 / 4.1.2 numbers.
+
+use nalgebra::Vector3;
+use proptest::prelude::*;
+use screwkin::prelude::*;
+use screwkin::subproblems::{pk1, pk2, pk3, Pk2Case, RotationAxis, RotationCase};
+use screwkin::testing::strategies::unit_vector;
+use std::f64::consts::PI;
+
+type B = Nalgebra<f64>;
+type V = Vector3<f64>;
+
+fn point() -> impl Strategy<Value = [f64; 3]> {
+    proptest::array::uniform3(-20.0..20.0f64)
+}
+
+fn rot(axis: &RotationAxis<B>, theta: f64, p: &V) -> V {
+    let xi = Twist::<B>::revolute(axis.w.into(), axis.r.into()).unwrap();
+    xi.exp(theta).act(p)
+}
+
+fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(2.0 * PI);
+    d.min(2.0 * PI - d)
+}
+
+proptest! {
+    #[test]
+    fn pk1_round_trip(w in unit_vector(), r in point(), p in point(), theta in -3.13..3.13f64) {
+        let axis = RotationAxis::<B>::new(w, r).unwrap();
+        let p = V::from(p);
+        let k = rot(&axis, theta, &p);
+        let s = pk1(&axis, &p, &k).unwrap();
+        prop_assert!(!s.is_least_squares, "{s:?}");
+        prop_assert!((rot(&axis, s.theta, &p) - k).norm() < 1e-9);
+        let radius = (p - axis.r - axis.w * axis.w.dot(&(p - axis.r))).norm();
+        if radius > 1e-3 {
+            prop_assert!(angle_diff(s.theta, theta) < 1e-9 / radius.min(1.0), "{} vs {theta}", s.theta);
+        }
+    }
+
+    #[test]
+    fn pk1_least_squares_cannot_be_improved(w in unit_vector(), r in point(), p in point(), k in point()) {
+        let axis = RotationAxis::<B>::new(w, r).unwrap();
+        let (p, k) = (V::from(p), V::from(k));
+        let s = pk1(&axis, &p, &k).unwrap();
+        prop_assert!(s.is_least_squares, "random targets are unreachable: {s:?}");
+        let d = |t: f64| (rot(&axis, t, &p) - k).norm();
+        for step in [1e-6, -1e-6] {
+            prop_assert!(d(s.theta + step) >= d(s.theta) - 1e-12);
+        }
+    }
+
+    #[test]
+    fn pk2_round_trip(w1 in unit_vector(), w2 in unit_vector(), r in point(), p in point(), t1 in -3.1..3.1f64, t2 in -3.1..3.1f64) {
+        prop_assume!(V::from(w1).cross(&V::from(w2)).norm() > 0.05);
+        let a1 = RotationAxis::<B>::new(w1, r).unwrap();
+        let a2 = RotationAxis::<B>::new(w2, r).unwrap();
+        let p = V::from(p);
+        let k = rot(&a1, t1, &rot(&a2, t2, &p));
+        let s = pk2(&a1, &a2, &p, &k).unwrap();
+        prop_assert!(!s.is_least_squares, "{s:?}");
+        for &(x1, x2) in s.solutions.as_slice() {
+            let reached = rot(&a1, x1, &rot(&a2, x2, &p));
+            prop_assert!((reached - k).norm() < 1e-9, "{s:?}");
+        }
+        if s.case == Pk2Case::TwoSolutions && (p - V::from(r)).norm() > 1e-2 {
+            let found = s.solutions.as_slice().iter().any(|&(x1, x2)| angle_diff(x1, t1) < 1e-6 && angle_diff(x2, t2) < 1e-6);
+            let c = rot(&a2, t2, &p) - V::from(r);
+            let well_posed = c.cross(&a1.w).norm() > 1e-2 && c.cross(&a2.w).norm() > 1e-2;
+            prop_assert!(found || !well_posed, "({t1}, {t2}) not among {s:?}");
+        }
+    }
+
+    #[test]
+    fn pk2_least_squares_cannot_be_improved(w1 in unit_vector(), w2 in unit_vector(), r in point(), p in point(), k in point()) {
+        prop_assume!(V::from(w1).cross(&V::from(w2)).norm() > 0.05);
+        let a1 = RotationAxis::<B>::new(w1, r).unwrap();
+        let a2 = RotationAxis::<B>::new(w2, r).unwrap();
+        let (p, k) = (V::from(p), V::from(k));
+        let s = pk2(&a1, &a2, &p, &k).unwrap();
+        prop_assert!(s.is_least_squares, "random targets are unreachable: {s:?}");
+        let (x1, x2) = s.solutions.first();
+        let d = |a: f64, b: f64| (rot(&a1, a, &rot(&a2, b, &p)) - k).norm();
+        let best = d(x1, x2);
+        for (e1, e2) in [(1e-6, 0.0), (-1e-6, 0.0), (0.0, 1e-6), (0.0, -1e-6), (1e-6, 1e-6), (-1e-6, 1e-6), (1e-6, -1e-6), (-1e-6, -1e-6)] {
+            prop_assert!(d(x1 + e1, x2 + e2) >= best - 1e-11, "{s:?}: {} < {best}", d(x1 + e1, x2 + e2));
+        }
+    }
+
+    #[test]
+    fn pk3_round_trip(w in unit_vector(), r in point(), p in point(), k in point(), theta in -3.1..3.1f64) {
+        let axis = RotationAxis::<B>::new(w, r).unwrap();
+        let (p, k) = (V::from(p), V::from(k));
+        let delta = (rot(&axis, theta, &p) - k).norm();
+        let s = pk3(&axis, &p, &k, delta).unwrap();
+        prop_assert!(!s.is_least_squares, "{s:?}");
+        for &t in s.solutions.as_slice() {
+            prop_assert!(((rot(&axis, t, &p) - k).norm() - delta).abs() < 1e-9);
+        }
+        let radius = (p - axis.r - axis.w * axis.w.dot(&(p - axis.r))).norm();
+        let kr = (k - axis.r - axis.w * axis.w.dot(&(k - axis.r))).norm();
+        if radius > 1e-2 && kr > 1e-2 && s.solutions.len() == 2 {
+            prop_assert!(s.solutions.as_slice().iter().any(|&t| angle_diff(t, theta) < 1e-5), "{theta} not in {s:?}");
+        }
+    }
+
+    #[test]
+    fn pk3_least_squares_cannot_be_improved(w in unit_vector(), r in point(), p in point(), k in point(), far in proptest::bool::ANY) {
+        let axis = RotationAxis::<B>::new(w, r).unwrap();
+        let (p, k) = (V::from(p), V::from(k));
+        let dist = |t: f64| (rot(&axis, t, &p) - k).norm();
+        let (lo, hi) = (0..64).map(|i| dist(i as f64 * PI / 32.0)).fold((f64::MAX, 0.0f64), |(a, b), d| (a.min(d), b.max(d)));
+        let delta = if far { hi * 1.5 + 1.0 } else { lo * 0.5 };
+        let s = pk3(&axis, &p, &k, delta).unwrap();
+        prop_assert!(s.is_least_squares || lo < 1e-6, "{s:?} lo {lo} hi {hi} delta {delta}");
+        let t = s.solutions.first();
+        let err = |t: f64| (dist(t) - delta).abs();
+        for step in [1e-6, -1e-6] {
+            prop_assert!(err(t + step) >= err(t) - 1e-11);
+        }
+    }
+}
+
+#[test]
+fn thesis_4_1_1_and_4_1_2_hip_roll() {
+    let hip = RotationAxis::<B>::new([0.0, 1.0, 0.0], [2.5, 0.0, 0.0]).unwrap();
+    let p = V::new(2.5, 0.0, -19.0);
+    // 4.1.1, eq. [30]: theta = -90 deg, exact.
+    let s = pk1(&hip, &p, &V::new(21.5, 0.0, 0.0)).unwrap();
+    assert_eq!(format!("{:.0}", s.theta.to_degrees()), "-90");
+    assert!(!s.is_least_squares && s.case == RotationCase::Regular);
+    // 4.1.2: k = (22.5, 0, 0) is out of reach: the same angle, least squares, and the foot
+    // ends at the closest point (21.5, 0, 0).
+    let s = pk1(&hip, &p, &V::new(22.5, 0.0, 0.0)).unwrap();
+    assert_eq!(format!("{:.0}", s.theta.to_degrees()), "-90");
+    assert!(s.is_least_squares);
+    assert!((s.radius_gap + 1.0).abs() < 1e-12);
+    let reached = rot(&hip, s.theta, &p);
+    assert!(
+        (reached - V::new(21.5, 0.0, 0.0)).norm() < 0.5e-4,
+        "{reached}"
+    );
+}
+
+#[test]
+fn degenerate_cases_are_named() {
+    let axis = RotationAxis::<B>::new([0.0, 0.0, 1.0], [1.0, 1.0, 0.0]).unwrap();
+    let on_axis = V::new(1.0, 1.0, 5.0);
+    let s = pk1(&axis, &on_axis, &on_axis).unwrap();
+    assert_eq!(s.case, RotationCase::PointOnAxis);
+    assert!(!s.is_least_squares);
+    let s = pk1(&axis, &on_axis, &V::new(3.0, 1.0, 5.0)).unwrap();
+    assert!(s.case == RotationCase::PointOnAxis && s.is_least_squares);
+    let s = pk1(&axis, &V::new(3.0, 1.0, 5.0), &on_axis).unwrap();
+    assert!(s.case == RotationCase::TargetOnAxis && s.is_least_squares);
+    // Different heights along the axis: least squares, with the gap reported.
+    let s = pk1(&axis, &V::new(2.0, 1.0, 0.0), &V::new(1.0, 2.0, 3.0)).unwrap();
+    assert!(s.is_least_squares && (s.axial_gap - 3.0).abs() < 1e-15 && s.radius_gap.abs() < 1e-15);
+    assert!((s.theta - PI / 2.0).abs() < 1e-15);
+
+    let a1 = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0; 3]).unwrap();
+    let a2 = RotationAxis::<B>::new([0.0, 1.0, 0.0], [0.0; 3]).unwrap();
+    let s = pk2(&a1, &a2, &V::zeros(), &V::zeros()).unwrap();
+    assert!(s.case == Pk2Case::PointAtIntersection && !s.is_least_squares);
+    let s = pk2(&a1, &a2, &V::new(1.0, 0.0, 0.0), &V::zeros()).unwrap();
+    assert!(s.case == Pk2Case::TargetAtIntersection && s.is_least_squares);
+    let parallel = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]).unwrap();
+    assert!(matches!(
+        pk2(&a1, &parallel, &V::x(), &V::y()),
+        Err(Error::ParallelAxes { .. })
+    ));
+    let skew = RotationAxis::<B>::new([0.0, 1.0, 0.0], [0.0, 0.0, 2.0]).unwrap();
+    assert!(
+        matches!(pk2(&a1, &skew, &V::x(), &V::y()), Err(Error::AxesDoNotIntersect { distance }) if (distance - 2.0).abs() < 1e-12)
+    );
+
+    let s = pk3(&axis, &on_axis, &V::new(4.0, 5.0, 5.0), 5.0).unwrap();
+    assert!(s.case == RotationCase::PointOnAxis && !s.is_least_squares);
+    assert!(matches!(
+        pk3(&axis, &on_axis, &on_axis, -1.0),
+        Err(Error::OutOfRange { .. })
+    ));
+}
+
+#[test]
+fn non_finite_points_are_errors() {
+    let axis = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0; 3]).unwrap();
+    let bad = V::new(f64::NAN, 0.0, 0.0);
+    assert!(matches!(
+        pk1(&axis, &bad, &V::x()),
+        Err(Error::NonFinite { .. })
+    ));
+    assert!(matches!(
+        pk1(&axis, &V::x(), &V::new(0.0, f64::INFINITY, 0.0)),
+        Err(Error::NonFinite { .. })
+    ));
+    assert!(matches!(
+        pk3(&axis, &V::x(), &V::y(), f64::NAN),
+        Err(Error::NonFinite { .. })
+    ));
+    let a2 = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0; 3]).unwrap();
+    assert!(matches!(
+        pk2(&axis, &a2, &bad, &V::x()),
+        Err(Error::NonFinite { .. })
+    ));
+    assert!(matches!(
+        RotationAxis::<B>::new([0.0, 0.0, 2.0], [0.0; 3]),
+        Err(Error::NonUnitAxis { .. })
+    ));
+    assert!(matches!(
+        RotationAxis::<B>::from_twist(&Twist::prismatic([1.0, 0.0, 0.0]).unwrap()),
+        Err(Error::NotRevolute)
+    ));
+}
+
+#[test]
+fn axis_from_a_revolute_twist() {
+    let xi = Twist::<B>::revolute([1.0, 0.0, 0.0], [2.5, 2.9, -10.0]).unwrap();
+    let a = RotationAxis::from_twist(&xi).unwrap();
+    // The point nearest the origin on the knee axis.
+    assert!((a.r - V::new(0.0, 2.9, -10.0)).norm() < 1e-14);
+}
+
+#[test]
+fn the_faer_backend_gives_the_same_subproblem_answers() {
+    let an = RotationAxis::<B>::new([0.0, 0.6, 0.8], [1.0, 2.0, 3.0]).unwrap();
+    let af = RotationAxis::<Faer<f64>>::new([0.0, 0.6, 0.8], [1.0, 2.0, 3.0]).unwrap();
+    let (p, k) = ([4.0, -1.0, 2.0], [0.5, 3.0, -2.0]);
+    let sn = pk1(&an, &V::from(p), &V::from(k)).unwrap();
+    let sf = pk1(
+        &af,
+        &Faer::<f64>::vec3(p[0], p[1], p[2]),
+        &Faer::<f64>::vec3(k[0], k[1], k[2]),
+    )
+    .unwrap();
+    assert!((sn.theta - sf.theta).abs() < 1e-12 && sn.is_least_squares == sf.is_least_squares);
+}
