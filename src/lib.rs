@@ -22,9 +22,11 @@
 #![deny(missing_docs)]
 
 pub mod backend;
+pub mod chain;
 pub mod error;
 pub mod experiments;
 pub mod lie;
+pub mod robots;
 pub mod subproblems;
 #[cfg(feature = "testing")]
 pub mod testing;

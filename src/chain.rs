@@ -1,0 +1,323 @@
+//! Serial chains by the product of exponentials: joints (revolute or prismatic twists with
+//! names and limits), the home pose `g(0)`, forward kinematics in space and body form, the
+//! spatial and body Jacobians, the positions of the joint axes, and joint-limit checks.
+//!
+//! Joint values are radians for revolute joints and the model's length unit for prismatic
+//! ones. Jacobians are lists of columns, one [`Twist`] per joint, in the `[v; w]` order.
+
+use crate::backend::{Backend, Real};
+use crate::error::{Error, Result};
+use crate::lie::so3::check_finite;
+use crate::lie::{LieGroup, SquareMatrix, SE3, SO3};
+use crate::twist::Twist;
+use num_traits::{Float, One, Zero};
+
+/// Revolute or prismatic.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// A rotation about an axis; its value is an angle in radians.
+    Revolute,
+    /// A translation along a direction; its value is a length.
+    Prismatic,
+}
+
+/// One joint of a chain: its twist in the home configuration, a point on its axis (the
+/// thesis's `r_i`), its name and its limits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint<B: Backend> {
+    /// The joint's name, for example `"knee"`.
+    pub name: String,
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// The twist `xi_i` in the home configuration (spatial frame).
+    pub twist: Twist<B>,
+    /// A point on the joint's axis in the home configuration.
+    pub point: B::Vec3,
+    /// The lower limit (radians, or length for a prismatic joint).
+    pub lower: B::Scalar,
+    /// The upper limit.
+    pub upper: B::Scalar,
+}
+
+impl<B: Backend> Joint<B> {
+    /// A revolute joint about the unit `axis` through `point`, with limits in radians
+    /// (checked: see [`Twist::revolute`]; limits finite and ordered).
+    pub fn revolute(
+        name: &str,
+        axis: [B::Scalar; 3],
+        point: [B::Scalar; 3],
+        limits: (B::Scalar, B::Scalar),
+    ) -> Result<Self> {
+        Ok(Joint {
+            name: name.to_string(),
+            kind: JointKind::Revolute,
+            twist: Twist::revolute(axis, point)?,
+            point: B::vec3(point[0], point[1], point[2]),
+            lower: limits.0,
+            upper: limits.1,
+        })
+    }
+
+    /// A prismatic joint along the unit `direction`, `point` a reference point on its line.
+    pub fn prismatic(
+        name: &str,
+        direction: [B::Scalar; 3],
+        point: [B::Scalar; 3],
+        limits: (B::Scalar, B::Scalar),
+    ) -> Result<Self> {
+        check_finite("the point on the joint's line", &point)?;
+        Ok(Joint {
+            name: name.to_string(),
+            kind: JointKind::Prismatic,
+            twist: Twist::prismatic(direction)?,
+            point: B::vec3(point[0], point[1], point[2]),
+            lower: limits.0,
+            upper: limits.1,
+        })
+    }
+}
+
+/// The configuration-dependent state the thesis tracks between steps ("Estado", eq.
+/// \[104\]): where every joint's axis point is, and the end-effector (foot) pose.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChainState<B: Backend> {
+    /// The axis points `r_i(theta)`, one per joint.
+    pub axis_points: Vec<B::Vec3>,
+    /// The end-effector pose `g(theta)`.
+    pub end_effector: SE3<B>,
+}
+
+/// A serial chain `g(theta) = exp(xi_1^ theta_1) ... exp(xi_n^ theta_n) g(0)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chain<B: Backend> {
+    joints: Vec<Joint<B>>,
+    home: SE3<B>,
+}
+
+impl<B: Backend> Chain<B> {
+    /// The chain of these joints (base to tip) with the home pose `g(0)`; checked: limits
+    /// finite with `lower <= upper`.
+    pub fn new(joints: Vec<Joint<B>>, home: SE3<B>) -> Result<Self> {
+        for (i, j) in joints.iter().enumerate() {
+            let ok = j.lower.is_finite() && j.upper.is_finite() && j.lower <= j.upper;
+            if !ok {
+                return Err(Error::InvalidLimits {
+                    joint: i + 1,
+                    lower: j.lower.to_f64_lossless(),
+                    upper: j.upper.to_f64_lossless(),
+                });
+            }
+        }
+        Ok(Chain { joints, home })
+    }
+
+    /// The joints, base to tip.
+    pub fn joints(&self) -> &[Joint<B>] {
+        &self.joints
+    }
+
+    /// The number of joints.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The home pose `g(0)`.
+    pub fn home(&self) -> &SE3<B> {
+        &self.home
+    }
+
+    /// Checks that `q` has one finite value per joint.
+    pub fn check_configuration(&self, q: &[B::Scalar]) -> Result<()> {
+        if q.len() != self.dof() {
+            return Err(Error::WrongCount {
+                what: "joint values",
+                expected: self.dof(),
+                got: q.len(),
+            });
+        }
+        check_finite("the joint values", q)
+    }
+
+    /// The joints whose values lie outside their limits, as indices from 0.
+    pub fn limit_violations(&self, q: &[B::Scalar]) -> Result<Vec<usize>> {
+        self.check_configuration(q)?;
+        Ok(self
+            .joints
+            .iter()
+            .zip(q)
+            .enumerate()
+            .filter(|(_, (j, &x))| x < j.lower || x > j.upper)
+            .map(|(i, _)| i)
+            .collect())
+    }
+
+    /// `Ok` when every value is within its joint's limits; otherwise the first joint outside
+    /// them, named, with its limits (in degrees for a revolute joint).
+    pub fn check_limits(&self, q: &[B::Scalar]) -> Result<()> {
+        if let Some(&i) = self.limit_violations(q)?.first() {
+            let j = &self.joints[i];
+            let show = |x: B::Scalar| match j.kind {
+                JointKind::Revolute => x.to_f64_lossless().to_degrees(),
+                JointKind::Prismatic => x.to_f64_lossless(),
+            };
+            return Err(Error::JointLimit {
+                joint: i + 1,
+                name: j.name.clone(),
+                value_deg: show(q[i]),
+                lower_deg: show(j.lower),
+                upper_deg: show(j.upper),
+            });
+        }
+        Ok(())
+    }
+
+    /// The exponentials `exp(xi_i^ theta_i)`, one per joint (thesis eq. \[7\]).
+    fn exponentials(&self, q: &[B::Scalar]) -> Vec<SE3<B>> {
+        self.joints
+            .iter()
+            .zip(q)
+            .map(|(j, &x)| j.twist.exp(x))
+            .collect()
+    }
+
+    /// The running products `P_i = exp(xi_1 theta_1) ... exp(xi_i theta_i)`, `P_0 = I`.
+    fn prefix_products(&self, q: &[B::Scalar]) -> Vec<SE3<B>> {
+        let mut out = Vec::with_capacity(self.dof() + 1);
+        out.push(SE3::identity());
+        for e in self.exponentials(q) {
+            let next = out[out.len() - 1].compose(&e);
+            out.push(next);
+        }
+        out
+    }
+
+    /// Forward kinematics in space form, `g(theta) = prod exp(xi_i^ theta_i) g(0)` (thesis
+    /// eq. \[12\]; Murray, Li & Sastry 1994, eq. 3.3; Lynch & Park 2017, eq. 4.14).
+    pub fn fk_space(&self, q: &[B::Scalar]) -> Result<SE3<B>> {
+        self.check_configuration(q)?;
+        let product = self
+            .exponentials(q)
+            .into_iter()
+            .fold(SE3::identity(), |acc, e| acc.compose(&e));
+        Ok(product.compose(&self.home))
+    }
+
+    /// The body twists `B_i = Ad(g(0)⁻¹) xi_i` (Lynch & Park 2017, eq. 4.16).
+    pub fn body_twists(&self) -> Vec<Twist<B>> {
+        let ad = self.home.inverse().adjoint();
+        self.joints.iter().map(|j| ad.apply(&j.twist)).collect()
+    }
+
+    /// Forward kinematics in body form, `g(theta) = g(0) prod exp(B_i^ theta_i)` (Lynch &
+    /// Park 2017, eq. 4.16). Equal to [`Chain::fk_space`] up to rounding.
+    pub fn fk_body(&self, q: &[B::Scalar]) -> Result<SE3<B>> {
+        self.check_configuration(q)?;
+        Ok(self
+            .body_twists()
+            .iter()
+            .zip(q)
+            .fold(self.home.clone(), |acc, (b, &x)| acc.compose(&b.exp(x))))
+    }
+
+    /// The spatial Jacobian: column `i` is `Ad(exp(xi_1 theta_1) ... exp(xi_{i-1}
+    /// theta_{i-1})) xi_i` (Murray, Li & Sastry 1994, eq. 3.55; Lynch & Park 2017, eq. 5.11).
+    pub fn space_jacobian(&self, q: &[B::Scalar]) -> Result<Vec<Twist<B>>> {
+        self.check_configuration(q)?;
+        let prefix = self.prefix_products(q);
+        Ok(self
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| prefix[i].adjoint().apply(&j.twist))
+            .collect())
+    }
+
+    /// The body Jacobian: column `i` is `Ad((exp(B_{i+1} theta_{i+1}) ... exp(B_n
+    /// theta_n))⁻¹) B_i` (Lynch & Park 2017, eq. 5.18), computed from the body twists
+    /// (not as `Ad(g⁻¹) J_s`, so that the two are a check on each other).
+    pub fn body_jacobian(&self, q: &[B::Scalar]) -> Result<Vec<Twist<B>>> {
+        self.check_configuration(q)?;
+        let body = self.body_twists();
+        let mut columns = vec![Twist::<B>::from_vw_array([B::Scalar::zero(); 6]); self.dof()];
+        let mut suffix = SE3::<B>::identity();
+        for i in (0..self.dof()).rev() {
+            columns[i] = suffix.inverse().adjoint().apply(&body[i]);
+            suffix = body[i].exp(q[i]).compose(&suffix);
+        }
+        Ok(columns)
+    }
+
+    /// Where each joint's axis point is in configuration `q`:
+    /// `r_i(theta) = exp(xi_1 theta_1) ... exp(xi_{i-1} theta_{i-1}) r_i` (a joint does not move
+    /// its own axis point, thesis 2.3).
+    pub fn axis_points(&self, q: &[B::Scalar]) -> Result<Vec<B::Vec3>> {
+        self.check_configuration(q)?;
+        let prefix = self.prefix_products(q);
+        Ok(self
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| prefix[i].act(&j.point))
+            .collect())
+    }
+
+    /// The thesis's "Estado" (eq. \[104\]): the axis points and the end-effector pose.
+    pub fn state(&self, q: &[B::Scalar]) -> Result<ChainState<B>> {
+        Ok(ChainState {
+            axis_points: self.axis_points(q)?,
+            end_effector: self.fk_space(q)?,
+        })
+    }
+
+    /// The mirror image of the chain in the plane `x = 0` (`x -> -x`): points and directions
+    /// are reflected, rotation axes (pseudovectors) are reflected and negated, and the home
+    /// pose is conjugated, `g(0) -> M g(0) M` with `M = diag(-1, 1, 1)`. The same joint
+    /// values then give the mirrored motion: `g'(theta) = M g(theta) M`. Names and limits are
+    /// kept.
+    pub fn mirrored_x(&self) -> Self {
+        let m = |v: &B::Vec3| {
+            let [x, y, z] = B::to_array3(v);
+            B::vec3(-x, y, z)
+        };
+        let joints = self
+            .joints
+            .iter()
+            .map(|j| {
+                let twist = match j.kind {
+                    // w' = -M w; v' = -w' x (M r) = M v up to the sign rule of a pseudovector.
+                    JointKind::Revolute => {
+                        let w = B::scale3(&m(&j.twist.w), -B::Scalar::one());
+                        let r = m(&j.point);
+                        let v = B::scale3(&B::cross(&w, &r), -B::Scalar::one());
+                        Twist { v, w }
+                    }
+                    JointKind::Prismatic => Twist {
+                        v: m(&j.twist.v),
+                        w: j.twist.w.clone(),
+                    },
+                };
+                Joint {
+                    name: j.name.clone(),
+                    kind: j.kind,
+                    twist,
+                    point: m(&j.point),
+                    lower: j.lower,
+                    upper: j.upper,
+                }
+            })
+            .collect();
+        // M R M flips the signs of the entries (0, j) and (i, 0) for i, j != 0: exact.
+        let r = self.home.rotation().rows();
+        let sign = |i: usize| {
+            if i == 0 {
+                -B::Scalar::one()
+            } else {
+                B::Scalar::one()
+            }
+        };
+        let conj = std::array::from_fn(|i| std::array::from_fn(|j| sign(i) * r[i][j] * sign(j)));
+        let rotation = SO3::from_matrix_unchecked(B::mat3_from_rows(conj));
+        let home = SE3::from_parts(rotation, m(self.home.translation()));
+        Chain { joints, home }
+    }
+}
