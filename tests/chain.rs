@@ -214,6 +214,7 @@ fn assert_printed(ours: [[f64; 4]; 4], printed: [[f64; 4]; 4], eq: &str) {
 }
 
 #[test]
+#[allow(clippy::approx_constant)] // 0.7071 is the thesis's printed value, kept as printed
 fn thesis_matrices_33_34_57_58() {
     let leg = robonova_right_leg::<B>();
     // [33]: the hip-roll exponential at -90 deg.
