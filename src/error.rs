@@ -85,7 +85,7 @@ pub enum Error {
     #[error("the twist has no rotation (w = 0); a rotation subproblem needs a revolute twist with a unit axis")]
     NotRevolute,
     /// A joint angle outside its limits.
-    #[error("joint {joint} ({name}) at {value_deg:.4} deg is outside its limits [{lower_deg}, {upper_deg}] deg")]
+    #[error("joint {joint} ({name}) at {value_deg:.4} deg is outside its limits [{lower_deg:.4}, {upper_deg:.4}] deg")]
     JointLimit {
         /// The joint's number, from 1.
         joint: usize,

@@ -1,0 +1,107 @@
+//! The command line: `screwkin fk` output and its handling of bad input.
+
+use screwkin::prelude::*;
+use screwkin::robots::robonova_leg;
+use std::process::Command;
+
+fn screwkin(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_screwkin"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn fk_json_is_the_library_result_at_full_precision() {
+    for (leg, angles) in [
+        ("right", [-90.0, 12.5, -33.0, 47.25, 45.0]),
+        ("left", [3.0, -80.0, 20.0, 100.0, -10.0]),
+    ] {
+        let arg = angles.map(|a| a.to_string()).join(",");
+        let (code, stdout, stderr) =
+            screwkin(&["fk", "--leg", leg, "--angles-deg", &arg, "--json"]);
+        assert_eq!(code, 0, "{stderr}");
+        let v: serde_json::Value = serde_json::from_str(stdout.trim()).expect("one JSON object");
+        let chain = robonova_leg::<Nalgebra<f64>>(leg).unwrap();
+        let q: Vec<f64> = angles.iter().map(|a: &f64| a.to_radians()).collect();
+        let state = chain.state(&q).unwrap();
+        let foot = state.end_effector.rows();
+        for i in 0..4 {
+            for j in 0..4 {
+                assert_eq!(
+                    v["foot"][i][j].as_f64().unwrap(),
+                    foot[i][j],
+                    "exact, not rounded"
+                );
+            }
+        }
+        let points = v["axis_points"].as_array().unwrap();
+        assert_eq!(points.len(), 5);
+        for (p, ours) in points.iter().zip(&state.axis_points) {
+            for c in 0..3 {
+                assert_eq!(p[c].as_f64().unwrap(), ours[c]);
+            }
+        }
+        assert_eq!(v.as_object().unwrap().len(), 2, "only foot and axis_points");
+    }
+}
+
+#[test]
+fn fk_text_output_shows_the_thesis_pose_58() {
+    let (code, stdout, _) = screwkin(&["fk", "--angles-deg", "-90,0,0,0,45"]);
+    assert_eq!(code, 0);
+    assert!(stdout.contains("0.7071"), "{stdout}");
+    assert!(stdout.contains("21.5000"));
+    assert!(stdout.contains("ankle roll"));
+}
+
+#[test]
+fn fk_warns_about_limits_but_computes() {
+    let (code, stdout, stderr) = screwkin(&["fk", "--angles-deg", "0,0,0,0,90", "--json"]);
+    assert_eq!(code, 0);
+    assert!(serde_json::from_str::<serde_json::Value>(stdout.trim()).is_ok());
+    assert!(
+        stderr.contains("ankle roll") && stderr.contains("[-15.0000, 45.0000]"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn bad_input_gives_one_line_and_a_non_zero_exit() {
+    let cases: [(&[&str], &str); 8] = [
+        (&["fk", "--angles-deg", "1,2,3"], "got 3 value(s)"),
+        (&["fk", "--angles-deg", "1,2,3,4,5,6"], "got 6 value(s)"),
+        (&["fk", "--angles-deg", "0,x,0,0,0"], "`x` is not a number"),
+        (
+            &["fk", "--angles-deg", "0,NaN,0,0,0"],
+            "`NaN` is not a finite number",
+        ),
+        (
+            &["fk", "--angles-deg", "0,0,inf,0,0"],
+            "`inf` is not a finite number",
+        ),
+        (
+            &["fk", "--leg", "middle", "--angles-deg", "0,0,0,0,0"],
+            "valid: right, left",
+        ),
+        (&["fk"], "--angles-deg"),
+        (&["teleport"], "unrecognized subcommand"),
+    ];
+    for (args, expected) in cases {
+        let (code, stdout, stderr) = screwkin(args);
+        assert_ne!(code, 0, "{args:?}");
+        assert!(stdout.is_empty(), "{args:?}: {stdout}");
+        assert_eq!(
+            stderr.trim_end().lines().count(),
+            1,
+            "{args:?}: one line, got {stderr:?}"
+        );
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"));
+    }
+}
