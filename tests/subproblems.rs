@@ -237,3 +237,42 @@ fn the_faer_backend_gives_the_same_subproblem_answers() {
     .unwrap();
     assert!((sn.theta - sf.theta).abs() < 1e-12 && sn.is_least_squares == sf.is_least_squares);
 }
+
+fn leg_axis(i: usize) -> RotationAxis<B> {
+    let leg = screwkin::robots::robonova_right_leg::<B>();
+    RotationAxis::from_twist(&leg.joints()[i].twist).unwrap()
+}
+
+proptest! {
+    /// On the Robonova leg: each joint alone moves a point of the foot; PK1 about that joint's
+    /// axis recovers the angle from forward kinematics.
+    #[test]
+    fn pk1_recovers_each_leg_joint_from_forward_kinematics(i in 0usize..5, theta in -3.1..3.1f64) {
+        let leg = screwkin::robots::robonova_right_leg::<B>();
+        let mut q = [0.0; 5];
+        q[i] = theta;
+        // A point of the foot off every joint axis, in the foot frame.
+        let toe = V::new(1.5, 1.5, -1.0);
+        let p = leg.home().act(&toe);
+        let k = leg.fk_space(&q).unwrap().act(&toe);
+        let s = pk1(&leg_axis(i), &p, &k).unwrap();
+        prop_assert!(!s.is_least_squares);
+        prop_assert!(angle_diff(s.theta, theta) < 1e-9, "joint {}: {} vs {theta}", i + 1, s.theta);
+    }
+
+    /// The knee alone sets the distance from the hip-pitch axis point to the ankle-pitch
+    /// axis point: PK3 about the knee recovers the knee angle among its two solutions.
+    #[test]
+    fn pk3_recovers_the_knee_angle_from_a_distance(t2 in -1.5..1.5f64, t3 in -1.7..0.5f64) {
+        let leg = screwkin::robots::robonova_right_leg::<B>();
+        let q = [0.0, t2, t3, 0.0, 0.0];
+        let points = leg.axis_points(&q).unwrap();
+        let hip = points[1];
+        let delta = (points[3] - hip).norm();
+        let home = leg.axis_points(&[0.0; 5]).unwrap();
+        // In the thigh's frame the hip point is fixed: undo the hip pitch.
+        let s = pk3(&leg_axis(2), &home[3], &home[1], delta).unwrap();
+        prop_assert!(!s.is_least_squares);
+        prop_assert!(s.solutions.as_slice().iter().any(|&t| angle_diff(t, t3) < 1e-9), "{t3} not in {s:?}");
+    }
+}
