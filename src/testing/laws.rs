@@ -539,30 +539,38 @@ fn fd_tol<G: TestableGroup>(cfg: &LawConfig, scale: G::Scalar) -> G::Scalar {
     G::Scalar::lit(1000.0 * cfg.tolerance_factor) * G::Scalar::EPSILON.cbrt().powi(2) * scale
 }
 
+/// Checks `analytic(tau)` against the central difference of `delta -> local(tau, delta)`
+/// on the edge tangents and random tangents.
+fn jacobian_by_central_differences<G: TestableGroup>(
+    cfg: &LawConfig,
+    law: &'static str,
+    analytic: fn(&G::Tangent) -> G::Jacobian,
+    local: fn(&G, &G::Tangent) -> G::Tangent,
+) -> Result<(), LawFailure> {
+    let strategy = G::tangent_strategy(std::f64::consts::PI);
+    run::<G, _>(cfg, law, edge_tangents::<G>(), strategy, |tau| {
+        let base = G::exp(&tau);
+        let numeric = central_differences::<G>(&tau, |t| local(&base, t));
+        let jacobian = analytic(&tau);
+        let scale = (G::Scalar::one() + jacobian.max_abs()) * (G::Scalar::one() + tau.norm());
+        let error = jacobian.max_abs_diff(&numeric);
+        ensure(
+            "analytic vs central differences",
+            error,
+            fd_tol::<G>(cfg, scale),
+        )
+    })
+}
+
 /// `J_r(tau)` equals the central difference of `delta -> exp(tau + delta) ⊖ exp(tau)`.
 pub fn right_jacobian_by_central_differences<G: TestableGroup>(
     cfg: &LawConfig,
 ) -> Result<(), LawFailure> {
-    let law = "right_jacobian_by_central_differences";
-    run::<G, _>(
+    jacobian_by_central_differences::<G>(
         cfg,
-        law,
-        edge_tangents::<G>(),
-        G::tangent_strategy(std::f64::consts::PI),
-        |tau| {
-            let base = G::exp(&tau);
-            let numeric = central_differences::<G>(&tau, |t| G::exp(t).minus(&base));
-            let analytic = G::right_jacobian(&tau);
-            let tol = fd_tol::<G>(
-                cfg,
-                (G::Scalar::one() + analytic.max_abs()) * (G::Scalar::one() + tau.norm()),
-            );
-            ensure(
-                "J_r vs central differences",
-                analytic.max_abs_diff(&numeric),
-                tol,
-            )
-        },
+        "right_jacobian_by_central_differences",
+        G::right_jacobian,
+        |base, t| G::exp(t).minus(base),
     )
 }
 
@@ -570,26 +578,11 @@ pub fn right_jacobian_by_central_differences<G: TestableGroup>(
 pub fn left_jacobian_by_central_differences<G: TestableGroup>(
     cfg: &LawConfig,
 ) -> Result<(), LawFailure> {
-    let law = "left_jacobian_by_central_differences";
-    run::<G, _>(
+    jacobian_by_central_differences::<G>(
         cfg,
-        law,
-        edge_tangents::<G>(),
-        G::tangent_strategy(std::f64::consts::PI),
-        |tau| {
-            let base_inv = G::exp(&tau).inverse();
-            let numeric = central_differences::<G>(&tau, |t| G::exp(t).compose(&base_inv).log());
-            let analytic = G::left_jacobian(&tau);
-            let tol = fd_tol::<G>(
-                cfg,
-                (G::Scalar::one() + analytic.max_abs()) * (G::Scalar::one() + tau.norm()),
-            );
-            ensure(
-                "J_l vs central differences",
-                analytic.max_abs_diff(&numeric),
-                tol,
-            )
-        },
+        "left_jacobian_by_central_differences",
+        G::left_jacobian,
+        |base, t| G::exp(t).compose(&base.inverse()).log(),
     )
 }
 
