@@ -2,7 +2,7 @@
 //! `experiments/out/` from the library and the committed reference data.
 
 use clap::{Parser, Subcommand};
-use screwkin::backend::{Faer, Nalgebra};
+use screwkin::backend::{Backend, Faer, Nalgebra};
 use screwkin::experiments::peer_agreement::{se3_peer_agreement, to_csv};
 use screwkin::experiments::ExperimentError;
 use screwkin::robots::{robonova_leg, LEG_NAMES};
@@ -128,7 +128,7 @@ fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
     }
     let state = chain.state(&q)?;
     let foot = state.end_effector.rows();
-    let points: Vec<[f64; 3]> = state.axis_points.iter().map(|p| [p.x, p.y, p.z]).collect();
+    let points: Vec<[f64; 3]> = state.axis_points.iter().map(Nalgebra::<f64>::to_array3).collect();
     if json {
         let value = serde_json::json!({ "foot": foot, "axis_points": points });
         println!("{value}");
