@@ -269,6 +269,34 @@ impl<B: Backend> Chain<B> {
         })
     }
 
+    /// The same chain re-based at the configuration `q0`: its twists are the current ones,
+    /// `xi_i' = Ad(exp(xi_1 theta_1) ... exp(xi_{i-1} theta_{i-1})) xi_i`, its axis points the
+    /// current ones, its home pose `g(q0)`, and its limits shifted by `-q0`, so that joint
+    /// values of the new chain are increments from `q0`:
+    /// `rebased(q0).fk_space(d) = fk_space(q0 + d)`. The thesis solves each step of a walk
+    /// this way, from the state the previous step left (section 5, "Estado").
+    pub fn rebased(&self, q0: &[B::Scalar]) -> Result<Self> {
+        let twists = self.space_jacobian(q0)?;
+        let points = self.axis_points(q0)?;
+        let home = self.fk_space(q0)?;
+        let joints = self
+            .joints
+            .iter()
+            .zip(twists)
+            .zip(points)
+            .zip(q0)
+            .map(|(((j, twist), point), &x)| Joint {
+                name: j.name.clone(),
+                kind: j.kind,
+                twist,
+                point,
+                lower: j.lower - x,
+                upper: j.upper - x,
+            })
+            .collect();
+        Ok(Chain { joints, home })
+    }
+
     /// The mirror image of the chain in the plane `x = 0` (`x -> -x`): points and directions
     /// are reflected, rotation axes (pseudovectors) are reflected and negated, and the home
     /// pose is conjugated, `g(0) -> M g(0) M` with `M = diag(-1, 1, 1)`. The same joint

@@ -25,6 +25,7 @@ pub mod backend;
 pub mod chain;
 pub mod error;
 pub mod experiments;
+pub mod ik;
 pub mod lie;
 pub mod robots;
 pub mod subproblems;

@@ -5,6 +5,8 @@ use clap::{Parser, Subcommand};
 use screwkin::backend::{Backend, Faer, Nalgebra};
 use screwkin::experiments::peer_agreement::{se3_peer_agreement, to_csv};
 use screwkin::experiments::ExperimentError;
+use screwkin::ik::thesis::{self, leg, FixPointOptions};
+use screwkin::ik::IkSolution;
 use screwkin::robots::{robonova_leg, LEG_NAMES};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -31,6 +33,44 @@ enum Command {
         #[arg(long, allow_hyphen_values = true)]
         angles_deg: String,
         /// Print one JSON object {"foot": 4x4 rows, "axis_points": 5 x [x, y, z]}.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Inverse kinematics of a Robonova-I leg by one of the thesis's methods: the joint
+    /// angles (degrees) that bring the foot to the target (cm).
+    Ik {
+        /// Which leg: right or left.
+        #[arg(long, default_value = "right")]
+        leg: String,
+        /// The method: pk1 (hip roll alone, 4.1.1), lateral (hip roll + virtual ankle roll,
+        /// 4.2.1), sagittal2 (hip pitch + knee, not recursive, 4.2.3), sagittal2-fixpoint
+        /// (the recursive orientation fix-point, 4.2.5), sagittal3-fixpoint (hip pitch, knee,
+        /// virtual ankle pitch, 4.3).
+        #[arg(long, value_enum)]
+        method: IkMethod,
+        /// The target foot position x,y,z in cm (e.g. 2.5,5,-15).
+        #[arg(long, allow_hyphen_values = true)]
+        target: String,
+        /// Clamp each angle to its motor's range after solving, as the thesis does.
+        #[arg(long)]
+        limits: bool,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The thesis's walk (section 5): foot positions solved one after another from the home
+    /// pose, each from the state the previous one left, by the sagittal3-fixpoint method.
+    Step {
+        /// Which leg: right or left.
+        #[arg(long, default_value = "right")]
+        leg: String,
+        /// Foot positions in cm, `x,y,z;x,y,z;...`.
+        #[arg(long, allow_hyphen_values = true)]
+        positions: String,
+        /// Clamp the angles to the motors' ranges after each step.
+        #[arg(long)]
+        limits: bool,
+        /// Print a JSON array, one object per position.
         #[arg(long)]
         json: bool,
     },
@@ -67,6 +107,23 @@ fn reproduce(out: &Path, vectors: &Path) -> Result<(), ExperimentError> {
         rows.len()
     );
     Ok(())
+}
+
+/// The IK methods of `screwkin ik`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum IkMethod {
+    /// Hip roll alone by PK1 (thesis 4.1.1).
+    Pk1,
+    /// Hip roll and the virtual ankle roll (thesis 4.2.1).
+    Lateral,
+    /// Hip pitch and knee, desired orientation the initial one (thesis 4.2.3).
+    Sagittal2,
+    /// Hip pitch and knee with the recursive orientation fix-point (thesis 4.2.5).
+    #[value(name = "sagittal2-fixpoint")]
+    Sagittal2Fixpoint,
+    /// Hip pitch, knee and the virtual ankle pitch, with the fix-point (thesis 4.3).
+    #[value(name = "sagittal3-fixpoint")]
+    Sagittal3Fixpoint,
 }
 
 /// An error of the command line: one line, printed as it is.
@@ -128,7 +185,11 @@ fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
     }
     let state = chain.state(&q)?;
     let foot = state.end_effector.rows();
-    let points: Vec<[f64; 3]> = state.axis_points.iter().map(Nalgebra::<f64>::to_array3).collect();
+    let points: Vec<[f64; 3]> = state
+        .axis_points
+        .iter()
+        .map(Nalgebra::<f64>::to_array3)
+        .collect();
     if json {
         let value = serde_json::json!({ "foot": foot, "axis_points": points });
         println!("{value}");
@@ -148,6 +209,114 @@ fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
             "  {:<12} ({:>9.4}, {:>9.4}, {:>9.4})",
             j.name, p[0], p[1], p[2]
         );
+    }
+    Ok(())
+}
+
+type B = Nalgebra<f64>;
+
+fn leg_chain(leg: &str) -> Result<screwkin::chain::Chain<B>, CliError> {
+    robonova_leg::<B>(leg).map_err(|_| {
+        CliError(format!(
+            "--leg: unknown leg `{leg}`; valid: {}",
+            LEG_NAMES.join(", ")
+        ))
+    })
+}
+
+fn point3(option: &str, text: &str) -> Result<[f64; 3], CliError> {
+    let v = parse_numbers(option, text, 3, "2.5,5,-15")?;
+    Ok([v[0], v[1], v[2]])
+}
+
+fn solution_json(s: &IkSolution<B>) -> serde_json::Value {
+    serde_json::json!({
+        "angles_deg": s.angles.iter().map(|a| a.to_degrees()).collect::<Vec<f64>>(),
+        "foot": s.foot.rows(),
+        "position_error": s.position_error,
+        "iterations": s.iterations,
+        "converged": s.converged,
+        "clamped": s.clamped,
+    })
+}
+
+fn print_solution(s: &IkSolution<B>) {
+    let deg: Vec<String> = s
+        .angles
+        .iter()
+        .map(|a| format!("{:.4}", a.to_degrees()))
+        .collect();
+    println!("angles (deg, joints 1-5): {}", deg.join(", "));
+    println!("foot pose reached (cm):");
+    for r in s.foot.rows() {
+        println!(
+            "  [{:>10.4} {:>10.4} {:>10.4} {:>10.4}]",
+            r[0], r[1], r[2], r[3]
+        );
+    }
+    println!("position error: {:.6} cm", s.position_error);
+    println!("iterations: {}, converged: {}", s.iterations, s.converged);
+    if !s.clamped.is_empty() {
+        println!("clamped to limits: joints {:?}", s.clamped);
+    }
+}
+
+fn ik(leg: &str, method: IkMethod, target: &str, limits: bool, json: bool) -> Result<(), CliError> {
+    let chain = leg_chain(leg)?;
+    let t = point3("--target", target)?;
+    let options = FixPointOptions::default();
+    let s = match method {
+        IkMethod::Pk1 => thesis::pk1_single_joint(&chain, leg::HIP_ROLL, t, limits)?,
+        IkMethod::Lateral => thesis::lateral(&chain, t, limits)?,
+        IkMethod::Sagittal2 => thesis::sagittal_two_joint(&chain, t, limits)?,
+        IkMethod::Sagittal2Fixpoint => {
+            thesis::sagittal_two_joint_fixpoint(&chain, t, options, limits)?
+        }
+        IkMethod::Sagittal3Fixpoint => {
+            thesis::sagittal_three_joint_fixpoint(&chain, t, options, limits)?
+        }
+    };
+    if json {
+        println!("{}", solution_json(&s));
+    } else {
+        print_solution(&s);
+    }
+    Ok(())
+}
+
+fn step(leg: &str, positions: &str, limits: bool, json: bool) -> Result<(), CliError> {
+    let chain = leg_chain(leg)?;
+    let targets = positions
+        .split(';')
+        .filter(|p| !p.trim().is_empty())
+        .map(|p| point3("--positions", p))
+        .collect::<Result<Vec<_>, _>>()?;
+    if targets.is_empty() {
+        return Err(CliError(
+            "--positions: no position given; give x,y,z;x,y,z;... in cm".into(),
+        ));
+    }
+    let steps = thesis::step_sequence(&chain, &targets, FixPointOptions::default(), limits)?;
+    if json {
+        let array: Vec<serde_json::Value> = steps
+            .iter()
+            .map(|s| {
+                let mut v = solution_json(&s.solution);
+                let points: Vec<[f64; 3]> = s.state.axis_points.iter().map(B::to_array3).collect();
+                v["axis_points"] = serde_json::json!(points);
+                v
+            })
+            .collect();
+        println!("{}", serde_json::Value::Array(array));
+        return Ok(());
+    }
+    for (i, (s, t)) in steps.iter().zip(&targets).enumerate() {
+        println!(
+            "position {} {:?}: increments from the previous state",
+            i + 1,
+            t
+        );
+        print_solution(&s.solution);
     }
     Ok(())
 }
@@ -177,6 +346,19 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Reproduce { out, vectors } => reproduce(&out, &vectors).map_err(CliError::from),
+        Command::Ik {
+            leg,
+            method,
+            target,
+            limits,
+            json,
+        } => ik(&leg, method, &target, limits, json),
+        Command::Step {
+            leg,
+            positions,
+            limits,
+            json,
+        } => step(&leg, &positions, limits, json),
         Command::Fk {
             leg,
             angles_deg,

@@ -1,0 +1,469 @@
+//! The thesis's inverse-kinematics algorithms, as it describes them (sections 4 and 5):
+//! Paden-Kahan subproblem 1 inside the product of exponentials, "virtual" joints that keep
+//! the sole level, and the recursive orientation fix-point.
+//!
+//! All of them follow one pattern (thesis eqs. \[42\]-\[45\], \[50\]-\[56\], \[64\]-\[70\]): with the
+//! desired pose `g_d` and the home pose `g(0)`, `g_d g(0)⁻¹ = exp(xi_a theta_a) exp(xi_b
+//! theta_b)`. A point `p_a` on the axis of `b` is not moved by `b` (thesis 2.3), so
+//! `k_a = g_d g(0)⁻¹ p_a = exp(xi_a theta_a) p_a` gives `theta_a` by PK1; then for a point
+//! `p_b` off that axis, `k_b = exp(-xi_a theta_a) g_d g(0)⁻¹ p_b = exp(xi_b theta_b) p_b`
+//! gives `theta_b` ([`two_joint_pass`]).
+//!
+//! The desired orientation is not known in advance (the leg has no joint that orients the
+//! foot freely in the sagittal plane); the non-recursive method takes the initial one, and
+//! the recursive one ([`sagittal_two_joint_fixpoint`], the thesis's `POE2Recursivo`,
+//! eqs. \[84\], \[85\]) iterates with the orientation reached by the previous pass.
+//!
+//! Every function works from the chain's home configuration; to solve from another
+//! configuration, re-base the chain there ([`Chain::rebased`]) and read the angles as
+//! increments, as [`step_sequence`] does.
+
+use super::{finish, IkSolution};
+use crate::backend::{Backend, Real};
+use crate::chain::{Chain, ChainState};
+use crate::error::{Error, Result};
+use crate::lie::so3::check_finite;
+use crate::lie::{LieGroup, TangentVector, SE3};
+use crate::subproblems::{pk1, RotationAxis};
+use num_traits::{One, Zero};
+
+/// The Robonova leg's joints by index (0-based), hip to foot.
+pub mod leg {
+    /// Joint 1, hip roll (axis y).
+    pub const HIP_ROLL: usize = 0;
+    /// Joint 2, hip pitch (axis x).
+    pub const HIP_PITCH: usize = 1;
+    /// Joint 3, knee (axis x).
+    pub const KNEE: usize = 2;
+    /// Joint 4, ankle pitch (axis x).
+    pub const ANKLE_PITCH: usize = 3;
+    /// Joint 5, ankle roll (axis y).
+    pub const ANKLE_ROLL: usize = 4;
+}
+
+/// The stopping rule of the fix-point: stop when the orientation reached changes by less
+/// than `tolerance` radians between two passes, or after `max_iterations` passes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FixPointOptions<T> {
+    /// The change of orientation (radians, `|log(R_{i-1}^T R_i)|`) below which it stops.
+    pub tolerance: T,
+    /// The most passes it makes.
+    pub max_iterations: usize,
+}
+
+impl<T: Real> Default for FixPointOptions<T> {
+    /// `1e-12` rad in `f64` (`1e-5` in `f32`: `100 sqrt(eps)` at most) and 100 passes.
+    fn default() -> Self {
+        FixPointOptions {
+            tolerance: T::lit(1e-12).max(T::lit(100.0) * T::EPSILON.sqrt() * T::EPSILON.sqrt()),
+            max_iterations: 100,
+        }
+    }
+}
+
+/// The intermediate values of one two-joint pass, as the thesis prints them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TwoJointPass<B: Backend> {
+    /// `theta_a` (radians).
+    pub theta_a: B::Scalar,
+    /// `theta_b` (radians).
+    pub theta_b: B::Scalar,
+    /// The point `p_a` (on the axis of `b`) and its target `k_a` (eqs. \[50\]-\[51\], \[66\]-\[67\]).
+    pub p_a: B::Vec3,
+    /// `k_a = g_d g(0)⁻¹ p_a`.
+    pub k_a: B::Vec3,
+    /// The point `p_b` and its target `k_b` (eqs. \[53\]-\[55\], \[69\]).
+    pub p_b: B::Vec3,
+    /// `k_b = exp(-xi_a theta_a) g_d g(0)⁻¹ p_b`.
+    pub k_b: B::Vec3,
+    /// `exp(xi_a^ theta_a)` (eq. \[62'\], \[79\]).
+    pub exp_a: SE3<B>,
+    /// `exp(xi_b^ theta_b)`.
+    pub exp_b: SE3<B>,
+    /// The pose reached, `exp(xi_a theta_a) exp(xi_b theta_b) g(0)` (eqs. \[57\], \[71\]).
+    pub reached: SE3<B>,
+}
+
+fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
+    let joint = chain.joints().get(j).ok_or(Error::WrongCount {
+        what: "joints in the chain",
+        expected: j + 1,
+        got: chain.dof(),
+    })?;
+    RotationAxis::from_twist(&joint.twist)
+}
+
+fn vec3<B: Backend>(a: [B::Scalar; 3], what: &'static str) -> Result<B::Vec3> {
+    check_finite(what, &a)?;
+    Ok(B::vec3(a[0], a[1], a[2]))
+}
+
+/// One pass of the thesis's two-joint method: joints `a` then `b` of `chain` move the tool
+/// whose home pose is `tool_home` to `desired`; `p_b` is a point of the tool off the axis of
+/// `b` (eqs. \[48\]-\[56\], \[64\]-\[70\]).
+pub fn two_joint_pass<B: Backend>(
+    chain: &Chain<B>,
+    a: usize,
+    b: usize,
+    tool_home: &SE3<B>,
+    p_b: &B::Vec3,
+    desired: &SE3<B>,
+) -> Result<TwoJointPass<B>> {
+    let (axis_a, axis_b) = (axis(chain, a)?, axis(chain, b)?);
+    let motion = desired.compose(&tool_home.inverse());
+    let p_a = chain.joints()[b].point.clone();
+    let k_a = motion.act(&p_a);
+    let theta_a = pk1(&axis_a, &p_a, &k_a)?.theta;
+    let exp_a = chain.joints()[a].twist.exp(theta_a);
+    let k_b = exp_a.inverse().act(&motion.act(p_b));
+    let theta_b = pk1(&axis_b, p_b, &k_b)?.theta;
+    let exp_b = chain.joints()[b].twist.exp(theta_b);
+    let reached = exp_a.compose(&exp_b).compose(tool_home);
+    Ok(TwoJointPass {
+        theta_a,
+        theta_b,
+        p_a,
+        k_a,
+        p_b: p_b.clone(),
+        k_b,
+        exp_a,
+        exp_b,
+        reached,
+    })
+}
+
+fn angles_with<B: Backend>(chain: &Chain<B>, values: &[(usize, B::Scalar)]) -> Vec<B::Scalar> {
+    let mut q = vec![B::Scalar::zero(); chain.dof()];
+    for &(j, x) in values {
+        q[j] = x;
+    }
+    q
+}
+
+/// One joint by PK1 alone (thesis 4.1.1 and 4.1.2, MATLAB `PK1`): the angle of `joint`
+/// that takes the foot's home position to `target`, or as close to it as it can
+/// (eqs. \[27\]-\[36\]).
+pub fn pk1_single_joint<B: Backend>(
+    chain: &Chain<B>,
+    joint: usize,
+    target: [B::Scalar; 3],
+    limits: bool,
+) -> Result<IkSolution<B>> {
+    let k = vec3::<B>(target, "the target")?;
+    let p = chain.home().translation().clone();
+    let s = pk1(&axis(chain, joint)?, &p, &k)?;
+    finish(
+        chain,
+        angles_with(chain, &[(joint, s.theta)]),
+        &k,
+        limits,
+        1,
+        true,
+        vec![],
+    )
+}
+
+/// One joint by PK1 inside the product of exponentials (thesis 4.1.3 and 4.1.4, MATLAB
+/// `PK1conPOE`): `k = g_d g(0)⁻¹ p` with `p` the foot's home position (eqs. \[37\]-\[45\]).
+pub fn pk1_in_poe<B: Backend>(
+    chain: &Chain<B>,
+    joint: usize,
+    desired: &SE3<B>,
+    limits: bool,
+) -> Result<IkSolution<B>> {
+    let p = chain.home().translation().clone();
+    let k = desired.compose(&chain.home().inverse()).act(&p);
+    let s = pk1(&axis(chain, joint)?, &p, &k)?;
+    let target = desired.translation().clone();
+    finish(
+        chain,
+        angles_with(chain, &[(joint, s.theta)]),
+        &target,
+        limits,
+        1,
+        true,
+        vec![],
+    )
+}
+
+/// The desired pose of the thesis's examples: the home orientation at `target`.
+fn at_home_orientation<B: Backend>(chain: &Chain<B>, target: &B::Vec3) -> SE3<B> {
+    SE3::from_parts(chain.home().rotation().clone(), target.clone())
+}
+
+/// The lateral plane, hip roll and ankle roll (thesis 4.2.1 and 4.2.2, MATLAB `PK1POE2`
+/// with joints 1 and 5): the hip roll moves the foot by PK1 (eqs. \[50\]-\[52\]); the ankle
+/// roll is the "virtual" joint that keeps the sole parallel to the ground, found by a
+/// second PK1 on a point 1 cm above the sole (eqs. \[53\]-\[56\]), which for these parallel
+/// axes is `theta_5 = -theta_1`. With `limits`, the ankle roll's 90 deg becomes its 45 deg
+/// limit (eq. \[58\]).
+pub fn lateral<B: Backend>(
+    chain: &Chain<B>,
+    target: [B::Scalar; 3],
+    limits: bool,
+) -> Result<IkSolution<B>> {
+    lateral_pass(chain, target).and_then(|pass| {
+        let q = angles_with(
+            chain,
+            &[
+                (leg::HIP_ROLL, pass.theta_a),
+                (leg::ANKLE_ROLL, pass.theta_b),
+            ],
+        );
+        finish(
+            chain,
+            q,
+            &vec3::<B>(target, "the target")?,
+            limits,
+            1,
+            true,
+            vec![],
+        )
+    })
+}
+
+/// The intermediate values of [`lateral`].
+pub fn lateral_pass<B: Backend>(
+    chain: &Chain<B>,
+    target: [B::Scalar; 3],
+) -> Result<TwoJointPass<B>> {
+    let target = vec3::<B>(target, "the target")?;
+    let desired = at_home_orientation(chain, &target);
+    let z = B::Scalar::zero();
+    let above_sole = chain.home().act(&B::vec3(z, z, B::Scalar::one()));
+    two_joint_pass(
+        chain,
+        leg::HIP_ROLL,
+        leg::ANKLE_ROLL,
+        chain.home(),
+        &above_sole,
+        &desired,
+    )
+}
+
+/// The sagittal plane, hip pitch and knee, not recursive (thesis 4.2.3 and 4.2.4, MATLAB
+/// `PK1POE2` with joints 2 and 3): the desired orientation is the initial one, which the
+/// leg cannot keep, so the foot misses the target (eqs. \[62\]-\[72\], \[73\]-\[83\]).
+pub fn sagittal_two_joint<B: Backend>(
+    chain: &Chain<B>,
+    target: [B::Scalar; 3],
+    limits: bool,
+) -> Result<IkSolution<B>> {
+    let t = vec3::<B>(target, "the target")?;
+    let pass = sagittal_pass(chain, &t, chain.home().rotation().clone())?;
+    let q = angles_with(
+        chain,
+        &[(leg::HIP_PITCH, pass.theta_a), (leg::KNEE, pass.theta_b)],
+    );
+    finish(chain, q, &t, limits, 1, true, vec![])
+}
+
+/// One sagittal pass (hip pitch, knee) with the desired orientation `rotation`.
+pub fn sagittal_pass<B: Backend>(
+    chain: &Chain<B>,
+    target: &B::Vec3,
+    rotation: crate::lie::SO3<B>,
+) -> Result<TwoJointPass<B>> {
+    let desired = SE3::from_parts(rotation, target.clone());
+    let foot = chain.home().translation().clone();
+    two_joint_pass(
+        chain,
+        leg::HIP_PITCH,
+        leg::KNEE,
+        chain.home(),
+        &foot,
+        &desired,
+    )
+}
+
+/// The recursive orientation fix-point (thesis 4.2.5 / 4.2.6, MATLAB `POE2Recursivo`,
+/// eqs. \[84\], \[85\]): pass `i` takes as desired pose the target position with the
+/// orientation reached by pass `i - 1` (`g(theta)_i = [R_{i-1}, T]`), the first pass the
+/// initial orientation. Returns the passes, whether the orientation stopped changing, and
+/// the position error of every pass.
+pub fn two_joint_fixpoint<B: Backend>(
+    chain: &Chain<B>,
+    a: usize,
+    b: usize,
+    tool_home: &SE3<B>,
+    p_b: &B::Vec3,
+    target: &B::Vec3,
+    options: FixPointOptions<B::Scalar>,
+) -> Result<(Vec<TwoJointPass<B>>, bool)> {
+    let mut rotation = tool_home.rotation().clone();
+    let mut passes = Vec::new();
+    for _ in 0..options.max_iterations.max(1) {
+        let desired = SE3::from_parts(rotation.clone(), target.clone());
+        let pass = two_joint_pass(chain, a, b, tool_home, p_b, &desired)?;
+        let reached = pass.reached.rotation().clone();
+        let change = reached.minus(&rotation).norm();
+        rotation = reached;
+        passes.push(pass);
+        if change <= options.tolerance {
+            return Ok((passes, true));
+        }
+    }
+    Ok((passes, false))
+}
+
+fn residuals<B: Backend>(passes: &[TwoJointPass<B>], target: &B::Vec3) -> Vec<B::Scalar> {
+    passes
+        .iter()
+        .map(|p| B::norm(&B::sub3(p.reached.translation(), target)))
+        .collect()
+}
+
+/// Hip pitch and knee with the recursive fix-point (thesis 4.2.5 and 4.2.6): reaches a
+/// reachable target exactly, the orientation being whatever the two joints leave
+/// (eqs. \[86\]-\[91\]).
+pub fn sagittal_two_joint_fixpoint<B: Backend>(
+    chain: &Chain<B>,
+    target: [B::Scalar; 3],
+    options: FixPointOptions<B::Scalar>,
+    limits: bool,
+) -> Result<IkSolution<B>> {
+    let t = vec3::<B>(target, "the target")?;
+    let foot = chain.home().translation().clone();
+    let (passes, converged) = two_joint_fixpoint(
+        chain,
+        leg::HIP_PITCH,
+        leg::KNEE,
+        chain.home(),
+        &foot,
+        &t,
+        options,
+    )?;
+    let last = passes.last().ok_or(Error::WrongCount {
+        what: "passes",
+        expected: 1,
+        got: 0,
+    })?;
+    let q = angles_with(
+        chain,
+        &[(leg::HIP_PITCH, last.theta_a), (leg::KNEE, last.theta_b)],
+    );
+    finish(
+        chain,
+        q,
+        &t,
+        limits,
+        passes.len(),
+        converged,
+        residuals(&passes, &t),
+    )
+}
+
+/// The passes of the three-joint method's fix-point on the ankle (see
+/// [`sagittal_three_joint_fixpoint`]).
+pub fn sagittal_three_joint_passes<B: Backend>(
+    chain: &Chain<B>,
+    target: [B::Scalar; 3],
+    options: FixPointOptions<B::Scalar>,
+) -> Result<(Vec<TwoJointPass<B>>, bool, B::Vec3)> {
+    let t = vec3::<B>(target, "the target")?;
+    let ankle = chain.joints()[leg::ANKLE_PITCH].point.clone();
+    let offset = B::sub3(&ankle, chain.home().translation());
+    let ankle_target = B::add3(&t, &offset);
+    let ankle_home = SE3::from_parts(chain.home().rotation().clone(), ankle.clone());
+    let (passes, converged) = two_joint_fixpoint(
+        chain,
+        leg::HIP_PITCH,
+        leg::KNEE,
+        &ankle_home,
+        &ankle,
+        &ankle_target,
+        options,
+    )?;
+    Ok((passes, converged, ankle_target))
+}
+
+/// Hip pitch, knee and the virtual ankle pitch (thesis 4.3, MATLAB `PK1POE3`,
+/// eqs. \[92\]-\[100\]): the ankle (4 cm above the sole) is solved as if it were the foot,
+/// aimed 4 cm above the target, by the fix-point; then the ankle pitch undoes the other two,
+/// `theta_4 = -(theta_2 + theta_3)` (eq. \[92\]), so the sole keeps its orientation and the
+/// foot lands on the target.
+pub fn sagittal_three_joint_fixpoint<B: Backend>(
+    chain: &Chain<B>,
+    target: [B::Scalar; 3],
+    options: FixPointOptions<B::Scalar>,
+    limits: bool,
+) -> Result<IkSolution<B>> {
+    let (passes, converged, ankle_target) = sagittal_three_joint_passes(chain, target, options)?;
+    let last = passes.last().ok_or(Error::WrongCount {
+        what: "passes",
+        expected: 1,
+        got: 0,
+    })?;
+    let ankle = -(last.theta_a + last.theta_b);
+    let q = angles_with(
+        chain,
+        &[
+            (leg::HIP_PITCH, last.theta_a),
+            (leg::KNEE, last.theta_b),
+            (leg::ANKLE_PITCH, ankle),
+        ],
+    );
+    // The residual per pass is that of the ankle; the foot follows it by the fixed offset.
+    let res = residuals(&passes, &ankle_target);
+    finish(
+        chain,
+        q,
+        &vec3::<B>(target, "the target")?,
+        limits,
+        passes.len(),
+        converged,
+        res,
+    )
+}
+
+/// One position of a walk (thesis section 5).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step<B: Backend> {
+    /// The solution for this position; its `angles` are the increments from the previous
+    /// state (as the thesis prints them, eqs. \[106\]-\[120\]).
+    pub solution: IkSolution<B>,
+    /// The joint angles after the step (radians).
+    pub absolute_angles: Vec<B::Scalar>,
+    /// The state the step leaves ("Estado", eq. \[104\]): axis points and foot pose.
+    pub state: ChainState<B>,
+}
+
+/// A sequence of foot positions solved one after another, each from the state the
+/// previous one left (thesis section 5, MATLAB `POE3Iterativo` / `PK1POE3Iterativo`,
+/// eqs. \[101\]-\[121\]), with [`sagittal_three_joint_fixpoint`], starting at the home pose.
+/// With `limits`, the absolute angles are clamped to the joints' ranges after each step.
+pub fn step_sequence<B: Backend>(
+    chain: &Chain<B>,
+    positions: &[[B::Scalar; 3]],
+    options: FixPointOptions<B::Scalar>,
+    limits: bool,
+) -> Result<Vec<Step<B>>> {
+    let mut q = vec![B::Scalar::zero(); chain.dof()];
+    let mut steps = Vec::with_capacity(positions.len());
+    for &target in positions {
+        let local = chain.rebased(&q)?;
+        let mut solution = sagittal_three_joint_fixpoint(&local, target, options, false)?;
+        let mut next: Vec<B::Scalar> = q
+            .iter()
+            .zip(&solution.angles)
+            .map(|(a, d)| *a + *d)
+            .collect();
+        if limits {
+            let (clamped_q, clamped) = super::clamp_to_limits(chain, &next);
+            next = clamped_q;
+            solution.clamped = clamped;
+        }
+        let state = chain.state(&next)?;
+        solution.angles = next.iter().zip(&q).map(|(a, b)| *a - *b).collect();
+        solution.foot = state.end_effector.clone();
+        let t = vec3::<B>(target, "the target")?;
+        solution.position_error = B::norm(&B::sub3(solution.foot.translation(), &t));
+        steps.push(Step {
+            solution,
+            absolute_angles: next.clone(),
+            state,
+        });
+        q = next;
+    }
+    Ok(steps)
+}
