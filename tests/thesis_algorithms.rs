@@ -1,0 +1,153 @@
+//! The thesis's IK algorithms on cases nobody printed: random reachable targets, the virtual
+//! joints' invariants, the walk's bookkeeping, the stopping rule, and limits.
+
+use proptest::prelude::*;
+use screwkin::ik::thesis::*;
+use screwkin::prelude::*;
+use screwkin::robots::robonova_right_leg;
+
+type B = Nalgebra<f64>;
+type V = nalgebra::Vector3<f64>;
+
+/// Knee and hip angles inside the motors' ranges, away from the straight knee (where the
+/// fix-point's PK1 on the knee point is degenerate).
+fn sagittal_angles() -> impl Strategy<Value = (f64, f64)> {
+    (-60.0..60.0f64, -90.0..-10.0f64).prop_map(|(a, b)| (a.to_radians(), b.to_radians()))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    #[test]
+    fn the_fixpoint_reaches_reachable_sagittal_targets(angles in sagittal_angles()) {
+        let leg = robonova_right_leg::<B>();
+        let target: [f64; 3] = leg.fk_space(&[0.0, angles.0, angles.1, 0.0, 0.0]).unwrap().translation().clone().into();
+        let s = sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+        prop_assert!(s.converged, "{s:?}");
+        prop_assert!(s.position_error < 1e-9, "error {} after {} iterations", s.position_error, s.iterations);
+        prop_assert_eq!(s.residuals.len(), s.iterations);
+        // The non-recursive method's error is what the first pass of the fix-point leaves.
+        let once = sagittal_two_joint(&leg, target, false).unwrap();
+        prop_assert!((once.position_error - s.residuals[0]).abs() < 1e-12);
+    }
+
+    #[test]
+    fn three_joints_land_the_foot_with_the_sole_level(angles in sagittal_angles()) {
+        let leg = robonova_right_leg::<B>();
+        let q = [0.0, angles.0, angles.1, -(angles.0 + angles.1), 0.0];
+        let target: [f64; 3] = leg.fk_space(&q).unwrap().translation().clone().into();
+        let s = sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+        prop_assert!(s.converged && s.position_error < 1e-9, "{s:?}");
+        // Virtual ankle pitch: theta_4 = -(theta_2 + theta_3), so the sole stays level.
+        prop_assert!((s.angles[3] + s.angles[1] + s.angles[2]).abs() < 1e-15);
+        prop_assert!(s.foot.rotation().angle() < 1e-12);
+    }
+
+    #[test]
+    fn lateral_keeps_the_sole_level_with_theta5_equal_to_minus_theta1(t1 in -1.5..0.3f64) {
+        let leg = robonova_right_leg::<B>();
+        let target: [f64; 3] = leg.fk_space(&[t1, 0.0, 0.0, 0.0, 0.0]).unwrap().translation().clone().into();
+        let s = lateral(&leg, target, false).unwrap();
+        prop_assert!((s.angles[4] + s.angles[0]).abs() < 1e-12);
+        prop_assert!(s.position_error < 1e-12 && s.foot.rotation().angle() < 1e-12);
+    }
+
+    #[test]
+    fn rebasing_turns_angles_into_increments(q0 in proptest::collection::vec(-1.0..1.0f64, 5), d in proptest::collection::vec(-1.0..1.0f64, 5)) {
+        let leg = robonova_right_leg::<B>();
+        let sum: Vec<f64> = q0.iter().zip(&d).map(|(a, b)| a + b).collect();
+        let rebased = leg.rebased(&q0).unwrap();
+        prop_assert!(rebased.fk_space(&d).unwrap().max_abs_diff(&leg.fk_space(&sum).unwrap()) < 1e-12);
+        let (p1, p2) = (rebased.axis_points(&d).unwrap(), leg.axis_points(&sum).unwrap());
+        for (a, b) in p1.iter().zip(&p2) {
+            prop_assert!((a - b).norm() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn the_walk_keeps_its_books() {
+    let leg = robonova_right_leg::<B>();
+    let positions = [
+        [2.5, 0.0, -17.0],
+        [2.5, 2.0, -17.0],
+        [2.5, 2.0, -19.0],
+        [2.5, 0.0, -19.0],
+    ];
+    let steps = step_sequence(&leg, &positions, FixPointOptions::default(), false).unwrap();
+    let mut q = vec![0.0; 5];
+    for (s, p) in steps.iter().zip(positions) {
+        for (a, d) in q.iter_mut().zip(&s.solution.angles) {
+            *a += d;
+        }
+        for (a, b) in q.iter().zip(&s.absolute_angles) {
+            assert!((a - b).abs() < 1e-12);
+        }
+        let foot = leg.fk_space(&s.absolute_angles).unwrap();
+        assert!(foot.max_abs_diff(&s.state.end_effector) < 1e-12);
+        assert!(
+            (foot.translation() - V::from(p)).norm() < 1e-9,
+            "{:?} vs {p:?}",
+            foot.translation()
+        );
+        let points = leg.axis_points(&s.absolute_angles).unwrap();
+        assert_eq!(points, s.state.axis_points);
+    }
+    // Back at the start position: every joint back at zero.
+    assert!(
+        steps[3].absolute_angles.iter().all(|a| a.abs() < 1e-9),
+        "{:?}",
+        steps[3].absolute_angles
+    );
+}
+
+#[test]
+fn the_stopping_rule_is_honoured() {
+    let leg = robonova_right_leg::<B>();
+    let capped = FixPointOptions {
+        tolerance: 1e-12,
+        max_iterations: 2,
+    };
+    let s = sagittal_two_joint_fixpoint(&leg, [2.5, -3.0, -17.0], capped, false).unwrap();
+    assert_eq!(s.iterations, 2);
+    assert!(!s.converged);
+    assert!(s.position_error > 1e-3);
+    let loose = FixPointOptions {
+        tolerance: 1.0,
+        max_iterations: 100,
+    };
+    assert_eq!(
+        sagittal_two_joint_fixpoint(&leg, [2.5, -3.0, -17.0], loose, false)
+            .unwrap()
+            .iterations,
+        1
+    );
+}
+
+#[test]
+fn unreachable_targets_give_a_result_with_its_error() {
+    let leg = robonova_right_leg::<B>();
+    for target in [[2.5, 40.0, -10.0], [2.5, 0.0, -40.0], [100.0, 0.0, 0.0]] {
+        let s =
+            sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+        assert!(s.position_error > 1.0);
+        assert!(s.iterations <= 100);
+        let s =
+            sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+        assert!(s.position_error > 1.0 && s.iterations <= 100);
+    }
+    assert!(matches!(
+        lateral(&leg, [f64::NAN, 0.0, 0.0], false),
+        Err(Error::NonFinite { .. })
+    ));
+}
+
+#[test]
+fn limits_clamp_and_report_the_joints() {
+    let leg = robonova_right_leg::<B>();
+    let s = lateral(&leg, [21.5, 0.0, 0.0], true).unwrap();
+    assert_eq!(s.clamped, vec![5]);
+    assert!((s.angles[4].to_degrees() - 45.0).abs() < 1e-12);
+    let free = lateral(&leg, [21.5, 0.0, 0.0], false).unwrap();
+    assert!(free.clamped.is_empty() && (free.angles[4].to_degrees() - 90.0).abs() < 1e-9);
+}
