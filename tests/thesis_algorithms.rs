@@ -21,7 +21,7 @@ proptest! {
     #[test]
     fn the_fixpoint_reaches_reachable_sagittal_targets(angles in sagittal_angles()) {
         let leg = robonova_right_leg::<B>();
-        let target: [f64; 3] = leg.fk_space(&[0.0, angles.0, angles.1, 0.0, 0.0]).unwrap().translation().clone().into();
+        let target: [f64; 3] = (*leg.fk_space(&[0.0, angles.0, angles.1, 0.0, 0.0]).unwrap().translation()).into();
         let s = sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
         prop_assert!(s.converged, "{s:?}");
         prop_assert!(s.position_error < 1e-9, "error {} after {} iterations", s.position_error, s.iterations);
@@ -35,7 +35,7 @@ proptest! {
     fn three_joints_land_the_foot_with_the_sole_level(angles in sagittal_angles()) {
         let leg = robonova_right_leg::<B>();
         let q = [0.0, angles.0, angles.1, -(angles.0 + angles.1), 0.0];
-        let target: [f64; 3] = leg.fk_space(&q).unwrap().translation().clone().into();
+        let target: [f64; 3] = (*leg.fk_space(&q).unwrap().translation()).into();
         let s = sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
         prop_assert!(s.converged && s.position_error < 1e-9, "{s:?}");
         // Virtual ankle pitch: theta_4 = -(theta_2 + theta_3), so the sole stays level.
@@ -46,7 +46,7 @@ proptest! {
     #[test]
     fn lateral_keeps_the_sole_level_with_theta5_equal_to_minus_theta1(t1 in -1.5..0.3f64) {
         let leg = robonova_right_leg::<B>();
-        let target: [f64; 3] = leg.fk_space(&[t1, 0.0, 0.0, 0.0, 0.0]).unwrap().translation().clone().into();
+        let target: [f64; 3] = (*leg.fk_space(&[t1, 0.0, 0.0, 0.0, 0.0]).unwrap().translation()).into();
         let s = lateral(&leg, target, false).unwrap();
         prop_assert!((s.angles[4] + s.angles[0]).abs() < 1e-12);
         prop_assert!(s.position_error < 1e-12 && s.foot.rotation().angle() < 1e-12);
