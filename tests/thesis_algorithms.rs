@@ -75,7 +75,7 @@ fn the_walk_keeps_its_books() {
         [2.5, 0.0, -19.0],
     ];
     let steps = step_sequence(&leg, &positions, FixPointOptions::default(), false).unwrap();
-    let mut q = vec![0.0; 5];
+    let mut q = [0.0; 5];
     for (s, p) in steps.iter().zip(positions) {
         for (a, d) in q.iter_mut().zip(&s.solution.angles) {
             *a += d;
