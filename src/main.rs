@@ -4,7 +4,7 @@
 use clap::{Parser, Subcommand};
 use screwkin::backend::{Backend, Faer, Nalgebra};
 use screwkin::experiments::peer_agreement::{se3_peer_agreement, to_csv};
-use screwkin::experiments::ExperimentError;
+use screwkin::experiments::{thesis_tables, ExperimentError};
 use screwkin::ik::thesis::{self, leg, FixPointOptions};
 use screwkin::ik::IkSolution;
 use screwkin::robots::{robonova_leg, LEG_NAMES};
@@ -100,6 +100,20 @@ fn reproduce(out: &Path, vectors: &Path) -> Result<(), ExperimentError> {
     std::fs::create_dir_all(out).map_err(io_error(out))?;
     let path = out.join("se3_peer_agreement.csv");
     std::fs::write(&path, to_csv(&rows)).map_err(io_error(&path))?;
+    let reference = Path::new("experiments/thesis_reference.json");
+    let json = std::fs::read_to_string(reference).map_err(io_error(reference))?;
+    let table = thesis_tables::thesis_table(&json)?;
+    let csv = out.join("thesis_tables.csv");
+    std::fs::write(&csv, thesis_tables::to_csv(&table)).map_err(io_error(&csv))?;
+    let md = out.join("thesis_tables.md");
+    std::fs::write(&md, thesis_tables::to_markdown(&table)).map_err(io_error(&md))?;
+    let reproduced = table.iter().filter(|r| r.verdict == "reproduced").count();
+    println!(
+        "wrote {} ({reproduced} of {} printed quantities reproduced) and {}",
+        csv.display(),
+        table.len(),
+        md.display()
+    );
     let worst = rows.iter().map(|r| r.max_abs_diff).fold(0.0f64, f64::max);
     println!(
         "wrote {} ({} comparisons, worst difference {worst:.1e})",

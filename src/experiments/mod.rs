@@ -2,6 +2,7 @@
 //! committed reference data. Downstream of everything else; nothing imports from here.
 
 pub mod peer_agreement;
+pub mod thesis_tables;
 
 /// What can go wrong while running an experiment.
 #[derive(Debug, thiserror::Error)]

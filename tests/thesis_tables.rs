@@ -1,0 +1,205 @@
+//! One test per thesis experiment: our values against the printed ones. A row the committed
+//! table marks `reproduced` must still reproduce; every other row must carry an explanation;
+//! and the headline numbers of each experiment are checked directly, at four decimals.
+
+use screwkin::experiments::thesis_tables::{thesis_table, TableRow};
+use screwkin::ik::thesis::*;
+use screwkin::prelude::*;
+use screwkin::robots::robonova_right_leg;
+use std::collections::BTreeSet;
+
+type B = Nalgebra<f64>;
+
+fn fresh() -> &'static [TableRow] {
+    static TABLE: std::sync::OnceLock<Vec<TableRow>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let json = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/experiments/thesis_reference.json"
+        ))
+        .unwrap();
+        thesis_table(&json).expect("the table computes")
+    })
+}
+
+/// The (section, equation, quantity) of the rows the committed CSV marks reproduced.
+fn committed_reproduced() -> BTreeSet<(String, String, String)> {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/experiments/out/thesis_tables.csv"
+    ))
+    .unwrap();
+    let mut out = BTreeSet::new();
+    for line in text.lines().skip(1) {
+        // section,[eq],quantity (quoted when it has commas),...
+        let (section, rest) = line.split_once(',').unwrap();
+        let (eq, rest) = rest.split_once(',').unwrap();
+        let (quantity, rest) = if let Some(stripped) = rest.strip_prefix('"') {
+            let (q, r) = stripped.split_once("\",").unwrap();
+            (q.to_string(), r)
+        } else {
+            let (q, r) = rest.split_once(',').unwrap();
+            (q.to_string(), r)
+        };
+        if rest.contains(",reproduced,") {
+            out.insert((
+                section.to_string(),
+                eq.trim_matches(['[', ']']).to_string(),
+                quantity,
+            ));
+        }
+    }
+    out
+}
+
+fn check_section(section: &str) {
+    let rows = fresh();
+    let committed = committed_reproduced();
+    assert!(
+        committed.len() >= 50,
+        "the committed table lists {} reproduced rows",
+        committed.len()
+    );
+    let mine: Vec<&TableRow> = rows
+        .iter()
+        .filter(|r| r.printed.section == section)
+        .collect();
+    assert!(!mine.is_empty(), "no rows for {section}");
+    for r in mine {
+        let id = (
+            r.printed.section.clone(),
+            r.printed.equation.clone(),
+            r.printed.quantity.clone(),
+        );
+        if committed.contains(&id) {
+            assert_eq!(
+                r.verdict, "reproduced",
+                "{id:?} stopped reproducing: ours {:?}",
+                r.ours
+            );
+        }
+        if r.verdict == "differs" {
+            assert!(
+                !r.explanation.is_empty(),
+                "{id:?} differs without an explanation"
+            );
+        }
+    }
+}
+
+#[test]
+fn section_4_1_1_pk1() {
+    check_section("4.1.1");
+    let s = pk1_single_joint(
+        &robonova_right_leg::<B>(),
+        leg::HIP_ROLL,
+        [21.5, 0.0, 0.0],
+        false,
+    )
+    .unwrap();
+    assert_eq!(format!("{:.4}", s.angles[0].to_degrees()), "-90.0000");
+}
+
+#[test]
+fn section_4_1_2_pk1_unreachable() {
+    check_section("4.1.2");
+}
+
+#[test]
+fn section_4_1_3_and_4_1_4_pk1_in_poe() {
+    check_section("4.1.3");
+    check_section("4.1.4");
+}
+
+#[test]
+fn section_4_2_1_and_4_2_2_lateral() {
+    check_section("4.2.1");
+    check_section("4.2.2");
+}
+
+#[test]
+fn section_4_2_3_sagittal_forward() {
+    check_section("4.2.3");
+    let s = sagittal_two_joint(&robonova_right_leg::<B>(), [2.5, 5.0, -15.0], false).unwrap();
+    assert_eq!(format!("{:.4}", s.angles[1].to_degrees()), "49.9972");
+    assert_eq!(format!("{:.4}", s.angles[2].to_degrees()), "-41.0003");
+    // [72]: 0.022 cm, 0.3432 %.
+    assert_eq!(format!("{:.3}", s.position_error), "0.022");
+    assert_eq!(
+        format!("{:.4}", 100.0 * s.position_error / 41f64.sqrt()),
+        "0.3432"
+    );
+}
+
+#[test]
+fn section_4_2_4_sagittal_backward() {
+    check_section("4.2.4");
+    let s = sagittal_two_joint(&robonova_right_leg::<B>(), [2.5, -3.0, -17.0], false).unwrap();
+    assert_eq!(format!("{:.4}", s.position_error), "2.5132");
+    assert_eq!(
+        format!("{:.4}", 100.0 * s.position_error / 13f64.sqrt()),
+        "69.7025"
+    );
+}
+
+#[test]
+fn section_4_2_5_and_4_2_6_fixpoint() {
+    check_section("4.2.5");
+    check_section("4.2.6");
+    let s = sagittal_two_joint_fixpoint(
+        &robonova_right_leg::<B>(),
+        [2.5, -3.0, -17.0],
+        FixPointOptions::default(),
+        false,
+    )
+    .unwrap();
+    assert_eq!(format!("{:.4}", s.angles[1].to_degrees()), "2.7964");
+    assert_eq!(format!("{:.4}", s.angles[2].to_degrees()), "-25.8223");
+}
+
+#[test]
+fn section_4_3_three_joints() {
+    check_section("4.3");
+}
+
+#[test]
+fn section_5_walk() {
+    check_section("5");
+    let positions = [[2.5, 0.0, -17.0]];
+    let steps = step_sequence(
+        &robonova_right_leg::<B>(),
+        &positions,
+        FixPointOptions::default(),
+        false,
+    )
+    .unwrap();
+    let inc: Vec<String> = steps[0].solution.angles[1..4]
+        .iter()
+        .map(|a| format!("{:.4}", a.to_degrees()))
+        .collect();
+    assert_eq!(inc, ["14.1219", "-31.7245", "17.6026"]);
+}
+
+/// The mismatches no check explains are listed here; a new one fails this test.
+#[test]
+fn only_the_known_mismatches_are_unexplained() {
+    let unexplained: Vec<String> = fresh()
+        .iter()
+        .filter(|r| r.explanation.starts_with("not explained"))
+        .map(|r| {
+            format!(
+                "{} [{}] {}",
+                r.printed.section, r.printed.equation, r.printed.quantity
+            )
+        })
+        .collect();
+    assert_eq!(
+        unexplained,
+        [
+            "4.2.3 [71] g(theta)",
+            "4.2.5 [86] theta2_deg",
+            "4.2.5 [87] theta3_deg"
+        ],
+        "{unexplained:?}"
+    );
+}
