@@ -696,11 +696,22 @@ pub fn read_reference(json: &str) -> Result<Vec<Printed>, ExperimentError> {
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
+            let shape = r
+                .get("shape")
+                .and_then(Value::as_array)
+                .map(|a| {
+                    a.iter()
+                        .filter_map(Value::as_u64)
+                        .map(|x| x as usize)
+                        .collect()
+                })
+                .unwrap_or_default();
             Ok(Printed {
                 section: text("section")?,
                 equation: text("equation")?,
                 quantity: text("quantity")?,
                 printed,
+                shape,
             })
         })
         .collect()
