@@ -74,8 +74,9 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Regenerate every experiment output (today: the agreement of SE(3) exp, log, adjoint
-    /// and Jacobians with Pinocchio, Modern Robotics and pytransform3d).
+    /// Regenerate every experiment output: the thesis's tables reproduced
+    /// (thesis_tables.csv, .md) and the agreement of SE(3) with Pinocchio, Modern Robotics
+    /// and pytransform3d (se3_peer_agreement.csv).
     Reproduce {
         /// Folder to write the outputs to.
         #[arg(long, default_value = "experiments/out")]

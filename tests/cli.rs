@@ -105,3 +105,114 @@ fn bad_input_gives_one_line_and_a_non_zero_exit() {
         assert!(!stderr.contains("panicked"));
     }
 }
+
+#[test]
+fn ik_json_has_the_documented_fields() {
+    for method in [
+        "pk1",
+        "lateral",
+        "sagittal2",
+        "sagittal2-fixpoint",
+        "sagittal3-fixpoint",
+    ] {
+        let target = if method == "pk1" || method == "lateral" {
+            "21.5,0,0"
+        } else {
+            "2.5,5,-15"
+        };
+        let (code, stdout, stderr) =
+            screwkin(&["ik", "--method", method, "--target", target, "--json"]);
+        assert_eq!(code, 0, "{method}: {stderr}");
+        let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+        assert_eq!(v["angles_deg"].as_array().unwrap().len(), 5);
+        assert_eq!(v["foot"].as_array().unwrap().len(), 4);
+        assert!(v["position_error"].as_f64().is_some());
+        assert!(v["iterations"].as_u64().unwrap() >= 1);
+        assert!(v["converged"].is_boolean());
+        assert!(v["clamped"].is_array());
+    }
+    let (_, stdout, _) = screwkin(&[
+        "ik",
+        "--method",
+        "sagittal2-fixpoint",
+        "--target",
+        "2.5,5,-15",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+    assert!(v["position_error"].as_f64().unwrap() < 1e-9);
+    assert!((v["angles_deg"][1].as_f64().unwrap() - 49.807429).abs() < 1e-5);
+}
+
+#[test]
+fn ik_with_limits_reports_the_clamped_joint_and_an_unreachable_target_is_a_result() {
+    let (code, stdout, _) = screwkin(&[
+        "ik", "--method", "lateral", "--target", "21.5,0,0", "--limits", "--json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+    assert_eq!(v["clamped"], serde_json::json!([5]));
+    assert!((v["angles_deg"][4].as_f64().unwrap() - 45.0).abs() < 1e-9);
+    let (code, stdout, _) = screwkin(&[
+        "ik",
+        "--method",
+        "sagittal3-fixpoint",
+        "--target",
+        "2.5,40,-10",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+    assert!(v["position_error"].as_f64().unwrap() > 1.0);
+}
+
+#[test]
+fn step_json_is_one_object_per_position_with_axis_points() {
+    let (code, stdout, stderr) = screwkin(&[
+        "step",
+        "--positions",
+        "2.5,0,-17;2.5,2,-17;2.5,2,-19",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+    let a = v.as_array().unwrap();
+    assert_eq!(a.len(), 3);
+    // Thesis eq. [106]: the first step's increments.
+    let inc: Vec<String> = (1..4)
+        .map(|i| format!("{:.4}", a[0]["angles_deg"][i].as_f64().unwrap()))
+        .collect();
+    assert_eq!(inc, ["14.1219", "-31.7245", "17.6026"]);
+    for s in a {
+        assert_eq!(s["axis_points"].as_array().unwrap().len(), 5);
+        assert!(s["converged"].as_bool().unwrap());
+    }
+}
+
+#[test]
+fn ik_and_step_bad_input_gives_one_line() {
+    let cases: [(&[&str], &str); 6] = [
+        (
+            &["ik", "--method", "teleport", "--target", "1,2,3"],
+            "possible values",
+        ),
+        (
+            &["ik", "--method", "pk1", "--target", "1,2"],
+            "got 2 value(s)",
+        ),
+        (
+            &["ik", "--method", "pk1", "--target", "1,nan,2"],
+            "not a finite number",
+        ),
+        (&["ik", "--method", "pk1"], "--target"),
+        (&["step", "--positions", "1,2,3;4,5"], "got 2 value(s)"),
+        (&["step", "--positions", ";"], "no position given"),
+    ];
+    for (args, expected) in cases {
+        let (code, stdout, stderr) = screwkin(args);
+        assert_ne!(code, 0, "{args:?}");
+        assert!(stdout.is_empty());
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr:?}");
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+    }
+}

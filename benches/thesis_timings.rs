@@ -1,0 +1,119 @@
+//! The time of each experiment the thesis timed, by criterion, written beside the thesis's
+//! MATLAB times to `experiments/out/timings.csv` (run: `cargo bench --bench thesis_timings`).
+//!
+//! The MATLAB times are whole multiples of 1/64 s = 15.625 ms (0.0156 = 1, 0.0313 = 2,
+//! 0.1406 = 9, 0.25 = 16, 0.2344 = 15 and 0.8906 = 57 ticks, each to the four printed
+//! decimals): the ticks of the Windows clock that MATLAB's `tic`/`toc` or `cputime` read
+//! then. They cannot resolve anything shorter than one tick, and each is uncertain by a
+//! tick; the file records the tick count beside each time.
+
+use criterion::Criterion;
+use screwkin::ik::thesis::*;
+use screwkin::lie::SE3;
+use screwkin::prelude::*;
+use screwkin::robots::robonova_right_leg;
+use std::hint::black_box;
+use std::time::Duration;
+
+type B = Nalgebra<f64>;
+
+const WALK: [[f64; 3]; 8] = [
+    [2.5, 0.0, -17.0],
+    [2.5, 2.0, -17.0],
+    [2.5, 2.0, -19.0],
+    [2.5, 0.0, -19.0],
+    [2.5, -2.0, -19.0],
+    [2.5, -2.0, -17.0],
+    [2.5, -2.0, -19.0],
+    [2.5, 0.0, -19.0],
+];
+
+/// (experiment, MATLAB time in s, what is timed)
+const EXPERIMENTS: [(&str, f64, &str); 7] = [
+    ("4.1.1", 0.0156, "PK1 on the hip roll"),
+    ("4.1.3", 0.0313, "PK1 inside POE"),
+    ("4.2.1", 0.1406, "lateral with limits"),
+    ("4.2.3", 0.1406, "sagittal two joints"),
+    ("4.2.5", 0.25, "sagittal recursive fix-point"),
+    ("4.3", 0.2344, "three joints by the fix-point"),
+    ("5", 0.8906, "the walk of eight positions"),
+];
+
+fn run(c: &mut Criterion) {
+    let leg = robonova_right_leg::<B>();
+    let o = FixPointOptions::default();
+    let desired = SE3::<B>::from_translation([21.5, 0.0, 0.0]).unwrap();
+    let mut g = |id: &str, f: &mut dyn FnMut()| {
+        c.benchmark_group(format!("thesis {id}"))
+            .bench_function("screwkin", |b| b.iter(&mut *f));
+    };
+    g("4.1.1", &mut || {
+        black_box(
+            pk1_single_joint(&leg, leg::HIP_ROLL, black_box([21.5, 0.0, 0.0]), false).unwrap(),
+        );
+    });
+    g("4.1.3", &mut || {
+        black_box(pk1_in_poe(&leg, leg::HIP_ROLL, black_box(&desired), false).unwrap());
+    });
+    g("4.2.1", &mut || {
+        black_box(lateral(&leg, black_box([21.5, 0.0, 0.0]), true).unwrap());
+    });
+    g("4.2.3", &mut || {
+        black_box(sagittal_two_joint(&leg, black_box([2.5, 5.0, -15.0]), false).unwrap());
+    });
+    g("4.2.5", &mut || {
+        black_box(
+            sagittal_two_joint_fixpoint(&leg, black_box([2.5, 5.0, -15.0]), o, false).unwrap(),
+        );
+    });
+    g("4.3", &mut || {
+        black_box(
+            sagittal_three_joint_fixpoint(&leg, black_box([2.5, -3.0, -17.0]), o, false).unwrap(),
+        );
+    });
+    g("5", &mut || {
+        black_box(step_sequence(&leg, black_box(&WALK), o, false).unwrap());
+    });
+}
+
+fn median_seconds(root: &std::path::Path, id: &str) -> Option<f64> {
+    let path = root
+        .join(format!("thesis {id}"))
+        .join("screwkin/new/estimates.json");
+    let text = std::fs::read_to_string(path).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    Some(v["median"]["point_estimate"].as_f64()? * 1e-9)
+}
+
+fn main() {
+    let mut c = Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .sample_size(30)
+        .configure_from_args();
+    run(&mut c);
+    c.final_summary();
+    let manifest = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| manifest.join("target"));
+    let root = target.join("criterion");
+    let tick = 1.0 / 64.0;
+    let mut csv = String::from("experiment,what,matlab_s,matlab_ticks_of_1_64_s,screwkin_median_s,ratio_matlab_over_screwkin\n");
+    for (id, matlab, what) in EXPERIMENTS {
+        let Some(ours) = median_seconds(&root, id) else {
+            eprintln!("no criterion estimate for {id} (run the whole bench to write timings.csv)");
+            return;
+        };
+        csv.push_str(&format!(
+            "{id},{what},{matlab},{:.2},{ours:.3e},{:.3e}\n",
+            matlab / tick,
+            matlab / ours
+        ));
+    }
+    let out = manifest.join("experiments/out/timings.csv");
+    match std::fs::write(&out, csv) {
+        Ok(()) => println!("wrote {}", out.display()),
+        Err(e) => eprintln!("{}: {e}", out.display()),
+    }
+}
