@@ -74,6 +74,29 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Draw a leg figure (3-D view, X-Z and Y-Z projections): one configuration
+    /// (--angles-deg) against the home pose, or one IK result before and after
+    /// (--method and --target).
+    Plot {
+        /// Which leg: right or left.
+        #[arg(long, default_value = "right")]
+        leg: String,
+        /// Five comma-separated joint angles in degrees.
+        #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["method", "target"])]
+        angles_deg: Option<String>,
+        /// An IK method (as for `screwkin ik`).
+        #[arg(long, value_enum, requires = "target")]
+        method: Option<IkMethod>,
+        /// The IK target x,y,z in cm.
+        #[arg(long, allow_hyphen_values = true, requires = "method")]
+        target: Option<String>,
+        /// Clamp the IK result to the motors' ranges.
+        #[arg(long)]
+        limits: bool,
+        /// The file to write, .png or .svg.
+        #[arg(long, default_value = "leg.png")]
+        out: PathBuf,
+    },
     /// Regenerate every experiment output: the thesis's tables reproduced
     /// (thesis_tables.csv, .md) and the agreement of SE(3) with Pinocchio, Modern Robotics
     /// and pytransform3d (se3_peer_agreement.csv).
@@ -114,6 +137,12 @@ fn reproduce(out: &Path, vectors: &Path) -> Result<(), ExperimentError> {
         csv.display(),
         table.len(),
         md.display()
+    );
+    let figures = screwkin::experiments::figures::write_all(&out.join("figures"))?;
+    println!(
+        "wrote {} figures to {}",
+        figures.len(),
+        out.join("figures").display()
     );
     let worst = rows.iter().map(|r| r.max_abs_diff).fold(0.0f64, f64::max);
     println!(
@@ -276,21 +305,30 @@ fn print_solution(s: &IkSolution<B>) {
     }
 }
 
+fn solve(
+    chain: &screwkin::chain::Chain<B>,
+    method: IkMethod,
+    t: [f64; 3],
+    limits: bool,
+) -> Result<IkSolution<B>, CliError> {
+    let options = FixPointOptions::default();
+    Ok(match method {
+        IkMethod::Pk1 => thesis::pk1_single_joint(chain, leg::HIP_ROLL, t, limits)?,
+        IkMethod::Lateral => thesis::lateral(chain, t, limits)?,
+        IkMethod::Sagittal2 => thesis::sagittal_two_joint(chain, t, limits)?,
+        IkMethod::Sagittal2Fixpoint => {
+            thesis::sagittal_two_joint_fixpoint(chain, t, options, limits)?
+        }
+        IkMethod::Sagittal3Fixpoint => {
+            thesis::sagittal_three_joint_fixpoint(chain, t, options, limits)?
+        }
+    })
+}
+
 fn ik(leg: &str, method: IkMethod, target: &str, limits: bool, json: bool) -> Result<(), CliError> {
     let chain = leg_chain(leg)?;
     let t = point3("--target", target)?;
-    let options = FixPointOptions::default();
-    let s = match method {
-        IkMethod::Pk1 => thesis::pk1_single_joint(&chain, leg::HIP_ROLL, t, limits)?,
-        IkMethod::Lateral => thesis::lateral(&chain, t, limits)?,
-        IkMethod::Sagittal2 => thesis::sagittal_two_joint(&chain, t, limits)?,
-        IkMethod::Sagittal2Fixpoint => {
-            thesis::sagittal_two_joint_fixpoint(&chain, t, options, limits)?
-        }
-        IkMethod::Sagittal3Fixpoint => {
-            thesis::sagittal_three_joint_fixpoint(&chain, t, options, limits)?
-        }
-    };
+    let s = solve(&chain, method, t, limits)?;
     if json {
         println!("{}", solution_json(&s));
     } else {
@@ -333,6 +371,51 @@ fn step(leg: &str, positions: &str, limits: bool, json: bool) -> Result<(), CliE
         );
         print_solution(&s.solution);
     }
+    Ok(())
+}
+
+struct PlotArgs {
+    leg: String,
+    angles_deg: Option<String>,
+    method: Option<IkMethod>,
+    target: Option<String>,
+    limits: bool,
+    out: PathBuf,
+}
+
+fn plot(a: PlotArgs) -> Result<(), CliError> {
+    let chain = leg_chain(&a.leg)?;
+    let home = vec![0.0; chain.dof()];
+    let (title, q) = match (&a.angles_deg, a.method, &a.target) {
+        (Some(angles), None, None) => {
+            let deg = parse_numbers("--angles-deg", angles, chain.dof(), "-90,0,0,0,45")?;
+            (
+                format!("{} leg at {:?} deg (initial: home)", a.leg, deg),
+                deg.iter().map(|d| d.to_radians()).collect(),
+            )
+        }
+        (None, Some(method), Some(target)) => {
+            let t = point3("--target", target)?;
+            let s = solve(&chain, method, t, a.limits)?;
+            let name = format!("{method:?}").to_lowercase();
+            (
+                format!(
+                    "{} leg, {name} to {:?} cm: error {:.2e} cm",
+                    a.leg, t, s.position_error
+                ),
+                s.angles,
+            )
+        }
+        _ => {
+            return Err(CliError(
+                "give either --angles-deg a1,...,a5 or --method NAME --target x,y,z".into(),
+            ))
+        }
+    };
+    let scene =
+        screwkin::experiments::figures::LegScene::from_configurations(&chain, &title, &home, &q)?;
+    screwkin::experiments::figures::write_leg_figure_to(&a.out, &scene)?;
+    println!("wrote {}", a.out.display());
     Ok(())
 }
 
@@ -379,6 +462,21 @@ fn main() -> ExitCode {
             angles_deg,
             json,
         } => fk(&leg, &angles_deg, json),
+        Command::Plot {
+            leg,
+            angles_deg,
+            method,
+            target,
+            limits,
+            out,
+        } => plot(PlotArgs {
+            leg,
+            angles_deg,
+            method,
+            target,
+            limits,
+            out,
+        }),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

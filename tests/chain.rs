@@ -102,6 +102,7 @@ fn forward_kinematics_and_jacobians_match_modern_robotics() {
         }
     }
     assert!(configs >= 150, "{configs} configurations");
+    eprintln!("{configs} configurations; worst differences FKinSpace, FKinBody, JacobianSpace, JacobianBody: {worst:?}");
     for (name, w) in ["FKinSpace", "FKinBody", "JacobianSpace", "JacobianBody"]
         .iter()
         .zip(worst)

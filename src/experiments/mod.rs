@@ -1,6 +1,7 @@
 //! The experiments behind `screwkin reproduce`: each computes a table from the library and
 //! committed reference data. Downstream of everything else; nothing imports from here.
 
+pub mod figures;
 pub mod peer_agreement;
 pub mod thesis_tables;
 

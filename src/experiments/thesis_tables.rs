@@ -375,7 +375,14 @@ fn compare(printed: &[f64], ours: &[f64], tol: f64) -> Match {
 fn shown(values: &[f64], decimals: usize) -> String {
     let parts: Vec<String> = values
         .iter()
-        .map(|x| format!("{:.*}", decimals, x + 0.0))
+        .map(|x| {
+            let t = format!("{:.*}", decimals, x);
+            // A value that rounds to zero is shown without a sign.
+            match t.strip_prefix('-') {
+                Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+                _ => t,
+            }
+        })
         .collect();
     format!("[{}]", parts.join(" "))
 }

@@ -1,0 +1,765 @@
+//! The thesis's leg views, redrawn with plotters (what its MATLAB functions `DibujarInicial`,
+//! `DibujarMov`, `Dibujar3d`, `Representar` and `DibujarRobot` drew): a 3-D view of the leg
+//! beside its projections on the X-Z and Y-Z planes, links and joints drawn, the axes of the
+//! joints that move drawn as lines, the initial state in blue and yellow and the final state
+//! in red and green; plus the walk as an animation, the fix-point converging, and the
+//! fix-point's error against iteration.
+//!
+//! Every figure is written as PNG and SVG (animations as GIF). The projections have equal
+//! scale on both axes, in cm.
+
+use super::ExperimentError;
+use crate::backend::Nalgebra;
+use crate::chain::{Chain, ChainState};
+use crate::ik::thesis::{self, FixPointOptions};
+use crate::lie::SE3;
+use crate::robots::robonova_right_leg;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+type B = Nalgebra<f64>;
+type V = nalgebra::Vector3<f64>;
+
+/// The initial state's links (blue) and joints (yellow, outlined so that they read on white).
+const INITIAL_LINK: RGBColor = RGBColor(30, 80, 220);
+const INITIAL_JOINT: RGBColor = RGBColor(240, 200, 0);
+/// The final state's links (red) and joints (green).
+const FINAL_LINK: RGBColor = RGBColor(210, 30, 30);
+const FINAL_JOINT: RGBColor = RGBColor(20, 160, 60);
+const AXIS_LINE: RGBColor = RGBColor(90, 90, 90);
+const FONT: &str = "sans-serif";
+
+/// The size of a leg figure in pixels.
+pub const LEG_FIGURE_SIZE: (u32, u32) = (1650, 620);
+/// The size of an animation frame and of the convergence plot.
+pub const FRAME_SIZE: (u32, u32) = (900, 620);
+
+fn draw_error<E: std::error::Error + Send + Sync + 'static>(
+    e: DrawingAreaErrorKind<E>,
+) -> ExperimentError {
+    ExperimentError::Malformed(format!("drawing failed: {e}"))
+}
+
+/// What one leg figure shows: the states before and after, and the joints that moved.
+#[derive(Clone, Debug)]
+pub struct LegScene {
+    /// The title.
+    pub title: String,
+    /// The initial state (axis points and foot pose).
+    pub before: ChainState<B>,
+    /// The final state.
+    pub after: ChainState<B>,
+    /// The axis directions of the joints in the home configuration (to draw moved axes).
+    pub moving: Vec<usize>,
+    /// The joint axes' directions in the final state, one per joint.
+    pub axes_after: Vec<V>,
+    /// The joint axes' directions in the initial state, one per joint.
+    pub axes_before: Vec<V>,
+}
+
+/// The points a leg is drawn through: the waist centre, the five axis points, the foot.
+fn leg_points(state: &ChainState<B>) -> Vec<V> {
+    let mut p = vec![V::zeros()];
+    p.extend(state.axis_points.iter().copied());
+    p.push(*state.end_effector.translation());
+    p
+}
+
+/// The sole: a footprint along the foot's own x (lateral) and y (forward) axes.
+fn sole(state: &ChainState<B>) -> Vec<V> {
+    let g = &state.end_effector;
+    let r = g.rotation().matrix();
+    let (x, y) = (r.column(0).into_owned(), r.column(1).into_owned());
+    let c = *g.translation();
+    vec![
+        c - y * 1.5 - x * 1.0,
+        c + y * 3.0 - x * 1.0,
+        c + y * 3.0 + x * 1.0,
+        c - y * 1.5 + x * 1.0,
+        c - y * 1.5 - x * 1.0,
+    ]
+}
+
+/// The joint axes' directions in a configuration (the spatial Jacobian's angular parts).
+fn axis_directions(chain: &Chain<B>, q: &[f64]) -> Result<Vec<V>, ExperimentError> {
+    Ok(chain.space_jacobian(q)?.iter().map(|t| t.w).collect())
+}
+
+impl LegScene {
+    /// The scene of a motion of `chain` from `q0` to `q1` (joint values in radians); the
+    /// joints whose values differ are the moving ones.
+    pub fn from_configurations(
+        chain: &Chain<B>,
+        title: &str,
+        q0: &[f64],
+        q1: &[f64],
+    ) -> Result<Self, ExperimentError> {
+        let moving = q0
+            .iter()
+            .zip(q1)
+            .enumerate()
+            .filter(|(_, (a, b))| (*a - *b).abs() > 1e-12)
+            .map(|(i, _)| i)
+            .collect();
+        Ok(LegScene {
+            title: title.to_string(),
+            before: chain.state(q0)?,
+            after: chain.state(q1)?,
+            moving,
+            axes_after: axis_directions(chain, q1)?,
+            axes_before: axis_directions(chain, q0)?,
+        })
+    }
+}
+
+/// Bounds of a set of points in two coordinates, widened to equal spans matching the pixel
+/// aspect `w / h` of the plotting area, with a margin.
+fn equal_scale_ranges(pts: &[(f64, f64)], w: f64, h: f64) -> ((f64, f64), (f64, f64)) {
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for &(x, y) in pts {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    let margin = 2.0;
+    let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    let (mut sx, mut sy) = (x1 - x0 + 2.0 * margin, y1 - y0 + 2.0 * margin);
+    // Equal scale: units per pixel the same on both axes.
+    let per_px = (sx / w).max(sy / h);
+    sx = per_px * w;
+    sy = per_px * h;
+    (
+        (cx - sx / 2.0, cx + sx / 2.0),
+        (cy - sy / 2.0, cy + sy / 2.0),
+    )
+}
+
+type Projection = fn(&V) -> (f64, f64);
+
+fn draw_projection<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    scene: &LegScene,
+    caption: &str,
+    labels: (&str, &str),
+    project: Projection,
+    trace: &[V],
+) -> Result<(), ExperimentError>
+where
+    DB::ErrorType: 'static,
+{
+    let mut all: Vec<(f64, f64)> = trace.iter().map(project).collect();
+    for s in [&scene.before, &scene.after] {
+        all.extend(leg_points(s).iter().map(project));
+        all.extend(sole(s).iter().map(project));
+    }
+    // Measure the plotting area once, then build the chart with equal-scale ranges.
+    let build = |xr: (f64, f64), yr: (f64, f64)| {
+        ChartBuilder::on(area)
+            .caption(caption, (FONT, 22))
+            .margin(14)
+            .x_label_area_size(42)
+            .y_label_area_size(56)
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+    };
+    let probe = build((0.0, 1.0), (0.0, 1.0)).map_err(draw_error)?;
+    let (w, h) = probe.plotting_area().dim_in_pixel();
+    drop(probe);
+    area.fill(&WHITE).map_err(draw_error)?;
+    let (xr, yr) = equal_scale_ranges(&all, w as f64, h as f64);
+    let mut chart = build(xr, yr).map_err(draw_error)?;
+    chart
+        .configure_mesh()
+        .x_desc(labels.0)
+        .y_desc(labels.1)
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(draw_error)?;
+    if trace.len() > 1 {
+        let path: Vec<(f64, f64)> = trace.iter().map(project).collect();
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                path,
+                RGBColor(150, 60, 170).stroke_width(2),
+            )))
+            .map_err(draw_error)?;
+    }
+    for (state, axes, link, joint, width) in [
+        (
+            &scene.before,
+            &scene.axes_before,
+            INITIAL_LINK,
+            INITIAL_JOINT,
+            3u32,
+        ),
+        (
+            &scene.after,
+            &scene.axes_after,
+            FINAL_LINK,
+            FINAL_JOINT,
+            3u32,
+        ),
+    ] {
+        for &j in &scene.moving {
+            let (r, w) = (state.axis_points[j], axes[j]);
+            let line = [project(&(r - w * 4.0)), project(&(r + w * 4.0))];
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    line.to_vec(),
+                    AXIS_LINE.stroke_width(1),
+                )))
+                .map_err(draw_error)?;
+        }
+        let pts: Vec<(f64, f64)> = leg_points(state).iter().map(project).collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), link.stroke_width(width)))
+            .map_err(draw_error)?;
+        chart
+            .draw_series(
+                PathElement::new(
+                    sole(state).iter().map(project).collect::<Vec<_>>(),
+                    link.stroke_width(2),
+                )
+                .into_iter_once(),
+            )
+            .map_err(draw_error)?;
+        chart
+            .draw_series(pts[1..6].iter().map(|&p| Circle::new(p, 6, joint.filled())))
+            .map_err(draw_error)?;
+        chart
+            .draw_series(
+                pts[1..6]
+                    .iter()
+                    .map(|&p| Circle::new(p, 6, BLACK.stroke_width(1))),
+            )
+            .map_err(draw_error)?;
+    }
+    Ok(())
+}
+
+trait IntoIterOnce: Sized {
+    fn into_iter_once(self) -> std::iter::Once<Self> {
+        std::iter::once(self)
+    }
+}
+impl<T> IntoIterOnce for T {}
+
+fn draw_3d<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    scene: &LegScene,
+) -> Result<(), ExperimentError>
+where
+    DB::ErrorType: 'static,
+{
+    let mut all: Vec<V> = Vec::new();
+    for s in [&scene.before, &scene.after] {
+        all.extend(leg_points(s));
+    }
+    let lo = |f: fn(&V) -> f64| all.iter().map(f).fold(f64::MAX, f64::min) - 2.0;
+    let hi = |f: fn(&V) -> f64| all.iter().map(f).fold(f64::MIN, f64::max) + 2.0;
+    // One cube for all three axes (equal scale), centred on the points.
+    let span = [
+        hi(|p| p.x) - lo(|p| p.x),
+        hi(|p| p.y) - lo(|p| p.y),
+        hi(|p| p.z) - lo(|p| p.z),
+    ]
+    .into_iter()
+    .fold(0.0, f64::max);
+    let centre = |f: fn(&V) -> f64| (lo(f) + hi(f)) / 2.0;
+    let r = |c: f64| (c - span / 2.0)..(c + span / 2.0);
+    let (cx, cy, cz) = (centre(|p| p.x), centre(|p| p.y), centre(|p| p.z));
+    // plotters' 3-D y axis is vertical: plot (x, z, y) so that the robot's z is up.
+    let mut chart = ChartBuilder::on(area)
+        .caption("3-D view (cm): x right, y left, z up", (FONT, 22))
+        .margin(14)
+        .build_cartesian_3d(r(cx), r(cz), r(cy))
+        .map_err(draw_error)?;
+    chart.with_projection(|mut pb| {
+        pb.yaw = -0.75;
+        pb.pitch = 0.35;
+        pb.scale = 0.85;
+        pb.into_matrix()
+    });
+    chart
+        .configure_axes()
+        .label_style((FONT, 13))
+        .draw()
+        .map_err(draw_error)?;
+    let to3 = |p: &V| (p.x, p.z, p.y);
+    let entries = [
+        (
+            &scene.before,
+            &scene.axes_before,
+            INITIAL_LINK,
+            INITIAL_JOINT,
+            "initial",
+        ),
+        (
+            &scene.after,
+            &scene.axes_after,
+            FINAL_LINK,
+            FINAL_JOINT,
+            "final",
+        ),
+    ];
+    for (state, axes, link, joint, name) in entries {
+        for &j in &scene.moving {
+            let (p, w) = (state.axis_points[j], axes[j]);
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![to3(&(p - w * 4.0)), to3(&(p + w * 4.0))],
+                    AXIS_LINE.stroke_width(1),
+                )))
+                .map_err(draw_error)?;
+        }
+        let pts: Vec<(f64, f64, f64)> = leg_points(state).iter().map(to3).collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), link.stroke_width(3)))
+            .map_err(draw_error)?
+            .label(format!("{name} links"))
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 22, y)], link.stroke_width(3))
+            });
+        chart
+            .draw_series(pts[1..6].iter().map(|&p| Circle::new(p, 6, joint.filled())))
+            .map_err(draw_error)?
+            .label(format!("{name} joints"))
+            .legend(move |(x, y)| Circle::new((x + 11, y), 6, joint.filled()));
+        chart
+            .draw_series(
+                pts[1..6]
+                    .iter()
+                    .map(|&p| Circle::new(p, 6, BLACK.stroke_width(1))),
+            )
+            .map_err(draw_error)?;
+    }
+    if !scene.moving.is_empty() {
+        chart
+            .draw_series(std::iter::empty::<PathElement<(f64, f64, f64)>>())
+            .map_err(draw_error)?
+            .label("axes of the moving joints")
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 22, y)], AXIS_LINE.stroke_width(1))
+            });
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .label_font((FONT, 15))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(draw_error)?;
+    Ok(())
+}
+
+/// Draws a leg figure on any plotters backend.
+pub fn draw_leg<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    scene: &LegScene,
+) -> Result<(), ExperimentError>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(draw_error)?;
+    let (title, body) = root.split_vertically(56);
+    title
+        .draw_text(
+            &scene.title,
+            &(FONT, 26).into_font().color(&BLACK),
+            (20, 14),
+        )
+        .map_err(draw_error)?;
+    let (w, _) = body.dim_in_pixel();
+    let (left, rest) = body.split_horizontally(w * 36 / 100);
+    let (mid, right) = rest.split_horizontally(w * 32 / 100);
+    draw_3d(&left, scene)?;
+    draw_projection(
+        &mid,
+        scene,
+        "projection on X-Z (front view)",
+        ("x (cm)", "z (cm)"),
+        |p| (p.x, p.z),
+        &[],
+    )?;
+    draw_projection(
+        &right,
+        scene,
+        "projection on Y-Z (side view)",
+        ("y (cm)", "z (cm)"),
+        |p| (p.y, p.z),
+        &[],
+    )?;
+    root.present().map_err(draw_error)?;
+    Ok(())
+}
+
+/// Writes a leg figure as `<stem>.png` and `<stem>.svg`; returns the two paths.
+pub fn write_leg_figure(stem: &Path, scene: &LegScene) -> Result<Vec<PathBuf>, ExperimentError> {
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    draw_leg(
+        BitMapBackend::new(&png, LEG_FIGURE_SIZE).into_drawing_area(),
+        scene,
+    )?;
+    draw_leg(
+        SVGBackend::new(&svg, LEG_FIGURE_SIZE).into_drawing_area(),
+        scene,
+    )?;
+    Ok(vec![png, svg])
+}
+
+/// Writes one leg figure to `path` (PNG or SVG by its extension).
+pub fn write_leg_figure_to(path: &Path, scene: &LegScene) -> Result<(), ExperimentError> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("svg") => draw_leg(
+            SVGBackend::new(path, LEG_FIGURE_SIZE).into_drawing_area(),
+            scene,
+        ),
+        Some("png") => draw_leg(
+            BitMapBackend::new(path, LEG_FIGURE_SIZE).into_drawing_area(),
+            scene,
+        ),
+        _ => Err(ExperimentError::Malformed(format!(
+            "{}: the figure must end in .png or .svg",
+            path.display()
+        ))),
+    }
+}
+
+/// The thesis's experiments as figures: (file stem, title, method run from home).
+fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, ExperimentError> {
+    let o = FixPointOptions::default();
+    let zero = vec![0.0; chain.dof()];
+    let runs: Vec<(&str, String, Vec<f64>)> = vec![
+        (
+            "4_1_1",
+            "4.1.1 PK1 on the hip roll: foot to (21.5, 0, 0) cm".into(),
+            thesis::pk1_single_joint(chain, 0, [21.5, 0.0, 0.0], false)?.angles,
+        ),
+        (
+            "4_1_2",
+            "4.1.2 PK1, unreachable (22.5, 0, 0) cm: the closest point".into(),
+            thesis::pk1_single_joint(chain, 0, [22.5, 0.0, 0.0], false)?.angles,
+        ),
+        (
+            "4_1_3",
+            "4.1.3 PK1 inside POE: foot to (21.5, 0, 0) cm".into(),
+            thesis::pk1_in_poe(chain, 0, &SE3::from_translation([21.5, 0.0, 0.0])?, false)?.angles,
+        ),
+        (
+            "4_1_4",
+            "4.1.4 PK1 inside POE, unreachable (22.5, 0, 0) cm".into(),
+            thesis::pk1_in_poe(chain, 0, &SE3::from_translation([22.5, 0.0, 0.0])?, false)?.angles,
+        ),
+        (
+            "4_2_1",
+            "4.2.1 lateral plane, hip roll + virtual ankle roll (clamped to 45 deg)".into(),
+            thesis::lateral(chain, [21.5, 0.0, 0.0], true)?.angles,
+        ),
+        (
+            "4_2_2",
+            "4.2.2 lateral plane, unreachable (22.5, 0, 0) cm, with limits".into(),
+            thesis::lateral(chain, [22.5, 0.0, 0.0], true)?.angles,
+        ),
+        (
+            "4_2_3",
+            "4.2.3 sagittal, hip pitch + knee, forward to (2.5, 5, -15) cm, not recursive".into(),
+            thesis::sagittal_two_joint(chain, [2.5, 5.0, -15.0], false)?.angles,
+        ),
+        (
+            "4_2_4",
+            "4.2.4 sagittal, backward to (2.5, -3, -17) cm, not recursive".into(),
+            thesis::sagittal_two_joint(chain, [2.5, -3.0, -17.0], false)?.angles,
+        ),
+        (
+            "4_2_5",
+            "4.2.5 sagittal, forward to (2.5, 5, -15) cm, recursive fix-point".into(),
+            thesis::sagittal_two_joint_fixpoint(chain, [2.5, 5.0, -15.0], o, false)?.angles,
+        ),
+        (
+            "4_2_6",
+            "4.2.6 sagittal, backward to (2.5, -3, -17) cm, recursive fix-point".into(),
+            thesis::sagittal_two_joint_fixpoint(chain, [2.5, -3.0, -17.0], o, false)?.angles,
+        ),
+        (
+            "4_3",
+            "4.3 three joints (virtual ankle pitch), to (2.5, -3, -17) cm".into(),
+            thesis::sagittal_three_joint_fixpoint(chain, [2.5, -3.0, -17.0], o, false)?.angles,
+        ),
+    ];
+    runs.into_iter()
+        .map(|(stem, title, q)| {
+            Ok((
+                stem.to_string(),
+                LegScene::from_configurations(chain, &title, &zero, &q)?,
+            ))
+        })
+        .collect()
+}
+
+/// The walk's positions (thesis eq. \[105\]).
+pub const WALK: [[f64; 3]; 8] = super::thesis_tables::PRINTED_WALK;
+
+fn walk_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, ExperimentError> {
+    let steps = thesis::step_sequence(chain, &WALK, FixPointOptions::default(), false)?;
+    let mut q0 = vec![0.0; chain.dof()];
+    let mut out = Vec::new();
+    for (i, (s, h)) in steps.iter().zip(WALK).enumerate() {
+        let title = format!(
+            "5 walk, position h{} = ({}, {}, {}) cm, from the state h{} left",
+            i + 1,
+            h[0],
+            h[1],
+            h[2],
+            i
+        );
+        out.push((
+            format!("step_h{}", i + 1),
+            LegScene::from_configurations(chain, &title, &q0, &s.absolute_angles)?,
+        ));
+        q0 = s.absolute_angles.clone();
+    }
+    Ok(out)
+}
+
+/// Frames per segment of the walk's animation.
+pub const WALK_FRAMES_PER_SEGMENT: usize = 12;
+
+fn draw_frame<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    chain: &Chain<B>,
+    title: &str,
+    q: &[f64],
+    trace: &[V],
+    project_yz: bool,
+) -> Result<(), ExperimentError>
+where
+    DB::ErrorType: 'static,
+{
+    let home = vec![0.0; chain.dof()];
+    let scene = LegScene::from_configurations(chain, title, &home, q)?;
+    root.fill(&WHITE).map_err(draw_error)?;
+    let (title_area, body) = root.split_vertically(50);
+    title_area
+        .draw_text(title, &(FONT, 22).into_font().color(&BLACK), (16, 12))
+        .map_err(draw_error)?;
+    let (caption, project): (&str, Projection) = if project_yz {
+        ("Y-Z (side view)", |p| (p.y, p.z))
+    } else {
+        ("X-Z (front view)", |p| (p.x, p.z))
+    };
+    let labels = (if project_yz { "y (cm)" } else { "x (cm)" }, "z (cm)");
+    draw_projection(&body, &scene, caption, labels, project, trace)?;
+    root.present().map_err(draw_error)?;
+    Ok(())
+}
+
+/// The walk as an animated GIF: the foot path interpolated between the positions, every
+/// frame solved by the three-joint fix-point from the previous frame's state. Returns the
+/// number of frames.
+pub fn write_walk_gif(path: &Path) -> Result<usize, ExperimentError> {
+    let chain = robonova_right_leg::<B>();
+    let mut targets = Vec::new();
+    let mut from = [2.5, 0.0, -19.0];
+    for h in WALK {
+        for f in 1..=WALK_FRAMES_PER_SEGMENT {
+            let t = f as f64 / WALK_FRAMES_PER_SEGMENT as f64;
+            targets.push([
+                from[0] + t * (h[0] - from[0]),
+                from[1] + t * (h[1] - from[1]),
+                from[2] + t * (h[2] - from[2]),
+            ]);
+        }
+        from = h;
+    }
+    let steps = thesis::step_sequence(&chain, &targets, FixPointOptions::default(), false)?;
+    let root = BitMapBackend::gif(path, FRAME_SIZE, 80)
+        .map_err(|e| ExperimentError::Malformed(format!("gif: {e}")))?
+        .into_drawing_area();
+    let mut trace = vec![V::new(2.5, 0.0, -19.0)];
+    draw_frame(
+        root.clone(),
+        &chain,
+        "5 the walk, h1 to h8, each frame solved from the last (Y-Z)",
+        &[0.0; 5],
+        &trace,
+        true,
+    )?;
+    for (i, s) in steps.iter().enumerate() {
+        trace.push(*s.state.end_effector.translation());
+        let segment = i / WALK_FRAMES_PER_SEGMENT + 1;
+        let title = format!(
+            "5 the walk, towards h{segment} (frame {} of {})",
+            i + 2,
+            steps.len() + 1
+        );
+        draw_frame(
+            root.clone(),
+            &chain,
+            &title,
+            &s.absolute_angles,
+            &trace,
+            true,
+        )?;
+    }
+    Ok(steps.len() + 1)
+}
+
+/// The fix-point's passes on the 4.2.4 target as an animated GIF, one frame per pass after
+/// the initial pose. Returns the number of frames.
+pub fn write_fixpoint_gif(path: &Path) -> Result<usize, ExperimentError> {
+    let chain = robonova_right_leg::<B>();
+    let target = V::new(2.5, -3.0, -17.0);
+    let foot = *chain.home().translation();
+    let (passes, _) = thesis::two_joint_fixpoint(
+        &chain,
+        1,
+        2,
+        chain.home(),
+        &foot,
+        &target,
+        FixPointOptions::default(),
+    )?;
+    let root = BitMapBackend::gif(path, FRAME_SIZE, 400)
+        .map_err(|e| ExperimentError::Malformed(format!("gif: {e}")))?
+        .into_drawing_area();
+    draw_frame(
+        root.clone(),
+        &chain,
+        "4.2.6 fix-point towards (2.5, -3, -17) cm: start",
+        &[0.0; 5],
+        &[],
+        true,
+    )?;
+    for (i, p) in passes.iter().enumerate() {
+        let e = (p.reached.translation() - target).norm();
+        let title = format!(
+            "fix-point pass {} of {}: error {:.2e} cm",
+            i + 1,
+            passes.len(),
+            e
+        );
+        draw_frame(
+            root.clone(),
+            &chain,
+            &title,
+            &[0.0, p.theta_a, p.theta_b, 0.0, 0.0],
+            &[],
+            true,
+        )?;
+    }
+    Ok(passes.len() + 1)
+}
+
+/// The fix-point's position error against iteration (log scale) on each thesis target.
+pub fn draw_convergence<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+) -> Result<(), ExperimentError>
+where
+    DB::ErrorType: 'static,
+{
+    let chain = robonova_right_leg::<B>();
+    let o = FixPointOptions::default();
+    let series: Vec<(String, Vec<f64>, RGBColor)> = vec![
+        (
+            "4.2.5 forward (2.5, 5, -15)".into(),
+            thesis::sagittal_two_joint_fixpoint(&chain, [2.5, 5.0, -15.0], o, false)?.residuals,
+            RGBColor(210, 30, 30),
+        ),
+        (
+            "4.2.6 backward (2.5, -3, -17)".into(),
+            thesis::sagittal_two_joint_fixpoint(&chain, [2.5, -3.0, -17.0], o, false)?.residuals,
+            RGBColor(30, 80, 220),
+        ),
+        (
+            "4.3 three joints (2.5, -3, -17)".into(),
+            thesis::sagittal_three_joint_fixpoint(&chain, [2.5, -3.0, -17.0], o, false)?.residuals,
+            RGBColor(20, 160, 60),
+        ),
+    ];
+    let n = series.iter().map(|s| s.1.len()).max().unwrap_or(1);
+    root.fill(&WHITE).map_err(draw_error)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "The recursive fix-point: position error against iteration",
+            (FONT, 24),
+        )
+        .margin(16)
+        .x_label_area_size(46)
+        .y_label_area_size(76)
+        .build_cartesian_2d(0.5f64..(n as f64 + 0.5), (1e-15f64..10.0).log_scale())
+        .map_err(draw_error)?;
+    chart
+        .configure_mesh()
+        .x_desc("iteration (pass)")
+        .x_label_formatter(&|x| format!("{x:.0}"))
+        .y_desc("position error (cm)")
+        .y_label_formatter(&|y| format!("{y:.0e}"))
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .draw()
+        .map_err(draw_error)?;
+    for (name, r, color) in series {
+        let pts: Vec<(f64, f64)> = r
+            .iter()
+            .enumerate()
+            .map(|(i, e)| ((i + 1) as f64, e.max(1e-15)))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
+            .map_err(draw_error)?
+            .label(name)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 22, y)], color.stroke_width(2))
+            });
+        chart
+            .draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))
+            .map_err(draw_error)?;
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((FONT, 16))
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .draw()
+        .map_err(draw_error)?;
+    root.present().map_err(draw_error)?;
+    Ok(())
+}
+
+/// Every figure of `screwkin reproduce`, written to `dir`; returns the files written.
+pub fn write_all(dir: &Path) -> Result<Vec<PathBuf>, ExperimentError> {
+    std::fs::create_dir_all(dir).map_err(|source| ExperimentError::Io {
+        path: dir.display().to_string(),
+        source,
+    })?;
+    let chain = robonova_right_leg::<B>();
+    let mut files = Vec::new();
+    for (stem, scene) in thesis_scenes(&chain)?
+        .into_iter()
+        .chain(walk_scenes(&chain)?)
+    {
+        files.extend(write_leg_figure(&dir.join(stem), &scene)?);
+    }
+    let walk = dir.join("walk.gif");
+    write_walk_gif(&walk)?;
+    files.push(walk);
+    let fix = dir.join("fixpoint_4_2_6.gif");
+    write_fixpoint_gif(&fix)?;
+    files.push(fix);
+    for ext in ["png", "svg"] {
+        let path = dir.join(format!("convergence.{ext}"));
+        if ext == "png" {
+            draw_convergence(BitMapBackend::new(&path, FRAME_SIZE).into_drawing_area())?;
+        } else {
+            draw_convergence(SVGBackend::new(&path, FRAME_SIZE).into_drawing_area())?;
+        }
+        files.push(path);
+    }
+    Ok(files)
+}
