@@ -216,3 +216,47 @@ fn ik_and_step_bad_input_gives_one_line() {
         assert!(stderr.contains(expected), "{args:?}: {stderr}");
     }
 }
+
+#[test]
+fn plot_writes_a_figure_and_rejects_bad_input_in_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("leg.svg");
+    let (code, _, stderr) = screwkin(&[
+        "plot",
+        "--method",
+        "sagittal2",
+        "--target",
+        "2.5,5,-15",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(std::fs::read_to_string(&out)
+        .unwrap()
+        .contains("projection on Y-Z"));
+    let png = dir.path().join("leg.png");
+    let (code, _, _) = screwkin(&[
+        "plot",
+        "--angles-deg",
+        "0,30,-60,30,0",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0);
+    assert!(std::fs::metadata(&png).unwrap().len() > 10_000);
+    let cases: [(&[&str], &str); 3] = [
+        (&["plot"], "give either --angles-deg"),
+        (&["plot", "--angles-deg", "1,2"], "got 2 value(s)"),
+        (
+            &["plot", "--angles-deg", "0,0,0,0,0", "--out", "x.jpg"],
+            "must end in .png or .svg",
+        ),
+    ];
+    for (args, expected) in cases {
+        let (code, stdout, stderr) = screwkin(args);
+        assert_ne!(code, 0, "{args:?}");
+        assert!(stdout.is_empty());
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr:?}");
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+    }
+}

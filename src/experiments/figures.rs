@@ -38,7 +38,7 @@ pub const FRAME_SIZE: (u32, u32) = (900, 620);
 fn draw_error<E: std::error::Error + Send + Sync + 'static>(
     e: DrawingAreaErrorKind<E>,
 ) -> ExperimentError {
-    ExperimentError::Malformed(format!("drawing failed: {e}"))
+    ExperimentError::Figure(format!("drawing failed: {e}"))
 }
 
 /// What one leg figure shows: the states before and after, and the joints that moved.
@@ -145,11 +145,12 @@ fn draw_projection<DB: DrawingBackend>(
     labels: (&str, &str),
     project: Projection,
     trace: &[V],
+    target: Option<V>,
 ) -> Result<(), ExperimentError>
 where
     DB::ErrorType: 'static,
 {
-    let mut all: Vec<(f64, f64)> = trace.iter().map(project).collect();
+    let mut all: Vec<(f64, f64)> = trace.iter().chain(target.iter()).map(project).collect();
     for s in [&scene.before, &scene.after] {
         all.extend(leg_points(s).iter().map(project));
         all.extend(sole(s).iter().map(project));
@@ -184,6 +185,19 @@ where
             .draw_series(std::iter::once(PathElement::new(
                 path,
                 RGBColor(150, 60, 170).stroke_width(2),
+            )))
+            .map_err(draw_error)?;
+    }
+    if let Some(t) = target {
+        let at = project(&t);
+        chart
+            .draw_series(std::iter::once(Cross::new(at, 9, BLACK.stroke_width(2))))
+            .map_err(draw_error)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                "target",
+                (at.0 + 0.6, at.1 - 0.6),
+                (FONT, 16),
             )))
             .map_err(draw_error)?;
     }
@@ -384,6 +398,7 @@ where
         ("x (cm)", "z (cm)"),
         |p| (p.x, p.z),
         &[],
+        None,
     )?;
     draw_projection(
         &right,
@@ -392,6 +407,7 @@ where
         ("y (cm)", "z (cm)"),
         |p| (p.y, p.z),
         &[],
+        None,
     )?;
     root.present().map_err(draw_error)?;
     Ok(())
@@ -423,8 +439,8 @@ pub fn write_leg_figure_to(path: &Path, scene: &LegScene) -> Result<(), Experime
             BitMapBackend::new(path, LEG_FIGURE_SIZE).into_drawing_area(),
             scene,
         ),
-        _ => Err(ExperimentError::Malformed(format!(
-            "{}: the figure must end in .png or .svg",
+        _ => Err(ExperimentError::Figure(format!(
+            "{}: the file name must end in .png or .svg",
             path.display()
         ))),
     }
@@ -535,6 +551,7 @@ fn draw_frame<DB: DrawingBackend>(
     title: &str,
     q: &[f64],
     trace: &[V],
+    target: Option<V>,
     project_yz: bool,
 ) -> Result<(), ExperimentError>
 where
@@ -553,7 +570,7 @@ where
         ("X-Z (front view)", |p| (p.x, p.z))
     };
     let labels = (if project_yz { "y (cm)" } else { "x (cm)" }, "z (cm)");
-    draw_projection(&body, &scene, caption, labels, project, trace)?;
+    draw_projection(&body, &scene, caption, labels, project, trace, target)?;
     root.present().map_err(draw_error)?;
     Ok(())
 }
@@ -578,7 +595,7 @@ pub fn write_walk_gif(path: &Path) -> Result<usize, ExperimentError> {
     }
     let steps = thesis::step_sequence(&chain, &targets, FixPointOptions::default(), false)?;
     let root = BitMapBackend::gif(path, FRAME_SIZE, 80)
-        .map_err(|e| ExperimentError::Malformed(format!("gif: {e}")))?
+        .map_err(|e| ExperimentError::Figure(format!("gif: {e}")))?
         .into_drawing_area();
     let mut trace = vec![V::new(2.5, 0.0, -19.0)];
     draw_frame(
@@ -587,6 +604,7 @@ pub fn write_walk_gif(path: &Path) -> Result<usize, ExperimentError> {
         "5 the walk, h1 to h8, each frame solved from the last (Y-Z)",
         &[0.0; 5],
         &trace,
+        Some(V::from(WALK[0])),
         true,
     )?;
     for (i, s) in steps.iter().enumerate() {
@@ -603,6 +621,7 @@ pub fn write_walk_gif(path: &Path) -> Result<usize, ExperimentError> {
             &title,
             &s.absolute_angles,
             &trace,
+            Some(V::from(WALK[segment - 1])),
             true,
         )?;
     }
@@ -625,7 +644,7 @@ pub fn write_fixpoint_gif(path: &Path) -> Result<usize, ExperimentError> {
         FixPointOptions::default(),
     )?;
     let root = BitMapBackend::gif(path, FRAME_SIZE, 400)
-        .map_err(|e| ExperimentError::Malformed(format!("gif: {e}")))?
+        .map_err(|e| ExperimentError::Figure(format!("gif: {e}")))?
         .into_drawing_area();
     draw_frame(
         root.clone(),
@@ -633,12 +652,13 @@ pub fn write_fixpoint_gif(path: &Path) -> Result<usize, ExperimentError> {
         "4.2.6 fix-point towards (2.5, -3, -17) cm: start",
         &[0.0; 5],
         &[],
+        Some(target),
         true,
     )?;
     for (i, p) in passes.iter().enumerate() {
         let e = (p.reached.translation() - target).norm();
         let title = format!(
-            "fix-point pass {} of {}: error {:.2e} cm",
+            "4.2.6 fix-point pass {} of {}: error {:.2e} cm",
             i + 1,
             passes.len(),
             e
@@ -649,6 +669,7 @@ pub fn write_fixpoint_gif(path: &Path) -> Result<usize, ExperimentError> {
             &title,
             &[0.0, p.theta_a, p.theta_b, 0.0, 0.0],
             &[],
+            Some(target),
             true,
         )?;
     }

@@ -23,6 +23,9 @@ pub enum ExperimentError {
     /// Reference data lacks a field or has one of the wrong shape.
     #[error("reference data: {0}")]
     Malformed(String),
+    /// A figure could not be drawn or written.
+    #[error("figure: {0}")]
+    Figure(String),
     /// A library call rejected reference data.
     #[error("reference data rejected: {0}")]
     Rejected(#[from] crate::Error),
