@@ -386,12 +386,13 @@ struct PlotArgs {
 fn plot(a: PlotArgs) -> Result<(), CliError> {
     let chain = leg_chain(&a.leg)?;
     let home = vec![0.0; chain.dof()];
-    let (title, q) = match (&a.angles_deg, a.method, &a.target) {
+    let (title, q, target) = match (&a.angles_deg, a.method, &a.target) {
         (Some(angles), None, None) => {
             let deg = parse_numbers("--angles-deg", angles, chain.dof(), "-90,0,0,0,45")?;
             (
                 format!("{} leg at {:?} deg (initial: home)", a.leg, deg),
                 deg.iter().map(|d| d.to_radians()).collect(),
+                None,
             )
         }
         (None, Some(method), Some(target)) => {
@@ -404,6 +405,7 @@ fn plot(a: PlotArgs) -> Result<(), CliError> {
                     a.leg, t, s.position_error
                 ),
                 s.angles,
+                Some(t),
             )
         }
         _ => {
@@ -412,8 +414,11 @@ fn plot(a: PlotArgs) -> Result<(), CliError> {
             ))
         }
     };
-    let scene =
+    let mut scene =
         screwkin::experiments::figures::LegScene::from_configurations(&chain, &title, &home, &q)?;
+    if let Some(t) = target {
+        scene = scene.with_target(t);
+    }
     screwkin::experiments::figures::write_leg_figure_to(&a.out, &scene)?;
     println!("wrote {}", a.out.display());
     Ok(())

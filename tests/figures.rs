@@ -75,5 +75,8 @@ fn every_figure_is_written_and_readable() {
         8 * WALK_FRAMES_PER_SEGMENT + 1
     );
     // The 4.2.6 fix-point converges in 16 passes: the start plus one frame per pass.
-    assert_eq!(gif_frames(&dir.path().join("fixpoint_4_2_6.gif")), 17);
+    assert_eq!(
+        gif_frames(&dir.path().join("fixpoint_4_2_4_target.gif")),
+        17
+    );
 }

@@ -56,6 +56,8 @@ pub struct LegScene {
     pub axes_after: Vec<V>,
     /// The joint axes' directions in the initial state, one per joint.
     pub axes_before: Vec<V>,
+    /// The IK target, marked with a cross in the projections, if any.
+    pub target: Option<V>,
 }
 
 /// The points a leg is drawn through: the waist centre, the five axis points, the foot.
@@ -109,7 +111,14 @@ impl LegScene {
             moving,
             axes_after: axis_directions(chain, q1)?,
             axes_before: axis_directions(chain, q0)?,
+            target: None,
         })
+    }
+
+    /// The same scene with the IK target marked.
+    pub fn with_target(mut self, target: [f64; 3]) -> Self {
+        self.target = Some(V::from(target));
+        self
     }
 }
 
@@ -398,7 +407,7 @@ where
         ("x (cm)", "z (cm)"),
         |p| (p.x, p.z),
         &[],
-        None,
+        scene.target,
     )?;
     draw_projection(
         &right,
@@ -407,7 +416,7 @@ where
         ("y (cm)", "z (cm)"),
         |p| (p.y, p.z),
         &[],
-        None,
+        scene.target,
     )?;
     root.present().map_err(draw_error)?;
     Ok(())
@@ -507,12 +516,16 @@ fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experiment
             thesis::sagittal_three_joint_fixpoint(chain, [2.5, -3.0, -17.0], o, false)?.angles,
         ),
     ];
+    let target = |stem: &str| match stem {
+        "4_1_1" | "4_1_3" | "4_2_1" => [21.5, 0.0, 0.0],
+        "4_1_2" | "4_1_4" | "4_2_2" => [22.5, 0.0, 0.0],
+        "4_2_3" | "4_2_5" => [2.5, 5.0, -15.0],
+        _ => [2.5, -3.0, -17.0],
+    };
     runs.into_iter()
         .map(|(stem, title, q)| {
-            Ok((
-                stem.to_string(),
-                LegScene::from_configurations(chain, &title, &zero, &q)?,
-            ))
+            let scene = LegScene::from_configurations(chain, &title, &zero, &q)?;
+            Ok((stem.to_string(), scene.with_target(target(stem))))
         })
         .collect()
 }
@@ -533,10 +546,8 @@ fn walk_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, ExperimentEr
             h[2],
             i
         );
-        out.push((
-            format!("step_h{}", i + 1),
-            LegScene::from_configurations(chain, &title, &q0, &s.absolute_angles)?,
-        ));
+        let scene = LegScene::from_configurations(chain, &title, &q0, &s.absolute_angles)?;
+        out.push((format!("step_h{}", i + 1), scene.with_target(h)));
         q0 = s.absolute_angles.clone();
     }
     Ok(out)
@@ -649,7 +660,7 @@ pub fn write_fixpoint_gif(path: &Path) -> Result<usize, ExperimentError> {
     draw_frame(
         root.clone(),
         &chain,
-        "4.2.6 fix-point towards (2.5, -3, -17) cm: start",
+        "fix-point (4.2.6) on the 4.2.4 target (2.5, -3, -17) cm: start",
         &[0.0; 5],
         &[],
         Some(target),
@@ -658,7 +669,7 @@ pub fn write_fixpoint_gif(path: &Path) -> Result<usize, ExperimentError> {
     for (i, p) in passes.iter().enumerate() {
         let e = (p.reached.translation() - target).norm();
         let title = format!(
-            "4.2.6 fix-point pass {} of {}: error {:.2e} cm",
+            "fix-point on the 4.2.4 target, pass {} of {}: error {:.2e} cm",
             i + 1,
             passes.len(),
             e
@@ -770,7 +781,7 @@ pub fn write_all(dir: &Path) -> Result<Vec<PathBuf>, ExperimentError> {
     let walk = dir.join("walk.gif");
     write_walk_gif(&walk)?;
     files.push(walk);
-    let fix = dir.join("fixpoint_4_2_6.gif");
+    let fix = dir.join("fixpoint_4_2_4_target.gif");
     write_fixpoint_gif(&fix)?;
     files.push(fix);
     for ext in ["png", "svg"] {
