@@ -297,6 +297,26 @@ impl<B: Backend> Chain<B> {
         Ok(Chain { joints, home })
     }
 
+    /// The chain of only the joints `keep` (indices, in order), the others fixed at 0: the
+    /// sub-problem a method that moves only some joints solves. Joint `k` of the result is
+    /// joint `keep[k]` of `self`.
+    pub fn subchain(&self, keep: &[usize]) -> Result<Self> {
+        let joints = keep
+            .iter()
+            .map(|&i| {
+                self.joints.get(i).cloned().ok_or(Error::WrongCount {
+                    what: "joints in the chain",
+                    expected: i + 1,
+                    got: self.dof(),
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Chain {
+            joints,
+            home: self.home.clone(),
+        })
+    }
+
     /// The mirror image of the chain in the plane `x = 0` (`x -> -x`): points and directions
     /// are reflected, rotation axes (pseudovectors) are reflected and negated, and the home
     /// pose is conjugated, `g(0) -> M g(0) M` with `M = diag(-1, 1, 1)`. The same joint

@@ -118,6 +118,12 @@ pub enum Error {
         /// The valid range, in words.
         valid: &'static str,
     },
+    /// A numerical solver failed (a singular step, or the QP solver's failure status).
+    #[error("the solver failed: {status}")]
+    SolverFailed {
+        /// What the solver reported.
+        status: String,
+    },
     /// A name that is not one of the known ones.
     #[error("unknown {what} `{name}`; valid: {valid}")]
     UnknownName {

@@ -23,6 +23,7 @@
 //! assert_eq!(B::to_array3(&B::cross(&x, &y)), [0.0, 0.0, 1.0]);
 //! ```
 
+pub mod dense;
 pub mod faer_backend;
 pub mod nalgebra_backend;
 pub mod scalar;

@@ -2,6 +2,10 @@
 //! the product of exponentials, with virtual joints and the recursive orientation
 //! fix-point), reproduced as they are described.
 
+pub mod closed_form;
+pub mod newton;
+pub mod qp;
+pub mod task;
 pub mod thesis;
 
 use crate::backend::Backend;

@@ -1,0 +1,71 @@
+//! Closed-form sagittal IK of the Robonova leg, every branch, as the ground truth: the knee
+//! angle from the hip-to-foot distance by Paden-Kahan subproblem 3, then the hip pitch by
+//! subproblem 1 (Murray, Li & Sastry 1994, Sec. 3.3). Three joints: the same on the ankle
+//! point, aimed at the target plus the ankle-to-sole offset, with `theta_4 = -(theta_2 +
+//! theta_3)` keeping the sole level (thesis eq. \[92\]).
+
+use super::thesis::leg;
+use crate::backend::Backend;
+use crate::chain::Chain;
+use crate::error::{Error, Result};
+use crate::lie::LieGroup;
+use crate::subproblems::{pk1, pk3, RotationAxis};
+
+fn axis<B: Backend<Scalar = f64>>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
+    let joint = chain.joints().get(j).ok_or(Error::WrongCount {
+        what: "joints in the chain",
+        expected: 5,
+        got: chain.dof(),
+    })?;
+    RotationAxis::from_twist(&joint.twist)
+}
+
+/// Hip pitch and knee placing the point `tool` (home position) at `target`: every branch
+/// (knee forward and backward), each as five joint values with the other joints at 0, with
+/// whether the branch is exact (false: the target is out of reach and the branch is the
+/// closest, least squares).
+pub fn two_joint_point<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    tool: &B::Vec3,
+    target: &B::Vec3,
+) -> Result<Vec<(Vec<f64>, bool)>> {
+    let (hip, knee) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::KNEE)?);
+    let r_hip = chain.joints()[leg::HIP_PITCH].point.clone();
+    let delta = B::norm(&B::sub3(target, &r_hip));
+    let knee_solutions = pk3(&knee, tool, &r_hip, delta)?;
+    let mut out = Vec::new();
+    for &t3 in knee_solutions.solutions.as_slice() {
+        let moved = chain.joints()[leg::KNEE].twist.exp(t3).act(tool);
+        let s = pk1(&hip, &moved, target)?;
+        let mut q = vec![0.0; chain.dof()];
+        q[leg::HIP_PITCH] = s.theta;
+        q[leg::KNEE] = t3;
+        out.push((q, !(knee_solutions.is_least_squares || s.is_least_squares)));
+    }
+    Ok(out)
+}
+
+/// Two joints (hip pitch, knee) placing the foot at `target`: every branch.
+pub fn sagittal_two_joint<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: [f64; 3],
+) -> Result<Vec<(Vec<f64>, bool)>> {
+    let t = B::vec3(target[0], target[1], target[2]);
+    two_joint_point(chain, chain.home().translation(), &t)
+}
+
+/// Three joints (hip pitch, knee, ankle pitch) placing the foot at `target` with the sole
+/// at its home orientation: every branch.
+pub fn sagittal_three_joint<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: [f64; 3],
+) -> Result<Vec<(Vec<f64>, bool)>> {
+    let ankle = chain.joints()[leg::ANKLE_PITCH].point.clone();
+    let offset = B::sub3(&ankle, chain.home().translation());
+    let t = B::add3(&B::vec3(target[0], target[1], target[2]), &offset);
+    let mut out = two_joint_point(chain, &ankle, &t)?;
+    for (q, _) in out.iter_mut() {
+        q[leg::ANKLE_PITCH] = -(q[leg::HIP_PITCH] + q[leg::KNEE]);
+    }
+    Ok(out)
+}

@@ -1,0 +1,71 @@
+//! The task the numerical IK methods drive to zero: the foot position, and optionally its
+//! orientation with a weight.
+
+use crate::backend::Backend;
+use crate::chain::Chain;
+use crate::error::Result;
+use crate::lie::{LieGroup, SE3, SO3};
+
+/// A target for the end effector: a position, and optionally an orientation with a weight
+/// (cm per radian: how many cm of position error one radian of orientation error is worth).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Task<B: Backend<Scalar = f64>> {
+    /// The target position.
+    pub position: B::Vec3,
+    /// The target orientation and its weight, if the orientation is asked for.
+    pub orientation: Option<(SO3<B>, f64)>,
+}
+
+impl<B: Backend<Scalar = f64>> Task<B> {
+    /// A position-only task.
+    pub fn position(p: [f64; 3]) -> Self {
+        Task {
+            position: B::vec3(p[0], p[1], p[2]),
+            orientation: None,
+        }
+    }
+
+    /// The task error at `pose`: `[p_d - p; w log(R_d R^T)]` (the orientation part only when
+    /// asked for; spatial frame).
+    pub fn error(&self, pose: &SE3<B>) -> Vec<f64> {
+        let mut e: Vec<f64> = B::to_array3(&B::sub3(&self.position, pose.translation())).to_vec();
+        if let Some((r, w)) = &self.orientation {
+            let log = r.compose(&pose.rotation().inverse()).log();
+            e.extend(B::to_array3(&log.0).iter().map(|x| x * w));
+        }
+        e
+    }
+
+    /// The task Jacobian at `q`: rows of `d(error)/dq` up to sign, i.e. the rows of
+    /// `[J_p; w J_w]` with `J_p` column `i` = `v_i + w_i x p` and `J_w` column `i` = `w_i`
+    /// from the spatial Jacobian (Lynch & Park 2017, Sec. 5.1.1).
+    pub fn jacobian(&self, chain: &Chain<B>, q: &[f64], pose: &SE3<B>) -> Result<Vec<Vec<f64>>> {
+        let js = chain.space_jacobian(q)?;
+        let p = pose.translation();
+        let cols: Vec<[f64; 3]> = js
+            .iter()
+            .map(|t| B::to_array3(&B::add3(&t.v, &B::cross(&t.w, p))))
+            .collect();
+        let mut rows: Vec<Vec<f64>> = (0..3)
+            .map(|r| cols.iter().map(|c| c[r]).collect())
+            .collect();
+        if let Some((_, w)) = &self.orientation {
+            for r in 0..3 {
+                rows.push(js.iter().map(|t| B::to_array3(&t.w)[r] * w).collect());
+            }
+        }
+        Ok(rows)
+    }
+
+    /// The position error's norm at `pose`.
+    pub fn position_error(&self, pose: &SE3<B>) -> f64 {
+        B::norm(&B::sub3(&self.position, pose.translation()))
+    }
+
+    /// The orientation error's angle at `pose` (0 when no orientation is asked for).
+    pub fn orientation_error(&self, pose: &SE3<B>) -> f64 {
+        self.orientation.as_ref().map_or(0.0, |(r, _)| {
+            r.compose(&pose.rotation().inverse()).log().angle()
+        })
+    }
+}

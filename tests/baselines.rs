@@ -1,0 +1,143 @@
+//! The IK baselines (Clarabel SQP, Newton, damped least squares, closed form) against each
+//! other and the thesis's fix-point, on random reachable and unreachable sagittal targets.
+
+use proptest::prelude::*;
+use screwkin::ik::closed_form;
+use screwkin::ik::newton::{self, IterationOptions, Step};
+use screwkin::ik::qp::{self, QpOptions};
+use screwkin::ik::task::Task;
+use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::prelude::*;
+use screwkin::robots::robonova_right_leg;
+
+type B = Nalgebra<f64>;
+
+fn sagittal_target(t2: f64, t3: f64) -> [f64; 3] {
+    let leg = robonova_right_leg::<B>();
+    (*leg
+        .fk_space(&[0.0, t2, t3, 0.0, 0.0])
+        .unwrap()
+        .translation())
+    .into()
+}
+
+fn within_limits(chain: &screwkin::chain::Chain<B>, q: &[f64]) -> bool {
+    chain
+        .joints()
+        .iter()
+        .zip(q)
+        .all(|(j, x)| *x >= j.lower - 1e-12 && *x <= j.upper + 1e-12)
+}
+
+fn angles() -> impl Strategy<Value = (f64, f64)> {
+    (-60.0..60.0f64, -90.0..-10.0f64).prop_map(|(a, b)| (a.to_radians(), b.to_radians()))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn every_method_but_the_non_recursive_one_reaches_reachable_targets((t2, t3) in angles()) {
+        let leg = robonova_right_leg::<B>();
+        let two = leg.subchain(&[1, 2]).unwrap();
+        let target = sagittal_target(t2, t3);
+        let task = Task::<B>::position(target);
+        let q0 = [0.0, 0.0];
+        let fix = thesis::sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+        prop_assert!(fix.position_error < 1e-6, "fix-point {}", fix.position_error);
+        let n = newton::solve(&two, &task, &q0, Step::PseudoInverse, IterationOptions::default()).unwrap();
+        prop_assert!(n.position_error < 1e-6, "newton {}", n.position_error);
+        let d = newton::solve(&two, &task, &q0, Step::Damped(0.05), IterationOptions::default()).unwrap();
+        prop_assert!(d.position_error < 1e-6, "dls {}", d.position_error);
+        let q = qp::solve(&two, &task, &q0, QpOptions::default()).unwrap();
+        prop_assert!(q.solution.position_error < 1e-6, "qp {} ({})", q.solution.position_error, q.status);
+        prop_assert!(within_limits(&two, &q.solution.angles));
+        let branches = closed_form::sagittal_two_joint(&leg, target).unwrap();
+        for (b, exact) in &branches {
+            prop_assert!(*exact);
+            let e = (leg.fk_space(b).unwrap().translation() - nalgebra::Vector3::from(target)).norm();
+            prop_assert!(e < 1e-9, "closed form {e}");
+        }
+        // Where exactly one branch lies inside the limits, the QP with limits finds it.
+        let inside: Vec<&Vec<f64>> = branches.iter().map(|(b, _)| b).filter(|b| within_limits(&leg, b)).collect();
+        if inside.len() == 1 {
+            for (k, j) in [1usize, 2].iter().enumerate() {
+                prop_assert!((q.solution.angles[k] - inside[0][*j]).to_degrees().abs() < 1e-6,
+                    "qp {:?} vs closed form {:?}", q.solution.angles, inside[0]);
+            }
+        }
+    }
+
+    #[test]
+    fn unreachable_targets_give_results_within_caps_and_limits(y in -30.0..30.0f64, z in -40.0..10.0f64) {
+        let leg = robonova_right_leg::<B>();
+        let two = leg.subchain(&[1, 2]).unwrap();
+        let target = [2.5, y, z];
+        let task = Task::<B>::position(target);
+        let caps = IterationOptions { max_iterations: 50, ..IterationOptions::default() };
+        let n = newton::solve(&two, &task, &[0.0, 0.0], Step::Damped(0.05), caps).unwrap();
+        prop_assert!(n.iterations <= 50 && n.position_error.is_finite());
+        let q = qp::solve(&two, &task, &[0.0, 0.0], QpOptions { iterations: caps, ..QpOptions::default() }).unwrap();
+        prop_assert!(q.solution.iterations <= 50);
+        prop_assert!(within_limits(&two, &q.solution.angles), "{:?}", q.solution.angles);
+        let f = thesis::sagittal_two_joint_fixpoint(&leg, target, FixPointOptions { max_iterations: 50, ..FixPointOptions::default() }, false).unwrap();
+        prop_assert!(f.iterations <= 50);
+        prop_assert!(closed_form::sagittal_two_joint(&leg, target).is_ok());
+    }
+}
+
+#[test]
+fn the_qp_respects_limits_that_the_unconstrained_methods_break() {
+    let leg = robonova_right_leg::<B>();
+    let two = leg.subchain(&[1, 2]).unwrap();
+    // Reachable only with the knee bent forward beyond its 30 deg limit.
+    let target = sagittal_target(-0.3, 1.0);
+    let task = Task::<B>::position(target);
+    let free = qp::solve(
+        &two,
+        &task,
+        &[0.0, 0.0],
+        QpOptions {
+            limits: false,
+            ..QpOptions::default()
+        },
+    )
+    .unwrap();
+    let limited = qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default()).unwrap();
+    assert!(within_limits(&two, &limited.solution.angles));
+    assert!(limited.solution.position_error > free.solution.position_error);
+    assert!(limited.solution.angles[1] <= 30f64.to_radians() + 1e-12);
+}
+
+#[test]
+fn three_joint_closed_form_keeps_the_sole_level() {
+    let leg = robonova_right_leg::<B>();
+    let branches = closed_form::sagittal_three_joint(&leg, [2.5, -3.0, -17.0]).unwrap();
+    assert_eq!(branches.len(), 2);
+    for (q, exact) in branches {
+        assert!(exact);
+        let g = leg.fk_space(&q).unwrap();
+        assert!((g.translation() - nalgebra::Vector3::new(2.5, -3.0, -17.0)).norm() < 1e-9);
+        assert!(g.rotation().angle() < 1e-12);
+    }
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    let leg = robonova_right_leg::<B>();
+    let task = Task::<B>::position([2.5, 0.0, -17.0]);
+    assert!(matches!(
+        newton::solve(
+            &leg,
+            &task,
+            &[0.0; 3],
+            Step::PseudoInverse,
+            IterationOptions::default()
+        ),
+        Err(Error::WrongCount { .. })
+    ));
+    assert!(matches!(
+        qp::solve(&leg, &task, &[f64::NAN; 5], QpOptions::default()),
+        Err(Error::NonFinite { .. })
+    ));
+}
