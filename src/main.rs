@@ -5,8 +5,11 @@ use clap::{Parser, Subcommand};
 use screwkin::backend::{Backend, Faer, Nalgebra};
 use screwkin::experiments::peer_agreement::{se3_peer_agreement, to_csv};
 use screwkin::experiments::{thesis_tables, ExperimentError};
+use screwkin::ik::newton::{self, IterationOptions, Step};
+use screwkin::ik::qp::{self, QpOptions};
+use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, leg, FixPointOptions};
-use screwkin::ik::IkSolution;
+use screwkin::ik::{closed_form, IkSolution};
 use screwkin::robots::{robonova_leg, LEG_NAMES};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -168,6 +171,15 @@ enum IkMethod {
     /// Hip pitch, knee and the virtual ankle pitch, with the fix-point (thesis 4.3).
     #[value(name = "sagittal3-fixpoint")]
     Sagittal3Fixpoint,
+    /// All five joints, foot position and level sole, sequential QP on Clarabel (limits
+    /// inside the solve with --limits).
+    Qp,
+    /// All five joints, foot position and level sole, Newton-Raphson (pseudo-inverse).
+    Newton,
+    /// All five joints, foot position and level sole, damped least squares.
+    Dls,
+    /// Hip pitch, knee and ankle pitch in closed form (the branch inside the limits).
+    Closed,
 }
 
 /// An error of the command line: one line, printed as it is.
@@ -322,6 +334,83 @@ fn solve(
         IkMethod::Sagittal3Fixpoint => {
             thesis::sagittal_three_joint_fixpoint(chain, t, options, limits)?
         }
+        IkMethod::Qp | IkMethod::Newton | IkMethod::Dls => {
+            let task = Task {
+                position: B::vec3(t[0], t[1], t[2]),
+                orientation: Some((chain.home().rotation().clone(), 1.0)),
+            };
+            let q0 = vec![0.0; chain.dof()];
+            let it = IterationOptions::default();
+            let s = match method {
+                IkMethod::Qp => {
+                    qp::solve(
+                        chain,
+                        &task,
+                        &q0,
+                        QpOptions {
+                            limits,
+                            ..QpOptions::default()
+                        },
+                    )?
+                    .solution
+                }
+                IkMethod::Newton => newton::solve(chain, &task, &q0, Step::PseudoInverse, it)?,
+                _ => newton::solve(chain, &task, &q0, Step::Damped(0.05), it)?,
+            };
+            if limits && !matches!(method, IkMethod::Qp) {
+                clamp_solution(chain, s, t)?
+            } else {
+                s
+            }
+        }
+        IkMethod::Closed => {
+            let branches = closed_form::sagittal_three_joint(chain, t)?;
+            let inside = |q: &Vec<f64>| {
+                chain
+                    .limit_violations(q)
+                    .map(|v| v.is_empty())
+                    .unwrap_or(false)
+            };
+            let (q, exact) = branches
+                .iter()
+                .find(|(q, _)| inside(q))
+                .or(branches.first())
+                .cloned()
+                .ok_or_else(|| CliError("the closed form found no branch".into()))?;
+            let foot = chain.fk_space(&q)?;
+            let s = IkSolution {
+                position_error: B::norm(&B::sub3(foot.translation(), &B::vec3(t[0], t[1], t[2]))),
+                angles: q,
+                foot,
+                iterations: 1,
+                converged: exact,
+                clamped: vec![],
+                residuals: vec![],
+            };
+            if limits {
+                clamp_solution(chain, s, t)?
+            } else {
+                s
+            }
+        }
+    })
+}
+
+/// Clamps a solution to the limits after the fact (as the thesis does), re-evaluating it.
+fn clamp_solution(
+    chain: &screwkin::chain::Chain<B>,
+    s: IkSolution<B>,
+    t: [f64; 3],
+) -> Result<IkSolution<B>, CliError> {
+    let (angles, clamped) = screwkin::ik::clamp_to_limits(chain, &s.angles);
+    let foot = chain.fk_space(&angles)?;
+    let position_error = B::norm(&B::sub3(foot.translation(), &B::vec3(t[0], t[1], t[2])));
+    Ok(IkSolution {
+        angles,
+        foot,
+        position_error,
+        clamped,
+        ..s
     })
 }
 

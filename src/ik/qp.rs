@@ -115,6 +115,9 @@ fn qp_step(
     let settings = DefaultSettingsBuilder::default()
         .verbose(false)
         .max_iter(200)
+        .tol_gap_abs(1e-12)
+        .tol_gap_rel(1e-12)
+        .tol_feas(1e-12)
         .build()
         .map_err(|e| Error::SolverFailed {
             status: format!("settings: {e}"),
