@@ -141,7 +141,34 @@ fn reproduce(out: &Path, vectors: &Path) -> Result<(), ExperimentError> {
         table.len(),
         md.display()
     );
-    let figures = screwkin::experiments::figures::write_all(&out.join("figures"))?;
+    use screwkin::experiments::ik_comparison as cmp;
+    let mut targets = cmp::grid(1.0);
+    let grid_len = targets.len();
+    targets.extend(cmp::random_targets(200, 2013));
+    let trials = cmp::run(&targets)?;
+    let (summary, times) = cmp::summary(&trials);
+    let conv = cmp::convergence(&targets[..grid_len])?;
+    for (name, text) in [
+        ("ik_comparison.csv", summary.clone()),
+        ("ik_comparison_times.csv", times.clone()),
+        ("fixpoint_convergence.csv", cmp::convergence_csv(&conv)),
+        ("ik_comparison.md", cmp::markdown(&summary, &times, &conv)),
+    ] {
+        let path = out.join(name);
+        std::fs::write(&path, text).map_err(io_error(&path))?;
+    }
+    println!(
+        "wrote {} ({} targets x {} methods)",
+        out.join("ik_comparison.csv").display(),
+        targets.len(),
+        cmp::METHODS.len()
+    );
+    let mut figures = screwkin::experiments::figures::write_all(&out.join("figures"))?;
+    figures.extend(screwkin::experiments::figures::write_workspace_figures(
+        &out.join("figures"),
+        &trials[..grid_len * cmp::METHODS.len()],
+        1.0,
+    )?);
     println!(
         "wrote {} figures to {}",
         figures.len(),

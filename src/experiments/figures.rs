@@ -795,3 +795,139 @@ pub fn write_all(dir: &Path) -> Result<Vec<PathBuf>, ExperimentError> {
     }
     Ok(files)
 }
+
+/// What a workspace figure colours each target by.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WorkspaceMeasure {
+    /// log10 of the position error (cm).
+    Error,
+    /// The iterations used.
+    Iterations,
+}
+
+/// The sagittal workspace of one IK method: each grid target (y, z) a cell coloured by its
+/// error (log scale) or its iterations.
+pub fn draw_workspace<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    method: &str,
+    trials: &[crate::experiments::ik_comparison::Trial],
+    step: f64,
+    measure: WorkspaceMeasure,
+) -> Result<(), ExperimentError>
+where
+    DB::ErrorType: 'static,
+{
+    let cells: Vec<&crate::experiments::ik_comparison::Trial> =
+        trials.iter().filter(|t| t.method == method).collect();
+    let value = |t: &crate::experiments::ik_comparison::Trial| match measure {
+        WorkspaceMeasure::Error => t.position_error.max(1e-16).log10(),
+        WorkspaceMeasure::Iterations => t.iterations as f64,
+    };
+    let (lo, hi) = match measure {
+        WorkspaceMeasure::Error => (-16.0, 1.5),
+        WorkspaceMeasure::Iterations => (
+            1.0,
+            cells
+                .iter()
+                .map(|t| t.iterations as f64)
+                .fold(1.0, f64::max),
+        ),
+    };
+    root.fill(&WHITE).map_err(draw_error)?;
+    let (main, bar) = root.split_horizontally(FRAME_SIZE.0 - 130);
+    let what = match measure {
+        WorkspaceMeasure::Error => "position error (log10 cm)",
+        WorkspaceMeasure::Iterations => "iterations",
+    };
+    let mut chart = ChartBuilder::on(&main)
+        .caption(
+            format!("{method}: {what} over the sagittal plane (x = 2.5 cm)"),
+            (FONT, 22),
+        )
+        .margin(14)
+        .x_label_area_size(42)
+        .y_label_area_size(56)
+        .build_cartesian_2d(-16.5f64..16.5, -26.5f64..2.5)
+        .map_err(draw_error)?;
+    chart
+        .configure_mesh()
+        .x_desc("y (cm)")
+        .y_desc("z (cm)")
+        .label_style((FONT, 15))
+        .axis_desc_style((FONT, 17))
+        .disable_mesh()
+        .draw()
+        .map_err(draw_error)?;
+    let colour = |v: f64| {
+        let t = ((v - lo) / (hi - lo).max(1e-12)).clamp(0.0, 1.0);
+        ViridisRGB::get_color(t)
+    };
+    let h = step / 2.0;
+    chart
+        .draw_series(cells.iter().map(|t| {
+            let (y, z) = t.target;
+            Rectangle::new([(y - h, z - h), (y + h, z + h)], colour(value(t)).filled())
+        }))
+        .map_err(draw_error)?;
+    // The hip-pitch axis, for orientation.
+    chart
+        .draw_series(std::iter::once(Cross::new(
+            (0.0, -4.0),
+            8,
+            WHITE.stroke_width(2),
+        )))
+        .map_err(draw_error)?;
+    // The colour bar.
+    let mut cb = ChartBuilder::on(&bar)
+        .margin_top(60)
+        .margin_bottom(56)
+        .margin_right(20)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0.0f64..1.0, lo..hi)
+        .map_err(draw_error)?;
+    cb.configure_mesh()
+        .disable_x_axis()
+        .disable_mesh()
+        .label_style((FONT, 14))
+        .draw()
+        .map_err(draw_error)?;
+    let n = 100;
+    cb.draw_series((0..n).map(|i| {
+        let a = lo + (hi - lo) * i as f64 / n as f64;
+        let b = lo + (hi - lo) * (i + 1) as f64 / n as f64;
+        Rectangle::new([(0.0, a), (1.0, b)], colour((a + b) / 2.0).filled())
+    }))
+    .map_err(draw_error)?;
+    root.present().map_err(draw_error)?;
+    Ok(())
+}
+
+/// The workspace figures of every method (PNG), by error and by iterations.
+pub fn write_workspace_figures(
+    dir: &Path,
+    trials: &[crate::experiments::ik_comparison::Trial],
+    step: f64,
+) -> Result<Vec<PathBuf>, ExperimentError> {
+    std::fs::create_dir_all(dir).map_err(|source| ExperimentError::Io {
+        path: dir.display().to_string(),
+        source,
+    })?;
+    let mut out = Vec::new();
+    for m in crate::experiments::ik_comparison::METHODS {
+        for (measure, name) in [
+            (WorkspaceMeasure::Error, "error"),
+            (WorkspaceMeasure::Iterations, "iterations"),
+        ] {
+            let path = dir.join(format!("workspace_{m}_{name}.png"));
+            draw_workspace(
+                BitMapBackend::new(&path, FRAME_SIZE).into_drawing_area(),
+                m,
+                trials,
+                step,
+                measure,
+            )?;
+            out.push(path);
+        }
+    }
+    Ok(out)
+}

@@ -2,6 +2,7 @@
 //! committed reference data. Downstream of everything else; nothing imports from here.
 
 pub mod figures;
+pub mod ik_comparison;
 pub mod peer_agreement;
 pub mod thesis_tables;
 

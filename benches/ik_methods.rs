@@ -1,0 +1,79 @@
+//! One solve by each IK method on the thesis's forward sagittal target (2.5, 5, -15) cm, in
+//! one run. Ratios: `python3 benches/ratios.py fixpoint` (group "IK solve").
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use screwkin::ik::closed_form;
+use screwkin::ik::newton::{self, IterationOptions, Step};
+use screwkin::ik::qp::{self, QpOptions};
+use screwkin::ik::task::Task;
+use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::prelude::*;
+use screwkin::robots::robonova_right_leg;
+use std::hint::black_box;
+use std::time::Duration;
+
+type B = Nalgebra<f64>;
+
+fn all(c: &mut Criterion) {
+    let leg = robonova_right_leg::<B>();
+    let two = leg.subchain(&[1, 2]).unwrap();
+    let t = [2.5, 5.0, -15.0];
+    let task = Task::<B>::position(t);
+    let it = IterationOptions::default();
+    let mut g = c.benchmark_group("IK solve");
+    g.bench_function("fixpoint", |b| {
+        b.iter(|| {
+            thesis::sagittal_two_joint_fixpoint(
+                &leg,
+                black_box(t),
+                FixPointOptions::default(),
+                false,
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("non-recursive", |b| {
+        b.iter(|| thesis::sagittal_two_joint(&leg, black_box(t), false).unwrap())
+    });
+    g.bench_function("closed", |b| {
+        b.iter(|| closed_form::sagittal_two_joint(&leg, black_box(t)).unwrap())
+    });
+    g.bench_function("newton", |b| {
+        b.iter(|| {
+            newton::solve(&two, black_box(&task), &[0.0, 0.0], Step::PseudoInverse, it).unwrap()
+        })
+    });
+    g.bench_function("dls", |b| {
+        b.iter(|| {
+            newton::solve(&two, black_box(&task), &[0.0, 0.0], Step::Damped(0.05), it).unwrap()
+        })
+    });
+    g.bench_function("qp", |b| {
+        b.iter(|| {
+            qp::solve(
+                &two,
+                black_box(&task),
+                &[0.0, 0.0],
+                QpOptions {
+                    limits: false,
+                    ..QpOptions::default()
+                },
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("qp-limits", |b| {
+        b.iter(|| qp::solve(&two, black_box(&task), &[0.0, 0.0], QpOptions::default()).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .sample_size(30);
+    targets = all
+}
+criterion_main!(benches);

@@ -1,0 +1,52 @@
+//! The comparison experiment on a coarse grid: the QP with limits never leaves them, every
+//! method returns within its cap, the methods that should succeed do where the closed form
+//! says the target is reachable inside the limits, and the workspace figures render.
+
+use screwkin::experiments::figures::write_workspace_figures;
+use screwkin::experiments::ik_comparison::{
+    convergence, grid, random_targets, run, summary, METHODS, SUCCESS_CM,
+};
+
+#[test]
+fn the_comparison_on_a_coarse_grid() {
+    let mut targets = grid(4.0);
+    let n_grid = targets.len();
+    targets.extend(random_targets(20, 7));
+    let trials = run(&targets).unwrap();
+    assert_eq!(trials.len(), targets.len() * METHODS.len());
+    for t in &trials {
+        assert!(t.position_error.is_finite());
+        assert!(t.iterations <= 200, "{} used {}", t.method, t.iterations);
+        if t.method == "qp-limits" {
+            assert!(
+                !t.violates_limits,
+                "the QP with limits left them at {:?}",
+                t.target
+            );
+        }
+    }
+    // Closed form, Newton, DLS and the free QP reach every reachable target.
+    for m in ["closed", "newton", "dls", "qp"] {
+        for t in trials.iter().filter(|t| t.method == m && t.reachable) {
+            assert!(
+                t.position_error < SUCCESS_CM,
+                "{m} at {:?}: {}",
+                t.target,
+                t.position_error
+            );
+        }
+    }
+    let (csv, times) = summary(&trials);
+    assert_eq!(csv.lines().count(), METHODS.len() + 1);
+    assert_eq!(times.lines().count(), METHODS.len() + 1);
+    let conv = convergence(&targets[..n_grid]).unwrap();
+    assert!(conv.iter().all(|c| !c.oscillates || !c.reachable));
+    let dir = tempfile::tempdir().unwrap();
+    let files =
+        write_workspace_figures(dir.path(), &trials[..n_grid * METHODS.len()], 4.0).unwrap();
+    assert_eq!(files.len(), 2 * METHODS.len());
+    for f in files {
+        let img = image::open(&f).unwrap().to_rgb8();
+        assert_eq!(img.dimensions(), screwkin::experiments::figures::FRAME_SIZE);
+    }
+}
