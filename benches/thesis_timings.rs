@@ -17,7 +17,9 @@ use std::time::Duration;
 
 type B = Nalgebra<f64>;
 
-const WALK: [[f64; 3]; 8] = [
+/// The walk's positions as the thesis prints them (eq. [105]).
+const WALK: [[f64; 3]; 8] = screwkin::experiments::thesis_tables::PRINTED_WALK;
+8] = [
     [2.5, 0.0, -17.0],
     [2.5, 2.0, -17.0],
     [2.5, 2.0, -19.0],
