@@ -19,16 +19,6 @@ type B = Nalgebra<f64>;
 
 /// The walk's positions as the thesis prints them (eq. [105]).
 const WALK: [[f64; 3]; 8] = screwkin::experiments::thesis_tables::PRINTED_WALK;
-8] = [
-    [2.5, 0.0, -17.0],
-    [2.5, 2.0, -17.0],
-    [2.5, 2.0, -19.0],
-    [2.5, 0.0, -19.0],
-    [2.5, -2.0, -19.0],
-    [2.5, -2.0, -17.0],
-    [2.5, -2.0, -19.0],
-    [2.5, 0.0, -19.0],
-];
 
 /// (experiment, MATLAB time in s, what is timed)
 const EXPERIMENTS: [(&str, f64, &str); 7] = [
