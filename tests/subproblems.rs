@@ -111,7 +111,12 @@ proptest! {
         let axis = RotationAxis::<B>::new(w, r).unwrap();
         let (p, k) = (V::from(p), V::from(k));
         let dist = |t: f64| (rot(&axis, t, &p) - k).norm();
-        let (lo, hi) = (0..64).map(|i| dist(i as f64 * PI / 32.0)).fold((f64::MAX, 0.0f64), |(a, b), d| (a.min(d), b.max(d)));
+        // The exact extremes of the distance: radii |u'|, |v'| and the axial gap.
+        let (u, v) = (p - axis.r, k - axis.r);
+        let (up, vp) = (u - axis.w * axis.w.dot(&u), v - axis.w * axis.w.dot(&v));
+        let axial = axis.w.dot(&(u - v));
+        let lo = (axial * axial + (up.norm() - vp.norm()).powi(2)).sqrt();
+        let hi = (axial * axial + (up.norm() + vp.norm()).powi(2)).sqrt();
         let delta = if far { hi * 1.5 + 1.0 } else { lo * 0.5 };
         let s = pk3(&axis, &p, &k, delta).unwrap();
         prop_assert!(s.is_least_squares || lo < 1e-6, "{s:?} lo {lo} hi {hi} delta {delta}");
