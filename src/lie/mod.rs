@@ -24,6 +24,7 @@ pub use se3::SE3;
 pub use so3::{SO3Tangent, SO3};
 
 use crate::backend::Real;
+use num_traits::One;
 use std::fmt::Debug;
 
 /// A matrix Lie group acting on points of 3-space, with its tangent space in coordinates.
@@ -105,5 +106,3 @@ pub trait LieGroup: Clone + Debug + Send + Sync + Sized {
         self.to_matrix().max_abs_diff(&other.to_matrix())
     }
 }
-
-use num_traits::One;
