@@ -5,7 +5,7 @@
 //! decreases): without it, a full Newton step from the home pose overshoots to a wrong
 //! solution branch or diverges on part of the workspace.
 
-use super::task::Task;
+use super::task::{finish_iterative, Task};
 use super::IkSolution;
 use crate::backend::dense::{damped_least_squares, pseudo_inverse_solve};
 use crate::backend::Backend;
@@ -93,20 +93,13 @@ pub fn solve<B: Backend<Scalar = f64>>(
             break;
         }
     }
-    let pose = chain.fk_space(&q)?;
-    let position_error = task.position_error(&pose);
-    converged |=
-        position_error <= options.tolerance && task.orientation_error(&pose) <= options.tolerance;
-    if residuals.is_empty() {
-        residuals.push(position_error);
-    }
-    Ok(IkSolution {
-        angles: q,
-        foot: pose,
-        position_error,
-        iterations: iterations.max(1),
+    finish_iterative(
+        chain,
+        task,
+        q,
+        iterations,
         converged,
-        clamped: Vec::new(),
+        options.tolerance,
         residuals,
-    })
+    )
 }

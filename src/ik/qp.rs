@@ -19,7 +19,7 @@
 //! start outside the limits is first moved onto them.
 
 use super::newton::IterationOptions;
-use super::task::Task;
+use super::task::{finish_iterative, Task};
 use super::IkSolution;
 use crate::backend::Backend;
 use crate::chain::Chain;
@@ -244,21 +244,14 @@ pub fn solve<B: Backend<Scalar = f64>>(
     if solved == 0 && failures > 0 {
         return Err(Error::SolverFailed { status });
     }
-    let position_error = task.position_error(&pose);
-    converged |= position_error <= it.tolerance && task.orientation_error(&pose) <= it.tolerance;
-    if residuals.is_empty() {
-        residuals.push(position_error);
-    }
-    Ok(QpSolution {
-        solution: IkSolution {
-            angles: q,
-            foot: pose,
-            position_error,
-            iterations: iterations.max(1),
-            converged,
-            clamped: Vec::new(),
-            residuals,
-        },
-        status,
-    })
+    let solution = finish_iterative(
+        chain,
+        task,
+        q,
+        iterations,
+        converged,
+        it.tolerance,
+        residuals,
+    )?;
+    Ok(QpSolution { solution, status })
 }

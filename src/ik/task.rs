@@ -1,6 +1,7 @@
 //! The task the numerical IK methods drive to zero: the foot position, and optionally its
 //! orientation with a weight.
 
+use super::IkSolution;
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::Result;
@@ -68,4 +69,33 @@ impl<B: Backend<Scalar = f64>> Task<B> {
             r.compose(&pose.rotation().inverse()).log().angle()
         })
     }
+}
+
+/// The solution an iterative method ends with at `q`: the pose, its errors, and whether the
+/// tolerance is met (or was met before the last step, `converged`).
+pub(crate) fn finish_iterative<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    task: &Task<B>,
+    q: Vec<f64>,
+    iterations: usize,
+    converged: bool,
+    tolerance: f64,
+    mut residuals: Vec<f64>,
+) -> Result<IkSolution<B>> {
+    let pose = chain.fk_space(&q)?;
+    let position_error = task.position_error(&pose);
+    let converged =
+        converged || (position_error <= tolerance && task.orientation_error(&pose) <= tolerance);
+    if residuals.is_empty() {
+        residuals.push(position_error);
+    }
+    Ok(IkSolution {
+        angles: q,
+        foot: pose,
+        position_error,
+        iterations: iterations.max(1),
+        converged,
+        clamped: Vec::new(),
+        residuals,
+    })
 }
