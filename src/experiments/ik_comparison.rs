@@ -99,7 +99,10 @@ pub fn solve_all(
     let t = [2.5, target.0, target.1];
     let tv = V::from(t);
     let task = Task::<B>::position(t);
+    // The closed form, timed here once: it is also the reachability check.
+    let closed_start = Instant::now();
     let branches = closed_form::sagittal_two_joint(chain, t)?;
+    let closed_seconds = closed_start.elapsed().as_secs_f64();
     let reachable = branches.iter().any(|(_, exact)| *exact);
     let reachable_within_limits = branches
         .iter()
@@ -150,7 +153,6 @@ pub fn solve_all(
         start.elapsed().as_secs_f64(),
     )?);
     let start = Instant::now();
-    let branches = closed_form::sagittal_two_joint(chain, t)?;
     let error = |q: &Vec<f64>| {
         chain
             .fk_space(q)
@@ -173,7 +175,7 @@ pub fn solve_all(
         &pick.0,
         1,
         pick.1,
-        start.elapsed().as_secs_f64(),
+        closed_seconds + start.elapsed().as_secs_f64(),
     )?);
     let it = IterationOptions::default();
     for (name, step) in [("newton", Step::PseudoInverse), ("dls", Step::Damped(0.05))] {
