@@ -80,26 +80,7 @@ enum Command {
     /// Draw a leg figure (3-D view, X-Z and Y-Z projections): one configuration
     /// (--angles-deg) against the home pose, or one IK result before and after
     /// (--method and --target).
-    Plot {
-        /// Which leg: right or left.
-        #[arg(long, default_value = "right")]
-        leg: String,
-        /// Five comma-separated joint angles in degrees.
-        #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["method", "target"])]
-        angles_deg: Option<String>,
-        /// An IK method (as for `screwkin ik`).
-        #[arg(long, value_enum, requires = "target")]
-        method: Option<IkMethod>,
-        /// The IK target x,y,z in cm.
-        #[arg(long, allow_hyphen_values = true, requires = "method")]
-        target: Option<String>,
-        /// Clamp the IK result to the motors' ranges.
-        #[arg(long)]
-        limits: bool,
-        /// The file to write, .png or .svg.
-        #[arg(long, default_value = "leg.png")]
-        out: PathBuf,
-    },
+    Plot(PlotArgs),
     /// Regenerate every experiment output: the thesis's tables reproduced
     /// (thesis_tables.csv, .md) and the agreement of SE(3) with Pinocchio, Modern Robotics
     /// and pytransform3d (se3_peer_agreement.csv).
@@ -490,12 +471,26 @@ fn step(leg: &str, positions: &str, limits: bool, json: bool) -> Result<(), CliE
     Ok(())
 }
 
+/// The options of `screwkin plot`.
+#[derive(clap::Args, Debug)]
 struct PlotArgs {
+    /// Which leg: right or left.
+    #[arg(long, default_value = "right")]
     leg: String,
+    /// Five comma-separated joint angles in degrees.
+    #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["method", "target"])]
     angles_deg: Option<String>,
+    /// An IK method (as for `screwkin ik`).
+    #[arg(long, value_enum, requires = "target")]
     method: Option<IkMethod>,
+    /// The IK target x,y,z in cm.
+    #[arg(long, allow_hyphen_values = true, requires = "method")]
     target: Option<String>,
+    /// Clamp the IK result to the motors' ranges.
+    #[arg(long)]
     limits: bool,
+    /// The file to write, .png or .svg.
+    #[arg(long, default_value = "leg.png")]
     out: PathBuf,
 }
 
@@ -583,21 +578,7 @@ fn main() -> ExitCode {
             angles_deg,
             json,
         } => fk(&leg, &angles_deg, json),
-        Command::Plot {
-            leg,
-            angles_deg,
-            method,
-            target,
-            limits,
-            out,
-        } => plot(PlotArgs {
-            leg,
-            angles_deg,
-            method,
-            target,
-            limits,
-            out,
-        }),
+        Command::Plot(args) => plot(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
