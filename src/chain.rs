@@ -7,9 +7,9 @@
 
 use crate::backend::{Backend, Real};
 use crate::error::{Error, Result};
-use crate::lie::so3::check_finite;
 use crate::lie::{LieGroup, SquareMatrix, SE3, SO3};
 use crate::twist::Twist;
+use crate::validate::check_finite;
 use num_traits::{Float, One, Zero};
 
 /// Revolute or prismatic.
@@ -156,16 +156,17 @@ impl<B: Backend> Chain<B> {
     pub fn check_limits(&self, q: &[B::Scalar]) -> Result<()> {
         if let Some(&i) = self.limit_violations(q)?.first() {
             let j = &self.joints[i];
-            let show = |x: B::Scalar| match j.kind {
-                JointKind::Revolute => x.to_f64_lossless().to_degrees(),
-                JointKind::Prismatic => x.to_f64_lossless(),
+            let (unit, show): (&'static str, fn(f64) -> f64) = match j.kind {
+                JointKind::Revolute => ("deg", f64::to_degrees),
+                JointKind::Prismatic => ("length units", |x| x),
             };
             return Err(Error::JointLimit {
                 joint: i + 1,
                 name: j.name.clone(),
-                value_deg: show(q[i]),
-                lower_deg: show(j.lower),
-                upper_deg: show(j.upper),
+                value: show(q[i].to_f64_lossless()),
+                lower: show(j.lower.to_f64_lossless()),
+                upper: show(j.upper.to_f64_lossless()),
+                unit,
             });
         }
         Ok(())

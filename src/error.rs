@@ -85,18 +85,21 @@ pub enum Error {
     #[error("the twist has no rotation (w = 0); a rotation subproblem needs a revolute twist with a unit axis")]
     NotRevolute,
     /// A joint angle outside its limits.
-    #[error("joint {joint} ({name}) at {value_deg:.4} deg is outside its limits [{lower_deg:.4}, {upper_deg:.4}] deg")]
+    #[error("joint {joint} ({name}) at {value:.4} {unit} is outside its limits [{lower:.4}, {upper:.4}] {unit}")]
     JointLimit {
         /// The joint's number, from 1.
         joint: usize,
         /// The joint's name.
         name: String,
-        /// The angle (degrees; for a prismatic joint, the displacement).
-        value_deg: f64,
-        /// The lower limit (degrees).
-        lower_deg: f64,
-        /// The upper limit (degrees).
-        upper_deg: f64,
+        /// The joint's value, in `unit`.
+        value: f64,
+        /// The lower limit, in `unit`.
+        lower: f64,
+        /// The upper limit, in `unit`.
+        upper: f64,
+        /// `"deg"` for a revolute joint (angles shown in degrees), `"length units"` for a
+        /// prismatic one (displacements in the model's length unit).
+        unit: &'static str,
     },
     /// Joint limits with the lower limit above the upper one, or not finite.
     #[error("joint {joint} has invalid limits [{lower}, {upper}]; they must be finite with lower <= upper")]

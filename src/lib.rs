@@ -24,7 +24,6 @@
 pub mod backend;
 pub mod chain;
 pub mod error;
-pub mod experiments;
 pub mod ik;
 pub mod lie;
 pub mod robots;
@@ -32,12 +31,15 @@ pub mod subproblems;
 #[cfg(feature = "testing")]
 pub mod testing;
 pub mod twist;
+pub mod validate;
 
 pub use error::{Error, Result};
 
 /// The names most programs need.
 pub mod prelude {
-    pub use crate::backend::{Backend, Faer, Nalgebra, Real};
+    #[cfg(feature = "faer")]
+    pub use crate::backend::Faer;
+    pub use crate::backend::{Backend, Nalgebra, Real};
     pub use crate::error::{Error, Result};
     pub use crate::lie::{
         LieGroup, Mat3, Mat4, Mat6, SO3Tangent, SquareMatrix, TangentVector, SE3, SO3,

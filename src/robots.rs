@@ -7,6 +7,20 @@ use crate::chain::{Chain, Joint};
 use crate::error::{Error, Result};
 use crate::lie::SE3;
 
+/// The Robonova leg's joints by index (0-based), hip to foot.
+pub mod leg {
+    /// Joint 1, hip roll (axis y).
+    pub const HIP_ROLL: usize = 0;
+    /// Joint 2, hip pitch (axis x).
+    pub const HIP_PITCH: usize = 1;
+    /// Joint 3, knee (axis x).
+    pub const KNEE: usize = 2;
+    /// Joint 4, ankle pitch (axis x).
+    pub const ANKLE_PITCH: usize = 3;
+    /// Joint 5, ankle roll (axis y).
+    pub const ANKLE_ROLL: usize = 4;
+}
+
 /// The names of the five leg joints, hip to foot.
 pub const LEG_JOINT_NAMES: [&str; 5] =
     ["hip roll", "hip pitch", "knee", "ankle pitch", "ankle roll"];

@@ -20,8 +20,8 @@
 
 use crate::backend::{Backend, Real};
 use crate::error::{Error, Result};
-use crate::lie::so3::{check_finite, default_tolerance, unit_axis};
 use crate::twist::Twist;
+use crate::validate::{check_finite, default_tolerance, unit_axis};
 use num_traits::{Float, FloatConst, One, Zero};
 
 /// The exactness tolerance of the subproblems, in machine epsilons relative to the size of
@@ -162,10 +162,11 @@ fn signed_angle<B: Backend>(w: &B::Vec3, a: &B::Vec3, b: &B::Vec3) -> B::Scalar 
 /// use screwkin::backend::{Backend, Nalgebra};
 /// use screwkin::subproblems::{pk1, RotationAxis};
 /// type B = Nalgebra<f64>;
-/// // Thesis 4.1.1: the hip roll takes the foot (2.5, 0, -19) to (21.5, 0, 0) at -90 deg.
+/// // The Robonova hip roll (axis y through (2.5, 0, 0)) swings the foot (2.5, 0, -19) to
+/// // (-16.5, 0, 0) by +90 deg.
 /// let hip = RotationAxis::<B>::new([0.0, 1.0, 0.0], [2.5, 0.0, 0.0]).unwrap();
-/// let s = pk1(&hip, &B::vec3(2.5, 0.0, -19.0), &B::vec3(21.5, 0.0, 0.0)).unwrap();
-/// assert!((s.theta.to_degrees() + 90.0).abs() < 1e-12 && !s.is_least_squares);
+/// let s = pk1(&hip, &B::vec3(2.5, 0.0, -19.0), &B::vec3(-16.5, 0.0, 0.0)).unwrap();
+/// assert!((s.theta.to_degrees() - 90.0).abs() < 1e-12 && !s.is_least_squares);
 /// ```
 pub fn pk1<B: Backend>(axis: &RotationAxis<B>, p: &B::Vec3, k: &B::Vec3) -> Result<Pk1<B::Scalar>> {
     check_finite("the point p", &B::to_array3(p))?;

@@ -3,7 +3,7 @@
 
 use proptest::prelude::*;
 use screwkin::ik::closed_form;
-use screwkin::ik::newton::{self, IterationOptions, Step};
+use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
 use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
@@ -45,9 +45,9 @@ proptest! {
         let q0 = [0.0, 0.0];
         let fix = thesis::sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
         prop_assert!(fix.position_error < 1e-6, "fix-point {}", fix.position_error);
-        let n = newton::solve(&two, &task, &q0, Step::PseudoInverse, IterationOptions::default()).unwrap();
+        let n = newton::solve(&two, &task, &q0, NewtonStep::PseudoInverse, IterationOptions::default()).unwrap();
         prop_assert!(n.position_error < 1e-6, "newton {}", n.position_error);
-        let d = newton::solve(&two, &task, &q0, Step::Damped(0.05), IterationOptions::default()).unwrap();
+        let d = newton::solve(&two, &task, &q0, NewtonStep::Damped(DEFAULT_DLS_DAMPING), IterationOptions::default()).unwrap();
         prop_assert!(d.position_error < 1e-6, "dls {}", d.position_error);
         let q = qp::solve(&two, &task, &q0, QpOptions::default()).unwrap();
         prop_assert!(q.solution.position_error < 1e-6, "qp {} ({})", q.solution.position_error, q.status);
@@ -75,7 +75,7 @@ proptest! {
         let target = [2.5, y, z];
         let task = Task::<B>::position(target);
         let caps = IterationOptions { max_iterations: 50, ..IterationOptions::default() };
-        let n = newton::solve(&two, &task, &[0.0, 0.0], Step::Damped(0.05), caps).unwrap();
+        let n = newton::solve(&two, &task, &[0.0, 0.0], NewtonStep::Damped(DEFAULT_DLS_DAMPING), caps).unwrap();
         prop_assert!(n.iterations <= 50 && n.position_error.is_finite());
         let q = qp::solve(&two, &task, &[0.0, 0.0], QpOptions { iterations: caps, ..QpOptions::default() }).unwrap();
         prop_assert!(q.solution.iterations <= 50);
@@ -112,12 +112,13 @@ fn the_qp_respects_limits_that_the_unconstrained_methods_break() {
 #[test]
 fn three_joint_closed_form_keeps_the_sole_level() {
     let leg = robonova_right_leg::<B>();
-    let branches = closed_form::sagittal_three_joint(&leg, [2.5, -3.0, -17.0]).unwrap();
+    let target = [2.5, -4.0, -16.0];
+    let branches = closed_form::sagittal_three_joint(&leg, target).unwrap();
     assert_eq!(branches.len(), 2);
     for (q, exact) in branches {
         assert!(exact);
         let g = leg.fk_space(&q).unwrap();
-        assert!((g.translation() - nalgebra::Vector3::new(2.5, -3.0, -17.0)).norm() < 1e-9);
+        assert!((g.translation() - nalgebra::Vector3::from(target)).norm() < 1e-9);
         assert!(g.rotation().angle() < 1e-12);
     }
 }
@@ -131,7 +132,7 @@ fn bad_input_is_an_error() {
             &leg,
             &task,
             &[0.0; 3],
-            Step::PseudoInverse,
+            NewtonStep::PseudoInverse,
             IterationOptions::default()
         ),
         Err(Error::WrongCount { .. })

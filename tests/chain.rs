@@ -274,13 +274,14 @@ fn limits_wrong_counts_and_names() {
         Error::JointLimit {
             joint,
             name,
-            value_deg,
-            lower_deg,
-            upper_deg,
+            value,
+            lower,
+            upper,
+            unit,
         } => {
-            assert_eq!((joint, name.as_str()), (5, "ankle roll"));
-            assert!((value_deg - 90.0).abs() < 1e-12);
-            assert!((lower_deg + 15.0).abs() < 1e-12 && (upper_deg - 45.0).abs() < 1e-12);
+            assert_eq!((joint, name.as_str(), unit), (5, "ankle roll", "deg"));
+            assert!((value - 90.0).abs() < 1e-12);
+            assert!((lower + 15.0).abs() < 1e-12 && (upper - 45.0).abs() < 1e-12);
         }
         other => panic!("expected JointLimit, got {other:?}"),
     }

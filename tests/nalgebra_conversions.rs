@@ -50,12 +50,12 @@ fn se3_from_axis_angle_and_translation() {
     let g = SE3::<B>::from_axis_angle(
         [0.0, 1.0, 0.0],
         -std::f64::consts::FRAC_PI_2,
-        [2.5, 0.0, -2.5],
+        [1.0, 2.0, 3.0],
     )
     .unwrap();
-    let foot = g.act(&Vector3::new(2.5, 0.0, -19.0));
-    // Thesis eq. [34]: the foot at (21.5, 0, 0).
-    assert!((foot - Vector3::new(21.5, 0.0, 0.0)).norm() < 1e-13);
+    // R_y(-90 deg) takes (x, y, z) to (-z, y, x); then the translation.
+    let p = g.act(&Vector3::new(2.5, 0.0, -19.0));
+    assert!((p - Vector3::new(20.0, 2.0, 5.5)).norm() < 1e-13);
     assert!(matches!(
         SE3::<B>::from_axis_angle([0.0, 2.0, 0.0], 1.0, [0.0; 3]),
         Err(Error::NonUnitAxis { .. })

@@ -129,27 +129,6 @@ proptest! {
 }
 
 #[test]
-fn thesis_4_1_1_and_4_1_2_hip_roll() {
-    let hip = RotationAxis::<B>::new([0.0, 1.0, 0.0], [2.5, 0.0, 0.0]).unwrap();
-    let p = V::new(2.5, 0.0, -19.0);
-    // 4.1.1, eq. [30]: theta = -90 deg, exact.
-    let s = pk1(&hip, &p, &V::new(21.5, 0.0, 0.0)).unwrap();
-    assert_eq!(format!("{:.0}", s.theta.to_degrees()), "-90");
-    assert!(!s.is_least_squares && s.case == RotationCase::Regular);
-    // 4.1.2: k = (22.5, 0, 0) is out of reach: the same angle, least squares, and the foot
-    // ends at the closest point (21.5, 0, 0).
-    let s = pk1(&hip, &p, &V::new(22.5, 0.0, 0.0)).unwrap();
-    assert_eq!(format!("{:.0}", s.theta.to_degrees()), "-90");
-    assert!(s.is_least_squares);
-    assert!((s.radius_gap + 1.0).abs() < 1e-12);
-    let reached = rot(&hip, s.theta, &p);
-    assert!(
-        (reached - V::new(21.5, 0.0, 0.0)).norm() < 0.5e-4,
-        "{reached}"
-    );
-}
-
-#[test]
 fn degenerate_cases_are_named() {
     let axis = RotationAxis::<B>::new([0.0, 0.0, 1.0], [1.0, 1.0, 0.0]).unwrap();
     let on_axis = V::new(1.0, 1.0, 5.0);

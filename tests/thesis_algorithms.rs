@@ -40,7 +40,7 @@ proptest! {
         prop_assert!(s.converged && s.position_error < 1e-9, "{s:?}");
         // Virtual ankle pitch: theta_4 = -(theta_2 + theta_3), so the sole stays level.
         prop_assert!((s.angles[3] + s.angles[1] + s.angles[2]).abs() < 1e-15);
-        prop_assert!(s.foot.rotation().angle() < 1e-12);
+        prop_assert!(s.end_effector.rotation().angle() < 1e-12);
     }
 
     #[test]
@@ -49,7 +49,7 @@ proptest! {
         let target: [f64; 3] = (*leg.fk_space(&[t1, 0.0, 0.0, 0.0, 0.0]).unwrap().translation()).into();
         let s = lateral(&leg, target, false).unwrap();
         prop_assert!((s.angles[4] + s.angles[0]).abs() < 1e-12);
-        prop_assert!(s.position_error < 1e-12 && s.foot.rotation().angle() < 1e-12);
+        prop_assert!(s.position_error < 1e-12 && s.end_effector.rotation().angle() < 1e-12);
     }
 
     #[test]
@@ -68,10 +68,11 @@ proptest! {
 #[test]
 fn the_walk_keeps_its_books() {
     let leg = robonova_right_leg::<B>();
+    // A square in the sagittal plane, back to the home foot position (not the thesis's).
     let positions = [
-        [2.5, 0.0, -17.0],
-        [2.5, 2.0, -17.0],
-        [2.5, 2.0, -19.0],
+        [2.5, 1.0, -16.5],
+        [2.5, 3.0, -16.5],
+        [2.5, 3.0, -18.0],
         [2.5, 0.0, -19.0],
     ];
     let steps = step_sequence(&leg, &positions, FixPointOptions::default(), false).unwrap();
@@ -108,7 +109,8 @@ fn the_stopping_rule_is_honoured() {
         tolerance: 1e-12,
         max_iterations: 2,
     };
-    let s = sagittal_two_joint_fixpoint(&leg, [2.5, -3.0, -17.0], capped, false).unwrap();
+    let target = [2.5, -4.0, -16.0];
+    let s = sagittal_two_joint_fixpoint(&leg, target, capped, false).unwrap();
     assert_eq!(s.iterations, 2);
     assert!(!s.converged);
     assert!(s.position_error > 1e-3);
@@ -117,7 +119,7 @@ fn the_stopping_rule_is_honoured() {
         max_iterations: 100,
     };
     assert_eq!(
-        sagittal_two_joint_fixpoint(&leg, [2.5, -3.0, -17.0], loose, false)
+        sagittal_two_joint_fixpoint(&leg, target, loose, false)
             .unwrap()
             .iterations,
         1
@@ -145,9 +147,15 @@ fn unreachable_targets_give_a_result_with_its_error() {
 #[test]
 fn limits_clamp_and_report_the_joints() {
     let leg = robonova_right_leg::<B>();
-    let s = lateral(&leg, [21.5, 0.0, 0.0], true).unwrap();
+    // The foot swung out by a hip roll of -70 deg: the ankle roll needs +70, beyond 45.
+    let target: [f64; 3] = (*leg
+        .fk_space(&[-70f64.to_radians(), 0.0, 0.0, 0.0, 0.0])
+        .unwrap()
+        .translation())
+    .into();
+    let s = lateral(&leg, target, true).unwrap();
     assert_eq!(s.clamped, vec![5]);
     assert!((s.angles[4].to_degrees() - 45.0).abs() < 1e-12);
-    let free = lateral(&leg, [21.5, 0.0, 0.0], false).unwrap();
-    assert!(free.clamped.is_empty() && (free.angles[4].to_degrees() - 90.0).abs() < 1e-9);
+    let free = lateral(&leg, target, false).unwrap();
+    assert!(free.clamped.is_empty() && (free.angles[4].to_degrees() - 70.0).abs() < 1e-9);
 }

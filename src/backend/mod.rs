@@ -5,11 +5,14 @@
 //! against [`Backend`]. Two implementations ship:
 //!
 //! - [`Nalgebra`]: fixed-size, stack-allocated `nalgebra` types (the default).
-//! - [`Faer`]: heap-allocated `faer` columns and matrices.
+//! - `Faer` (feature `faer`): heap-allocated `faer` columns and matrices.
 //!
-//! Outside this module no code names a `nalgebra` or `faer` type, except the conversions at
-//! the public boundary, which live here as well (see [`nalgebra_backend`] and
-//! [`faer_backend`]).
+//! The algorithms (the Lie groups, the twists, the subproblems, the chains and the IK
+//! methods) name no `nalgebra` or `faer` type. Those types appear only in the backends
+//! themselves, in [`dense`] (the dynamic-size solves of the Jacobian IK methods, on
+//! nalgebra's `DMatrix`), and in [`crate::lie::convert`] (the conversions between
+//! `SO3<Nalgebra<T>>`/`SE3<Nalgebra<T>>` and nalgebra's `Rotation3`, `UnitQuaternion` and
+//! `Isometry3` at the public boundary).
 //!
 //! A backend is a zero-sized marker type carrying its scalar: `Nalgebra<f64>`,
 //! `Faer<f32>`, and so on.
@@ -24,10 +27,12 @@
 //! ```
 
 pub mod dense;
+#[cfg(feature = "faer")]
 pub mod faer_backend;
 pub mod nalgebra_backend;
 pub mod scalar;
 
+#[cfg(feature = "faer")]
 pub use faer_backend::Faer;
 pub use nalgebra_backend::Nalgebra;
 pub use scalar::Real;

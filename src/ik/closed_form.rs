@@ -4,11 +4,11 @@
 //! point, aimed at the target plus the ankle-to-sole offset, with `theta_4 = -(theta_2 +
 //! theta_3)` keeping the sole level (thesis eq. \[92\]).
 
-use super::thesis::leg;
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
 use crate::lie::LieGroup;
+use crate::robots::leg;
 use crate::subproblems::{pk1, pk3, RotationAxis};
 
 fn axis<B: Backend<Scalar = f64>>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
@@ -18,6 +18,30 @@ fn axis<B: Backend<Scalar = f64>>(chain: &Chain<B>, j: usize) -> Result<Rotation
         got: chain.dof(),
     })?;
     RotationAxis::from_twist(&joint.twist)
+}
+
+/// The branch a closed form answers with: among the branches whose angles are inside the
+/// chain's limits, the one whose forward kinematics lands nearest `target`; when none is
+/// inside, the nearest of all. `None` only when there is no branch. This is the one rule
+/// for picking a branch, used by the command line and the comparison alike.
+pub fn choose_branch<'a, B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: [f64; 3],
+    branches: &'a [(Vec<f64>, bool)],
+) -> Option<&'a (Vec<f64>, bool)> {
+    let t = B::vec3(target[0], target[1], target[2]);
+    let error = |q: &Vec<f64>| {
+        chain
+            .fk_space(q)
+            .map(|g| super::position_error(&g, &t))
+            .unwrap_or(f64::MAX)
+    };
+    let inside = |q: &Vec<f64>| chain.limit_violations(q).is_ok_and(|v| v.is_empty());
+    let nearest = |it: &mut dyn Iterator<Item = &'a (Vec<f64>, bool)>| {
+        it.min_by(|a, b| error(&a.0).total_cmp(&error(&b.0)))
+    };
+    nearest(&mut branches.iter().filter(|(q, _)| inside(q)))
+        .or_else(|| nearest(&mut branches.iter()))
 }
 
 /// Hip pitch and knee placing the point `tool` (home position) at `target`: every branch

@@ -4,6 +4,7 @@
 
 pub mod closed_form;
 pub mod newton;
+#[cfg(feature = "qp")]
 pub mod qp;
 pub mod task;
 pub mod thesis;
@@ -20,8 +21,9 @@ pub struct IkSolution<B: Backend> {
     /// One value per joint (radians), 0 for the joints the method leaves alone; for a
     /// method run from a configuration `q0`, the increments from it.
     pub angles: Vec<B::Scalar>,
-    /// The pose actually reached with these angles (after clamping, if asked).
-    pub foot: SE3<B>,
+    /// The end effector's pose reached with these angles, by forward kinematics (after
+    /// clamping, if asked): for a leg, the foot.
+    pub end_effector: SE3<B>,
     /// The distance from the reached foot position to the target (model units).
     pub position_error: B::Scalar,
     /// Iterations used (1 for the non-iterative methods).
@@ -32,6 +34,33 @@ pub struct IkSolution<B: Backend> {
     pub clamped: Vec<usize>,
     /// The position error after each iteration (one entry for the non-iterative methods).
     pub residuals: Vec<B::Scalar>,
+}
+
+/// The distance from the pose's position to the target (model units): the position error
+/// of every IK result, computed from the pose that forward kinematics gives for the
+/// returned angles.
+pub fn position_error<B: Backend>(pose: &SE3<B>, target: &B::Vec3) -> B::Scalar {
+    B::norm(&B::sub3(pose.translation(), target))
+}
+
+/// Clamps a solution's angles to the limits after the solve, as the thesis does, and
+/// re-evaluates its pose and position error at the clamped angles; the joints clamped are
+/// recorded (numbered from 1), the other fields kept.
+pub fn clamp_solution<B: Backend>(
+    chain: &Chain<B>,
+    solution: IkSolution<B>,
+    target: &B::Vec3,
+) -> Result<IkSolution<B>> {
+    let (angles, clamped) = clamp_to_limits(chain, &solution.angles);
+    let end_effector = chain.fk_space(&angles)?;
+    let position_error = position_error(&end_effector, target);
+    Ok(IkSolution {
+        angles,
+        end_effector,
+        position_error,
+        clamped,
+        ..solution
+    })
 }
 
 /// Clamps each value to its joint's limits, as the thesis's "Restricciones" do after the
@@ -73,13 +102,13 @@ pub(crate) fn finish<B: Backend>(
         (angles, Vec::new())
     };
     let foot = chain.fk_space(&angles)?;
-    let position_error = B::norm(&B::sub3(foot.translation(), target));
+    let position_error = position_error(&foot, target);
     if residuals.is_empty() || !clamped.is_empty() {
         residuals.push(position_error);
     }
     Ok(IkSolution {
         angles,
-        foot,
+        end_effector: foot,
         position_error,
         iterations,
         converged,

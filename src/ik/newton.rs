@@ -34,9 +34,13 @@ impl Default for IterationOptions {
     }
 }
 
+/// The damping `lambda` of the damped-least-squares baseline (model units): the command
+/// line, the comparison and the benches use this one value.
+pub const DEFAULT_DLS_DAMPING: f64 = 0.05;
+
 /// Which linear solve a Newton step uses.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Step {
+pub enum NewtonStep {
     /// The SVD pseudo-inverse.
     PseudoInverse,
     /// Damped least squares with this damping `lambda`.
@@ -48,7 +52,7 @@ pub fn solve<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     task: &Task<B>,
     q0: &[f64],
-    step: Step,
+    step: NewtonStep,
     options: IterationOptions,
 ) -> Result<IkSolution<B>> {
     chain.check_configuration(q0)?;
@@ -67,8 +71,8 @@ pub fn solve<B: Backend<Scalar = f64>>(
         let e = task.error(&pose);
         let j = task.jacobian(chain, &q, &pose)?;
         let dq = match step {
-            Step::PseudoInverse => pseudo_inverse_solve(&j, &e, 1e-12),
-            Step::Damped(lambda) => damped_least_squares(&j, &e, lambda),
+            NewtonStep::PseudoInverse => pseudo_inverse_solve(&j, &e, 1e-12),
+            NewtonStep::Damped(lambda) => damped_least_squares(&j, &e, lambda),
         }
         .ok_or(Error::SolverFailed {
             status: "the linear solve of a Newton step failed".into(),

@@ -60,7 +60,7 @@ impl<B: Backend<Scalar = f64>> Task<B> {
 
     /// The position error's norm at `pose`.
     pub fn position_error(&self, pose: &SE3<B>) -> f64 {
-        B::norm(&B::sub3(&self.position, pose.translation()))
+        super::position_error(pose, &self.position)
     }
 
     /// The orientation error's angle at `pose` (0 when no orientation is asked for).
@@ -91,7 +91,7 @@ pub(crate) fn finish_iterative<B: Backend<Scalar = f64>>(
     }
     Ok(IkSolution {
         angles: q,
-        foot: pose,
+        end_effector: pose,
         position_error,
         iterations: iterations.max(1),
         converged,

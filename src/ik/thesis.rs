@@ -22,24 +22,11 @@ use super::{finish, IkSolution};
 use crate::backend::{Backend, Real};
 use crate::chain::{Chain, ChainState};
 use crate::error::{Error, Result};
-use crate::lie::so3::check_finite;
 use crate::lie::{LieGroup, TangentVector, SE3};
+use crate::robots::leg;
 use crate::subproblems::{pk1, RotationAxis};
+use crate::validate::check_finite;
 use num_traits::{One, Zero};
-
-/// The Robonova leg's joints by index (0-based), hip to foot.
-pub mod leg {
-    /// Joint 1, hip roll (axis y).
-    pub const HIP_ROLL: usize = 0;
-    /// Joint 2, hip pitch (axis x).
-    pub const HIP_PITCH: usize = 1;
-    /// Joint 3, knee (axis x).
-    pub const KNEE: usize = 2;
-    /// Joint 4, ankle pitch (axis x).
-    pub const ANKLE_PITCH: usize = 3;
-    /// Joint 5, ankle roll (axis y).
-    pub const ANKLE_ROLL: usize = 4;
-}
 
 /// The stopping rule of the fix-point: stop when the orientation reached changes by less
 /// than `tolerance` radians between two passes, or after `max_iterations` passes.
@@ -309,7 +296,7 @@ pub fn two_joint_fixpoint<B: Backend>(
 fn residuals<B: Backend>(passes: &[TwoJointPass<B>], target: &B::Vec3) -> Vec<B::Scalar> {
     passes
         .iter()
-        .map(|p| B::norm(&B::sub3(p.reached.translation(), target)))
+        .map(|p| super::position_error(&p.reached, target))
         .collect()
 }
 
@@ -418,7 +405,7 @@ pub fn sagittal_three_joint_fixpoint<B: Backend>(
 
 /// One position of a walk (thesis section 5).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Step<B: Backend> {
+pub struct WalkStep<B: Backend> {
     /// The solution for this position; its `angles` are the increments from the previous
     /// state (as the thesis prints them, eqs. \[106\]-\[120\]).
     pub solution: IkSolution<B>,
@@ -437,7 +424,7 @@ pub fn step_sequence<B: Backend>(
     positions: &[[B::Scalar; 3]],
     options: FixPointOptions<B::Scalar>,
     limits: bool,
-) -> Result<Vec<Step<B>>> {
+) -> Result<Vec<WalkStep<B>>> {
     let mut q = vec![B::Scalar::zero(); chain.dof()];
     let mut steps = Vec::with_capacity(positions.len());
     for &target in positions {
@@ -455,10 +442,10 @@ pub fn step_sequence<B: Backend>(
         }
         let state = chain.state(&next)?;
         solution.angles = next.iter().zip(&q).map(|(a, b)| *a - *b).collect();
-        solution.foot = state.end_effector.clone();
+        solution.end_effector = state.end_effector.clone();
         let t = vec3::<B>(target, "the target")?;
-        solution.position_error = B::norm(&B::sub3(solution.foot.translation(), &t));
-        steps.push(Step {
+        solution.position_error = super::position_error(&solution.end_effector, &t);
+        steps.push(WalkStep {
             solution,
             absolute_angles: next.clone(),
             state,

@@ -48,6 +48,13 @@ fn in_series_branch<T: Real>(theta: T) -> bool {
     theta.abs() < T::lit(SERIES_THRESHOLD)
 }
 
+/// `1 - cos(theta)`, as `2 sin^2(theta / 2)`: the direct difference keeps only about
+/// `16 + 2 log10(theta)` digits for small angles (at `theta = 1e-6`, ten).
+pub fn one_minus_cos<T: Real>(theta: T) -> T {
+    let s = (theta * T::lit(0.5)).sin();
+    T::lit(2.0) * s * s
+}
+
 /// `sin(theta) / theta` (1 at `theta = 0`).
 pub fn sin_over_theta<T: Real>(theta: T) -> T {
     if in_series_branch(theta) {
@@ -62,7 +69,7 @@ pub fn one_minus_cos_over_theta_sq<T: Real>(theta: T) -> T {
     if in_series_branch(theta) {
         factorial_series(theta * theta, 2)
     } else {
-        crate::lie::so3::one_minus_cos(theta) / (theta * theta)
+        one_minus_cos(theta) / (theta * theta)
     }
 }
 

@@ -2,7 +2,7 @@
 //! [`LieGroup`] trait.
 //!
 //! Group and tangent are separate types (as in manif): [`SO3`] with [`SO3Tangent`] (a
-//! rotation vector `phi = theta w`), and [`SE3`] with [`crate::twist::Twist`] (the thesis's
+//! rotation vector `phi = theta w`), and [`SE3`] with [`Twist`] (the thesis's
 //! `xi = (v, w)`, eq. \[2\]). Every formula is written once against the linear-algebra
 //! [`crate::backend::Backend`] trait, so `SO3<Nalgebra<f64>>`, `SO3<Faer<f32>>` and so on are
 //! all the same code.
@@ -17,10 +17,12 @@ pub mod coefficients;
 pub mod convert;
 pub mod matrix;
 pub mod se3;
+pub mod se3_tangent;
 pub mod so3;
 
 pub use matrix::{Mat3, Mat4, Mat6, SquareMatrix, TangentVector};
 pub use se3::SE3;
+pub use se3_tangent::Twist;
 pub use so3::{SO3Tangent, SO3};
 
 use crate::backend::Real;
@@ -77,6 +79,7 @@ pub trait LieGroup: Clone + Debug + Send + Sync + Sized {
     fn right_jacobian_inverse(tau: &Self::Tangent) -> Self::Jacobian;
     /// A uniformly distributed random element (SE(3): translation uniform in a cube of half
     /// side 1).
+    #[cfg(feature = "rand")]
     fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self;
 
     /// The left Jacobian, `J_l(tau) = J_r(-tau)` (Solà Sec. IV-B).

@@ -7,14 +7,15 @@
 //! of this module ([`Mat6`]) are in the `[v; w]` order.
 
 use super::matrix::{Mat4, Mat6, TangentVector};
-use super::so3::{self, skew, unskew, SO3Tangent, SO3};
+use super::se3_tangent::Twist;
+use super::so3::{self, skew, SO3Tangent, SO3};
 use super::LieGroup;
 use crate::backend::{Backend, Real};
 use crate::error::{Error, Result};
 use crate::lie::coefficients::{
     se3_q_coefficient_4, se3_q_coefficient_5, theta_minus_sin_over_theta_cubed,
 };
-use crate::twist::Twist;
+use crate::validate;
 use num_traits::{One, Zero};
 
 /// A rigid motion `g = (R, p)`: `g · x = R x + p`, the homogeneous matrix `[[R, p], [0, 1]]`
@@ -40,7 +41,7 @@ impl<B: Backend> SE3<B> {
         rotation: SO3<B>,
         translation: [B::Scalar; 3],
     ) -> Result<Self> {
-        so3::check_finite("the translation", &translation)?;
+        validate::check_finite("the translation", &translation)?;
         Ok(Self::from_parts(
             rotation,
             B::vec3(translation[0], translation[1], translation[2]),
@@ -56,10 +57,10 @@ impl<B: Backend> SE3<B> {
     }
 
     /// The motion of a homogeneous 4x4 matrix (rows), checked: finite, rotation block
-    /// orthonormal within [`so3::default_tolerance`] with determinant +1, bottom row
+    /// orthonormal within [`validate::default_tolerance`] with determinant +1, bottom row
     /// `[0, 0, 0, 1]` exactly.
     pub fn from_matrix(rows: [[B::Scalar; 4]; 4]) -> Result<Self> {
-        so3::check_finite("the homogeneous matrix", rows.as_flattened())?;
+        validate::check_finite("the homogeneous matrix", rows.as_flattened())?;
         let (z, o) = (B::Scalar::zero(), B::Scalar::one());
         if rows[3] != [z, z, z, o] {
             return Err(Error::NotHomogeneous {
@@ -260,19 +261,11 @@ impl<B: Backend> LieGroup for SE3<B> {
         jacobian_blocks(ji.clone(), q_block::<B>(&tau.v, &tau.w), Some(ji))
     }
 
+    #[cfg(feature = "rand")]
     fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self {
         let rotation = SO3::random(rng);
         let mut u = || B::Scalar::lit(2.0 * rng.random::<f64>() - 1.0);
         let t = B::vec3(u(), u(), u());
         Self::from_parts(rotation, t)
     }
-}
-
-/// The `[v; w]` coordinates of an se(3) matrix `[[w^, v], [0, 0]]`.
-pub(crate) fn vee4<B: Backend>(m: &Mat4<B>) -> (B::Vec3, B::Vec3) {
-    let r = m.rows();
-    let w = unskew::<B>(&B::mat3_from_rows(std::array::from_fn(|i| {
-        [r[i][0], r[i][1], r[i][2]]
-    })));
-    (B::vec3(r[0][3], r[1][3], r[2][3]), w)
 }

@@ -2,13 +2,14 @@
 //! (the rotation vector `phi = theta w`, `w` a unit axis).
 
 use super::coefficients::{
-    inverse_jacobian_coefficient, one_minus_cos_over_theta_sq, sin_over_theta,
+    inverse_jacobian_coefficient, one_minus_cos, one_minus_cos_over_theta_sq, sin_over_theta,
     theta_minus_sin_over_theta_cubed,
 };
 use super::matrix::{Mat3, SquareMatrix, TangentVector};
 use super::LieGroup;
 use crate::backend::{Backend, Real};
 use crate::error::{Error, Result};
+use crate::validate::{check_finite, default_tolerance, unit_axis};
 use num_traits::{Float, FloatConst, One, Zero};
 
 /// The skew-symmetric matrix `[v]x` with `[v]x u = v x u`: the hat of so(3)
@@ -39,7 +40,7 @@ pub fn unskew<B: Backend>(m: &B::Mat3) -> B::Vec3 {
 /// (thesis eq. \[9\]; Murray, Li & Sastry 1994, eq. 2.14; Lynch & Park 2017, eq. 3.51).
 ///
 /// The thesis prints the second term as `w w^ sin(theta)`; the formula of its sources, used
-/// here, has `w^ sin(theta)`. `1 - cos(theta)` is formed by [`one_minus_cos`]. The axis is assumed to be of unit length (use
+/// here, has `w^ sin(theta)`. `1 - cos(theta)` is formed by [`one_minus_cos`](super::coefficients::one_minus_cos). The axis is assumed to be of unit length (use
 /// [`SO3::from_axis_angle`] for a checked version).
 pub fn rodrigues<B: Backend>(w: &B::Vec3, theta: B::Scalar) -> B::Mat3 {
     let k = skew::<B>(w);
@@ -51,53 +52,6 @@ pub fn rodrigues<B: Backend>(w: &B::Vec3, theta: B::Scalar) -> B::Mat3 {
             &B::mat3_scale(&k2, one_minus_cos(theta)),
         ),
     )
-}
-
-/// `1 - cos(theta)`, as `2 sin^2(theta / 2)`: the direct difference keeps only about
-/// `16 + 2 log10(theta)` digits for small angles (at `theta = 1e-6`, ten).
-pub fn one_minus_cos<T: Real>(theta: T) -> T {
-    let s = (theta * T::lit(0.5)).sin();
-    T::lit(2.0) * s * s
-}
-
-/// The default tolerance of the validating constructors: `sqrt(epsilon)` (about `1.5e-8`
-/// for `f64`, `3.5e-4` for `f32`). Inputs within it are accepted and re-normalised.
-pub fn default_tolerance<T: Real>() -> T {
-    T::EPSILON.sqrt()
-}
-
-/// Checks that every value is finite; names `what` in the error.
-pub(crate) fn check_finite<T: Real>(what: &'static str, values: &[T]) -> Result<()> {
-    match values.iter().find(|x| !x.is_finite()) {
-        Some(x) => Err(Error::NonFinite {
-            what,
-            value: x.to_f64_lossless(),
-        }),
-        None => Ok(()),
-    }
-}
-
-/// Checks that `axis` is finite and of unit length within `tolerance`, and returns it
-/// re-normalised.
-pub(crate) fn unit_axis<B: Backend>(
-    what: &'static str,
-    axis: [B::Scalar; 3],
-    tolerance: B::Scalar,
-) -> Result<B::Vec3> {
-    check_finite(what, &axis)?;
-    let v = B::vec3(axis[0], axis[1], axis[2]);
-    let n = B::norm(&v);
-    if n <= B::Scalar::EPSILON {
-        return Err(Error::ZeroAxis { what });
-    }
-    if (n - B::Scalar::one()).abs() > tolerance {
-        return Err(Error::NonUnitAxis {
-            what,
-            norm: n.to_f64_lossless(),
-            tolerance: tolerance.to_f64_lossless(),
-        });
-    }
-    Ok(B::scale3(&v, B::Scalar::one() / n))
 }
 
 /// A tangent vector of SO(3): the rotation vector `phi = theta w`, an element of so(3) in
@@ -520,6 +474,7 @@ impl<B: Backend> LieGroup for SO3<B> {
         Mat3(left_jacobian_inverse::<B>(&tau.0))
     }
 
+    #[cfg(feature = "rand")]
     fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self {
         let mut u = || B::Scalar::lit(rng.random::<f64>());
         let (u1, u2, u3) = (u(), u(), u());

@@ -1,9 +1,9 @@
-//! One solve by each IK method on the thesis's forward sagittal target (2.5, 5, -15) cm, in
+//! One solve by each IK method on the thesis's forward sagittal target (that of 4.2.3), in
 //! one run. Ratios: `python3 benches/ratios.py fixpoint` (group "IK solve").
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use screwkin::ik::closed_form;
-use screwkin::ik::newton::{self, IterationOptions, Step};
+use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
 use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
@@ -17,7 +17,10 @@ type B = Nalgebra<f64>;
 fn all(c: &mut Criterion) {
     let leg = robonova_right_leg::<B>();
     let two = leg.subchain(&[1, 2]).unwrap();
-    let t = [2.5, 5.0, -15.0];
+    let t = screwkin_experiments::thesis_data::thesis()
+        .unwrap()
+        .target("4.2.3")
+        .unwrap();
     let task = Task::<B>::position(t);
     let it = IterationOptions::default();
     let mut g = c.benchmark_group("IK solve");
@@ -40,12 +43,26 @@ fn all(c: &mut Criterion) {
     });
     g.bench_function("newton", |b| {
         b.iter(|| {
-            newton::solve(&two, black_box(&task), &[0.0, 0.0], Step::PseudoInverse, it).unwrap()
+            newton::solve(
+                &two,
+                black_box(&task),
+                &[0.0, 0.0],
+                NewtonStep::PseudoInverse,
+                it,
+            )
+            .unwrap()
         })
     });
     g.bench_function("dls", |b| {
         b.iter(|| {
-            newton::solve(&two, black_box(&task), &[0.0, 0.0], Step::Damped(0.05), it).unwrap()
+            newton::solve(
+                &two,
+                black_box(&task),
+                &[0.0, 0.0],
+                NewtonStep::Damped(DEFAULT_DLS_DAMPING),
+                it,
+            )
+            .unwrap()
         })
     });
     g.bench_function("qp", |b| {

@@ -2,31 +2,30 @@
 //! table marks `reproduced` must still reproduce; every other row must carry an explanation;
 //! and the headline numbers of each experiment are checked directly, at four decimals.
 
-use screwkin::experiments::thesis_tables::{thesis_table, TableRow};
 use screwkin::ik::thesis::*;
 use screwkin::prelude::*;
+use screwkin::robots::leg;
 use screwkin::robots::robonova_right_leg;
+use screwkin_experiments::thesis_data::{thesis, REFERENCE_JSON};
+use screwkin_experiments::thesis_tables::{thesis_table, TableRow};
 use std::collections::BTreeSet;
 
 type B = Nalgebra<f64>;
 
+fn target(section: &str) -> [f64; 3] {
+    thesis().unwrap().target(section).unwrap()
+}
+
 fn fresh() -> &'static [TableRow] {
     static TABLE: std::sync::OnceLock<Vec<TableRow>> = std::sync::OnceLock::new();
-    TABLE.get_or_init(|| {
-        let json = std::fs::read_to_string(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/experiments/thesis_reference.json"
-        ))
-        .unwrap();
-        thesis_table(&json).expect("the table computes")
-    })
+    TABLE.get_or_init(|| thesis_table(REFERENCE_JSON).expect("the table computes"))
 }
 
 /// The (section, equation, quantity) of the rows the committed CSV marks reproduced.
 fn committed_reproduced() -> BTreeSet<(String, String, String)> {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/experiments/out/thesis_tables.csv"
+        "/out/thesis_tables.csv"
     ))
     .unwrap();
     let mut out = BTreeSet::new();
@@ -93,7 +92,7 @@ fn section_4_1_1_pk1() {
     let s = pk1_single_joint(
         &robonova_right_leg::<B>(),
         leg::HIP_ROLL,
-        [21.5, 0.0, 0.0],
+        target("4.1.1"),
         false,
     )
     .unwrap();
@@ -120,7 +119,7 @@ fn section_4_2_1_and_4_2_2_lateral() {
 #[test]
 fn section_4_2_3_sagittal_forward() {
     check_section("4.2.3");
-    let s = sagittal_two_joint(&robonova_right_leg::<B>(), [2.5, 5.0, -15.0], false).unwrap();
+    let s = sagittal_two_joint(&robonova_right_leg::<B>(), target("4.2.3"), false).unwrap();
     assert_eq!(format!("{:.4}", s.angles[1].to_degrees()), "49.9972");
     assert_eq!(format!("{:.4}", s.angles[2].to_degrees()), "-41.0003");
     // [72]: 0.022 cm, 0.3432 %.
@@ -134,7 +133,7 @@ fn section_4_2_3_sagittal_forward() {
 #[test]
 fn section_4_2_4_sagittal_backward() {
     check_section("4.2.4");
-    let s = sagittal_two_joint(&robonova_right_leg::<B>(), [2.5, -3.0, -17.0], false).unwrap();
+    let s = sagittal_two_joint(&robonova_right_leg::<B>(), target("4.2.4"), false).unwrap();
     assert_eq!(format!("{:.4}", s.position_error), "2.5132");
     assert_eq!(
         format!("{:.4}", 100.0 * s.position_error / 13f64.sqrt()),
@@ -148,7 +147,7 @@ fn section_4_2_5_and_4_2_6_fixpoint() {
     check_section("4.2.6");
     let s = sagittal_two_joint_fixpoint(
         &robonova_right_leg::<B>(),
-        [2.5, -3.0, -17.0],
+        target("4.2.6"),
         FixPointOptions::default(),
         false,
     )
@@ -165,7 +164,7 @@ fn section_4_3_three_joints() {
 #[test]
 fn section_5_walk() {
     check_section("5");
-    let positions = [[2.5, 0.0, -17.0]];
+    let positions = [thesis().unwrap().walk[0]];
     let steps = step_sequence(
         &robonova_right_leg::<B>(),
         &positions,

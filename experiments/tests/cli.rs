@@ -2,7 +2,28 @@
 
 use screwkin::prelude::*;
 use screwkin::robots::robonova_leg;
+use screwkin_experiments::thesis_data::thesis;
 use std::process::Command;
+
+/// A thesis target as the command line takes it: `x,y,z`.
+fn arg(section: &str) -> String {
+    thesis()
+        .unwrap()
+        .target(section)
+        .unwrap()
+        .map(|x| x.to_string())
+        .join(",")
+}
+
+/// The first `n` of the walk's positions as `--positions` takes them.
+fn walk_arg(n: usize) -> String {
+    let walk = &thesis().unwrap().walk[..n];
+    let points: Vec<String> = walk
+        .iter()
+        .map(|p| p.map(|x| x.to_string()).join(","))
+        .collect();
+    points.join(";")
+}
 
 fn screwkin(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_screwkin"))
@@ -116,12 +137,12 @@ fn ik_json_has_the_documented_fields() {
         "sagittal3-fixpoint",
     ] {
         let target = if method == "pk1" || method == "lateral" {
-            "21.5,0,0"
+            arg("4.1.1")
         } else {
-            "2.5,5,-15"
+            arg("4.2.3")
         };
         let (code, stdout, stderr) =
-            screwkin(&["ik", "--method", method, "--target", target, "--json"]);
+            screwkin(&["ik", "--method", method, "--target", &target, "--json"]);
         assert_eq!(code, 0, "{method}: {stderr}");
         let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
         assert_eq!(v["angles_deg"].as_array().unwrap().len(), 5);
@@ -136,7 +157,7 @@ fn ik_json_has_the_documented_fields() {
         "--method",
         "sagittal2-fixpoint",
         "--target",
-        "2.5,5,-15",
+        &arg("4.2.5"),
         "--json",
     ]);
     let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
@@ -147,7 +168,13 @@ fn ik_json_has_the_documented_fields() {
 #[test]
 fn ik_with_limits_reports_the_clamped_joint_and_an_unreachable_target_is_a_result() {
     let (code, stdout, _) = screwkin(&[
-        "ik", "--method", "lateral", "--target", "21.5,0,0", "--limits", "--json",
+        "ik",
+        "--method",
+        "lateral",
+        "--target",
+        &arg("4.2.1"),
+        "--limits",
+        "--json",
     ]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
@@ -168,12 +195,7 @@ fn ik_with_limits_reports_the_clamped_joint_and_an_unreachable_target_is_a_resul
 
 #[test]
 fn step_json_is_one_object_per_position_with_axis_points() {
-    let (code, stdout, stderr) = screwkin(&[
-        "step",
-        "--positions",
-        "2.5,0,-17;2.5,2,-17;2.5,2,-19",
-        "--json",
-    ]);
+    let (code, stdout, stderr) = screwkin(&["step", "--positions", &walk_arg(3), "--json"]);
     assert_eq!(code, 0, "{stderr}");
     let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
     let a = v.as_array().unwrap();
@@ -226,7 +248,7 @@ fn plot_writes_a_figure_and_rejects_bad_input_in_one_line() {
         "--method",
         "sagittal2",
         "--target",
-        "2.5,5,-15",
+        &arg("4.2.3"),
         "--out",
         out.to_str().unwrap(),
     ]);

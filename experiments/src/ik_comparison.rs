@@ -9,15 +9,16 @@
 //! joint limits.
 
 use super::ExperimentError;
-use crate::backend::Nalgebra;
-use crate::chain::Chain;
-use crate::ik::closed_form;
-use crate::ik::newton::{self, IterationOptions, Step};
-use crate::ik::qp::{self, QpOptions};
-use crate::ik::task::Task;
-use crate::ik::thesis::{self, leg, FixPointOptions};
-use crate::robots::robonova_right_leg;
 use rand::{Rng, SeedableRng};
+use screwkin::backend::Nalgebra;
+use screwkin::chain::Chain;
+use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
+use screwkin::ik::qp::{self, QpOptions};
+use screwkin::ik::task::Task;
+use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::ik::{closed_form, position_error};
+use screwkin::robots::leg;
+use screwkin::robots::robonova_right_leg;
 use std::time::Instant;
 
 type B = Nalgebra<f64>;
@@ -120,7 +121,7 @@ pub fn solve_all(
             target,
             reachable,
             reachable_within_limits,
-            position_error: (g.translation() - tv).norm(),
+            position_error: position_error(&g, &tv),
             orientation_error_deg: g.rotation().angle().to_degrees(),
             iterations,
             violates_limits: violates(chain, q),
@@ -153,21 +154,7 @@ pub fn solve_all(
         start.elapsed().as_secs_f64(),
     )?);
     let start = Instant::now();
-    let error = |q: &Vec<f64>| {
-        chain
-            .fk_space(q)
-            .map(|g| (g.translation() - tv).norm())
-            .unwrap_or(f64::MAX)
-    };
-    let pick = branches
-        .iter()
-        .filter(|(q, _)| !violates(chain, q))
-        .min_by(|a, b| error(&a.0).total_cmp(&error(&b.0)))
-        .or_else(|| {
-            branches
-                .iter()
-                .min_by(|a, b| error(&a.0).total_cmp(&error(&b.0)))
-        })
+    let pick = closed_form::choose_branch(chain, t, &branches)
         .cloned()
         .ok_or_else(|| ExperimentError::Malformed("no closed-form branch".into()))?;
     out.push(record(
@@ -178,7 +165,10 @@ pub fn solve_all(
         closed_seconds + start.elapsed().as_secs_f64(),
     )?);
     let it = IterationOptions::default();
-    for (name, step) in [("newton", Step::PseudoInverse), ("dls", Step::Damped(0.05))] {
+    for (name, step) in [
+        ("newton", NewtonStep::PseudoInverse),
+        ("dls", NewtonStep::Damped(DEFAULT_DLS_DAMPING)),
+    ] {
         let start = Instant::now();
         let s = newton::solve(two, &task, &[0.0, 0.0], step, it)?;
         out.push(record(

@@ -6,16 +6,16 @@
 //! fix-point's error against iteration.
 //!
 //! Every figure is written as PNG and SVG (animations as GIF). The projections have equal
-//! scale on both axes, in cm.
+//! scale on both axes, in cm. This module only draws: what it draws is computed by
+//! [`crate::scenes`].
 
-use super::ExperimentError;
-use crate::backend::Nalgebra;
-use crate::chain::{Chain, ChainState};
-use crate::ik::thesis::{self, FixPointOptions};
-use crate::lie::SE3;
-use crate::robots::robonova_right_leg;
+use crate::ik_comparison::Trial;
+pub use crate::scenes::{Frame, LegScene, Scenes, Series};
+use crate::ExperimentError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use screwkin::backend::Nalgebra;
+use screwkin::chain::ChainState;
 use std::path::{Path, PathBuf};
 
 type B = Nalgebra<f64>;
@@ -41,25 +41,6 @@ fn draw_error<E: std::error::Error + Send + Sync + 'static>(
     ExperimentError::Figure(format!("drawing failed: {e}"))
 }
 
-/// What one leg figure shows: the states before and after, and the joints that moved.
-#[derive(Clone, Debug)]
-pub struct LegScene {
-    /// The title.
-    pub title: String,
-    /// The initial state (axis points and foot pose).
-    pub before: ChainState<B>,
-    /// The final state.
-    pub after: ChainState<B>,
-    /// The axis directions of the joints in the home configuration (to draw moved axes).
-    pub moving: Vec<usize>,
-    /// The joint axes' directions in the final state, one per joint.
-    pub axes_after: Vec<V>,
-    /// The joint axes' directions in the initial state, one per joint.
-    pub axes_before: Vec<V>,
-    /// The IK target, marked with a cross in the projections, if any.
-    pub target: Option<V>,
-}
-
 /// The points a leg is drawn through: the waist centre, the five axis points, the foot.
 fn leg_points(state: &ChainState<B>) -> Vec<V> {
     let mut p = vec![V::zeros()];
@@ -81,45 +62,6 @@ fn sole(state: &ChainState<B>) -> Vec<V> {
         c - y * 1.5 + x * 1.0,
         c - y * 1.5 - x * 1.0,
     ]
-}
-
-/// The joint axes' directions in a configuration (the spatial Jacobian's angular parts).
-fn axis_directions(chain: &Chain<B>, q: &[f64]) -> Result<Vec<V>, ExperimentError> {
-    Ok(chain.space_jacobian(q)?.iter().map(|t| t.w).collect())
-}
-
-impl LegScene {
-    /// The scene of a motion of `chain` from `q0` to `q1` (joint values in radians); the
-    /// joints whose values differ are the moving ones.
-    pub fn from_configurations(
-        chain: &Chain<B>,
-        title: &str,
-        q0: &[f64],
-        q1: &[f64],
-    ) -> Result<Self, ExperimentError> {
-        let moving = q0
-            .iter()
-            .zip(q1)
-            .enumerate()
-            .filter(|(_, (a, b))| (*a - *b).abs() > 1e-12)
-            .map(|(i, _)| i)
-            .collect();
-        Ok(LegScene {
-            title: title.to_string(),
-            before: chain.state(q0)?,
-            after: chain.state(q1)?,
-            moving,
-            axes_after: axis_directions(chain, q1)?,
-            axes_before: axis_directions(chain, q0)?,
-            target: None,
-        })
-    }
-
-    /// The same scene with the IK target marked.
-    pub fn with_target(mut self, target: [f64; 3]) -> Self {
-        self.target = Some(V::from(target));
-        self
-    }
 }
 
 /// Bounds of a set of points in two coordinates, widened to equal spans matching the pixel
@@ -455,125 +397,23 @@ pub fn write_leg_figure_to(path: &Path, scene: &LegScene) -> Result<(), Experime
     }
 }
 
-/// The thesis's experiments as figures: (file stem, title, method run from home).
-fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, ExperimentError> {
-    let o = FixPointOptions::default();
-    let zero = vec![0.0; chain.dof()];
-    let runs: Vec<(&str, String, Vec<f64>)> = vec![
-        (
-            "4_1_1",
-            "4.1.1 PK1 on the hip roll: foot to (21.5, 0, 0) cm".into(),
-            thesis::pk1_single_joint(chain, 0, [21.5, 0.0, 0.0], false)?.angles,
-        ),
-        (
-            "4_1_2",
-            "4.1.2 PK1, unreachable (22.5, 0, 0) cm: the closest point".into(),
-            thesis::pk1_single_joint(chain, 0, [22.5, 0.0, 0.0], false)?.angles,
-        ),
-        (
-            "4_1_3",
-            "4.1.3 PK1 inside POE: foot to (21.5, 0, 0) cm".into(),
-            thesis::pk1_in_poe(chain, 0, &SE3::from_translation([21.5, 0.0, 0.0])?, false)?.angles,
-        ),
-        (
-            "4_1_4",
-            "4.1.4 PK1 inside POE, unreachable (22.5, 0, 0) cm".into(),
-            thesis::pk1_in_poe(chain, 0, &SE3::from_translation([22.5, 0.0, 0.0])?, false)?.angles,
-        ),
-        (
-            "4_2_1",
-            "4.2.1 lateral plane, hip roll + virtual ankle roll (clamped to 45 deg)".into(),
-            thesis::lateral(chain, [21.5, 0.0, 0.0], true)?.angles,
-        ),
-        (
-            "4_2_2",
-            "4.2.2 lateral plane, unreachable (22.5, 0, 0) cm, with limits".into(),
-            thesis::lateral(chain, [22.5, 0.0, 0.0], true)?.angles,
-        ),
-        (
-            "4_2_3",
-            "4.2.3 sagittal, hip pitch + knee, forward to (2.5, 5, -15) cm, not recursive".into(),
-            thesis::sagittal_two_joint(chain, [2.5, 5.0, -15.0], false)?.angles,
-        ),
-        (
-            "4_2_4",
-            "4.2.4 sagittal, backward to (2.5, -3, -17) cm, not recursive".into(),
-            thesis::sagittal_two_joint(chain, [2.5, -3.0, -17.0], false)?.angles,
-        ),
-        (
-            "4_2_5",
-            "4.2.5 sagittal, forward to (2.5, 5, -15) cm, recursive fix-point".into(),
-            thesis::sagittal_two_joint_fixpoint(chain, [2.5, 5.0, -15.0], o, false)?.angles,
-        ),
-        (
-            "4_2_6",
-            "4.2.6 sagittal, backward to (2.5, -3, -17) cm, recursive fix-point".into(),
-            thesis::sagittal_two_joint_fixpoint(chain, [2.5, -3.0, -17.0], o, false)?.angles,
-        ),
-        (
-            "4_3",
-            "4.3 three joints (virtual ankle pitch), to (2.5, -3, -17) cm".into(),
-            thesis::sagittal_three_joint_fixpoint(chain, [2.5, -3.0, -17.0], o, false)?.angles,
-        ),
-    ];
-    let target = |stem: &str| match stem {
-        "4_1_1" | "4_1_3" | "4_2_1" => [21.5, 0.0, 0.0],
-        "4_1_2" | "4_1_4" | "4_2_2" => [22.5, 0.0, 0.0],
-        "4_2_3" | "4_2_5" => [2.5, 5.0, -15.0],
-        _ => [2.5, -3.0, -17.0],
-    };
-    runs.into_iter()
-        .map(|(stem, title, q)| {
-            let scene = LegScene::from_configurations(chain, &title, &zero, &q)?;
-            Ok((stem.to_string(), scene.with_target(target(stem))))
-        })
-        .collect()
-}
-
-/// The walk's positions (thesis eq. \[105\]).
-pub const WALK: [[f64; 3]; 8] = super::thesis_tables::PRINTED_WALK;
-
-fn walk_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, ExperimentError> {
-    let steps = thesis::step_sequence(chain, &WALK, FixPointOptions::default(), false)?;
-    let mut q0 = vec![0.0; chain.dof()];
-    let mut out = Vec::new();
-    for (i, (s, h)) in steps.iter().zip(WALK).enumerate() {
-        let title = format!(
-            "5 walk, position h{} = ({}, {}, {}) cm, from the state h{} left",
-            i + 1,
-            h[0],
-            h[1],
-            h[2],
-            i
-        );
-        let scene = LegScene::from_configurations(chain, &title, &q0, &s.absolute_angles)?;
-        out.push((format!("step_h{}", i + 1), scene.with_target(h)));
-        q0 = s.absolute_angles.clone();
-    }
-    Ok(out)
-}
-
-/// Frames per segment of the walk's animation.
-pub const WALK_FRAMES_PER_SEGMENT: usize = 12;
-
 fn draw_frame<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
-    chain: &Chain<B>,
-    title: &str,
-    q: &[f64],
-    trace: &[V],
-    target: Option<V>,
+    frame: &Frame,
     project_yz: bool,
 ) -> Result<(), ExperimentError>
 where
     DB::ErrorType: 'static,
 {
-    let home = vec![0.0; chain.dof()];
-    let scene = LegScene::from_configurations(chain, title, &home, q)?;
+    let scene = &frame.scene;
     root.fill(&WHITE).map_err(draw_error)?;
     let (title_area, body) = root.split_vertically(50);
     title_area
-        .draw_text(title, &(FONT, 22).into_font().color(&BLACK), (16, 12))
+        .draw_text(
+            &scene.title,
+            &(FONT, 22).into_font().color(&BLACK),
+            (16, 12),
+        )
         .map_err(draw_error)?;
     let (caption, project): (&str, Projection) = if project_yz {
         ("Y-Z (side view)", |p| (p.y, p.z))
@@ -581,139 +421,45 @@ where
         ("X-Z (front view)", |p| (p.x, p.z))
     };
     let labels = (if project_yz { "y (cm)" } else { "x (cm)" }, "z (cm)");
-    draw_projection(&body, &scene, caption, labels, project, trace, target)?;
+    draw_projection(
+        &body,
+        scene,
+        caption,
+        labels,
+        project,
+        &frame.trace,
+        scene.target,
+    )?;
     root.present().map_err(draw_error)?;
     Ok(())
 }
 
-/// The walk as an animated GIF: the foot path interpolated between the positions, every
-/// frame solved by the three-joint fix-point from the previous frame's state. Returns the
-/// number of frames.
-pub fn write_walk_gif(path: &Path) -> Result<usize, ExperimentError> {
-    let chain = robonova_right_leg::<B>();
-    let mut targets = Vec::new();
-    let mut from = [2.5, 0.0, -19.0];
-    for h in WALK {
-        for f in 1..=WALK_FRAMES_PER_SEGMENT {
-            let t = f as f64 / WALK_FRAMES_PER_SEGMENT as f64;
-            targets.push([
-                from[0] + t * (h[0] - from[0]),
-                from[1] + t * (h[1] - from[1]),
-                from[2] + t * (h[2] - from[2]),
-            ]);
-        }
-        from = h;
-    }
-    let steps = thesis::step_sequence(&chain, &targets, FixPointOptions::default(), false)?;
-    let root = BitMapBackend::gif(path, FRAME_SIZE, 80)
+/// Writes animation frames as a GIF (side view), `delay_ms` per frame; returns the number
+/// of frames.
+pub fn write_gif(path: &Path, frames: &[Frame], delay_ms: u32) -> Result<usize, ExperimentError> {
+    let root = BitMapBackend::gif(path, FRAME_SIZE, delay_ms)
         .map_err(|e| ExperimentError::Figure(format!("gif: {e}")))?
         .into_drawing_area();
-    let mut trace = vec![V::new(2.5, 0.0, -19.0)];
-    draw_frame(
-        root.clone(),
-        &chain,
-        "5 the walk, h1 to h8, each frame solved from the last (Y-Z)",
-        &[0.0; 5],
-        &trace,
-        Some(V::from(WALK[0])),
-        true,
-    )?;
-    for (i, s) in steps.iter().enumerate() {
-        trace.push(*s.state.end_effector.translation());
-        let segment = i / WALK_FRAMES_PER_SEGMENT + 1;
-        let title = format!(
-            "5 the walk, towards h{segment} (frame {} of {})",
-            i + 2,
-            steps.len() + 1
-        );
-        draw_frame(
-            root.clone(),
-            &chain,
-            &title,
-            &s.absolute_angles,
-            &trace,
-            Some(V::from(WALK[segment - 1])),
-            true,
-        )?;
+    for frame in frames {
+        draw_frame(root.clone(), frame, true)?;
     }
-    Ok(steps.len() + 1)
-}
-
-/// The fix-point's passes on the 4.2.4 target as an animated GIF, one frame per pass after
-/// the initial pose. Returns the number of frames.
-pub fn write_fixpoint_gif(path: &Path) -> Result<usize, ExperimentError> {
-    let chain = robonova_right_leg::<B>();
-    let target = V::new(2.5, -3.0, -17.0);
-    let foot = *chain.home().translation();
-    let (passes, _) = thesis::two_joint_fixpoint(
-        &chain,
-        1,
-        2,
-        chain.home(),
-        &foot,
-        &target,
-        FixPointOptions::default(),
-    )?;
-    let root = BitMapBackend::gif(path, FRAME_SIZE, 400)
-        .map_err(|e| ExperimentError::Figure(format!("gif: {e}")))?
-        .into_drawing_area();
-    draw_frame(
-        root.clone(),
-        &chain,
-        "fix-point (4.2.6) on the 4.2.4 target (2.5, -3, -17) cm: start",
-        &[0.0; 5],
-        &[],
-        Some(target),
-        true,
-    )?;
-    for (i, p) in passes.iter().enumerate() {
-        let e = (p.reached.translation() - target).norm();
-        let title = format!(
-            "fix-point on the 4.2.4 target, pass {} of {}: error {:.2e} cm",
-            i + 1,
-            passes.len(),
-            e
-        );
-        draw_frame(
-            root.clone(),
-            &chain,
-            &title,
-            &[0.0, p.theta_a, p.theta_b, 0.0, 0.0],
-            &[],
-            Some(target),
-            true,
-        )?;
-    }
-    Ok(passes.len() + 1)
+    Ok(frames.len())
 }
 
 /// The fix-point's position error against iteration (log scale) on each thesis target.
 pub fn draw_convergence<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
+    series: &[Series],
 ) -> Result<(), ExperimentError>
 where
     DB::ErrorType: 'static,
 {
-    let chain = robonova_right_leg::<B>();
-    let o = FixPointOptions::default();
-    let series: Vec<(String, Vec<f64>, RGBColor)> = vec![
-        (
-            "4.2.5 forward (2.5, 5, -15)".into(),
-            thesis::sagittal_two_joint_fixpoint(&chain, [2.5, 5.0, -15.0], o, false)?.residuals,
-            RGBColor(210, 30, 30),
-        ),
-        (
-            "4.2.6 backward (2.5, -3, -17)".into(),
-            thesis::sagittal_two_joint_fixpoint(&chain, [2.5, -3.0, -17.0], o, false)?.residuals,
-            RGBColor(30, 80, 220),
-        ),
-        (
-            "4.3 three joints (2.5, -3, -17)".into(),
-            thesis::sagittal_three_joint_fixpoint(&chain, [2.5, -3.0, -17.0], o, false)?.residuals,
-            RGBColor(20, 160, 60),
-        ),
+    const COLOURS: [RGBColor; 3] = [
+        RGBColor(210, 30, 30),
+        RGBColor(30, 80, 220),
+        RGBColor(20, 160, 60),
     ];
-    let n = series.iter().map(|s| s.1.len()).max().unwrap_or(1);
+    let n = series.iter().map(|s| s.errors.len()).max().unwrap_or(1);
     root.fill(&WHITE).map_err(draw_error)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
@@ -735,8 +481,10 @@ where
         .axis_desc_style((FONT, 17))
         .draw()
         .map_err(draw_error)?;
-    for (name, r, color) in series {
-        let pts: Vec<(f64, f64)> = r
+    for (i, s) in series.iter().enumerate() {
+        let color = COLOURS[i % COLOURS.len()];
+        let pts: Vec<(f64, f64)> = s
+            .errors
             .iter()
             .enumerate()
             .map(|(i, e)| ((i + 1) as f64, e.max(1e-15)))
@@ -744,7 +492,7 @@ where
         chart
             .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
             .map_err(draw_error)?
-            .label(name)
+            .label(&s.name)
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 22, y)], color.stroke_width(2))
             });
@@ -764,32 +512,35 @@ where
     Ok(())
 }
 
-/// Every figure of `screwkin reproduce`, written to `dir`; returns the files written.
-pub fn write_all(dir: &Path) -> Result<Vec<PathBuf>, ExperimentError> {
+/// Every figure of `screwkin reproduce` from its computed scenes, written to `dir`; returns
+/// the files written.
+pub fn write_all(dir: &Path, scenes: &Scenes) -> Result<Vec<PathBuf>, ExperimentError> {
     std::fs::create_dir_all(dir).map_err(|source| ExperimentError::Io {
         path: dir.display().to_string(),
         source,
     })?;
-    let chain = robonova_right_leg::<B>();
     let mut files = Vec::new();
-    for (stem, scene) in thesis_scenes(&chain)?
-        .into_iter()
-        .chain(walk_scenes(&chain)?)
-    {
-        files.extend(write_leg_figure(&dir.join(stem), &scene)?);
+    for (stem, scene) in &scenes.legs {
+        files.extend(write_leg_figure(&dir.join(stem), scene)?);
     }
     let walk = dir.join("walk.gif");
-    write_walk_gif(&walk)?;
+    write_gif(&walk, &scenes.walk, 80)?;
     files.push(walk);
     let fix = dir.join("fixpoint_4_2_4_target.gif");
-    write_fixpoint_gif(&fix)?;
+    write_gif(&fix, &scenes.fixpoint, 400)?;
     files.push(fix);
     for ext in ["png", "svg"] {
         let path = dir.join(format!("convergence.{ext}"));
         if ext == "png" {
-            draw_convergence(BitMapBackend::new(&path, FRAME_SIZE).into_drawing_area())?;
+            draw_convergence(
+                BitMapBackend::new(&path, FRAME_SIZE).into_drawing_area(),
+                &scenes.convergence,
+            )?;
         } else {
-            draw_convergence(SVGBackend::new(&path, FRAME_SIZE).into_drawing_area())?;
+            draw_convergence(
+                SVGBackend::new(&path, FRAME_SIZE).into_drawing_area(),
+                &scenes.convergence,
+            )?;
         }
         files.push(path);
     }
@@ -810,16 +561,15 @@ pub enum WorkspaceMeasure {
 pub fn draw_workspace<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     method: &str,
-    trials: &[crate::experiments::ik_comparison::Trial],
+    trials: &[Trial],
     step: f64,
     measure: WorkspaceMeasure,
 ) -> Result<(), ExperimentError>
 where
     DB::ErrorType: 'static,
 {
-    let cells: Vec<&crate::experiments::ik_comparison::Trial> =
-        trials.iter().filter(|t| t.method == method).collect();
-    let value = |t: &crate::experiments::ik_comparison::Trial| match measure {
+    let cells: Vec<&Trial> = trials.iter().filter(|t| t.method == method).collect();
+    let value = |t: &Trial| match measure {
         WorkspaceMeasure::Error => t.position_error.max(1e-16).log10(),
         WorkspaceMeasure::Iterations => t.iterations as f64,
     };
@@ -905,7 +655,7 @@ where
 /// The workspace figures of every method (PNG), by error and by iterations.
 pub fn write_workspace_figures(
     dir: &Path,
-    trials: &[crate::experiments::ik_comparison::Trial],
+    trials: &[Trial],
     step: f64,
 ) -> Result<Vec<PathBuf>, ExperimentError> {
     std::fs::create_dir_all(dir).map_err(|source| ExperimentError::Io {
@@ -913,7 +663,7 @@ pub fn write_workspace_figures(
         source,
     })?;
     let mut out = Vec::new();
-    for m in crate::experiments::ik_comparison::METHODS {
+    for m in crate::ik_comparison::METHODS {
         for (measure, name) in [
             (WorkspaceMeasure::Error, "error"),
             (WorkspaceMeasure::Iterations, "iterations"),

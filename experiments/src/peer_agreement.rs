@@ -6,9 +6,9 @@
 //! pytransform3d's are `[w; v]` and are converted here.
 
 use super::ExperimentError;
-use crate::backend::Backend;
-use crate::lie::{LieGroup, SquareMatrix, TangentVector, SE3};
-use crate::twist::Twist;
+use screwkin::backend::Backend;
+use screwkin::lie::{LieGroup, SquareMatrix, TangentVector, SE3};
+use screwkin::twist::Twist;
 use serde_json::Value;
 
 /// The worst disagreement of one quantity with one peer, over all its reference cases.

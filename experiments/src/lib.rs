@@ -4,6 +4,9 @@
 pub mod figures;
 pub mod ik_comparison;
 pub mod peer_agreement;
+pub mod reproduce;
+pub mod scenes;
+pub mod thesis_data;
 pub mod thesis_tables;
 
 /// What can go wrong while running an experiment.
@@ -29,5 +32,5 @@ pub enum ExperimentError {
     Figure(String),
     /// A library call rejected reference data.
     #[error("reference data rejected: {0}")]
-    Rejected(#[from] crate::Error),
+    Rejected(#[from] screwkin::Error),
 }

@@ -3,9 +3,8 @@
 //! number of frames.
 
 use image::AnimationDecoder;
-use screwkin::experiments::figures::{
-    write_all, FRAME_SIZE, LEG_FIGURE_SIZE, WALK_FRAMES_PER_SEGMENT,
-};
+use screwkin_experiments::figures::{write_all, FRAME_SIZE, LEG_FIGURE_SIZE};
+use screwkin_experiments::scenes::WALK_FRAMES_PER_SEGMENT;
 use std::path::Path;
 
 /// Pixels that differ from the white background inside a box, as a fraction.
@@ -30,7 +29,7 @@ fn gif_frames(path: &Path) -> usize {
 #[test]
 fn every_figure_is_written_and_readable() {
     let dir = tempfile::tempdir().unwrap();
-    let files = write_all(dir.path()).unwrap();
+    let files = write_all(dir.path(), &screwkin_experiments::scenes::all().unwrap()).unwrap();
     let stems: Vec<String> = [
         "4_1_1", "4_1_2", "4_1_3", "4_1_4", "4_2_1", "4_2_2", "4_2_3", "4_2_4", "4_2_5", "4_2_6",
         "4_3",

@@ -3,8 +3,9 @@
 //! a verdict and, for a mismatch, an explanation found by checking alternatives in code.
 //!
 //! A row is `reproduced` when every entry agrees within half a unit of the fourth decimal
-//! ([`PRINTED_DECIMALS`]). Otherwise it `differs`, and the explainers below are tried in
-//! order; each one states an explanation only if its check passes:
+//! ([`PRINTED_DECIMALS`]). Otherwise it `differs`, and the explainers (module `explainers`,
+//! each a named unit with its own tests) are tried in order; each one states an explanation
+//! only if its check passes:
 //!
 //! 1. a sign: the whole value, or some entries, have the opposite sign;
 //! 2. a printed point is ours reflected through a joint's axis point;
@@ -19,11 +20,15 @@
 //!
 //! Anything else is reported as not explained, with the checks made.
 
-use super::ExperimentError;
-use crate::backend::Nalgebra;
-use crate::ik::thesis::{self, leg, FixPointOptions};
-use crate::lie::{LieGroup, SE3};
-use crate::robots::robonova_right_leg;
+mod explainers;
+
+use crate::thesis_data::thesis;
+use crate::ExperimentError;
+use screwkin::backend::Nalgebra;
+use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::lie::{LieGroup, SE3};
+use screwkin::robots::leg;
+use screwkin::robots::robonova_right_leg;
 use serde_json::Value;
 use std::collections::BTreeMap;
 
@@ -58,6 +63,8 @@ pub struct TableRow {
     pub verdict: &'static str,
     /// For a mismatch, the explanation found by checking (or what was checked).
     pub explanation: String,
+    /// For an explained mismatch, the name of the explainer that accepted it.
+    pub cause: Option<&'static str>,
 }
 
 fn parse(s: &str) -> Result<f64, ExperimentError> {
@@ -78,28 +85,15 @@ pub struct Scenario {
     pub targets_as_reached: bool,
 }
 
-/// The walk's positions as the thesis prints them (eq. \[105\]).
-pub const PRINTED_WALK: [[f64; 3]; 8] = [
-    [2.5, 0.0, -17.0],
-    [2.5, 2.0, -17.0],
-    [2.5, 2.0, -19.0],
-    [2.5, 0.0, -19.0],
-    [2.5, -2.0, -19.0],
-    [2.5, -2.0, -17.0],
-    [2.5, -2.0, -19.0],
-    [2.5, 0.0, -19.0],
-];
-
-/// The seventh position as the text ("forward", eq. \[118\]) and the state \[119\] describe it.
-pub const H7_AS_DESCRIBED: [f64; 3] = [2.5, 0.0, -17.0];
-
-impl Default for Scenario {
-    fn default() -> Self {
-        Scenario {
+impl Scenario {
+    /// The thesis as printed: our default stopping rule, the walk's positions as printed,
+    /// the targets as given.
+    pub fn as_printed() -> Result<Self, ExperimentError> {
+        Ok(Scenario {
             options: FixPointOptions::default(),
-            h7: PRINTED_WALK[6],
+            h7: thesis()?.walk[6],
             targets_as_reached: false,
-        }
+        })
     }
 }
 
@@ -123,6 +117,7 @@ fn deg(x: f64) -> Vec<f64> {
 
 /// Our value of every printed quantity under `scenario`.
 pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
+    let data = thesis()?;
     let c = robonova_right_leg::<B>();
     let r = |j: usize| c.joints()[j].point;
     let foot0 = *c.home().translation();
@@ -140,12 +135,12 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
 
     // 4.1.1 and 4.1.2: PK1 alone.
     for (s, e, target) in [
-        ("4.1.1", "30", [21.5, 0.0, 0.0]),
-        ("4.1.2", "36", [22.5, 0.0, 0.0]),
+        ("4.1.1", "30", data.target("4.1.1")?),
+        ("4.1.2", "36", data.target("4.1.2")?),
     ] {
         let sol = thesis::pk1_single_joint(&c, leg::HIP_ROLL, target, false)?;
         let t = if s == "4.1.2" {
-            reached_or(target, sol.foot.translation())
+            reached_or(target, sol.end_effector.translation())
         } else {
             target
         };
@@ -159,28 +154,36 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
                 "exp(xi1 theta1)",
                 m4(&c.joints()[0].twist.exp(sol.angles[0])),
             );
-            put(s, "34", "g(theta)", m4(&sol.foot));
+            put(s, "34", "g(theta)", m4(&sol.end_effector));
         } else {
-            put(s, "36 (text)", "foot position", v3(sol.foot.translation()));
+            put(
+                s,
+                "36 (text)",
+                "foot position",
+                v3(sol.end_effector.translation()),
+            );
         }
     }
     // 4.1.3 and 4.1.4: PK1 inside POE, k = g_d g(0)^-1 p.
     for (s, e, target) in [
-        ("4.1.3", "43", [21.5, 0.0, 0.0]),
-        ("4.1.4", "45", [22.5, 0.0, 0.0]),
+        ("4.1.3", "43", data.target("4.1.3")?),
+        ("4.1.4", "45", data.target("4.1.4")?),
     ] {
         let desired = SE3::from_translation(target)?;
         let sol = thesis::pk1_in_poe(&c, leg::HIP_ROLL, &desired, false)?;
         let k = desired.compose(&c.home().inverse()).act(&foot0);
         let k = if s == "4.1.4" && scenario.targets_as_reached {
-            *sol.foot.translation()
+            *sol.end_effector.translation()
         } else {
             k
         };
         put(s, e, "k", v3(&k));
     }
     // 4.2.1 and 4.2.2: the lateral plane.
-    for (s, target) in [("4.2.1", [21.5, 0.0, 0.0]), ("4.2.2", [22.5, 0.0, 0.0])] {
+    for (s, target) in [
+        ("4.2.1", data.target("4.2.1")?),
+        ("4.2.2", data.target("4.2.2")?),
+    ] {
         let first = thesis::lateral_pass(&c, target)?;
         let t = if s == "4.2.2" {
             reached_or(target, first.reached.translation())
@@ -207,13 +210,13 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
                 s,
                 "57",
                 "g(theta)",
-                m4(&thesis::lateral(&c, target, false)?.foot),
+                m4(&thesis::lateral(&c, target, false)?.end_effector),
             );
             put(
                 s,
                 "58",
                 "g(theta) with limits",
-                m4(&thesis::lateral(&c, target, true)?.foot),
+                m4(&thesis::lateral(&c, target, true)?.end_effector),
             );
         }
     }
@@ -221,12 +224,12 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
     for (s, target, eqs) in [
         (
             "4.2.3",
-            [2.5, 5.0, -15.0],
+            data.target("4.2.3")?,
             ["67", "68", "62'", "69", "70", "70", "71", "72"],
         ),
         (
             "4.2.4",
-            [2.5, -3.0, -17.0],
+            data.target("4.2.4")?,
             ["77", "78", "79", "80", "81", "81", "82", "83"],
         ),
     ] {
@@ -243,7 +246,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
         put(s, eqs[4], "theta3_deg", deg(pass.theta_b));
         put(s, eqs[5], "exp(xi3 theta3)", m4(&pass.exp_b));
         put(s, eqs[6], "g(theta)", m4(&pass.reached));
-        let error = (pass.reached.translation() - t).norm();
+        let error = screwkin::ik::position_error(&pass.reached, &t);
         put(s, eqs[7], "position error (cm)", vec![error]);
         put(
             s,
@@ -254,8 +257,8 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
     }
     // 4.2.5 and 4.2.6: the recursive fix-point.
     for (s, target, eqs) in [
-        ("4.2.5", [2.5, 5.0, -15.0], ["86", "87", "88"]),
-        ("4.2.6", [2.5, -3.0, -17.0], ["89", "90", "91"]),
+        ("4.2.5", data.target("4.2.5")?, ["86", "87", "88"]),
+        ("4.2.6", data.target("4.2.6")?, ["89", "90", "91"]),
     ] {
         let (passes, _) = thesis::two_joint_fixpoint(
             &c,
@@ -277,7 +280,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
     }
     // 4.3: three joints, virtual ankle pitch.
     let (passes, _, _) =
-        thesis::sagittal_three_joint_passes(&c, [2.5, -3.0, -17.0], scenario.options)?;
+        thesis::sagittal_three_joint_passes(&c, data.target("4.3")?, scenario.options)?;
     let last = passes
         .last()
         .ok_or_else(|| ExperimentError::Malformed("no pass".into()))?;
@@ -300,7 +303,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
         m4(&c.fk_space(&[0.0, last.theta_a, last.theta_b, ankle, 0.0])?),
     );
     // 5: the walk.
-    let mut positions = PRINTED_WALK;
+    let mut positions = data.walk.clone();
     positions[6] = scenario.h7;
     let steps = thesis::step_sequence(&c, &positions, scenario.options, false)?;
     let eqs = [
@@ -400,7 +403,7 @@ fn entries(p: &Printed, idx: &[usize]) -> String {
 }
 
 /// The scenarios tried by the explainers, computed once.
-struct Alternatives {
+pub(crate) struct Alternatives {
     by_passes: Vec<(usize, Values)>,
     by_passes_h7: Vec<(usize, Values)>,
     reached: Values,
@@ -410,6 +413,7 @@ struct Alternatives {
 const PASS_COUNTS: usize = 40;
 
 fn alternatives() -> Result<Alternatives, ExperimentError> {
+    let data = thesis()?;
     let capped = |n: usize, h7: [f64; 3]| Scenario {
         options: FixPointOptions {
             tolerance: 0.0,
@@ -421,16 +425,16 @@ fn alternatives() -> Result<Alternatives, ExperimentError> {
     let mut by_passes = Vec::new();
     let mut by_passes_h7 = Vec::new();
     for n in 1..=PASS_COUNTS {
-        by_passes.push((n, compute(&capped(n, PRINTED_WALK[6]))?));
-        by_passes_h7.push((n, compute(&capped(n, H7_AS_DESCRIBED))?));
+        by_passes.push((n, compute(&capped(n, data.walk[6]))?));
+        by_passes_h7.push((n, compute(&capped(n, data.h7_as_described))?));
     }
     let reached = compute(&Scenario {
         targets_as_reached: true,
-        ..Scenario::default()
+        ..Scenario::as_printed()?
     })?;
     let h7 = compute(&Scenario {
-        h7: H7_AS_DESCRIBED,
-        ..Scenario::default()
+        h7: data.h7_as_described,
+        ..Scenario::as_printed()?
     })?;
     Ok(Alternatives {
         by_passes,
@@ -465,216 +469,6 @@ fn sign_corrected(values: &[f64], reference: &[f64], tol: f64) -> (Vec<f64>, Vec
         }
     }
     (out, flipped)
-}
-
-/// The context of one explanation: the printed rows of the whole table.
-struct Context<'a> {
-    all: &'a [(Printed, Vec<f64>)],
-    alt: &'a Alternatives,
-}
-
-fn explain(p: &Printed, values: &[f64], ours: &[f64], k: &str, cx: &Context) -> String {
-    let tol = tolerance(p);
-    let d = PRINTED_DECIMALS;
-    let alt = cx.alt;
-    // 1. Signs.
-    match compare(values, ours, tol) {
-        Match::SignFlips(idx) if idx.len() == values.iter().filter(|x| x.abs() > tol).count() => {
-            return "the printed value has the opposite sign of ours; the magnitudes agree"
-                .to_string();
-        }
-        Match::SignFlips(idx) => {
-            return format!(
-                "entries {} are printed with the opposite sign; the magnitudes agree and every other entry reproduces",
-                entries(p, &idx)
-            );
-        }
-        _ => {}
-    }
-    // 2. A point reflected through a joint's axis point.
-    if values.len() == 3 && p.quantity.starts_with('k') {
-        let c = robonova_right_leg::<B>();
-        for (j, joint) in c.joints().iter().enumerate() {
-            let r = joint.point;
-            let reflected = [
-                2.0 * r.x - ours[0],
-                2.0 * r.y - ours[1],
-                2.0 * r.z - ours[2],
-            ];
-            if compare(values, &reflected, tol) == Match::Exact {
-                return format!(
-                    "the printed point is ours reflected through the axis point r{} = {}: k - r has the opposite sign, as do the u and v printed with it, which leaves theta = atan2(w.(u x v), u.v) unchanged",
-                    j + 1,
-                    shown(&[r.x, r.y, r.z], 1)
-                );
-            }
-        }
-    }
-    // 3. The reached point instead of the unreachable target.
-    if let Some(o) = alt.reached.get(k) {
-        if o.as_slice() != ours && compare(values, o, tol) == Match::Exact {
-            return format!(
-                "the printed value is computed from the point the foot reaches instead of the unreachable target: with it, ours is {}",
-                shown(o, d + 2)
-            );
-        }
-    }
-    // 4. The walk's h7.
-    if p.section == "5" {
-        if let Some(o) = alt.h7.get(k) {
-            let m = compare(values, o, tol);
-            if m != Match::No && o.as_slice() != ours {
-                return format!(
-                    "the printed h7 = (2.5, -2, -19) [105] is not the position the walk used: with h7 = (2.5, 0, -17), as the text ('forward') and the state [119] have it, ours is {}{}",
-                    shown(o, d + 2),
-                    describe_flips(p, &m)
-                );
-            }
-        }
-    }
-    // 5. The fix-point's pass count.
-    if is_iterative(&p.section) {
-        for (label, runs) in [
-            ("", &alt.by_passes),
-            (" and h7 = (2.5, 0, -17) as described", &alt.by_passes_h7),
-        ] {
-            for (n, vals) in runs.iter() {
-                let Some(o) = vals.get(k) else { continue };
-                let m = compare(values, o, tol);
-                if m != Match::No {
-                    return format!(
-                        "reproduced by stopping the fix-point after {n} pass(es){label}{}: {}; ours, converged: {}",
-                        describe_flips(p, &m),
-                        shown(o, d + 2),
-                        shown(ours, d + 2)
-                    );
-                }
-            }
-        }
-        for (label, runs) in [
-            ("", &alt.by_passes),
-            (" (with h7 = (2.5, 0, -17) as described)", &alt.by_passes_h7),
-        ] {
-            let Some(last) = runs.last().and_then(|(_, v)| v.get(k)) else {
-                continue;
-            };
-            let (corrected, flipped) = sign_corrected(values, last, tol);
-            for w in runs.windows(2) {
-                let (Some(a), Some(b)) = (w[0].1.get(k), w[1].1.get(k)) else {
-                    continue;
-                };
-                let between = corrected.iter().zip(a.iter().zip(b)).all(|(x, (lo, hi))| {
-                    let (lo, hi) = if lo <= hi { (*lo, *hi) } else { (*hi, *lo) };
-                    *x >= lo - tol && *x <= hi + tol
-                });
-                if between {
-                    let flips = if flipped.is_empty() {
-                        String::new()
-                    } else {
-                        format!(
-                            " (entries {} are printed with the opposite sign)",
-                            entries(p, &flipped)
-                        )
-                    };
-                    return format!(
-                        "the printed value lies between our fix-point's passes {} and {}{label}{flips}: the thesis's recursion stopped before converging; pass {}: {}, pass {}: {}, converged: {}",
-                        w[0].0,
-                        w[1].0,
-                        w[0].0,
-                        shown(a, d + 2),
-                        w[1].0,
-                        shown(b, d + 2),
-                        shown(last, d + 2)
-                    );
-                }
-            }
-        }
-    }
-    // 6. Copies of another row.
-    let kind = |q: &str| q.split_whitespace().skip(1).collect::<Vec<_>>().join(" ");
-    for (other, other_values) in cx.all {
-        if other.equation == p.equation || other.printed.len() != p.printed.len() {
-            continue;
-        }
-        let same_kind = other.quantity == p.quantity
-            || (p.section == "5" && kind(&other.quantity) == kind(&p.quantity));
-        if same_kind && other.printed == p.printed {
-            let described = match alt.h7.get(k) {
-                Some(o) if p.section == "5" && o.as_slice() != ours => {
-                    format!(
-                        " (with h7 = (2.5, 0, -17) as described: {})",
-                        shown(o, d + 2)
-                    )
-                }
-                _ => String::new(),
-            };
-            return format!(
-                "the printed values repeat those of [{}] ({}) digit for digit; ours for this row is {}{described}",
-                other.equation,
-                other.quantity,
-                shown(ours, d + 2)
-            );
-        }
-        if values.len() == 16 && other.section == p.section && other.quantity != p.quantity {
-            let t = [3usize, 7, 11];
-            let rotation_ok = (0..12)
-                .filter(|i| !t.contains(i))
-                .all(|i| (values[i] - ours[i]).abs() <= tol);
-            let copied = t
-                .iter()
-                .all(|&i| (values[i] - other_values[i]).abs() <= 1e-12);
-            if rotation_ok && copied {
-                return format!(
-                    "the rotation block reproduces; the translation column repeats that printed for [{}] ({}), while ours is {}",
-                    other.equation,
-                    other.quantity,
-                    shown(&[ours[3], ours[7], ours[11]], d + 2)
-                );
-            }
-        }
-    }
-    // 7. The last digit.
-    let unit = 10f64.powi(-(d as i32));
-    if values
-        .iter()
-        .zip(ours)
-        .all(|(x, o)| (x - o).abs() <= unit + 1e-9)
-    {
-        return format!(
-            "differs by one unit in the fourth decimal: ours is {}, which rounds to {}",
-            shown(ours, d + 3),
-            shown(ours, d)
-        );
-    }
-    let mut checked = vec![
-        "signs",
-        "copies of other rows",
-        "reflections through axis points",
-        "the reached point for the target",
-    ];
-    if p.section == "5" {
-        checked.push("h7 as described");
-    }
-    if is_iterative(&p.section) {
-        checked.push("fix-point pass counts 1-40 and the values between them");
-    }
-    checked.push("the last digit");
-    // 8. A matrix whose translation reproduces.
-    if values.len() == 16 {
-        let t = [3usize, 7, 11];
-        if t.iter().all(|&i| (values[i] - ours[i]).abs() <= tol) {
-            let r: Vec<f64> = (0..12)
-                .filter(|i| !t.contains(i))
-                .map(|i| ours[i])
-                .collect();
-            return format!(
-                "not explained: the translation column reproduces, the rotation block does not (ours, rows of R: {}); checked {}",
-                shown(&r, d),
-                checked.join(", ")
-            );
-        }
-    }
-    format!("not explained; checked {}", checked.join(", "))
 }
 
 /// Reads the reference file's rows.
@@ -739,7 +533,7 @@ pub fn thesis_table(reference_json: &str) -> Result<Vec<TableRow>, ExperimentErr
             ))
         })
         .collect::<Result<_, ExperimentError>>()?;
-    let ours = compute(&Scenario::default())?;
+    let ours = compute(&Scenario::as_printed()?)?;
     let mut alt: Option<Alternatives> = None;
     let mut rows = Vec::with_capacity(printed.len());
     for p in printed {
@@ -764,8 +558,9 @@ pub fn thesis_table(reference_json: &str) -> Result<Vec<TableRow>, ExperimentErr
             .iter()
             .zip(&o)
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-        let (verdict, explanation) = if compare(&values, &o, tolerance(&p)) == Match::Exact {
-            ("reproduced", String::new())
+        let (verdict, (cause, explanation)) = if compare(&values, &o, tolerance(&p)) == Match::Exact
+        {
+            ("reproduced", (None, String::new()))
         } else {
             if alt.is_none() {
                 alt = Some(alternatives()?);
@@ -775,7 +570,14 @@ pub fn thesis_table(reference_json: &str) -> Result<Vec<TableRow>, ExperimentErr
                 .ok_or_else(|| ExperimentError::Malformed("alternatives".into()))?;
             (
                 "differs",
-                explain(&p, &values, &o, &k, &Context { all: &all, alt: a }),
+                explainers::explain(&explainers::Case {
+                    p: &p,
+                    values: &values,
+                    ours: &o,
+                    key: &k,
+                    all: &all,
+                    alt: a,
+                }),
             )
         };
         rows.push(TableRow {
@@ -784,6 +586,7 @@ pub fn thesis_table(reference_json: &str) -> Result<Vec<TableRow>, ExperimentErr
             delta,
             verdict,
             explanation,
+            cause,
         });
     }
     Ok(rows)

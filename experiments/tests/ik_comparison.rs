@@ -2,8 +2,8 @@
 //! method returns within its cap, the methods that should succeed do where the closed form
 //! says the target is reachable inside the limits, and the workspace figures render.
 
-use screwkin::experiments::figures::write_workspace_figures;
-use screwkin::experiments::ik_comparison::{
+use screwkin_experiments::figures::write_workspace_figures;
+use screwkin_experiments::ik_comparison::{
     convergence, grid, random_targets, run, summary, METHODS, SUCCESS_CM,
 };
 
@@ -47,6 +47,6 @@ fn the_comparison_on_a_coarse_grid() {
     assert_eq!(files.len(), 2 * METHODS.len());
     for f in files {
         let img = image::open(&f).unwrap().to_rgb8();
-        assert_eq!(img.dimensions(), screwkin::experiments::figures::FRAME_SIZE);
+        assert_eq!(img.dimensions(), screwkin_experiments::figures::FRAME_SIZE);
     }
 }

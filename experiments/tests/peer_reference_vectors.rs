@@ -3,18 +3,14 @@
 //! The vectors and their generating script are in `proofs/reference/`; no Python is needed
 //! to run this test.
 
-use screwkin::experiments::peer_agreement::se3_peer_agreement;
 use screwkin::prelude::*;
+use screwkin_experiments::peer_agreement::se3_peer_agreement;
+use screwkin_experiments::reproduce::SE3_VECTORS_JSON;
 
 const TOLERANCE: f64 = 1e-10;
 
 fn check<B: Backend<Scalar = f64>>() {
-    let json = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/proofs/reference/se3_vectors.json"
-    ))
-    .expect("the committed reference vectors");
-    let rows = se3_peer_agreement::<B>(&json).expect("well-formed reference data");
+    let rows = se3_peer_agreement::<B>(SE3_VECTORS_JSON).expect("well-formed reference data");
     // Every quantity the issue names, from every peer that provides it.
     let expected = [
         ("exp", "Pinocchio"),

@@ -11,60 +11,56 @@ use criterion::Criterion;
 use screwkin::ik::thesis::*;
 use screwkin::lie::SE3;
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robots::{leg, robonova_right_leg};
+use screwkin_experiments::thesis_data::thesis;
 use std::hint::black_box;
 use std::time::Duration;
 
 type B = Nalgebra<f64>;
 
-/// The walk's positions as the thesis prints them (eq. [105]).
-const WALK: [[f64; 3]; 8] = screwkin::experiments::thesis_tables::PRINTED_WALK;
-
-/// (experiment, MATLAB time in s, what is timed)
-const EXPERIMENTS: [(&str, f64, &str); 7] = [
-    ("4.1.1", 0.0156, "PK1 on the hip roll"),
-    ("4.1.3", 0.0313, "PK1 inside POE"),
-    ("4.2.1", 0.1406, "lateral with limits"),
-    ("4.2.3", 0.1406, "sagittal two joints"),
-    ("4.2.5", 0.25, "sagittal recursive fix-point"),
-    ("4.3", 0.2344, "three joints by the fix-point"),
-    ("5", 0.8906, "the walk of eight positions"),
+/// (experiment, what is timed); the MATLAB times and the inputs come from
+/// `experiments/thesis_reference.json` (`screwkin_experiments::thesis_data`).
+const EXPERIMENTS: [(&str, &str); 7] = [
+    ("4.1.1", "PK1 on the hip roll"),
+    ("4.1.3", "PK1 inside POE"),
+    ("4.2.1", "lateral with limits"),
+    ("4.2.3", "sagittal two joints"),
+    ("4.2.5", "sagittal recursive fix-point"),
+    ("4.3", "three joints by the fix-point"),
+    ("5", "the walk of eight positions"),
 ];
 
 fn run(c: &mut Criterion) {
     let leg = robonova_right_leg::<B>();
     let o = FixPointOptions::default();
-    let desired = SE3::<B>::from_translation([21.5, 0.0, 0.0]).unwrap();
+    let d = thesis().unwrap();
+    let t = |s: &str| d.target(s).unwrap();
+    let walk = d.walk.clone();
+    let desired = SE3::<B>::from_translation(t("4.1.3")).unwrap();
     let mut g = |id: &str, f: &mut dyn FnMut()| {
         c.benchmark_group(format!("thesis {id}"))
             .bench_function("screwkin", |b| b.iter(&mut *f));
     };
     g("4.1.1", &mut || {
-        black_box(
-            pk1_single_joint(&leg, leg::HIP_ROLL, black_box([21.5, 0.0, 0.0]), false).unwrap(),
-        );
+        black_box(pk1_single_joint(&leg, leg::HIP_ROLL, black_box(t("4.1.1")), false).unwrap());
     });
     g("4.1.3", &mut || {
         black_box(pk1_in_poe(&leg, leg::HIP_ROLL, black_box(&desired), false).unwrap());
     });
     g("4.2.1", &mut || {
-        black_box(lateral(&leg, black_box([21.5, 0.0, 0.0]), true).unwrap());
+        black_box(lateral(&leg, black_box(t("4.2.1")), true).unwrap());
     });
     g("4.2.3", &mut || {
-        black_box(sagittal_two_joint(&leg, black_box([2.5, 5.0, -15.0]), false).unwrap());
+        black_box(sagittal_two_joint(&leg, black_box(t("4.2.3")), false).unwrap());
     });
     g("4.2.5", &mut || {
-        black_box(
-            sagittal_two_joint_fixpoint(&leg, black_box([2.5, 5.0, -15.0]), o, false).unwrap(),
-        );
+        black_box(sagittal_two_joint_fixpoint(&leg, black_box(t("4.2.5")), o, false).unwrap());
     });
     g("4.3", &mut || {
-        black_box(
-            sagittal_three_joint_fixpoint(&leg, black_box([2.5, -3.0, -17.0]), o, false).unwrap(),
-        );
+        black_box(sagittal_three_joint_fixpoint(&leg, black_box(t("4.3")), o, false).unwrap());
     });
     g("5", &mut || {
-        black_box(step_sequence(&leg, black_box(&WALK), o, false).unwrap());
+        black_box(step_sequence(&leg, black_box(&walk), o, false).unwrap());
     });
 }
 
@@ -88,11 +84,13 @@ fn main() {
     let manifest = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| manifest.join("target"));
+        .unwrap_or_else(|| manifest.join("../target"));
     let root = target.join("criterion");
     let tick = 1.0 / 64.0;
     let mut csv = String::from("experiment,what,matlab_s,matlab_ticks_of_1_64_s,screwkin_median_s,ratio_matlab_over_screwkin\n");
-    for (id, matlab, what) in EXPERIMENTS {
+    let d = thesis().unwrap();
+    for (id, what) in EXPERIMENTS {
+        let matlab = d.matlab_time_s(id).unwrap();
         let Some(ours) = median_seconds(&root, id) else {
             eprintln!("no criterion estimate for {id} (run the whole bench to write timings.csv)");
             return;
@@ -103,7 +101,7 @@ fn main() {
             matlab / ours
         ));
     }
-    let out = manifest.join("experiments/out/timings.csv");
+    let out = manifest.join("out/timings.csv");
     match std::fs::write(&out, csv) {
         Ok(()) => println!("wrote {}", out.display()),
         Err(e) => eprintln!("{}: {e}", out.display()),

@@ -2,16 +2,16 @@
 //! `experiments/out/` from the library and the committed reference data.
 
 use clap::{Parser, Subcommand};
-use screwkin::backend::{Backend, Faer, Nalgebra};
-use screwkin::experiments::peer_agreement::{se3_peer_agreement, to_csv};
-use screwkin::experiments::{thesis_tables, ExperimentError};
-use screwkin::ik::newton::{self, IterationOptions, Step};
+use screwkin::backend::{Backend, Nalgebra};
+use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
 use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
-use screwkin::ik::thesis::{self, leg, FixPointOptions};
-use screwkin::ik::{closed_form, IkSolution};
+use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::ik::{closed_form, position_error, IkSolution};
+use screwkin::robots::leg;
 use screwkin::robots::{robonova_leg, LEG_NAMES};
-use std::path::{Path, PathBuf};
+use screwkin_experiments::ExperimentError;
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Screw-theory kinematics of the Robonova-I leg: reproduction of the 2013 thesis and
@@ -88,80 +88,11 @@ enum Command {
         /// Folder to write the outputs to.
         #[arg(long, default_value = "experiments/out")]
         out: PathBuf,
-        /// The peers' reference vectors.
-        #[arg(long, default_value = "proofs/reference/se3_vectors.json")]
-        vectors: PathBuf,
+        /// The peers' reference vectors (default: the committed
+        /// proofs/reference/se3_vectors.json, compiled in).
+        #[arg(long)]
+        vectors: Option<PathBuf>,
     },
-}
-
-fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> ExperimentError + '_ {
-    move |source| ExperimentError::Io {
-        path: path.display().to_string(),
-        source,
-    }
-}
-
-fn reproduce(out: &Path, vectors: &Path) -> Result<(), ExperimentError> {
-    let json = std::fs::read_to_string(vectors).map_err(io_error(vectors))?;
-    let mut rows = se3_peer_agreement::<Nalgebra<f64>>(&json)?;
-    rows.extend(se3_peer_agreement::<Faer<f64>>(&json)?);
-    std::fs::create_dir_all(out).map_err(io_error(out))?;
-    let path = out.join("se3_peer_agreement.csv");
-    std::fs::write(&path, to_csv(&rows)).map_err(io_error(&path))?;
-    let reference = Path::new("experiments/thesis_reference.json");
-    let json = std::fs::read_to_string(reference).map_err(io_error(reference))?;
-    let table = thesis_tables::thesis_table(&json)?;
-    let csv = out.join("thesis_tables.csv");
-    std::fs::write(&csv, thesis_tables::to_csv(&table)).map_err(io_error(&csv))?;
-    let md = out.join("thesis_tables.md");
-    std::fs::write(&md, thesis_tables::to_markdown(&table)).map_err(io_error(&md))?;
-    let reproduced = table.iter().filter(|r| r.verdict == "reproduced").count();
-    println!(
-        "wrote {} ({reproduced} of {} printed quantities reproduced) and {}",
-        csv.display(),
-        table.len(),
-        md.display()
-    );
-    use screwkin::experiments::ik_comparison as cmp;
-    let mut targets = cmp::grid(1.0);
-    let grid_len = targets.len();
-    targets.extend(cmp::random_targets(200, 2013));
-    let trials = cmp::run(&targets)?;
-    let (summary, times) = cmp::summary(&trials);
-    let conv = cmp::convergence(&targets[..grid_len])?;
-    for (name, text) in [
-        ("ik_comparison.csv", summary.clone()),
-        ("ik_comparison_times.csv", times.clone()),
-        ("fixpoint_convergence.csv", cmp::convergence_csv(&conv)),
-        ("ik_comparison.md", cmp::markdown(&summary, &times, &conv)),
-    ] {
-        let path = out.join(name);
-        std::fs::write(&path, text).map_err(io_error(&path))?;
-    }
-    println!(
-        "wrote {} ({} targets x {} methods)",
-        out.join("ik_comparison.csv").display(),
-        targets.len(),
-        cmp::METHODS.len()
-    );
-    let mut figures = screwkin::experiments::figures::write_all(&out.join("figures"))?;
-    figures.extend(screwkin::experiments::figures::write_workspace_figures(
-        &out.join("figures"),
-        &trials[..grid_len * cmp::METHODS.len()],
-        1.0,
-    )?);
-    println!(
-        "wrote {} figures to {}",
-        figures.len(),
-        out.join("figures").display()
-    );
-    let worst = rows.iter().map(|r| r.max_abs_diff).fold(0.0f64, f64::max);
-    println!(
-        "wrote {} ({} comparisons, worst difference {worst:.1e})",
-        path.display(),
-        rows.len()
-    );
-    Ok(())
 }
 
 /// The IK methods of `screwkin ik`.
@@ -236,12 +167,7 @@ fn parse_numbers(
 }
 
 fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
-    let chain = robonova_leg::<Nalgebra<f64>>(leg).map_err(|_| {
-        CliError(format!(
-            "--leg: unknown leg `{leg}`; valid: {}",
-            LEG_NAMES.join(", ")
-        ))
-    })?;
+    let chain = leg_chain(leg)?;
     let deg = parse_numbers("--angles-deg", angles_deg, chain.dof(), "-90,0,0,0,45")?;
     let q: Vec<f64> = deg.iter().map(|d| d.to_radians()).collect();
     if let Err(e) = chain.check_limits(&q) {
@@ -296,7 +222,7 @@ fn point3(option: &str, text: &str) -> Result<[f64; 3], CliError> {
 fn solution_json(s: &IkSolution<B>) -> serde_json::Value {
     serde_json::json!({
         "angles_deg": s.angles.iter().map(|a| a.to_degrees()).collect::<Vec<f64>>(),
-        "foot": s.foot.rows(),
+        "foot": s.end_effector.rows(),
         "position_error": s.position_error,
         "iterations": s.iterations,
         "converged": s.converged,
@@ -312,7 +238,7 @@ fn print_solution(s: &IkSolution<B>) {
         .collect();
     println!("angles (deg, joints 1-5): {}", deg.join(", "));
     println!("foot pose reached (cm):");
-    for r in s.foot.rows() {
+    for r in s.end_effector.rows() {
         println!(
             "  [{:>10.4} {:>10.4} {:>10.4} {:>10.4}]",
             r[0], r[1], r[2], r[3]
@@ -362,8 +288,16 @@ fn solve(
                     )?
                     .solution
                 }
-                IkMethod::Newton => newton::solve(chain, &task, &q0, Step::PseudoInverse, it)?,
-                _ => newton::solve(chain, &task, &q0, Step::Damped(0.05), it)?,
+                IkMethod::Newton => {
+                    newton::solve(chain, &task, &q0, NewtonStep::PseudoInverse, it)?
+                }
+                _ => newton::solve(
+                    chain,
+                    &task,
+                    &q0,
+                    NewtonStep::Damped(DEFAULT_DLS_DAMPING),
+                    it,
+                )?,
             };
             if limits && !matches!(method, IkMethod::Qp) {
                 clamp_solution(chain, s, t)?
@@ -373,23 +307,14 @@ fn solve(
         }
         IkMethod::Closed => {
             let branches = closed_form::sagittal_three_joint(chain, t)?;
-            let inside = |q: &Vec<f64>| {
-                chain
-                    .limit_violations(q)
-                    .map(|v| v.is_empty())
-                    .unwrap_or(false)
-            };
-            let (q, exact) = branches
-                .iter()
-                .find(|(q, _)| inside(q))
-                .or(branches.first())
+            let (q, exact) = closed_form::choose_branch(chain, t, &branches)
                 .cloned()
                 .ok_or_else(|| CliError("the closed form found no branch".into()))?;
-            let foot = chain.fk_space(&q)?;
+            let end_effector = chain.fk_space(&q)?;
             let s = IkSolution {
-                position_error: B::norm(&B::sub3(foot.translation(), &B::vec3(t[0], t[1], t[2]))),
+                position_error: position_error(&end_effector, &B::vec3(t[0], t[1], t[2])),
                 angles: q,
-                foot,
+                end_effector,
                 iterations: 1,
                 converged: exact,
                 clamped: vec![],
@@ -410,16 +335,11 @@ fn clamp_solution(
     s: IkSolution<B>,
     t: [f64; 3],
 ) -> Result<IkSolution<B>, CliError> {
-    let (angles, clamped) = screwkin::ik::clamp_to_limits(chain, &s.angles);
-    let foot = chain.fk_space(&angles)?;
-    let position_error = B::norm(&B::sub3(foot.translation(), &B::vec3(t[0], t[1], t[2])));
-    Ok(IkSolution {
-        angles,
-        foot,
-        position_error,
-        clamped,
-        ..s
-    })
+    Ok(screwkin::ik::clamp_solution(
+        chain,
+        s,
+        &B::vec3(t[0], t[1], t[2]),
+    )?)
 }
 
 fn ik(leg: &str, method: IkMethod, target: &str, limits: bool, json: bool) -> Result<(), CliError> {
@@ -526,11 +446,11 @@ fn plot(a: PlotArgs) -> Result<(), CliError> {
         }
     };
     let mut scene =
-        screwkin::experiments::figures::LegScene::from_configurations(&chain, &title, &home, &q)?;
+        screwkin_experiments::figures::LegScene::from_configurations(&chain, &title, &home, &q)?;
     if let Some(t) = target {
         scene = scene.with_target(t);
     }
-    screwkin::experiments::figures::write_leg_figure_to(&a.out, &scene)?;
+    screwkin_experiments::figures::write_leg_figure_to(&a.out, &scene)?;
     println!("wrote {}", a.out.display());
     Ok(())
 }
@@ -559,7 +479,9 @@ fn main() -> ExitCode {
         }
     };
     let result = match cli.command {
-        Command::Reproduce { out, vectors } => reproduce(&out, &vectors).map_err(CliError::from),
+        Command::Reproduce { out, vectors } => {
+            screwkin_experiments::reproduce::run(&out, vectors.as_deref()).map_err(CliError::from)
+        }
         Command::Ik {
             leg,
             method,

@@ -1,0 +1,84 @@
+//! `screwkin reproduce`: every experiment output, from the library and the committed
+//! reference data, which is compiled in (so that it runs from any folder).
+
+use crate::ik_comparison as cmp;
+use crate::peer_agreement::{se3_peer_agreement, to_csv};
+use crate::thesis_data::REFERENCE_JSON;
+use crate::{figures, scenes, thesis_tables, ExperimentError};
+use screwkin::backend::{Faer, Nalgebra};
+use std::path::Path;
+
+/// The peers' reference vectors (`proofs/reference/se3_vectors.json`), as committed.
+pub const SE3_VECTORS_JSON: &str = include_str!("../../proofs/reference/se3_vectors.json");
+
+pub(crate) fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> ExperimentError + '_ {
+    move |source| ExperimentError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// Writes every output of `screwkin reproduce` to `out`, reading the peers' reference
+/// vectors from `vectors` or, by default, from the committed copy compiled in.
+pub fn run(out: &Path, vectors: Option<&Path>) -> Result<(), ExperimentError> {
+    let json = match vectors {
+        Some(path) => std::fs::read_to_string(path).map_err(io_error(path))?,
+        None => SE3_VECTORS_JSON.to_string(),
+    };
+    let mut rows = se3_peer_agreement::<Nalgebra<f64>>(&json)?;
+    rows.extend(se3_peer_agreement::<Faer<f64>>(&json)?);
+    std::fs::create_dir_all(out).map_err(io_error(out))?;
+    let path = out.join("se3_peer_agreement.csv");
+    std::fs::write(&path, to_csv(&rows)).map_err(io_error(&path))?;
+    let table = thesis_tables::thesis_table(REFERENCE_JSON)?;
+    let csv = out.join("thesis_tables.csv");
+    std::fs::write(&csv, thesis_tables::to_csv(&table)).map_err(io_error(&csv))?;
+    let md = out.join("thesis_tables.md");
+    std::fs::write(&md, thesis_tables::to_markdown(&table)).map_err(io_error(&md))?;
+    let reproduced = table.iter().filter(|r| r.verdict == "reproduced").count();
+    println!(
+        "wrote {} ({reproduced} of {} printed quantities reproduced) and {}",
+        csv.display(),
+        table.len(),
+        md.display()
+    );
+    let mut targets = cmp::grid(1.0);
+    let grid_len = targets.len();
+    targets.extend(cmp::random_targets(200, 2013));
+    let trials = cmp::run(&targets)?;
+    let (summary, times) = cmp::summary(&trials);
+    let conv = cmp::convergence(&targets[..grid_len])?;
+    for (name, text) in [
+        ("ik_comparison.csv", summary.clone()),
+        ("ik_comparison_times.csv", times.clone()),
+        ("fixpoint_convergence.csv", cmp::convergence_csv(&conv)),
+        ("ik_comparison.md", cmp::markdown(&summary, &times, &conv)),
+    ] {
+        let path = out.join(name);
+        std::fs::write(&path, text).map_err(io_error(&path))?;
+    }
+    println!(
+        "wrote {} ({} targets x {} methods)",
+        out.join("ik_comparison.csv").display(),
+        targets.len(),
+        cmp::METHODS.len()
+    );
+    let mut figures = figures::write_all(&out.join("figures"), &scenes::all()?)?;
+    figures.extend(figures::write_workspace_figures(
+        &out.join("figures"),
+        &trials[..grid_len * cmp::METHODS.len()],
+        1.0,
+    )?);
+    println!(
+        "wrote {} figures to {}",
+        figures.len(),
+        out.join("figures").display()
+    );
+    let worst = rows.iter().map(|r| r.max_abs_diff).fold(0.0f64, f64::max);
+    println!(
+        "wrote {} ({} comparisons, worst difference {worst:.1e})",
+        path.display(),
+        rows.len()
+    );
+    Ok(())
+}
