@@ -14,6 +14,7 @@ use num_traits::{Float, One, Zero};
 
 /// Revolute or prismatic.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum JointKind {
     /// A rotation about an axis; its value is an angle in radians.
     Revolute,
@@ -114,6 +115,17 @@ impl<B: Backend> Chain<B> {
     /// The joints, base to tip.
     pub fn joints(&self) -> &[Joint<B>] {
         &self.joints
+    }
+
+    /// Joint `j` (0-based), or [`Error::WrongCount`] when the chain has no joint `j` (a chain
+    /// of `n` joints has joints `0..n`): the checked access every method that needs a
+    /// particular joint goes through.
+    pub fn joint(&self, j: usize) -> Result<&Joint<B>> {
+        self.joints.get(j).ok_or(Error::WrongCount {
+            what: "joints in the chain",
+            expected: j + 1,
+            got: self.joints.len(),
+        })
     }
 
     /// The number of joints.

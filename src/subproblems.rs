@@ -103,6 +103,7 @@ impl<S: Copy> Solutions<S> {
 
 /// The degenerate cases of PK1 and PK3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum RotationCase {
     /// `p` and `k` both off the axis: one definite angle.
     Regular,
@@ -197,6 +198,7 @@ pub fn pk1<B: Backend>(axis: &RotationAxis<B>, p: &B::Vec3, k: &B::Vec3) -> Resu
 
 /// The degenerate cases of PK2.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Pk2Case {
     /// Two solutions (the circles of `p` about the second axis and of `k` about the first
     /// cross twice).

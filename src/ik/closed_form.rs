@@ -4,6 +4,7 @@
 //! point, aimed at the target plus the ankle-to-sole offset, with `theta_4 = -(theta_2 +
 //! theta_3)` keeping the sole level (thesis eq. \[92\]).
 
+use super::thesis::ankle_target;
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
@@ -84,9 +85,7 @@ pub fn sagittal_three_joint<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
 ) -> Result<Vec<(Vec<f64>, bool)>> {
-    let ankle = chain.joints()[leg::ANKLE_PITCH].point.clone();
-    let offset = B::sub3(&ankle, chain.home().translation());
-    let t = B::add3(&B::vec3(target[0], target[1], target[2]), &offset);
+    let (ankle, t) = ankle_target(chain, &B::vec3(target[0], target[1], target[2]))?;
     let mut out = two_joint_point(chain, &ankle, &t)?;
     for (q, _) in out.iter_mut() {
         q[leg::ANKLE_PITCH] = -(q[leg::HIP_PITCH] + q[leg::KNEE]);

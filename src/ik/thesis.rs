@@ -340,6 +340,17 @@ pub fn sagittal_two_joint_fixpoint<B: Backend>(
     )
 }
 
+/// The virtual ankle pitch's target (thesis 4.3, eqs. \[92\]-\[94\]): with the sole kept at
+/// its home orientation, the ankle point keeps its home offset from the foot, so a foot
+/// target `t` is an ankle target `t + (r_ankle - foot_home)`. Returns the ankle's home point
+/// and that target; an error when the chain has no ankle-pitch joint.
+pub fn ankle_target<B: Backend>(chain: &Chain<B>, target: &B::Vec3) -> Result<(B::Vec3, B::Vec3)> {
+    let ankle = chain.joint(leg::ANKLE_PITCH)?.point.clone();
+    let offset = B::sub3(&ankle, chain.home().translation());
+    let t = B::add3(target, &offset);
+    Ok((ankle, t))
+}
+
 /// The passes of the three-joint method's fix-point on the ankle (see
 /// [`sagittal_three_joint_fixpoint`]).
 pub fn sagittal_three_joint_passes<B: Backend>(
@@ -348,9 +359,7 @@ pub fn sagittal_three_joint_passes<B: Backend>(
     options: FixPointOptions<B::Scalar>,
 ) -> Result<(Vec<TwoJointPass<B>>, bool, B::Vec3)> {
     let t = vec3::<B>(target, "the target")?;
-    let ankle = chain.joints()[leg::ANKLE_PITCH].point.clone();
-    let offset = B::sub3(&ankle, chain.home().translation());
-    let ankle_target = B::add3(&t, &offset);
+    let (ankle, ankle_target) = ankle_target(chain, &t)?;
     let ankle_home = SE3::from_parts(chain.home().rotation().clone(), ankle.clone());
     let (passes, converged) = two_joint_fixpoint(
         chain,

@@ -40,7 +40,7 @@ pub fn unskew<B: Backend>(m: &B::Mat3) -> B::Vec3 {
 /// (thesis eq. \[9\]; Murray, Li & Sastry 1994, eq. 2.14; Lynch & Park 2017, eq. 3.51).
 ///
 /// The thesis prints the second term as `w w^ sin(theta)`; the formula of its sources, used
-/// here, has `w^ sin(theta)`. `1 - cos(theta)` is formed by [`one_minus_cos`](super::coefficients::one_minus_cos). The axis is assumed to be of unit length (use
+/// here, has `w^ sin(theta)`. `1 - cos(theta)` is formed by [`one_minus_cos`]. The axis is assumed to be of unit length (use
 /// [`SO3::from_axis_angle`] for a checked version).
 pub fn rodrigues<B: Backend>(w: &B::Vec3, theta: B::Scalar) -> B::Mat3 {
     let k = skew::<B>(w);
