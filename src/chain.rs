@@ -9,7 +9,7 @@ use crate::backend::{Backend, Real};
 use crate::error::{Error, Result};
 use crate::lie::{LieGroup, SquareMatrix, SE3, SO3};
 use crate::twist::Twist;
-use crate::validate::check_finite;
+use crate::validate::{check_angles, check_lengths};
 use num_traits::{Float, One, Zero};
 
 /// Revolute or prismatic.
@@ -66,7 +66,7 @@ impl<B: Backend> Joint<B> {
         point: [B::Scalar; 3],
         limits: (B::Scalar, B::Scalar),
     ) -> Result<Self> {
-        check_finite("the point on the joint's line", &point)?;
+        check_lengths("the point on the joint's line", &point)?;
         Ok(Joint {
             name: name.to_string(),
             kind: JointKind::Prismatic,
@@ -147,7 +147,13 @@ impl<B: Backend> Chain<B> {
                 got: q.len(),
             });
         }
-        check_finite("the joint values", q)
+        for (j, x) in self.joints.iter().zip(q) {
+            match j.kind {
+                JointKind::Revolute => check_angles("a revolute joint's value", &[*x])?,
+                JointKind::Prismatic => check_lengths("a prismatic joint's value", &[*x])?,
+            }
+        }
+        Ok(())
     }
 
     /// The joints whose values lie outside their limits, as indices from 0.

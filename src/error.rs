@@ -10,7 +10,7 @@
 pub enum Error {
     /// A component is NaN or infinite.
     #[error(
-        "{what} contains a non-finite value ({value}); every component must be a finite number"
+        "{what} contains a non-finite value ({}); every component must be a finite number", Readable(*.value)
     )]
     NonFinite {
         /// Which input.
@@ -25,7 +25,7 @@ pub enum Error {
         what: &'static str,
     },
     /// A direction vector is not of unit length.
-    #[error("{what} has norm {norm}, not 1 (allowed deviation {tolerance:e}); pass a unit vector")]
+    #[error("{what} has norm {}, not 1 (allowed deviation {tolerance:e}); pass a unit vector", Readable(*.norm))]
     NonUnitAxis {
         /// Which input.
         what: &'static str,
@@ -47,14 +47,14 @@ pub enum Error {
     },
     /// An orthonormal matrix with determinant -1: a reflection, not a rotation.
     #[error(
-        "the matrix is a reflection (determinant {determinant}); a rotation has determinant +1"
+        "the matrix is a reflection (determinant {}); a rotation has determinant +1", Readable(*.determinant)
     )]
     Reflection {
         /// Its determinant.
         determinant: f64,
     },
     /// The bottom row of a homogeneous transform is not `[0, 0, 0, 1]`.
-    #[error("the bottom row of a homogeneous transform must be [0, 0, 0, 1], found {row:?}")]
+    #[error("the bottom row of a homogeneous transform must be [0, 0, 0, 1], found [{}, {}, {}, {}]", Readable(.row[0]), Readable(.row[1]), Readable(.row[2]), Readable(.row[3]))]
     NotHomogeneous {
         /// The bottom row found.
         row: [f64; 4],
@@ -85,7 +85,7 @@ pub enum Error {
     #[error("the twist has no rotation (w = 0); a rotation subproblem needs a revolute twist with a unit axis")]
     NotRevolute,
     /// A joint angle outside its limits.
-    #[error("joint {joint} ({name}) at {value:.4} {unit} is outside its limits [{lower:.4}, {upper:.4}] {unit}")]
+    #[error("joint {joint} ({name}) at {} {unit} is outside its limits [{lower:.4}, {upper:.4}] {unit}", Fixed4(*.value))]
     JointLimit {
         /// The joint's number, from 1.
         joint: usize,
@@ -102,7 +102,7 @@ pub enum Error {
         unit: &'static str,
     },
     /// Joint limits with the lower limit above the upper one, or not finite.
-    #[error("joint {joint} has invalid limits [{lower}, {upper}]; they must be finite with lower <= upper")]
+    #[error("joint {joint} has invalid limits [{}, {}]; they must be finite with lower <= upper", Readable(*.lower), Readable(*.upper))]
     InvalidLimits {
         /// The joint's number, from 1.
         joint: usize,
@@ -111,8 +111,23 @@ pub enum Error {
         /// The upper limit.
         upper: f64,
     },
+    /// A length or angle so large that the computation would overflow or lose all precision
+    /// (see [`crate::validate`] for the domain).
+    #[error("{what} contains {}, beyond the domain |x| <= {limit:e} {unit}; {why}", Readable(*.value))]
+    OutOfDomain {
+        /// Which input.
+        what: &'static str,
+        /// The offending value.
+        value: f64,
+        /// The largest magnitude accepted.
+        limit: f64,
+        /// The unit of the limit.
+        unit: &'static str,
+        /// Why the domain is bounded.
+        why: &'static str,
+    },
     /// A number outside the range it must lie in.
-    #[error("{what} is {value}; it must be {valid}")]
+    #[error("{what} is {}; it must be {valid}", Readable(*.value))]
     OutOfRange {
         /// Which input.
         what: &'static str,
@@ -141,3 +156,55 @@ pub enum Error {
 
 /// Shorthand for results whose error is [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+/// A number as error messages print it: plainly when it has few digits, in scientific
+/// notation when it is very large or very small (so that 1e300 prints as `1e300`, not as
+/// 301 digits).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Readable(pub f64);
+
+impl std::fmt::Display for Readable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        if x == 0.0 || !x.is_finite() || (1e-4..1e9).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
+    }
+}
+
+/// A value with four decimals when it is of ordinary size, in scientific notation otherwise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fixed4(pub f64);
+
+impl std::fmt::Display for Fixed4 {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.0.is_finite() && self.0.abs() < 1e9 {
+            write!(f, "{:.4}", self.0)
+        } else {
+            write!(f, "{:.4e}", self.0)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        assert_eq!(Readable(1e300).to_string(), "1e300");
+        assert_eq!(Readable(-2.5).to_string(), "-2.5");
+        assert_eq!(Readable(1e-300).to_string(), "1e-300");
+        assert_eq!(Readable(f64::NAN).to_string(), "NaN");
+        assert_eq!(Fixed4(90.0).to_string(), "90.0000");
+        assert_eq!(Fixed4(1e300).to_string(), "1.0000e300");
+        let e = Error::OutOfRange {
+            what: "x",
+            value: 1e200,
+            valid: "small",
+        };
+        assert!(e.to_string().len() < 40, "{e}");
+    }
+}

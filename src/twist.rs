@@ -25,7 +25,7 @@ impl<B: Backend> Twist<B> {
     /// [`validate::default_tolerance`] (it is then re-normalised).
     pub fn revolute(axis: [B::Scalar; 3], point: [B::Scalar; 3]) -> Result<Self> {
         let w = validate::unit_axis::<B>("the joint axis", axis, validate::default_tolerance())?;
-        validate::check_finite("the point on the joint axis", &point)?;
+        validate::check_lengths("the point on the joint axis", &point)?;
         let r = B::vec3(point[0], point[1], point[2]);
         let v = B::scale3(&B::cross(&w, &r), -B::Scalar::one());
         Ok(Twist { v, w })

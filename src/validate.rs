@@ -1,6 +1,18 @@
-//! Input validation, in one place: finite values, unit axes, and the tolerance the
-//! validating constructors accept. Every module that takes numbers from a user checks them
-//! here, before any computation.
+//! Input validation, in one place: finite values, unit axes, the domain of lengths and
+//! angles, and the tolerance the validating constructors accept. Every module that takes
+//! numbers from a user checks them here, before any computation.
+//!
+//! # The domain
+//!
+//! - Lengths (points, translations, twists' linear parts, targets, distances, prismatic
+//!   joint values): finite with `|x| <= MAX_LENGTH = 1e9` model units. Their products
+//!   (norms, cross products, the Jacobians) then stay below `1e18`, far from overflow.
+//! - Angles (joint values of revolute joints, rotation angles and rotation vectors):
+//!   finite with `|theta| <= MAX_ANGLE = 1e6` rad (about 160,000 turns). The spacing of
+//!   `f64` there is `1.2e-10` rad, so `sin` and `cos` still carry nine digits; at `1e300`
+//!   they would carry none.
+//!
+//! A value outside is an [`Error::OutOfDomain`], never a silently meaningless result.
 
 use crate::backend::{Backend, Real};
 use crate::error::{Error, Result};
@@ -44,4 +56,68 @@ pub fn unit_axis<B: Backend>(
         });
     }
     Ok(B::scale3(&v, B::Scalar::one() / n))
+}
+
+/// The largest magnitude of a length the library accepts (model units).
+pub const MAX_LENGTH: f64 = 1e9;
+
+/// The largest magnitude of an angle the library accepts (radians).
+pub const MAX_ANGLE: f64 = 1e6;
+
+/// Checks that every value is a finite length within [`MAX_LENGTH`].
+pub fn check_lengths<T: Real>(what: &'static str, values: &[T]) -> Result<()> {
+    check_finite(what, values)?;
+    match values.iter().find(|x| x.abs() > T::lit(MAX_LENGTH)) {
+        Some(x) => Err(Error::OutOfDomain {
+            what,
+            value: x.to_f64_lossless(),
+            limit: MAX_LENGTH,
+            unit: "length units",
+            why: "larger lengths make products of lengths overflow or lose their digits",
+        }),
+        None => Ok(()),
+    }
+}
+
+/// Checks that every value is a finite angle within [`MAX_ANGLE`] (radians).
+pub fn check_angles<T: Real>(what: &'static str, values: &[T]) -> Result<()> {
+    check_finite(what, values)?;
+    match values.iter().find(|x| x.abs() > T::lit(MAX_ANGLE)) {
+        Some(x) => Err(Error::OutOfDomain {
+            what,
+            value: x.to_f64_lossless(),
+            limit: MAX_ANGLE,
+            unit: "rad",
+            why: "the sine and cosine of a larger angle keep too few digits",
+        }),
+        None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_domain_is_checked_at_its_edges() {
+        assert!(check_lengths("x", &[MAX_LENGTH, -MAX_LENGTH, 0.0]).is_ok());
+        let next = f64::from_bits(MAX_LENGTH.to_bits() + 1);
+        assert!(matches!(
+            check_lengths("x", &[next]),
+            Err(Error::OutOfDomain { .. })
+        ));
+        assert!(matches!(
+            check_lengths("x", &[f64::NAN]),
+            Err(Error::NonFinite { .. })
+        ));
+        assert!(check_angles("t", &[MAX_ANGLE, -MAX_ANGLE]).is_ok());
+        assert!(matches!(
+            check_angles("t", &[-1e300]),
+            Err(Error::OutOfDomain { .. })
+        ));
+        assert!(check_angles::<f32>("t", &[1e6f32]).is_ok());
+        assert!(check_angles::<f32>("t", &[2e6f32]).is_err());
+        // Tiny values are fine.
+        assert!(check_lengths("x", &[1e-300, -5e-324]).is_ok());
+    }
 }

@@ -50,7 +50,7 @@ proptest! {
         let d = newton::solve(&two, &task, &q0, NewtonStep::Damped(DEFAULT_DLS_DAMPING), IterationOptions::default()).unwrap();
         prop_assert!(d.position_error < 1e-6, "dls {}", d.position_error);
         let q = qp::solve(&two, &task, &q0, QpOptions::default()).unwrap();
-        prop_assert!(q.solution.position_error < 1e-6, "qp {} ({})", q.solution.position_error, q.status);
+        prop_assert!(q.solution.position_error < 1e-6, "qp {} ({})", q.solution.position_error, q.solver_status);
         prop_assert!(within_limits(&two, &q.solution.angles));
         let branches = closed_form::sagittal_two_joint(&leg, target).unwrap();
         for (b, exact) in &branches {

@@ -3,6 +3,7 @@
 
 use proptest::prelude::*;
 use screwkin::ik::thesis::*;
+use screwkin::ik::IkStatus;
 use screwkin::prelude::*;
 use screwkin::robots::robonova_right_leg;
 
@@ -23,7 +24,8 @@ proptest! {
         let leg = robonova_right_leg::<B>();
         let target: [f64; 3] = (*leg.fk_space(&[0.0, angles.0, angles.1, 0.0, 0.0]).unwrap().translation()).into();
         let s = sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
-        prop_assert!(s.converged, "{s:?}");
+        prop_assert_eq!(s.status, IkStatus::Converged, "{:?}", s);
+        prop_assert!(s.reached);
         prop_assert!(s.position_error < 1e-9, "error {} after {} iterations", s.position_error, s.iterations);
         prop_assert_eq!(s.residuals.len(), s.iterations);
         // The non-recursive method's error is what the first pass of the fix-point leaves.
@@ -37,7 +39,8 @@ proptest! {
         let q = [0.0, angles.0, angles.1, -(angles.0 + angles.1), 0.0];
         let target: [f64; 3] = (*leg.fk_space(&q).unwrap().translation()).into();
         let s = sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
-        prop_assert!(s.converged && s.position_error < 1e-9, "{s:?}");
+        prop_assert!(s.status == IkStatus::Converged && s.reached && s.position_error < 1e-9, "{s:?}");
+        prop_assert!(s.orientation_error.unwrap() < 1e-12);
         // Virtual ankle pitch: theta_4 = -(theta_2 + theta_3), so the sole stays level.
         prop_assert!((s.angles[3] + s.angles[1] + s.angles[2]).abs() < 1e-15);
         prop_assert!(s.end_effector.rotation().angle() < 1e-12);
@@ -112,7 +115,8 @@ fn the_stopping_rule_is_honoured() {
     let target = [2.5, -4.0, -16.0];
     let s = sagittal_two_joint_fixpoint(&leg, target, capped, false).unwrap();
     assert_eq!(s.iterations, 2);
-    assert!(!s.converged);
+    assert_eq!(s.status, IkStatus::MaxIterations);
+    assert!(!s.reached);
     assert!(s.position_error > 1e-3);
     let loose = FixPointOptions {
         tolerance: 1.0,

@@ -16,7 +16,7 @@ use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPI
 use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
-use screwkin::ik::{closed_form, position_error};
+use screwkin::ik::{closed_form, reaches, IkStatus};
 use screwkin::robots::leg;
 use screwkin::robots::robonova_right_leg;
 use std::time::Instant;
@@ -57,8 +57,11 @@ pub struct Trial {
     pub iterations: usize,
     /// Whether the answer has a joint outside its limits.
     pub violates_limits: bool,
-    /// Whether the method said it converged.
-    pub converged: bool,
+    /// How the method said it ended.
+    pub status: IkStatus,
+    /// Whether forward kinematics of the returned angles reaches the target (within
+    /// `screwkin::ik::reach_tolerance`), whatever the method said.
+    pub reached: bool,
     /// The wall time of the solve (seconds; noisy, not compared).
     pub seconds: f64,
 }
@@ -112,20 +115,22 @@ pub fn solve_all(
     let record = |method: &'static str,
                   q: &[f64],
                   iterations: usize,
-                  converged: bool,
+                  status: IkStatus,
                   seconds: f64|
      -> Result<Trial, ExperimentError> {
         let g = chain.fk_space(q)?;
+        let (position_error, _, reached) = reaches(&g, &tv, None);
         Ok(Trial {
             method,
             target,
             reachable,
             reachable_within_limits,
-            position_error: position_error(&g, &tv),
+            position_error,
             orientation_error_deg: g.rotation().angle().to_degrees(),
             iterations,
             violates_limits: violates(chain, q),
-            converged,
+            status,
+            reached,
             seconds,
         })
     };
@@ -141,7 +146,7 @@ pub fn solve_all(
         "fixpoint",
         &s.angles,
         s.iterations,
-        s.converged,
+        s.status,
         start.elapsed().as_secs_f64(),
     )?);
     let start = Instant::now();
@@ -150,7 +155,7 @@ pub fn solve_all(
         "non-recursive",
         &s.angles,
         1,
-        true,
+        s.status,
         start.elapsed().as_secs_f64(),
     )?);
     let start = Instant::now();
@@ -161,7 +166,11 @@ pub fn solve_all(
         "closed",
         &pick.0,
         1,
-        pick.1,
+        if pick.1 {
+            IkStatus::Exact
+        } else {
+            IkStatus::LeastSquares
+        },
         closed_seconds + start.elapsed().as_secs_f64(),
     )?);
     let it = IterationOptions::default();
@@ -175,7 +184,7 @@ pub fn solve_all(
             name,
             &full(&s.angles),
             s.iterations,
-            s.converged,
+            s.status,
             start.elapsed().as_secs_f64(),
         )?);
     }
@@ -195,7 +204,7 @@ pub fn solve_all(
             name,
             &full(&s.solution.angles),
             s.solution.iterations,
-            s.solution.converged,
+            s.solution.status,
             seconds,
         )?);
     }
@@ -226,10 +235,18 @@ fn median(mut v: Vec<f64>) -> f64 {
     }
 }
 
-/// The summary per method: `(csv without times, csv of the median times)`.
+/// Whether a trial's status claims the target was met: `exact` or `converged`.
+pub fn claims_success(t: &Trial) -> bool {
+    matches!(t.status, IkStatus::Exact | IkStatus::Converged)
+}
+
+/// The summary per method: `(csv without times, csv of the median times)`. Besides the
+/// errors, it counts the trials that reached their target by forward kinematics
+/// (`reached`), the trials of each status, and those whose status claims success but that
+/// missed (`claimed_but_missed`).
 pub fn summary(trials: &[Trial]) -> (String, String) {
     let mut csv = String::from(
-        "method,targets,reachable,success_rate_reachable,reachable_within_limits,success_rate_within_limits,position_error_median_cm,position_error_max_cm,position_error_max_reachable_cm,orientation_error_median_deg,orientation_error_max_deg,iterations_median,iterations_max,limit_violations,not_converged\n",
+        "method,targets,reachable,success_rate_reachable,reachable_within_limits,success_rate_within_limits,position_error_median_cm,position_error_max_cm,position_error_max_reachable_cm,orientation_error_median_deg,orientation_error_max_deg,iterations_median,iterations_max,limit_violations,reached,exact,least_squares,converged,max_iterations,stalled,single_pass,claimed_but_missed\n",
     );
     let mut times = String::from("method,median_time_per_solve_us\n");
     for m in METHODS {
@@ -249,7 +266,7 @@ pub fn summary(trials: &[Trial]) -> (String, String) {
         let oe: Vec<f64> = t.iter().map(|x| x.orientation_error_deg).collect();
         let it: Vec<f64> = t.iter().map(|x| x.iterations as f64).collect();
         csv.push_str(&format!(
-            "{m},{},{},{:.4},{},{:.4},{:.3e},{:.3e},{:.3e},{:.4},{:.4},{},{},{},{}\n",
+            "{m},{},{},{:.4},{},{:.4},{:.3e},{:.3e},{:.3e},{:.4},{:.4},{},{},{},{},{},{}\n",
             t.len(),
             reach.len(),
             success as f64 / reach.len().max(1) as f64,
@@ -263,7 +280,13 @@ pub fn summary(trials: &[Trial]) -> (String, String) {
             median(it.clone()),
             it.iter().copied().fold(0.0, f64::max),
             t.iter().filter(|x| x.violates_limits).count(),
-            t.iter().filter(|x| !x.converged).count(),
+            t.iter().filter(|x| x.reached).count(),
+            IkStatus::ALL
+                .iter()
+                .map(|st| t.iter().filter(|x| x.status == *st).count().to_string())
+                .collect::<Vec<_>>()
+                .join(","),
+            t.iter().filter(|x| claims_success(x) && !x.reached).count(),
         ));
         times.push_str(&format!(
             "{m},{:.2}\n",
@@ -287,8 +310,8 @@ pub struct Convergence {
     pub rate: f64,
     /// Whether the error grew from one pass to the next.
     pub oscillates: bool,
-    /// Whether the stopping rule was met.
-    pub converged: bool,
+    /// How the fix-point ended.
+    pub status: IkStatus,
     /// The final position error (cm).
     pub position_error: f64,
 }
@@ -320,7 +343,7 @@ pub fn convergence(targets: &[(f64, f64)]) -> Result<Vec<Convergence>, Experimen
                 iterations: s.iterations,
                 rate: median(ratios),
                 oscillates,
-                converged: s.converged,
+                status: s.status,
                 position_error: s.position_error,
             })
         })
@@ -330,7 +353,7 @@ pub fn convergence(targets: &[(f64, f64)]) -> Result<Vec<Convergence>, Experimen
 /// The convergence study as CSV, one row per target.
 pub fn convergence_csv(rows: &[Convergence]) -> String {
     let mut s = String::from(
-        "y_cm,z_cm,reachable,iterations,median_rate,oscillates,converged,position_error_cm\n",
+        "y_cm,z_cm,reachable,iterations,median_rate,oscillates,status,position_error_cm\n",
     );
     for c in rows {
         s.push_str(&format!(
@@ -341,40 +364,35 @@ pub fn convergence_csv(rows: &[Convergence]) -> String {
             c.iterations,
             c.rate,
             c.oscillates,
-            c.converged,
+            c.status.as_str(),
             c.position_error
         ));
     }
     s
 }
 
-/// A Markdown summary of the comparison and the convergence study.
-pub fn markdown(summary_csv: &str, times_csv: &str, conv: &[Convergence]) -> String {
+/// A Markdown summary of the comparison and the convergence study. It holds no measured
+/// time (those are in `ik_comparison_times.csv`, which is not committed), so that it is the
+/// same on every run.
+pub fn markdown(summary_csv: &str, conv: &[Convergence]) -> String {
     let mut s =
         String::from("# IK methods compared on the sagittal problem (hip pitch and knee)\n\n");
-    s.push_str("Targets: a 1 cm grid, y in [-16, 16] cm, z in [-26, 2] cm (x = 2.5), and 200 random targets in the same box. Success: position error below 1e-6 cm. The median time per solve is wall time on a shared machine: compare methods with each other, not with other runs.\n\n");
+    s.push_str("Targets: a 1 cm grid, y in [-16, 16] cm, z in [-26, 2] cm (x = 2.5), and 200 random targets in the same box. Success: position error below 1e-6 cm. `reached`: the trials whose returned angles reach the target by forward kinematics (within 1e-9 times the target's distance from the origin, at least 1e-9 cm), whatever the method said; then the number of trials of each status the method reported; `claimed_but_missed`: the trials whose status is `exact` or `converged` that did not reach the target. Times per solve are measured by `screwkin reproduce` into `ik_comparison_times.csv` (not committed: they change from run to run).\n\n");
     let rows: Vec<Vec<&str>> = summary_csv
         .lines()
         .map(|l| l.split(',').collect())
         .collect();
-    let times: Vec<Vec<&str>> = times_csv
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').collect())
-        .collect();
     if let Some(head) = rows.first() {
-        s.push_str(&format!(
-            "| {} | median time per solve (us) |\n",
-            head.join(" | ")
-        ));
-        s.push_str(&format!("|{}---|\n", "---|".repeat(head.len())));
+        s.push_str(&format!("| {} |\n", head.join(" | ")));
+        s.push_str(&format!("|{}\n", "---|".repeat(head.len())));
         for r in rows.iter().skip(1) {
-            let t = times.iter().find(|t| t[0] == r[0]).map_or("-", |t| t[1]);
-            s.push_str(&format!("| {} | {t} |\n", r.join(" | ")));
+            s.push_str(&format!("| {} |\n", r.join(" | ")));
         }
     }
     let reach: Vec<&Convergence> = conv.iter().filter(|c| c.reachable).collect();
-    let converged = reach.iter().filter(|c| c.converged).count();
+    let settled =
+        |c: &Convergence| matches!(c.status, IkStatus::Converged | IkStatus::LeastSquares);
+    let converged = reach.iter().filter(|c| settled(c)).count();
     let mut its: Vec<f64> = reach.iter().map(|c| c.iterations as f64).collect();
     let rates: Vec<f64> = reach
         .iter()
@@ -382,7 +400,20 @@ pub fn markdown(summary_csv: &str, times_csv: &str, conv: &[Convergence]) -> Str
         .filter(|r| r.is_finite())
         .collect();
     let osc = conv.iter().filter(|c| c.oscillates).count();
-    let unreach_conv = conv.iter().filter(|c| !c.reachable && c.converged).count();
+    let unreach: Vec<&Convergence> = conv.iter().filter(|c| !c.reachable).collect();
+    let count = |v: &[&Convergence], st: IkStatus| v.iter().filter(|c| c.status == st).count();
+    let unreach_ends = format!(
+        "{} least squares (the orientation settles at the closest point), {} converged, {} stalled, {} at the 100-pass cap",
+        count(&unreach, IkStatus::LeastSquares),
+        count(&unreach, IkStatus::Converged),
+        count(&unreach, IkStatus::Stalled),
+        count(&unreach, IkStatus::MaxIterations)
+    );
+    let reach_ends = format!(
+        "{} stalled, {} at the cap",
+        count(&reach, IkStatus::Stalled),
+        count(&reach, IkStatus::MaxIterations)
+    );
     its.sort_by(f64::total_cmp);
     let chain = robonova_right_leg::<B>();
     let hip = chain.joints()[leg::HIP_PITCH].point;
@@ -392,7 +423,7 @@ pub fn markdown(summary_csv: &str, times_csv: &str, conv: &[Convergence]) -> Str
         (chain.home().translation() - knee).norm(),
     );
     let distance = |c: &Convergence| (V::new(2.5, c.target.0, c.target.1) - hip).norm();
-    let failed: Vec<&&Convergence> = reach.iter().filter(|c| !c.converged).collect();
+    let failed: Vec<&&Convergence> = reach.iter().filter(|c| !settled(c)).collect();
     let (dmin, dmax) = failed.iter().fold((f64::MAX, 0.0f64), |(a, b), c| {
         (a.min(distance(c)), b.max(distance(c)))
     });
@@ -409,7 +440,7 @@ pub fn markdown(summary_csv: &str, times_csv: &str, conv: &[Convergence]) -> Str
             .collect(),
     );
     s.push_str(&format!(
-        "\n## The recursive fix-point's convergence\n\nOn the {} reachable grid targets it converged on {} (the orientation changing by less than 1e-12 rad), in a median of {} passes (maximum {}), at a median linear rate (ratio of successive position errors) of {:.3}: the error shrinks by a constant factor per pass, as a fix-point iteration with a contraction does, not quadratically as Newton's method. The error grew from one pass to the next on {} of the {} targets. On the {} unreachable targets it stopped converged on {} (the orientation settles even though the position cannot be reached) and otherwise at the 100-pass cap. Per-target rows: `fixpoint_convergence.csv`.\n\nWhere it fails: the {} reachable targets it did not converge on within 100 passes lie {:.2} to {:.2} cm from the hip-pitch axis, {} of them within 1 cm of the workspace's boundaries, the straight leg (thigh {:.3} + shank {:.3} = {:.3} cm) and the folded knee ({:.3} cm). There the circle of the knee point about the hip and the circle of the foot about the knee become tangent, the orientation update barely changes the pass, and the contraction factor tends to 1: the median rate on these targets is {:.3}, against {:.3} overall. The fix-point is slow, not wrong, there: the error still decreases every pass.\n",
+        "\n## The recursive fix-point's convergence\n\nOn the {} reachable grid targets it converged on {} (the orientation changing by less than 1e-12 rad), in a median of {} passes (maximum {}), at a median linear rate (ratio of successive position errors) of {:.3}: the error shrinks by a constant factor per pass, as a fix-point iteration with a contraction does, not quadratically as Newton's method. The error grew from one pass to the next on {} of the {} targets. On the {} unreachable targets it ended {}. Per-target rows: `fixpoint_convergence.csv`.\n\nWhere it fails: the {} reachable targets it did not converge on ({}) lie {:.2} to {:.2} cm from the hip-pitch axis, {} of them within 1 cm of the workspace's boundaries, the straight leg (thigh {:.3} + shank {:.3} = {:.3} cm) and the folded knee ({:.3} cm). There the circle of the knee point about the hip and the circle of the foot about the knee become tangent, the orientation update barely changes the pass, and the contraction factor tends to 1: the median rate on these targets is {:.3}, against {:.3} overall. The fix-point is slow, not wrong, there: the error still decreases every pass.\n",
         reach.len(),
         converged,
         median(its.clone()),
@@ -417,9 +448,10 @@ pub fn markdown(summary_csv: &str, times_csv: &str, conv: &[Convergence]) -> Str
         median(rates),
         osc,
         conv.len(),
-        conv.len() - reach.len(),
-        unreach_conv,
+        unreach.len(),
+        unreach_ends,
         failed.len(),
+        reach_ends,
         dmin,
         dmax,
         near_count,

@@ -7,7 +7,7 @@ use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPI
 use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
-use screwkin::ik::{closed_form, position_error, IkSolution};
+use screwkin::ik::{closed_form, IkSolution};
 use screwkin::robots::leg;
 use screwkin::robots::{robonova_leg, LEG_NAMES};
 use screwkin_experiments::ExperimentError;
@@ -166,10 +166,52 @@ fn parse_numbers(
         .collect()
 }
 
+/// Whether a JSON value holds only finite numbers and no null.
+fn all_finite(v: &serde_json::Value) -> bool {
+    match v {
+        serde_json::Value::Null => false,
+        serde_json::Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
+        serde_json::Value::Array(a) => a.iter().all(all_finite),
+        serde_json::Value::Object(o) => o.values().all(all_finite),
+        _ => true,
+    }
+}
+
+/// Prints one JSON value, after checking that it holds no null, NaN or infinity (which
+/// would be a bug: the library refuses inputs that could produce them).
+fn emit(v: &serde_json::Value) -> Result<(), CliError> {
+    if !all_finite(v) {
+        return Err(CliError(
+            "internal error: the result holds a non-finite number; please report the command"
+                .into(),
+        ));
+    }
+    println!("{v}");
+    Ok(())
+}
+
+/// Angles in degrees to radians, each checked against the library's domain
+/// ([`screwkin::validate::MAX_ANGLE`]) and named in degrees when it is outside.
+fn radians(option: &str, deg: &[f64]) -> Result<Vec<f64>, CliError> {
+    let limit = screwkin::validate::MAX_ANGLE.to_degrees();
+    deg.iter()
+        .map(|&d| {
+            if d.abs() > limit {
+                Err(CliError(format!(
+                    "{option}: {} deg is beyond the domain |angle| <= {limit:.4e} deg; the sine and cosine of a larger angle keep too few digits",
+                    screwkin::error::Readable(d)
+                )))
+            } else {
+                Ok(d.to_radians())
+            }
+        })
+        .collect()
+}
+
 fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
     let chain = leg_chain(leg)?;
     let deg = parse_numbers("--angles-deg", angles_deg, chain.dof(), "-90,0,0,0,45")?;
-    let q: Vec<f64> = deg.iter().map(|d| d.to_radians()).collect();
+    let q = radians("--angles-deg", &deg)?;
     if let Err(e) = chain.check_limits(&q) {
         eprintln!("warning: {e}");
     }
@@ -182,7 +224,7 @@ fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
         .collect();
     if json {
         let value = serde_json::json!({ "foot": foot, "axis_points": points });
-        println!("{value}");
+        emit(&value)?;
         return Ok(());
     }
     println!("{leg} leg, angles (deg) {deg:?}");
@@ -220,14 +262,19 @@ fn point3(option: &str, text: &str) -> Result<[f64; 3], CliError> {
 }
 
 fn solution_json(s: &IkSolution<B>) -> serde_json::Value {
-    serde_json::json!({
+    let mut v = serde_json::json!({
         "angles_deg": s.angles.iter().map(|a| a.to_degrees()).collect::<Vec<f64>>(),
         "foot": s.end_effector.rows(),
         "position_error": s.position_error,
+        "reached": s.reached,
+        "status": s.status.as_str(),
         "iterations": s.iterations,
-        "converged": s.converged,
         "clamped": s.clamped,
-    })
+    });
+    if let Some(o) = s.orientation_error {
+        v["orientation_error"] = serde_json::json!(o);
+    }
+    v
 }
 
 fn print_solution(s: &IkSolution<B>) {
@@ -244,8 +291,16 @@ fn print_solution(s: &IkSolution<B>) {
             r[0], r[1], r[2], r[3]
         );
     }
-    println!("position error: {:.6} cm", s.position_error);
-    println!("iterations: {}, converged: {}", s.iterations, s.converged);
+    println!("position error: {:.6e} cm", s.position_error);
+    if let Some(o) = s.orientation_error {
+        println!("orientation error: {o:.6e} rad");
+    }
+    println!(
+        "reached: {} (status: {}, iterations: {})",
+        if s.reached { "yes" } else { "no" },
+        s.status.as_str(),
+        s.iterations
+    );
     if !s.clamped.is_empty() {
         println!("clamped to limits: joints {:?}", s.clamped);
     }
@@ -269,9 +324,10 @@ fn solve(
             thesis::sagittal_three_joint_fixpoint(chain, t, options, limits)?
         }
         IkMethod::Qp | IkMethod::Newton | IkMethod::Dls => {
+            let level = chain.home().rotation().clone();
             let task = Task {
                 position: B::vec3(t[0], t[1], t[2]),
-                orientation: Some((chain.home().rotation().clone(), 1.0)),
+                orientation: Some((level.clone(), 1.0)),
             };
             let q0 = vec![0.0; chain.dof()];
             let it = IterationOptions::default();
@@ -300,46 +356,13 @@ fn solve(
                 )?,
             };
             if limits && !matches!(method, IkMethod::Qp) {
-                clamp_solution(chain, s, t)?
+                screwkin::ik::clamp_solution(chain, s, &task.position, Some(&level))?
             } else {
                 s
             }
         }
-        IkMethod::Closed => {
-            let branches = closed_form::sagittal_three_joint(chain, t)?;
-            let (q, exact) = closed_form::choose_branch(chain, t, &branches)
-                .cloned()
-                .ok_or_else(|| CliError("the closed form found no branch".into()))?;
-            let end_effector = chain.fk_space(&q)?;
-            let s = IkSolution {
-                position_error: position_error(&end_effector, &B::vec3(t[0], t[1], t[2])),
-                angles: q,
-                end_effector,
-                iterations: 1,
-                converged: exact,
-                clamped: vec![],
-                residuals: vec![],
-            };
-            if limits {
-                clamp_solution(chain, s, t)?
-            } else {
-                s
-            }
-        }
+        IkMethod::Closed => closed_form::sagittal_three_joint_ik(chain, t, limits)?.solution,
     })
-}
-
-/// Clamps a solution to the limits after the fact (as the thesis does), re-evaluating it.
-fn clamp_solution(
-    chain: &screwkin::chain::Chain<B>,
-    s: IkSolution<B>,
-    t: [f64; 3],
-) -> Result<IkSolution<B>, CliError> {
-    Ok(screwkin::ik::clamp_solution(
-        chain,
-        s,
-        &B::vec3(t[0], t[1], t[2]),
-    )?)
 }
 
 fn ik(leg: &str, method: IkMethod, target: &str, limits: bool, json: bool) -> Result<(), CliError> {
@@ -347,7 +370,7 @@ fn ik(leg: &str, method: IkMethod, target: &str, limits: bool, json: bool) -> Re
     let t = point3("--target", target)?;
     let s = solve(&chain, method, t, limits)?;
     if json {
-        println!("{}", solution_json(&s));
+        emit(&solution_json(&s))?;
     } else {
         print_solution(&s);
     }
@@ -377,7 +400,7 @@ fn step(leg: &str, positions: &str, limits: bool, json: bool) -> Result<(), CliE
                 v
             })
             .collect();
-        println!("{}", serde_json::Value::Array(array));
+        emit(&serde_json::Value::Array(array))?;
         return Ok(());
     }
     for (i, (s, t)) in steps.iter().zip(&targets).enumerate() {
@@ -422,7 +445,7 @@ fn plot(a: PlotArgs) -> Result<(), CliError> {
             let deg = parse_numbers("--angles-deg", angles, chain.dof(), "-90,0,0,0,45")?;
             (
                 format!("{} leg at {:?} deg (initial: home)", a.leg, deg),
-                deg.iter().map(|d| d.to_radians()).collect(),
+                radians("--angles-deg", &deg)?,
                 None,
             )
         }

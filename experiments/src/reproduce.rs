@@ -52,7 +52,7 @@ pub fn run(out: &Path, vectors: Option<&Path>) -> Result<(), ExperimentError> {
         ("ik_comparison.csv", summary.clone()),
         ("ik_comparison_times.csv", times.clone()),
         ("fixpoint_convergence.csv", cmp::convergence_csv(&conv)),
-        ("ik_comparison.md", cmp::markdown(&summary, &times, &conv)),
+        ("ik_comparison.md", cmp::markdown(&summary, &conv)),
     ] {
         let path = out.join(name);
         std::fs::write(&path, text).map_err(io_error(&path))?;

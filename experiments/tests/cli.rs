@@ -149,8 +149,16 @@ fn ik_json_has_the_documented_fields() {
         assert_eq!(v["foot"].as_array().unwrap().len(), 4);
         assert!(v["position_error"].as_f64().is_some());
         assert!(v["iterations"].as_u64().unwrap() >= 1);
-        assert!(v["converged"].is_boolean());
+        assert!(v["reached"].is_boolean());
+        let status = v["status"].as_str().unwrap();
+        let expected = match method {
+            "sagittal2" => "single_pass",
+            "pk1" | "lateral" => "exact",
+            _ => "converged",
+        };
+        assert_eq!(status, expected, "{method}");
         assert!(v["clamped"].is_array());
+        assert!(v.get("converged").is_none());
     }
     let (_, stdout, _) = screwkin(&[
         "ik",
@@ -207,7 +215,8 @@ fn step_json_is_one_object_per_position_with_axis_points() {
     assert_eq!(inc, ["14.1219", "-31.7245", "17.6026"]);
     for s in a {
         assert_eq!(s["axis_points"].as_array().unwrap().len(), 5);
-        assert!(s["converged"].as_bool().unwrap());
+        assert_eq!(s["status"], "converged");
+        assert_eq!(s["reached"], true);
     }
 }
 

@@ -5,6 +5,7 @@
 //! theta_3)` keeping the sole level (thesis eq. \[92\]).
 
 use super::thesis::ankle_target;
+use super::{finish, Ending, IkSolution, IkStatus};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
@@ -91,4 +92,50 @@ pub fn sagittal_three_joint<B: Backend<Scalar = f64>>(
         q[leg::ANKLE_PITCH] = -(q[leg::HIP_PITCH] + q[leg::KNEE]);
     }
     Ok(out)
+}
+
+/// The closed form's answer: the chosen branch as a solution, and every branch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClosedFormSolution<B: Backend<Scalar = f64>> {
+    /// The branch [`choose_branch`] picks, evaluated by forward kinematics (status `Exact`,
+    /// or `LeastSquares` when the target is out of reach), clamped after the fact with
+    /// `limits`.
+    pub solution: IkSolution<B>,
+    /// Every branch: five joint values and whether it is exact.
+    pub branches: Vec<(Vec<f64>, bool)>,
+}
+
+/// Three joints (hip pitch, knee, ankle pitch) in closed form as an IK solution: the foot
+/// at `target` with the sole at its home orientation (which `reached` checks too).
+pub fn sagittal_three_joint_ik<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: [f64; 3],
+    limits: bool,
+) -> Result<ClosedFormSolution<B>> {
+    let branches = sagittal_three_joint(chain, target)?;
+    let (q, exact) = choose_branch(chain, target, &branches)
+        .cloned()
+        .ok_or(Error::WrongCount {
+            what: "closed-form branches",
+            expected: 1,
+            got: 0,
+        })?;
+    let t = B::vec3(target[0], target[1], target[2]);
+    let solution = finish(
+        chain,
+        q,
+        &t,
+        limits,
+        Ending {
+            iterations: 1,
+            status: if exact {
+                IkStatus::Exact
+            } else {
+                IkStatus::LeastSquares
+            },
+            residuals: vec![],
+            orientation: Some(chain.home().rotation().clone()),
+        },
+    )?;
+    Ok(ClosedFormSolution { solution, branches })
 }

@@ -9,13 +9,83 @@ pub mod qp;
 pub mod task;
 pub mod thesis;
 
-use crate::backend::Backend;
+use crate::backend::{Backend, Real};
 use crate::chain::Chain;
 use crate::error::Result;
-use crate::lie::SE3;
+use crate::lie::{LieGroup, SE3, SO3};
 use num_traits::Float;
 
-/// The result of an IK method for a chain.
+/// How an IK method ended. Whether the target was reached is a separate question, answered
+/// by [`IkSolution::reached`] from forward kinematics of the returned angles: a method can
+/// converge to a point that misses the target, and a single pass can happen to land on it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum IkStatus {
+    /// A closed form or a subproblem whose solution meets the target exactly (to rounding).
+    Exact,
+    /// No angles meet the target: the method's subproblems returned their least-squares
+    /// answer (the closest reachable point; PK1's and PK3's flag carried through), and for an
+    /// iterative method the iteration settled there. Reported only for a result that does
+    /// not reach the target (a flag set by a gap below [`reach_tolerance`] counts as exact).
+    LeastSquares,
+    /// The iteration met its stopping tolerance.
+    Converged,
+    /// The iteration stopped at its cap before meeting its tolerance.
+    MaxIterations,
+    /// The iteration stopped making progress before meeting its tolerance: its error did
+    /// not improve for [`STALL_WINDOW`] iterations, or its step fell below the step
+    /// tolerance.
+    Stalled,
+    /// One pass of a method that is exact only at a fix-point (the thesis's non-recursive
+    /// sagittal method, 4.2.3): the pass ran to its end and claims nothing; a reachable
+    /// target is in general missed ([`IkSolution::reached`] says whether).
+    SinglePass,
+}
+
+impl IkStatus {
+    /// The word used in JSON and tables: `"exact"`, `"least_squares"`, `"converged"`,
+    /// `"max_iterations"`, `"stalled"` or `"single_pass"`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            IkStatus::Exact => "exact",
+            IkStatus::LeastSquares => "least_squares",
+            IkStatus::Converged => "converged",
+            IkStatus::MaxIterations => "max_iterations",
+            IkStatus::Stalled => "stalled",
+            IkStatus::SinglePass => "single_pass",
+        }
+    }
+
+    /// Every status, in the order of the documentation.
+    pub const ALL: [IkStatus; 6] = [
+        IkStatus::Exact,
+        IkStatus::LeastSquares,
+        IkStatus::Converged,
+        IkStatus::MaxIterations,
+        IkStatus::Stalled,
+        IkStatus::SinglePass,
+    ];
+}
+
+/// The iterations without improvement after which an iterative method reports
+/// [`IkStatus::Stalled`].
+pub const STALL_WINDOW: usize = 10;
+
+/// The relative tolerance of [`IkSolution::reached`]: the position error must be at most
+/// `REACH_TOLERANCE * max(1, |target|)` (model units) and, where an orientation is asked
+/// for, the orientation error at most `REACH_TOLERANCE` radians. For `f32`, `1000 eps`
+/// where that is larger.
+pub const REACH_TOLERANCE: f64 = 1e-9;
+
+/// The position tolerance of [`IkSolution::reached`] for a target at distance `scale` from
+/// the origin (see [`REACH_TOLERANCE`]).
+pub fn reach_tolerance<T: Real>(scale: T) -> T {
+    let relative = T::lit(REACH_TOLERANCE).max(T::lit(1000.0) * T::EPSILON);
+    relative * scale.max(T::one())
+}
+
+/// The result of an IK method for a chain. Every field is computed from forward kinematics
+/// of the returned `angles` (after clamping, if asked), never from the method's own belief.
 #[derive(Clone, Debug, PartialEq)]
 pub struct IkSolution<B: Backend> {
     /// One value per joint (radians), 0 for the joints the method leaves alone; for a
@@ -24,16 +94,40 @@ pub struct IkSolution<B: Backend> {
     /// The end effector's pose reached with these angles, by forward kinematics (after
     /// clamping, if asked): for a leg, the foot.
     pub end_effector: SE3<B>,
-    /// The distance from the reached foot position to the target (model units).
+    /// The distance from the reached position to the target (model units).
     pub position_error: B::Scalar,
+    /// The angle (radians) between the reached and the asked orientation, for the methods
+    /// that ask for one (the level sole of `lateral`, the three-joint methods, the task of
+    /// the numerical methods); `None` for position-only methods.
+    pub orientation_error: Option<B::Scalar>,
+    /// Whether the target was reached: `position_error` within [`reach_tolerance`] and, if
+    /// asked, `orientation_error` within [`REACH_TOLERANCE`].
+    pub reached: bool,
+    /// How the method ended.
+    pub status: IkStatus,
     /// Iterations used (1 for the non-iterative methods).
     pub iterations: usize,
-    /// Whether the method's stopping rule was met (always true for the non-iterative ones).
-    pub converged: bool,
-    /// The joints whose angles were clamped to their limits, numbered from 1.
+    /// The joints whose angles were clamped to their limits after the method ended (as the
+    /// thesis does), numbered from 1; `reached` and the errors are those after clamping.
     pub clamped: Vec<usize>,
     /// The position error after each iteration (one entry for the non-iterative methods).
     pub residuals: Vec<B::Scalar>,
+}
+
+/// Whether a pose reaches `target` (and `orientation`, if asked) within the tolerances of
+/// [`IkSolution::reached`]; returns the position error, the orientation error and the
+/// verdict.
+pub fn reaches<B: Backend>(
+    pose: &SE3<B>,
+    target: &B::Vec3,
+    orientation: Option<&SO3<B>>,
+) -> (B::Scalar, Option<B::Scalar>, bool) {
+    let e = position_error(pose, target);
+    let o = orientation.map(|r| r.inverse().compose(pose.rotation()).angle());
+    let tol = reach_tolerance(B::norm(target));
+    let rot_tol = B::Scalar::lit(REACH_TOLERANCE).max(B::Scalar::lit(1000.0) * B::Scalar::EPSILON);
+    let reached = e <= tol && o.is_none_or(|o| o <= rot_tol);
+    (e, o, reached)
 }
 
 /// The distance from the pose's position to the target (model units): the position error
@@ -46,19 +140,30 @@ pub fn position_error<B: Backend>(pose: &SE3<B>, target: &B::Vec3) -> B::Scalar 
 /// Clamps a solution's angles to the limits after the solve, as the thesis does, and
 /// re-evaluates its pose and position error at the clamped angles; the joints clamped are
 /// recorded (numbered from 1), the other fields kept.
+///
+/// `orientation` is the orientation the method was asked for (`None` for a position-only
+/// method), so that `reached` is judged as the method's was.
 pub fn clamp_solution<B: Backend>(
     chain: &Chain<B>,
     solution: IkSolution<B>,
     target: &B::Vec3,
+    orientation: Option<&SO3<B>>,
 ) -> Result<IkSolution<B>> {
     let (angles, clamped) = clamp_to_limits(chain, &solution.angles);
     let end_effector = chain.fk_space(&angles)?;
-    let position_error = position_error(&end_effector, target);
+    let (position_error, orientation_error, reached) = reaches(&end_effector, target, orientation);
+    let mut residuals = solution.residuals;
+    if !clamped.is_empty() {
+        residuals.push(position_error);
+    }
     Ok(IkSolution {
         angles,
         end_effector,
         position_error,
+        orientation_error,
+        reached,
         clamped,
+        residuals,
         ..solution
     })
 }
@@ -86,32 +191,55 @@ pub fn clamp_to_limits<B: Backend>(
     (out, clamped)
 }
 
-/// Finishes a solution: clamps if asked, evaluates the pose reached and its error.
+/// How a method ended, for [`finish`].
+pub(crate) struct Ending<B: Backend> {
+    /// Iterations used.
+    pub iterations: usize,
+    /// The status.
+    pub status: IkStatus,
+    /// The position error per iteration (empty: one entry is added).
+    pub residuals: Vec<B::Scalar>,
+    /// The orientation asked for, if any.
+    pub orientation: Option<SO3<B>>,
+}
+
+/// Finishes a solution: clamps if asked, evaluates the pose reached, its errors, and
+/// whether it reaches the target.
 pub(crate) fn finish<B: Backend>(
     chain: &Chain<B>,
     angles: Vec<B::Scalar>,
     target: &B::Vec3,
     limits: bool,
-    iterations: usize,
-    converged: bool,
-    mut residuals: Vec<B::Scalar>,
+    ending: Ending<B>,
 ) -> Result<IkSolution<B>> {
     let (angles, clamped) = if limits {
         clamp_to_limits(chain, &angles)
     } else {
         (angles, Vec::new())
     };
-    let foot = chain.fk_space(&angles)?;
-    let position_error = position_error(&foot, target);
+    let end_effector = chain.fk_space(&angles)?;
+    let (position_error, orientation_error, reached) =
+        reaches(&end_effector, target, ending.orientation.as_ref());
+    let mut residuals = ending.residuals;
     if residuals.is_empty() || !clamped.is_empty() {
         residuals.push(position_error);
     }
+    // A subproblem's least-squares flag is set when its point misses its circle by more than
+    // its own tolerance (1000 eps); a result that reaches the target within
+    // `reach_tolerance` all the same is exact (one pass) or converged (an iteration).
+    let status = match ending.status {
+        IkStatus::LeastSquares if reached && ending.iterations > 1 => IkStatus::Converged,
+        IkStatus::LeastSquares if reached => IkStatus::Exact,
+        other => other,
+    };
     Ok(IkSolution {
         angles,
-        end_effector: foot,
+        end_effector,
         position_error,
-        iterations,
-        converged,
+        orientation_error,
+        reached,
+        status,
+        iterations: ending.iterations.max(1),
         clamped,
         residuals,
     })

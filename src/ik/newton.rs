@@ -3,13 +3,15 @@
 //! variant `q <- q + J^T (J J^T + lambda^2 I)⁻¹ e` (Wampler 1986). Neither knows the joint
 //! limits. Unlike `IKinSpace`, each step is backtracked (halved until the task error
 //! decreases): without it, a full Newton step from the home pose overshoots to a wrong
-//! solution branch or diverges on part of the workspace.
+//! solution branch or diverges on part of the workspace. When no halving decreases the
+//! error the iteration has stalled and stops there. The revolute joints' angles are
+//! returned in `(-pi, pi]` (the same pose).
 
 use super::task::{finish_iterative, Task};
-use super::IkSolution;
+use super::{IkSolution, IkStatus, STALL_WINDOW};
 use crate::backend::dense::{damped_least_squares, pseudo_inverse_solve};
 use crate::backend::Backend;
-use crate::chain::Chain;
+use crate::chain::{Chain, JointKind};
 use crate::error::{Error, Result};
 
 /// The stopping rule of the iterative methods.
@@ -22,6 +24,32 @@ pub struct IterationOptions {
     pub step_tolerance: f64,
     /// The most iterations.
     pub max_iterations: usize,
+}
+
+impl IterationOptions {
+    /// Checks the options: tolerances finite and non-negative, at least one iteration.
+    pub fn check(&self) -> Result<()> {
+        for (what, x) in [
+            ("the tolerance", self.tolerance),
+            ("the step tolerance", self.step_tolerance),
+        ] {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(Error::OutOfRange {
+                    what,
+                    value: x,
+                    valid: "a finite number >= 0",
+                });
+            }
+        }
+        if self.max_iterations == 0 {
+            return Err(Error::OutOfRange {
+                what: "the iteration cap",
+                value: 0.0,
+                valid: "at least 1",
+            });
+        }
+        Ok(())
+    }
 }
 
 impl Default for IterationOptions {
@@ -47,6 +75,22 @@ pub enum NewtonStep {
     Damped(f64),
 }
 
+/// The angle in `(-pi, pi]` equal to `x` modulo `2 pi`.
+fn wrap_angle(x: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let y = x.rem_euclid(TAU);
+    if y > PI {
+        y - TAU
+    } else {
+        y
+    }
+}
+
+/// The squared norm of a task error.
+fn norm(e: &[f64]) -> f64 {
+    e.iter().map(|x| x * x).sum::<f64>()
+}
+
 /// Newton-Raphson (or damped least squares) from `q0` towards `task`.
 pub fn solve<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
@@ -56,15 +100,27 @@ pub fn solve<B: Backend<Scalar = f64>>(
     options: IterationOptions,
 ) -> Result<IkSolution<B>> {
     chain.check_configuration(q0)?;
+    task.check()?;
+    options.check()?;
+    if let NewtonStep::Damped(lambda) = step {
+        if !(lambda.is_finite() && lambda >= 0.0) {
+            return Err(Error::OutOfRange {
+                what: "the damping",
+                value: lambda,
+                valid: "a finite number >= 0",
+            });
+        }
+    }
     let mut q = q0.to_vec();
     let mut residuals = Vec::new();
-    let mut converged = false;
+    let mut status = IkStatus::MaxIterations;
     let mut iterations = 0;
+    let (mut best, mut since_best) = (f64::INFINITY, 0usize);
     for _ in 0..options.max_iterations {
         let pose = chain.fk_space(&q)?;
         let (ep, eo) = (task.position_error(&pose), task.orientation_error(&pose));
         if ep <= options.tolerance && eo <= options.tolerance {
-            converged = true;
+            status = IkStatus::Converged;
             break;
         }
         iterations += 1;
@@ -77,32 +133,65 @@ pub fn solve<B: Backend<Scalar = f64>>(
         .ok_or(Error::SolverFailed {
             status: "the linear solve of a Newton step failed".into(),
         })?;
-        // Backtracking: halve the step until the task error decreases (at most 30 times).
-        let norm = |e: &[f64]| e.iter().map(|x| x * x).sum::<f64>();
+        // Backtracking: halve the step until the task error decreases (at most 30 times). A
+        // trial outside the joints' domain counts as no decrease; when no trial decreases
+        // the error, the iterate stays and the method has stalled.
         let current = norm(&e);
         let mut scale = 1.0;
-        let mut next = q.clone();
+        let mut accepted = None;
         for _ in 0..30 {
-            next = q.iter().zip(&dq).map(|(x, d)| x + scale * d).collect();
-            if norm(&task.error(&chain.fk_space(&next)?)) < current {
+            let next: Vec<f64> = q.iter().zip(&dq).map(|(x, d)| x + scale * d).collect();
+            let cost = chain
+                .fk_space(&next)
+                .map_or(f64::INFINITY, |pose| norm(&task.error(&pose)));
+            if cost < current {
+                accepted = Some(next);
                 break;
             }
             scale *= 0.5;
         }
+        let Some(next) = accepted else {
+            residuals.push(ep);
+            status = IkStatus::Stalled;
+            break;
+        };
         let step_norm = scale * dq.iter().map(|d| d * d).sum::<f64>().sqrt();
         q = next;
         let pose = chain.fk_space(&q)?;
         residuals.push(task.position_error(&pose));
         if step_norm <= options.step_tolerance {
+            status = IkStatus::Stalled;
             break;
         }
+        // No improvement of the task error on its best for STALL_WINDOW iterations.
+        let cost = norm(&task.error(&pose));
+        if cost < best {
+            (best, since_best) = (cost, 0);
+        } else {
+            since_best += 1;
+            if since_best >= STALL_WINDOW {
+                status = IkStatus::Stalled;
+                break;
+            }
+        }
     }
+    // Revolute joints without limits in the loop: report each angle in (-pi, pi], the same
+    // pose (the iterate may have wound round many turns).
+    let q = chain
+        .joints()
+        .iter()
+        .zip(q)
+        .map(|(j, x)| match j.kind {
+            JointKind::Revolute => wrap_angle(x),
+            JointKind::Prismatic => x,
+        })
+        .collect();
     finish_iterative(
         chain,
         task,
         q,
         iterations,
-        converged,
+        status,
         options.tolerance,
         residuals,
     )

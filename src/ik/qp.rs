@@ -20,7 +20,7 @@
 
 use super::newton::IterationOptions;
 use super::task::{finish_iterative, Task};
-use super::IkSolution;
+use super::{IkSolution, IkStatus, STALL_WINDOW};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
@@ -58,8 +58,9 @@ impl Default for QpOptions {
 pub struct QpSolution<B: Backend<Scalar = f64>> {
     /// The IK solution (angles inside the limits when asked).
     pub solution: IkSolution<B>,
-    /// Clarabel's status on the last QP, e.g. `"Solved"`.
-    pub status: String,
+    /// Clarabel's status on the last QP, e.g. `"Solved"` (how the IK ended is
+    /// `solution.status`).
+    pub solver_status: String,
 }
 
 /// One QP step: the minimiser of the model within the trust region and the limits.
@@ -156,6 +157,20 @@ pub fn solve<B: Backend<Scalar = f64>>(
     options: QpOptions,
 ) -> Result<QpSolution<B>> {
     chain.check_configuration(q0)?;
+    task.check()?;
+    options.iterations.check()?;
+    for (what, x) in [
+        ("the damping", options.damping),
+        ("the trust radius", options.trust_radius),
+    ] {
+        if !(x.is_finite() && x > 0.0) {
+            return Err(Error::OutOfRange {
+                what,
+                value: x,
+                valid: "a finite number > 0",
+            });
+        }
+    }
     let limits: Vec<(f64, f64)> = chain
         .joints()
         .iter()
@@ -180,13 +195,14 @@ pub fn solve<B: Backend<Scalar = f64>>(
     let mut status = String::from("Unsolved");
     let mut iterations = 0;
     let it = options.iterations;
-    let mut converged = false;
+    let mut ending = IkStatus::MaxIterations;
     let (mut solved, mut failures) = (0usize, 0usize);
+    let (mut best, mut since_best) = (current, 0usize);
     while iterations < it.max_iterations {
         if task.position_error(&pose) <= it.tolerance
             && task.orientation_error(&pose) <= it.tolerance
         {
-            converged = true;
+            ending = IkStatus::Converged;
             break;
         }
         iterations += 1;
@@ -207,6 +223,7 @@ pub fn solve<B: Backend<Scalar = f64>>(
                 radius /= 4.0;
                 residuals.push(task.position_error(&pose));
                 if radius <= it.step_tolerance.max(1e-12) {
+                    ending = IkStatus::Stalled;
                     break;
                 }
                 continue;
@@ -223,7 +240,16 @@ pub fn solve<B: Backend<Scalar = f64>>(
             .zip(&limits)
             .map(|((a, d), (lo, hi))| (a + d).max(*lo).min(*hi))
             .collect();
-        let trial_pose = chain.fk_space(&trial)?;
+        // A trial outside the joints' domain is a failed step.
+        let Ok(trial_pose) = chain.fk_space(&trial) else {
+            radius /= 4.0;
+            residuals.push(task.position_error(&pose));
+            if radius <= it.step_tolerance.max(1e-12) {
+                ending = IkStatus::Stalled;
+                break;
+            }
+            continue;
+        };
         let trial_cost = cost(&trial_pose);
         let step = dq.iter().map(|d| d * d).sum::<f64>().sqrt();
         if trial_cost < current {
@@ -238,20 +264,25 @@ pub fn solve<B: Backend<Scalar = f64>>(
         }
         residuals.push(task.position_error(&pose));
         if step <= it.step_tolerance || radius <= it.step_tolerance.max(1e-12) {
+            ending = IkStatus::Stalled;
             break;
+        }
+        if current < best {
+            (best, since_best) = (current, 0);
+        } else {
+            since_best += 1;
+            if since_best >= STALL_WINDOW {
+                ending = IkStatus::Stalled;
+                break;
+            }
         }
     }
     if solved == 0 && failures > 0 {
         return Err(Error::SolverFailed { status });
     }
-    let solution = finish_iterative(
-        chain,
-        task,
-        q,
-        iterations,
-        converged,
-        it.tolerance,
-        residuals,
-    )?;
-    Ok(QpSolution { solution, status })
+    let solution = finish_iterative(chain, task, q, iterations, ending, it.tolerance, residuals)?;
+    Ok(QpSolution {
+        solution,
+        solver_status: status,
+    })
 }

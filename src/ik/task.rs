@@ -1,11 +1,12 @@
 //! The task the numerical IK methods drive to zero: the foot position, and optionally its
 //! orientation with a weight.
 
-use super::IkSolution;
+use super::{IkSolution, IkStatus};
 use crate::backend::Backend;
 use crate::chain::Chain;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::lie::{LieGroup, SE3, SO3};
+use crate::validate::check_lengths;
 
 /// A target for the end effector: a position, and optionally an orientation with a weight
 /// (cm per radian: how many cm of position error one radian of orientation error is worth).
@@ -24,6 +25,23 @@ impl<B: Backend<Scalar = f64>> Task<B> {
             position: B::vec3(p[0], p[1], p[2]),
             orientation: None,
         }
+    }
+
+    /// Checks the task: its position a length in the domain ([`crate::validate`]), its
+    /// orientation weight finite and non-negative.
+    pub fn check(&self) -> Result<()> {
+        check_lengths("the target position", &B::to_array3(&self.position))?;
+        if let Some((_, w)) = &self.orientation {
+            check_lengths("the orientation weight", &[*w])?;
+            if *w < 0.0 {
+                return Err(Error::OutOfRange {
+                    what: "the orientation weight",
+                    value: *w,
+                    valid: "a finite number >= 0",
+                });
+            }
+        }
+        Ok(())
     }
 
     /// The task error at `pose`: `[p_d - p; w log(R_d R^T)]` (the orientation part only when
@@ -71,30 +89,36 @@ impl<B: Backend<Scalar = f64>> Task<B> {
     }
 }
 
-/// The solution an iterative method ends with at `q`: the pose, its errors, and whether the
-/// tolerance is met (or was met before the last step, `converged`).
+/// The solution an iterative method ends with at `q`: the pose and its errors, with the
+/// status the loop ended on; a loop that ended otherwise but whose last iterate meets the
+/// tolerance counts as converged.
 pub(crate) fn finish_iterative<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     task: &Task<B>,
     q: Vec<f64>,
     iterations: usize,
-    converged: bool,
+    status: IkStatus,
     tolerance: f64,
     mut residuals: Vec<f64>,
 ) -> Result<IkSolution<B>> {
     let pose = chain.fk_space(&q)?;
     let position_error = task.position_error(&pose);
-    let converged =
-        converged || (position_error <= tolerance && task.orientation_error(&pose) <= tolerance);
+    let met = position_error <= tolerance && task.orientation_error(&pose) <= tolerance;
+    let status = if met { IkStatus::Converged } else { status };
     if residuals.is_empty() {
         residuals.push(position_error);
     }
+    let orientation = task.orientation.as_ref().map(|(r, _)| r);
+    let (position_error, orientation_error, reached) =
+        super::reaches(&pose, &task.position, orientation);
     Ok(IkSolution {
         angles: q,
         end_effector: pose,
         position_error,
+        orientation_error,
+        reached,
+        status,
         iterations: iterations.max(1),
-        converged,
         clamped: Vec::new(),
         residuals,
     })

@@ -18,15 +18,15 @@
 //! configuration, re-base the chain there ([`Chain::rebased`]) and read the angles as
 //! increments, as [`step_sequence`] does.
 
-use super::{finish, IkSolution};
+use super::{finish, Ending, IkSolution, IkStatus, STALL_WINDOW};
 use crate::backend::{Backend, Real};
 use crate::chain::{Chain, ChainState};
 use crate::error::{Error, Result};
-use crate::lie::{LieGroup, TangentVector, SE3};
+use crate::lie::{LieGroup, TangentVector, SE3, SO3};
 use crate::robots::leg;
 use crate::subproblems::{pk1, RotationAxis};
-use crate::validate::check_finite;
-use num_traits::{One, Zero};
+use crate::validate::check_lengths;
+use num_traits::{Float, One, Zero};
 
 /// The stopping rule of the fix-point: stop when the orientation reached changes by less
 /// than `tolerance` radians between two passes, or after `max_iterations` passes.
@@ -69,6 +69,9 @@ pub struct TwoJointPass<B: Backend> {
     pub exp_b: SE3<B>,
     /// The pose reached, `exp(xi_a theta_a) exp(xi_b theta_b) g(0)` (eqs. \[57\], \[71\]).
     pub reached: SE3<B>,
+    /// Whether either PK1 of the pass returned its least-squares answer (its point out of
+    /// reach of its joint).
+    pub is_least_squares: bool,
 }
 
 fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
@@ -81,7 +84,7 @@ fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
 }
 
 fn vec3<B: Backend>(a: [B::Scalar; 3], what: &'static str) -> Result<B::Vec3> {
-    check_finite(what, &a)?;
+    check_lengths(what, &a)?;
     Ok(B::vec3(a[0], a[1], a[2]))
 }
 
@@ -100,10 +103,12 @@ pub fn two_joint_pass<B: Backend>(
     let motion = desired.compose(&tool_home.inverse());
     let p_a = chain.joints()[b].point.clone();
     let k_a = motion.act(&p_a);
-    let theta_a = pk1(&axis_a, &p_a, &k_a)?.theta;
+    let first = pk1(&axis_a, &p_a, &k_a)?;
+    let theta_a = first.theta;
     let exp_a = chain.joints()[a].twist.exp(theta_a);
     let k_b = exp_a.inverse().act(&motion.act(p_b));
-    let theta_b = pk1(&axis_b, p_b, &k_b)?.theta;
+    let second = pk1(&axis_b, p_b, &k_b)?;
+    let theta_b = second.theta;
     let exp_b = chain.joints()[b].twist.exp(theta_b);
     let reached = exp_a.compose(&exp_b).compose(tool_home);
     Ok(TwoJointPass {
@@ -116,7 +121,22 @@ pub fn two_joint_pass<B: Backend>(
         exp_a,
         exp_b,
         reached,
+        is_least_squares: first.is_least_squares || second.is_least_squares,
     })
+}
+
+/// The ending of a closed-form pass: exact, or least squares when a subproblem was.
+fn one_pass<B: Backend>(is_least_squares: bool, orientation: Option<SO3<B>>) -> Ending<B> {
+    Ending {
+        iterations: 1,
+        status: if is_least_squares {
+            IkStatus::LeastSquares
+        } else {
+            IkStatus::Exact
+        },
+        residuals: vec![],
+        orientation,
+    }
 }
 
 fn angles_with<B: Backend>(chain: &Chain<B>, values: &[(usize, B::Scalar)]) -> Vec<B::Scalar> {
@@ -144,9 +164,7 @@ pub fn pk1_single_joint<B: Backend>(
         angles_with(chain, &[(joint, s.theta)]),
         &k,
         limits,
-        1,
-        true,
-        vec![],
+        one_pass(s.is_least_squares, None),
     )
 }
 
@@ -167,9 +185,7 @@ pub fn pk1_in_poe<B: Backend>(
         angles_with(chain, &[(joint, s.theta)]),
         &target,
         limits,
-        1,
-        true,
-        vec![],
+        one_pass(s.is_least_squares, None),
     )
 }
 
@@ -202,9 +218,7 @@ pub fn lateral<B: Backend>(
             q,
             &vec3::<B>(target, "the target")?,
             limits,
-            1,
-            true,
-            vec![],
+            one_pass(pass.is_least_squares, Some(chain.home().rotation().clone())),
         )
     })
 }
@@ -242,7 +256,18 @@ pub fn sagittal_two_joint<B: Backend>(
         chain,
         &[(leg::HIP_PITCH, pass.theta_a), (leg::KNEE, pass.theta_b)],
     );
-    finish(chain, q, &t, limits, 1, true, vec![])
+    finish(
+        chain,
+        q,
+        &t,
+        limits,
+        Ending {
+            iterations: 1,
+            status: IkStatus::SinglePass,
+            residuals: vec![],
+            orientation: None,
+        },
+    )
 }
 
 /// One sagittal pass (hip pitch, knee) with the desired orientation `rotation`.
@@ -266,8 +291,10 @@ pub fn sagittal_pass<B: Backend>(
 /// The recursive orientation fix-point (thesis 4.2.5 / 4.2.6, MATLAB `POE2Recursivo`,
 /// eqs. \[84\], \[85\]): pass `i` takes as desired pose the target position with the
 /// orientation reached by pass `i - 1` (`g(theta)_i = [R_{i-1}, T]`), the first pass the
-/// initial orientation. Returns the passes, whether the orientation stopped changing, and
-/// the position error of every pass.
+/// initial orientation. Returns the passes and how the iteration ended: converged (the
+/// orientation changed by at most the tolerance; least squares when the last pass's PK1s
+/// were), stalled (the error, above the reach tolerance, did not improve for
+/// [`STALL_WINDOW`] passes), or at the pass cap.
 pub fn two_joint_fixpoint<B: Backend>(
     chain: &Chain<B>,
     a: usize,
@@ -276,21 +303,48 @@ pub fn two_joint_fixpoint<B: Backend>(
     p_b: &B::Vec3,
     target: &B::Vec3,
     options: FixPointOptions<B::Scalar>,
-) -> Result<(Vec<TwoJointPass<B>>, bool)> {
+) -> Result<(Vec<TwoJointPass<B>>, IkStatus)> {
+    let target = &vec3::<B>(B::to_array3(target), "the target")?;
+    if !(options.tolerance.is_finite() && options.tolerance >= B::Scalar::zero()) {
+        return Err(Error::OutOfRange {
+            what: "the fix-point's tolerance",
+            value: options.tolerance.to_f64_lossless(),
+            valid: "a finite number >= 0",
+        });
+    }
     let mut rotation = tool_home.rotation().clone();
-    let mut passes = Vec::new();
+    let mut passes: Vec<TwoJointPass<B>> = Vec::new();
+    let tolerance = super::reach_tolerance(B::norm(target));
+    let (mut best, mut since_best) = (B::Scalar::infinity(), 0usize);
     for _ in 0..options.max_iterations.max(1) {
         let desired = SE3::from_parts(rotation.clone(), target.clone());
         let pass = two_joint_pass(chain, a, b, tool_home, p_b, &desired)?;
         let reached = pass.reached.rotation().clone();
         let change = reached.minus(&rotation).norm();
+        let error = super::position_error(&pass.reached, target);
         rotation = reached;
+        let least_squares = pass.is_least_squares;
         passes.push(pass);
         if change <= options.tolerance {
-            return Ok((passes, true));
+            let status = if least_squares {
+                IkStatus::LeastSquares
+            } else {
+                IkStatus::Converged
+            };
+            return Ok((passes, status));
+        }
+        // A stall: the error, still above the reach tolerance, has not improved on its best
+        // for STALL_WINDOW passes.
+        if error < best {
+            (best, since_best) = (error, 0);
+        } else {
+            since_best += 1;
+            if since_best >= STALL_WINDOW && error > tolerance {
+                return Ok((passes, IkStatus::Stalled));
+            }
         }
     }
-    Ok((passes, false))
+    Ok((passes, IkStatus::MaxIterations))
 }
 
 fn residuals<B: Backend>(passes: &[TwoJointPass<B>], target: &B::Vec3) -> Vec<B::Scalar> {
@@ -311,7 +365,7 @@ pub fn sagittal_two_joint_fixpoint<B: Backend>(
 ) -> Result<IkSolution<B>> {
     let t = vec3::<B>(target, "the target")?;
     let foot = chain.home().translation().clone();
-    let (passes, converged) = two_joint_fixpoint(
+    let (passes, status) = two_joint_fixpoint(
         chain,
         leg::HIP_PITCH,
         leg::KNEE,
@@ -334,9 +388,12 @@ pub fn sagittal_two_joint_fixpoint<B: Backend>(
         q,
         &t,
         limits,
-        passes.len(),
-        converged,
-        residuals(&passes, &t),
+        Ending {
+            iterations: passes.len(),
+            status,
+            residuals: residuals(&passes, &t),
+            orientation: None,
+        },
     )
 }
 
@@ -357,11 +414,11 @@ pub fn sagittal_three_joint_passes<B: Backend>(
     chain: &Chain<B>,
     target: [B::Scalar; 3],
     options: FixPointOptions<B::Scalar>,
-) -> Result<(Vec<TwoJointPass<B>>, bool, B::Vec3)> {
+) -> Result<(Vec<TwoJointPass<B>>, IkStatus, B::Vec3)> {
     let t = vec3::<B>(target, "the target")?;
     let (ankle, ankle_target) = ankle_target(chain, &t)?;
     let ankle_home = SE3::from_parts(chain.home().rotation().clone(), ankle.clone());
-    let (passes, converged) = two_joint_fixpoint(
+    let (passes, status) = two_joint_fixpoint(
         chain,
         leg::HIP_PITCH,
         leg::KNEE,
@@ -370,7 +427,7 @@ pub fn sagittal_three_joint_passes<B: Backend>(
         &ankle_target,
         options,
     )?;
-    Ok((passes, converged, ankle_target))
+    Ok((passes, status, ankle_target))
 }
 
 /// Hip pitch, knee and the virtual ankle pitch (thesis 4.3, MATLAB `PK1POE3`,
@@ -384,7 +441,7 @@ pub fn sagittal_three_joint_fixpoint<B: Backend>(
     options: FixPointOptions<B::Scalar>,
     limits: bool,
 ) -> Result<IkSolution<B>> {
-    let (passes, converged, ankle_target) = sagittal_three_joint_passes(chain, target, options)?;
+    let (passes, status, ankle_target) = sagittal_three_joint_passes(chain, target, options)?;
     let last = passes.last().ok_or(Error::WrongCount {
         what: "passes",
         expected: 1,
@@ -406,9 +463,12 @@ pub fn sagittal_three_joint_fixpoint<B: Backend>(
         q,
         &vec3::<B>(target, "the target")?,
         limits,
-        passes.len(),
-        converged,
-        res,
+        Ending {
+            iterations: passes.len(),
+            status,
+            residuals: res,
+            orientation: Some(chain.home().rotation().clone()),
+        },
     )
 }
 
@@ -453,7 +513,15 @@ pub fn step_sequence<B: Backend>(
         solution.angles = next.iter().zip(&q).map(|(a, b)| *a - *b).collect();
         solution.end_effector = state.end_effector.clone();
         let t = vec3::<B>(target, "the target")?;
-        solution.position_error = super::position_error(&solution.end_effector, &t);
+        // The sole keeps the orientation it had at the previous state (the rebased home).
+        let (e, o, reached) =
+            super::reaches(&solution.end_effector, &t, Some(local.home().rotation()));
+        solution.position_error = e;
+        solution.orientation_error = o;
+        solution.reached = reached;
+        if limits && !solution.clamped.is_empty() {
+            solution.residuals.push(e);
+        }
         steps.push(WalkStep {
             solution,
             absolute_angles: next.clone(),

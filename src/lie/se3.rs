@@ -41,7 +41,7 @@ impl<B: Backend> SE3<B> {
         rotation: SO3<B>,
         translation: [B::Scalar; 3],
     ) -> Result<Self> {
-        validate::check_finite("the translation", &translation)?;
+        validate::check_lengths("the translation", &translation)?;
         Ok(Self::from_parts(
             rotation,
             B::vec3(translation[0], translation[1], translation[2]),
@@ -69,6 +69,7 @@ impl<B: Backend> SE3<B> {
         }
         let r = std::array::from_fn(|i| [rows[i][0], rows[i][1], rows[i][2]]);
         let rotation = SO3::from_matrix(r)?;
+        validate::check_lengths("the translation", &[rows[0][3], rows[1][3], rows[2][3]])?;
         Ok(Self::from_parts(
             rotation,
             B::vec3(rows[0][3], rows[1][3], rows[2][3]),

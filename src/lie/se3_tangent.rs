@@ -37,7 +37,7 @@ pub struct Twist<B: Backend> {
 impl<B: Backend> Twist<B> {
     /// The twist with these parts (checked: finite).
     pub fn new(v: [B::Scalar; 3], w: [B::Scalar; 3]) -> Result<Self> {
-        validate::check_finite("the twist", &[v, w].concat())?;
+        validate::check_lengths("the twist", &[v, w].concat())?;
         Ok(Twist {
             v: B::vec3(v[0], v[1], v[2]),
             w: B::vec3(w[0], w[1], w[2]),

@@ -9,7 +9,7 @@ use super::matrix::{Mat3, SquareMatrix, TangentVector};
 use super::LieGroup;
 use crate::backend::{Backend, Real};
 use crate::error::{Error, Result};
-use crate::validate::{check_finite, default_tolerance, unit_axis};
+use crate::validate::{check_angles, check_finite, default_tolerance, unit_axis};
 use num_traits::{Float, FloatConst, One, Zero};
 
 /// The skew-symmetric matrix `[v]x` with `[v]x u = v x u`: the hat of so(3)
@@ -175,7 +175,7 @@ impl<B: Backend> SO3<B> {
     /// [`default_tolerance`]), by Rodrigues' formula \[9\].
     pub fn from_axis_angle(axis: [B::Scalar; 3], angle: B::Scalar) -> Result<Self> {
         let w = unit_axis::<B>("the rotation axis", axis, default_tolerance())?;
-        check_finite("the rotation angle", &[angle])?;
+        check_angles("the rotation angle", &[angle])?;
         Ok(SO3 {
             r: rodrigues::<B>(&w, angle),
         })
@@ -183,7 +183,7 @@ impl<B: Backend> SO3<B> {
 
     /// The rotation `exp(phi)` for a rotation vector of any length (checked: finite).
     pub fn from_rotation_vector(phi: [B::Scalar; 3]) -> Result<Self> {
-        check_finite("the rotation vector", &phi)?;
+        check_angles("the rotation vector", &phi)?;
         Ok(Self::exp(&SO3Tangent::new(phi[0], phi[1], phi[2])))
     }
 
@@ -227,10 +227,20 @@ impl<B: Backend> SO3<B> {
         })
     }
 
-    /// The rotation for three numbers uniform in `[0, 1)`, by Shoemake's method (Graphics
+    /// The rotation for three numbers uniform in `[0, 1]`, by Shoemake's method (Graphics
     /// Gems III, 1992): uniform samples give a rotation uniform in the Haar measure.
-    pub fn from_uniform_samples(u1: B::Scalar, u2: B::Scalar, u3: B::Scalar) -> Self {
-        let one = B::Scalar::one();
+    /// A sample outside `[0, 1]` (or not finite) is an [`Error::OutOfRange`].
+    pub fn from_uniform_samples(u1: B::Scalar, u2: B::Scalar, u3: B::Scalar) -> Result<Self> {
+        let (zero, one) = (B::Scalar::zero(), B::Scalar::one());
+        for u in [u1, u2, u3] {
+            if !(u >= zero && u <= one) {
+                return Err(Error::OutOfRange {
+                    what: "a uniform sample",
+                    value: u.to_f64_lossless(),
+                    valid: "a number in [0, 1]",
+                });
+            }
+        }
         let tau = B::Scalar::TAU();
         let (a, b) = ((one - u1).sqrt(), u1.sqrt());
         let q = [
@@ -239,7 +249,7 @@ impl<B: Backend> SO3<B> {
             a * (tau * u2).cos(),
             b * (tau * u3).sin(),
         ];
-        Self::from_quaternion_wxyz(q).unwrap_or_else(|_| Self::identity())
+        Self::from_quaternion_wxyz(q)
     }
 
     /// The rotation matrix.
@@ -478,6 +488,7 @@ impl<B: Backend> LieGroup for SO3<B> {
     fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self {
         let mut u = || B::Scalar::lit(rng.random::<f64>());
         let (u1, u2, u3) = (u(), u(), u());
-        Self::from_uniform_samples(u1, u2, u3)
+        // rng.random::<f64>() lies in [0, 1): the samples are always valid.
+        Self::from_uniform_samples(u1, u2, u3).unwrap_or_else(|_| Self::identity())
     }
 }

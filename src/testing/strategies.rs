@@ -45,6 +45,7 @@ pub fn unit_vector() -> impl Strategy<Value = [f64; 3]> {
 pub fn rotation<B: Backend>() -> impl Strategy<Value = SO3<B>> {
     (0.0..1.0f64, 0.0..1.0f64, 0.0..1.0f64).prop_map(|(a, b, c)| {
         SO3::from_uniform_samples(B::Scalar::lit(a), B::Scalar::lit(b), B::Scalar::lit(c))
+            .expect("samples in [0, 1)")
     })
 }
 
