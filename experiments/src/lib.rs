@@ -1,10 +1,12 @@
 //! The experiments behind `screwkin reproduce`: each computes a table from the library and
 //! committed reference data. Downstream of everything else; nothing imports from here.
 
+pub mod cli;
 pub mod figures;
 pub mod ik_comparison;
 pub mod peer_agreement;
 pub mod reproduce;
+pub mod robustness;
 pub mod scenes;
 pub mod thesis_data;
 pub mod thesis_tables;

@@ -1,0 +1,541 @@
+//! The `screwkin` command line, as a library function ([`run`]) so that tests and the fuzzer
+//! can drive it in process. `screwkin reproduce` regenerates every output under
+//! `experiments/out/` from the library and the committed reference data.
+
+use crate::ExperimentError;
+use clap::{Parser, Subcommand};
+use screwkin::backend::{Backend, Nalgebra};
+use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
+use screwkin::ik::qp::{self, QpOptions};
+use screwkin::ik::task::Task;
+use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::ik::{closed_form, IkSolution};
+use screwkin::robots::leg;
+use screwkin::robots::{robonova_leg, LEG_NAMES};
+use std::path::PathBuf;
+
+/// Screw-theory kinematics of the Robonova-I leg: reproduction of the 2013 thesis and
+/// comparisons. Lengths in cm, angles in degrees on the command line.
+#[derive(Parser, Debug)]
+#[command(name = "screwkin", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Forward kinematics of a Robonova-I leg: the foot pose and the five joint-axis points
+    /// (cm) for the given joint angles (degrees, hip roll to ankle roll).
+    Fk {
+        /// Which leg: right or left.
+        #[arg(long, default_value = "right")]
+        leg: String,
+        /// Five comma-separated joint angles in degrees, joints 1 to 5
+        /// (e.g. -90,0,0,0,45).
+        #[arg(long, allow_hyphen_values = true)]
+        angles_deg: String,
+        /// Print one JSON object {"foot": 4x4 rows, "axis_points": 5 x [x, y, z]}.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Inverse kinematics of a Robonova-I leg by one of the thesis's methods: the joint
+    /// angles (degrees) that bring the foot to the target (cm).
+    Ik {
+        /// Which leg: right or left.
+        #[arg(long, default_value = "right")]
+        leg: String,
+        /// The method: pk1 (hip roll alone, 4.1.1), lateral (hip roll + virtual ankle roll,
+        /// 4.2.1), sagittal2 (hip pitch + knee, not recursive, 4.2.3), sagittal2-fixpoint
+        /// (the recursive orientation fix-point, 4.2.5), sagittal3-fixpoint (hip pitch, knee,
+        /// virtual ankle pitch, 4.3).
+        #[arg(long, value_enum)]
+        method: IkMethod,
+        /// The target foot position x,y,z in cm (e.g. 2.5,5,-15).
+        #[arg(long, allow_hyphen_values = true)]
+        target: String,
+        /// Clamp each angle to its motor's range after solving, as the thesis does.
+        #[arg(long)]
+        limits: bool,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The thesis's walk (section 5): foot positions solved one after another from the home
+    /// pose, each from the state the previous one left, by the sagittal3-fixpoint method.
+    Step {
+        /// Which leg: right or left.
+        #[arg(long, default_value = "right")]
+        leg: String,
+        /// Foot positions in cm, `x,y,z;x,y,z;...`.
+        #[arg(long, allow_hyphen_values = true)]
+        positions: String,
+        /// Clamp the angles to the motors' ranges after each step.
+        #[arg(long)]
+        limits: bool,
+        /// Print a JSON array, one object per position.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Draw a leg figure (3-D view, X-Z and Y-Z projections): one configuration
+    /// (--angles-deg) against the home pose, or one IK result before and after
+    /// (--method and --target).
+    Plot(PlotArgs),
+    /// Regenerate every experiment output: the thesis's tables reproduced
+    /// (thesis_tables.csv, .md) and the agreement of SE(3) with Pinocchio, Modern Robotics
+    /// and pytransform3d (se3_peer_agreement.csv).
+    Reproduce {
+        /// Folder to write the outputs to.
+        #[arg(long, default_value = "experiments/out")]
+        out: PathBuf,
+        /// The peers' reference vectors (default: the committed
+        /// proofs/reference/se3_vectors.json, compiled in).
+        #[arg(long)]
+        vectors: Option<PathBuf>,
+    },
+}
+
+/// The IK methods of `screwkin ik`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum IkMethod {
+    /// Hip roll alone by PK1 (thesis 4.1.1).
+    Pk1,
+    /// Hip roll and the virtual ankle roll (thesis 4.2.1).
+    Lateral,
+    /// Hip pitch and knee, desired orientation the initial one (thesis 4.2.3).
+    Sagittal2,
+    /// Hip pitch and knee with the recursive orientation fix-point (thesis 4.2.5).
+    #[value(name = "sagittal2-fixpoint")]
+    Sagittal2Fixpoint,
+    /// Hip pitch, knee and the virtual ankle pitch, with the fix-point (thesis 4.3).
+    #[value(name = "sagittal3-fixpoint")]
+    Sagittal3Fixpoint,
+    /// All five joints, foot position and level sole, sequential QP on Clarabel (limits
+    /// inside the solve with --limits).
+    Qp,
+    /// All five joints, foot position and level sole, Newton-Raphson (pseudo-inverse).
+    Newton,
+    /// All five joints, foot position and level sole, damped least squares.
+    Dls,
+    /// Hip pitch, knee and ankle pitch in closed form (the branch inside the limits).
+    Closed,
+}
+
+/// An error of the command line: one line, printed as it is.
+#[derive(Debug)]
+struct CliError(String);
+
+impl From<ExperimentError> for CliError {
+    fn from(e: ExperimentError) -> Self {
+        CliError(e.to_string())
+    }
+}
+
+impl From<screwkin::Error> for CliError {
+    fn from(e: screwkin::Error) -> Self {
+        CliError(e.to_string())
+    }
+}
+
+/// Parses `count` comma-separated finite numbers for the option `option`.
+fn parse_numbers(
+    option: &str,
+    text: &str,
+    count: usize,
+    example: &str,
+) -> Result<Vec<f64>, CliError> {
+    let valid = format!("give {count} comma-separated numbers, e.g. {option} {example}");
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != count {
+        return Err(CliError(format!(
+            "{option}: got {} value(s) in `{text}`; {valid}",
+            parts.len()
+        )));
+    }
+    parts
+        .iter()
+        .map(|p| match p.parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            Ok(_) => Err(CliError(format!(
+                "{option}: `{p}` is not a finite number; {valid}"
+            ))),
+            Err(_) => Err(CliError(format!(
+                "{option}: `{p}` is not a number; {valid}"
+            ))),
+        })
+        .collect()
+}
+
+/// Whether a JSON value holds only finite numbers and no null.
+fn all_finite(v: &serde_json::Value) -> bool {
+    match v {
+        serde_json::Value::Null => false,
+        serde_json::Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
+        serde_json::Value::Array(a) => a.iter().all(all_finite),
+        serde_json::Value::Object(o) => o.values().all(all_finite),
+        _ => true,
+    }
+}
+
+/// Prints one JSON value, after checking that it holds no null, NaN or infinity (which
+/// would be a bug: the library refuses inputs that could produce them).
+fn emit(v: &serde_json::Value) -> Result<(), CliError> {
+    if !all_finite(v) {
+        return Err(CliError(
+            "internal error: the result holds a non-finite number; please report the command"
+                .into(),
+        ));
+    }
+    println!("{v}");
+    Ok(())
+}
+
+/// Angles in degrees to radians, each checked against the library's domain
+/// ([`screwkin::validate::MAX_ANGLE`]) and named in degrees when it is outside.
+fn radians(option: &str, deg: &[f64]) -> Result<Vec<f64>, CliError> {
+    let limit = screwkin::validate::MAX_ANGLE.to_degrees();
+    deg.iter()
+        .map(|&d| {
+            if d.abs() > limit {
+                Err(CliError(format!(
+                    "{option}: {} deg is beyond the domain |angle| <= {limit:.4e} deg; the sine and cosine of a larger angle keep too few digits",
+                    screwkin::error::Readable(d)
+                )))
+            } else {
+                Ok(d.to_radians())
+            }
+        })
+        .collect()
+}
+
+fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
+    let chain = leg_chain(leg)?;
+    let deg = parse_numbers("--angles-deg", angles_deg, chain.dof(), "-90,0,0,0,45")?;
+    let q = radians("--angles-deg", &deg)?;
+    if let Err(e) = chain.check_limits(&q) {
+        eprintln!("warning: {e}");
+    }
+    let state = chain.state(&q)?;
+    let foot = state.end_effector.rows();
+    let points: Vec<[f64; 3]> = state
+        .axis_points
+        .iter()
+        .map(Nalgebra::<f64>::to_array3)
+        .collect();
+    if json {
+        let value = serde_json::json!({ "foot": foot, "axis_points": points });
+        emit(&value)?;
+        return Ok(());
+    }
+    println!("{leg} leg, angles (deg) {deg:?}");
+    println!("foot pose g(theta) (cm):");
+    for r in foot {
+        println!(
+            "  [{:>10.4} {:>10.4} {:>10.4} {:>10.4}]",
+            r[0], r[1], r[2], r[3]
+        );
+    }
+    println!("joint axis points (cm):");
+    for (j, p) in chain.joints().iter().zip(&points) {
+        println!(
+            "  {:<12} ({:>9.4}, {:>9.4}, {:>9.4})",
+            j.name, p[0], p[1], p[2]
+        );
+    }
+    Ok(())
+}
+
+type B = Nalgebra<f64>;
+
+fn leg_chain(leg: &str) -> Result<screwkin::chain::Chain<B>, CliError> {
+    robonova_leg::<B>(leg).map_err(|_| {
+        CliError(format!(
+            "--leg: unknown leg `{leg}`; valid: {}",
+            LEG_NAMES.join(", ")
+        ))
+    })
+}
+
+fn point3(option: &str, text: &str) -> Result<[f64; 3], CliError> {
+    let v = parse_numbers(option, text, 3, "2.5,5,-15")?;
+    Ok([v[0], v[1], v[2]])
+}
+
+fn solution_json(s: &IkSolution<B>) -> serde_json::Value {
+    let mut v = serde_json::json!({
+        "angles_deg": s.angles.iter().map(|a| a.to_degrees()).collect::<Vec<f64>>(),
+        "foot": s.end_effector.rows(),
+        "position_error": s.position_error,
+        "reached": s.reached,
+        "status": s.status.as_str(),
+        "iterations": s.iterations,
+        "clamped": s.clamped,
+    });
+    if let Some(o) = s.orientation_error {
+        v["orientation_error"] = serde_json::json!(o);
+    }
+    v
+}
+
+fn print_solution(s: &IkSolution<B>) {
+    let deg: Vec<String> = s
+        .angles
+        .iter()
+        .map(|a| format!("{:.4}", a.to_degrees()))
+        .collect();
+    println!("angles (deg, joints 1-5): {}", deg.join(", "));
+    println!("foot pose reached (cm):");
+    for r in s.end_effector.rows() {
+        println!(
+            "  [{:>10.4} {:>10.4} {:>10.4} {:>10.4}]",
+            r[0], r[1], r[2], r[3]
+        );
+    }
+    println!("position error: {:.6e} cm", s.position_error);
+    if let Some(o) = s.orientation_error {
+        println!("orientation error: {o:.6e} rad");
+    }
+    println!(
+        "reached: {} (status: {}, iterations: {})",
+        if s.reached { "yes" } else { "no" },
+        s.status.as_str(),
+        s.iterations
+    );
+    if !s.clamped.is_empty() {
+        println!("clamped to limits: joints {:?}", s.clamped);
+    }
+}
+
+fn solve(
+    chain: &screwkin::chain::Chain<B>,
+    method: IkMethod,
+    t: [f64; 3],
+    limits: bool,
+) -> Result<IkSolution<B>, CliError> {
+    let options = FixPointOptions::default();
+    Ok(match method {
+        IkMethod::Pk1 => thesis::pk1_single_joint(chain, leg::HIP_ROLL, t, limits)?,
+        IkMethod::Lateral => thesis::lateral(chain, t, limits)?,
+        IkMethod::Sagittal2 => thesis::sagittal_two_joint(chain, t, limits)?,
+        IkMethod::Sagittal2Fixpoint => {
+            thesis::sagittal_two_joint_fixpoint(chain, t, options, limits)?
+        }
+        IkMethod::Sagittal3Fixpoint => {
+            thesis::sagittal_three_joint_fixpoint(chain, t, options, limits)?
+        }
+        IkMethod::Qp | IkMethod::Newton | IkMethod::Dls => {
+            let level = chain.home().rotation().clone();
+            let task = Task {
+                position: B::vec3(t[0], t[1], t[2]),
+                orientation: Some((level.clone(), 1.0)),
+            };
+            let q0 = vec![0.0; chain.dof()];
+            let it = IterationOptions::default();
+            let s = match method {
+                IkMethod::Qp => {
+                    qp::solve(
+                        chain,
+                        &task,
+                        &q0,
+                        QpOptions {
+                            limits,
+                            ..QpOptions::default()
+                        },
+                    )?
+                    .solution
+                }
+                IkMethod::Newton => {
+                    newton::solve(chain, &task, &q0, NewtonStep::PseudoInverse, it)?
+                }
+                _ => newton::solve(
+                    chain,
+                    &task,
+                    &q0,
+                    NewtonStep::Damped(DEFAULT_DLS_DAMPING),
+                    it,
+                )?,
+            };
+            if limits && !matches!(method, IkMethod::Qp) {
+                screwkin::ik::clamp_solution(chain, s, &task.position, Some(&level))?
+            } else {
+                s
+            }
+        }
+        IkMethod::Closed => closed_form::sagittal_three_joint_ik(chain, t, limits)?.solution,
+    })
+}
+
+fn ik(leg: &str, method: IkMethod, target: &str, limits: bool, json: bool) -> Result<(), CliError> {
+    let chain = leg_chain(leg)?;
+    let t = point3("--target", target)?;
+    let s = solve(&chain, method, t, limits)?;
+    if json {
+        emit(&solution_json(&s))?;
+    } else {
+        print_solution(&s);
+    }
+    Ok(())
+}
+
+fn step(leg: &str, positions: &str, limits: bool, json: bool) -> Result<(), CliError> {
+    let chain = leg_chain(leg)?;
+    let targets = positions
+        .split(';')
+        .filter(|p| !p.trim().is_empty())
+        .map(|p| point3("--positions", p))
+        .collect::<Result<Vec<_>, _>>()?;
+    if targets.is_empty() {
+        return Err(CliError(
+            "--positions: no position given; give x,y,z;x,y,z;... in cm".into(),
+        ));
+    }
+    let steps = thesis::step_sequence(&chain, &targets, FixPointOptions::default(), limits)?;
+    if json {
+        let array: Vec<serde_json::Value> = steps
+            .iter()
+            .map(|s| {
+                let mut v = solution_json(&s.solution);
+                let points: Vec<[f64; 3]> = s.state.axis_points.iter().map(B::to_array3).collect();
+                v["axis_points"] = serde_json::json!(points);
+                v
+            })
+            .collect();
+        emit(&serde_json::Value::Array(array))?;
+        return Ok(());
+    }
+    for (i, (s, t)) in steps.iter().zip(&targets).enumerate() {
+        println!(
+            "position {} {:?}: increments from the previous state",
+            i + 1,
+            t
+        );
+        print_solution(&s.solution);
+    }
+    Ok(())
+}
+
+/// The options of `screwkin plot`.
+#[derive(clap::Args, Debug)]
+struct PlotArgs {
+    /// Which leg: right or left.
+    #[arg(long, default_value = "right")]
+    leg: String,
+    /// Five comma-separated joint angles in degrees.
+    #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["method", "target"])]
+    angles_deg: Option<String>,
+    /// An IK method (as for `screwkin ik`).
+    #[arg(long, value_enum, requires = "target")]
+    method: Option<IkMethod>,
+    /// The IK target x,y,z in cm.
+    #[arg(long, allow_hyphen_values = true, requires = "method")]
+    target: Option<String>,
+    /// Clamp the IK result to the motors' ranges.
+    #[arg(long)]
+    limits: bool,
+    /// The file to write, .png or .svg.
+    #[arg(long, default_value = "leg.png")]
+    out: PathBuf,
+}
+
+fn plot(a: PlotArgs) -> Result<(), CliError> {
+    let chain = leg_chain(&a.leg)?;
+    let home = vec![0.0; chain.dof()];
+    let (title, q, target) = match (&a.angles_deg, a.method, &a.target) {
+        (Some(angles), None, None) => {
+            let deg = parse_numbers("--angles-deg", angles, chain.dof(), "-90,0,0,0,45")?;
+            (
+                format!("{} leg at {:?} deg (initial: home)", a.leg, deg),
+                radians("--angles-deg", &deg)?,
+                None,
+            )
+        }
+        (None, Some(method), Some(target)) => {
+            let t = point3("--target", target)?;
+            let s = solve(&chain, method, t, a.limits)?;
+            let name = format!("{method:?}").to_lowercase();
+            (
+                format!(
+                    "{} leg, {name} to {:?} cm: error {:.2e} cm",
+                    a.leg, t, s.position_error
+                ),
+                s.angles,
+                Some(t),
+            )
+        }
+        _ => {
+            return Err(CliError(
+                "give either --angles-deg a1,...,a5 or --method NAME --target x,y,z".into(),
+            ))
+        }
+    };
+    let mut scene = crate::figures::LegScene::from_configurations(&chain, &title, &home, &q)?;
+    if let Some(t) = target {
+        scene = scene.with_target(t);
+    }
+    crate::figures::write_leg_figure_to(&a.out, &scene)?;
+    println!("wrote {}", a.out.display());
+    Ok(())
+}
+
+/// Runs the command line on `args` (the program name first, as `std::env::args_os`
+/// gives them) and returns the process's exit code: 0 on success, 1 on an error of the
+/// command (one line on stderr), 2 on a malformed invocation (one line on stderr).
+pub fn run<I, T>(args: I) -> u8
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            // --help and --version
+            print!("{e}");
+            return 0;
+        }
+        Err(e) => {
+            // clap's message, up to its usage block, on one line.
+            let text = e.to_string();
+            let message: Vec<&str> = text
+                .lines()
+                .map(str::trim)
+                .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+                .filter(|l| !l.is_empty())
+                .collect();
+            let message = message.join(" ");
+            let message = message.trim_start_matches("error: ");
+            eprintln!("screwkin: {message} (see `screwkin --help`)");
+            return 2;
+        }
+    };
+    let result = match cli.command {
+        Command::Reproduce { out, vectors } => {
+            crate::reproduce::run(&out, vectors.as_deref()).map_err(CliError::from)
+        }
+        Command::Ik {
+            leg,
+            method,
+            target,
+            limits,
+            json,
+        } => ik(&leg, method, &target, limits, json),
+        Command::Step {
+            leg,
+            positions,
+            limits,
+            json,
+        } => step(&leg, &positions, limits, json),
+        Command::Fk {
+            leg,
+            angles_deg,
+            json,
+        } => fk(&leg, &angles_deg, json),
+        Command::Plot(args) => plot(args),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(CliError(message)) => {
+            eprintln!("screwkin: {message}");
+            1
+        }
+    }
+}

@@ -1,0 +1,47 @@
+//! Every input kept in `fuzz/regressions/` (the crashes the fuzzers found, and the failures
+//! the issues measured) replayed through the fuzz targets' bodies: none may panic, and the
+//! command line inputs must end with a clear error or an honest answer.
+
+use screwkin_experiments::robustness::{fuzz_cli, fuzz_constructors};
+use std::path::Path;
+
+fn inputs(dir: &str) -> Vec<(String, Vec<u8>)> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../fuzz/regressions")
+        .join(dir);
+    let mut out: Vec<(String, Vec<u8>)> = std::fs::read_dir(&root)
+        .unwrap_or_else(|e| panic!("{}: {e}", root.display()))
+        .map(|e| {
+            let p = e.unwrap().path();
+            (p.display().to_string(), std::fs::read(&p).unwrap())
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+#[test]
+fn the_kept_command_lines_replay_without_a_crash() {
+    let cases = inputs("cli");
+    assert!(cases.len() >= 6, "{} inputs", cases.len());
+    for (name, data) in cases {
+        let code = fuzz_cli(&data);
+        assert!(code.is_some(), "{name} was not run");
+        // The issue's measured failures: each is now an error (absurd input) or an answer.
+        if name.contains("overflowing") || name.contains("huge") {
+            assert_eq!(code, Some(1), "{name}");
+        }
+    }
+}
+
+#[test]
+fn the_kept_numbers_replay_without_a_crash() {
+    for (_, data) in inputs("constructors") {
+        fuzz_constructors(&data);
+    }
+    // And a few bit patterns by hand: all NaN, all infinite, all huge, all zero.
+    for pattern in [f64::NAN, f64::INFINITY, 1e300, 0.0, 5e-324] {
+        let data: Vec<u8> = (0..80).flat_map(|_| pattern.to_le_bytes()).collect();
+        fuzz_constructors(&data);
+    }
+}

@@ -1,0 +1,359 @@
+//! No panic from the public API on any input, and no non-finite number in any `Ok`.
+//!
+//! Every public function that takes a chain, a joint index, a twist, a matrix or a target is
+//! driven with arbitrary values: chains of 0 to 8 joints with random, degenerate, non-unit
+//! and non-finite axes, revolute and prismatic; joint values and targets that are ordinary,
+//! huge (up to 1e300), tiny (down to 1e-300), zero, NaN or infinite; joint indices past the
+//! end. Each call must return (`Ok` or `Err`), and every number in an `Ok` must be finite.
+
+use proptest::prelude::*;
+use screwkin::chain::{Chain, Joint};
+use screwkin::ik::newton::{self, IterationOptions, NewtonStep};
+use screwkin::ik::qp::{self, QpOptions};
+use screwkin::ik::task::Task;
+use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::ik::{self, closed_form, IkSolution};
+use screwkin::prelude::*;
+use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
+
+type B = Nalgebra<f64>;
+type V = nalgebra::Vector3<f64>;
+
+/// A number of any kind: mostly ordinary, sometimes huge, tiny, zero or not finite.
+fn any_number() -> BoxedStrategy<f64> {
+    prop_oneof![
+        6 => -30.0..30.0f64,
+        1 => prop_oneof![Just(1e9), Just(-1e9), Just(1e12), Just(-1e300), Just(1e300)],
+        1 => prop_oneof![Just(1e-300), Just(-1e-300), Just(5e-324), Just(0.0), Just(-0.0)],
+        1 => prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)],
+    ]
+    .boxed()
+}
+
+fn any_point() -> BoxedStrategy<[f64; 3]> {
+    [any_number(), any_number(), any_number()].boxed()
+}
+
+/// Axes: unit, zero, non-unit, nearly unit, or arbitrary.
+fn any_axis() -> BoxedStrategy<[f64; 3]> {
+    prop_oneof![
+        4 => (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64).prop_map(|(x, y, z)| {
+            let n = (x * x + y * y + z * z).sqrt();
+            if n < 1e-3 { [1.0, 0.0, 0.0] } else { [x / n, y / n, z / n] }
+        }),
+        1 => Just([0.0, 0.0, 0.0]),
+        1 => Just([0.0, 2.0, 0.0]),
+        1 => Just([1.0 + 1e-9, 0.0, 0.0]),
+        1 => any_point(),
+    ]
+    .boxed()
+}
+
+/// A joint as the user would describe it; it may be rejected by the constructor.
+#[derive(Clone, Debug)]
+struct JointSpec {
+    revolute: bool,
+    axis: [f64; 3],
+    point: [f64; 3],
+    limits: (f64, f64),
+}
+
+fn any_joint() -> BoxedStrategy<JointSpec> {
+    (
+        prop::bool::weighted(0.8),
+        any_axis(),
+        any_point(),
+        prop_oneof![
+            4 => Just((-2.0, 2.0)),
+            1 => Just((1.0, -1.0)),
+            1 => (any_number(), any_number()),
+        ],
+    )
+        .prop_map(|(revolute, axis, point, limits)| JointSpec {
+            revolute,
+            axis,
+            point,
+            limits,
+        })
+        .boxed()
+}
+
+/// A chain of 0 to 8 joints, built from the joints the constructors accept (so that odd but
+/// valid geometry reaches the algorithms), with a home pose from any translation.
+fn random_chain() -> BoxedStrategy<Option<Chain<B>>> {
+    (prop::collection::vec(any_joint(), 0..=8), any_point()).prop_map(|(specs, home)| {
+        let joints: Vec<Joint<B>> = specs
+            .iter()
+            .enumerate()
+            .filter_map(|(i, s)| {
+                let name = format!("j{i}");
+                if s.revolute {
+                    Joint::revolute(&name, s.axis, s.point, s.limits).ok()
+                } else {
+                    Joint::prismatic(&name, s.axis, s.point, s.limits).ok()
+                }
+            })
+            .collect();
+        let home = SE3::<B>::from_translation(home).ok()?;
+        Chain::new(joints, home).ok()
+    })
+    .boxed()
+}
+
+/// A leg-like chain of 1 to 8 valid joints (so that the leg methods run to their end on
+/// it): axes x or y with some joints tilted or prismatic, points scattered about a leg's.
+fn leg_like_chain() -> BoxedStrategy<Option<Chain<B>>> {
+    let joint = (
+        prop::bool::weighted(0.9),
+        prop_oneof![Just([1.0, 0.0, 0.0]), Just([0.0, 1.0, 0.0]), any_axis()],
+        (-3.0..3.0f64, -3.0..3.0f64, -20.0..0.0f64),
+    );
+    (prop::collection::vec(joint, 1..=8), -25.0..-5.0f64).prop_map(|(specs, foot)| {
+        let joints: Vec<Joint<B>> = specs
+            .iter()
+            .enumerate()
+            .filter_map(|(i, (revolute, axis, (x, y, z)))| {
+                let (name, point, limits) = (format!("j{i}"), [*x, *y, *z], (-2.0, 2.0));
+                if *revolute {
+                    Joint::revolute(&name, *axis, point, limits).ok()
+                } else {
+                    Joint::prismatic(&name, *axis, point, limits).ok()
+                }
+            })
+            .collect();
+        Chain::new(joints, SE3::from_translation([2.5, 0.0, foot]).ok()?).ok()
+    })
+    .boxed()
+}
+
+fn any_chain() -> BoxedStrategy<Option<Chain<B>>> {
+    prop_oneof![random_chain(), leg_like_chain()].boxed()
+}
+
+fn finite(x: f64) -> bool {
+    x.is_finite()
+}
+
+fn finite_pose(g: &SE3<B>) -> bool {
+    g.rows().iter().flatten().all(|x| finite(*x))
+}
+
+fn finite_twists(t: &[Twist<B>]) -> bool {
+    t.iter().all(|x| x.to_vw_array().iter().all(|v| finite(*v)))
+}
+
+fn finite_solution(s: &IkSolution<B>) -> bool {
+    s.angles.iter().all(|x| finite(*x))
+        && finite_pose(&s.end_effector)
+        && finite(s.position_error)
+        && s.orientation_error.is_none_or(finite)
+        && s.residuals.iter().all(|x| finite(*x))
+        && s.iterations >= 1
+}
+
+fn check_solution(r: Result<IkSolution<B>>) -> std::result::Result<(), TestCaseError> {
+    if let Ok(s) = r {
+        prop_assert!(finite_solution(&s), "non-finite solution {s:?}");
+        // "reached" is what forward kinematics says, and a status never claims more.
+        prop_assert!(!s.reached || s.position_error.is_finite());
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(192))]
+
+    #[test]
+    fn chains_forward_kinematics_and_jacobians(
+        chain in any_chain(),
+        q in prop::collection::vec(any_number(), 0..=9),
+        keep in prop::collection::vec(0usize..10, 0..5),
+        j in 0usize..10,
+    ) {
+        let Some(chain) = chain else { return Ok(()) };
+        if let Ok(g) = chain.fk_space(&q) { prop_assert!(finite_pose(&g)); }
+        if let Ok(g) = chain.fk_body(&q) { prop_assert!(finite_pose(&g)); }
+        if let Ok(t) = chain.space_jacobian(&q) { prop_assert!(finite_twists(&t)); }
+        if let Ok(t) = chain.body_jacobian(&q) { prop_assert!(finite_twists(&t)); }
+        if let Ok(p) = chain.axis_points(&q) {
+            prop_assert!(p.iter().all(|v| v.iter().all(|x| finite(*x))));
+        }
+        if let Ok(s) = chain.state(&q) { prop_assert!(finite_pose(&s.end_effector)); }
+        if let Ok(r) = chain.rebased(&q) { prop_assert!(finite_pose(r.home())); }
+        let _ = chain.subchain(&keep);
+        let _ = chain.check_limits(&q);
+        let _ = chain.limit_violations(&q);
+        let _ = chain.joint(j);
+        let m = chain.mirrored_x();
+        prop_assert_eq!(m.dof(), chain.dof());
+        let (clamped, _) = ik::clamp_to_limits(&chain, &q);
+        prop_assert!(clamped.len() <= q.len());
+    }
+
+    #[test]
+    fn the_thesis_methods(
+        chain in any_chain(),
+        target in any_point(),
+        other in any_point(),
+        j in 0usize..10,
+        a in 0usize..10,
+        b in 0usize..10,
+        limits in any::<bool>(),
+        positions in prop::collection::vec(any_point(), 0..3),
+    ) {
+        let Some(chain) = chain else { return Ok(()) };
+        let o = FixPointOptions { tolerance: 1e-12, max_iterations: 20 };
+        check_solution(thesis::pk1_single_joint(&chain, j, target, limits))?;
+        if let Ok(desired) = SE3::<B>::from_translation(target) {
+            check_solution(thesis::pk1_in_poe(&chain, j, &desired, limits))?;
+            let p = V::from(other);
+            if let Ok(pass) = thesis::two_joint_pass(&chain, a, b, chain.home(), &p, &desired) {
+                prop_assert!(finite(pass.theta_a) && finite(pass.theta_b));
+                prop_assert!(finite_pose(&pass.reached));
+            }
+            if let Ok((passes, _)) =
+                thesis::two_joint_fixpoint(&chain, a, b, chain.home(), &p, &V::from(target), o)
+            {
+                prop_assert!(!passes.is_empty() && passes.len() <= 20);
+                prop_assert!(passes.iter().all(|p| finite_pose(&p.reached)));
+            }
+        }
+        check_solution(thesis::lateral(&chain, target, limits))?;
+        let _ = thesis::lateral_pass(&chain, target);
+        check_solution(thesis::sagittal_two_joint(&chain, target, limits))?;
+        let _ = thesis::sagittal_pass(&chain, &V::from(target), SO3::identity());
+        check_solution(thesis::sagittal_two_joint_fixpoint(&chain, target, o, limits))?;
+        check_solution(thesis::sagittal_three_joint_fixpoint(&chain, target, o, limits))?;
+        let _ = thesis::sagittal_three_joint_passes(&chain, target, o);
+        let _ = thesis::ankle_target(&chain, &V::from(target));
+        if let Ok(steps) = thesis::step_sequence(&chain, &positions, o, limits) {
+            for s in steps {
+                prop_assert!(finite_solution(&s.solution));
+                prop_assert!(s.absolute_angles.iter().all(|x| finite(*x)));
+            }
+        }
+    }
+
+    #[test]
+    fn the_closed_form_and_its_branch_rule(chain in any_chain(), target in any_point(), limits in any::<bool>()) {
+        let Some(chain) = chain else { return Ok(()) };
+        for branches in [
+            closed_form::sagittal_two_joint(&chain, target),
+            closed_form::sagittal_three_joint(&chain, target),
+        ]
+        .into_iter()
+        .flatten()
+        {
+            prop_assert!(branches.iter().all(|(q, _)| q.iter().all(|x| finite(*x))));
+            let _ = closed_form::choose_branch(&chain, target, &branches);
+        }
+        if let Ok(s) = closed_form::sagittal_three_joint_ik(&chain, target, limits) {
+            prop_assert!(finite_solution(&s.solution));
+        }
+    }
+}
+
+proptest! {
+    // Each case runs up to four iterative solves (the QP on Clarabel): fewer cases.
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn the_numerical_methods(
+        chain in any_chain(),
+        target in any_point(),
+        q0 in prop::collection::vec(any_number(), 0..=9),
+        weight in prop_oneof![Just(None), Just(Some(1.0)), any_number().prop_map(Some)],
+        damping in any_number(),
+        limits in any::<bool>(),
+    ) {
+        let Some(chain) = chain else { return Ok(()) };
+        let task = Task::<B> {
+            position: V::from(target),
+            orientation: weight.map(|w| (SO3::identity(), w)),
+        };
+        let it = IterationOptions { max_iterations: 30, ..IterationOptions::default() };
+        check_solution(newton::solve(&chain, &task, &q0, NewtonStep::PseudoInverse, it))?;
+        check_solution(newton::solve(&chain, &task, &q0, NewtonStep::Damped(damping), it))?;
+        let options = QpOptions { iterations: it, limits, ..QpOptions::default() };
+        if let Ok(s) = qp::solve(&chain, &task, &q0, options) {
+            prop_assert!(finite_solution(&s.solution));
+            if limits {
+                prop_assert!(chain.limit_violations(&s.solution.angles).is_ok_and(|v| v.is_empty()));
+            }
+        }
+        if let Ok(pose) = chain.fk_space(&q0) {
+            let _ = task.error(&pose);
+            let _ = task.jacobian(&chain, &q0, &pose);
+        }
+    }
+
+    #[test]
+    fn clamping_after_the_fact(chain in any_chain(), target in any_point()) {
+        let Some(chain) = chain else { return Ok(()) };
+        let o = FixPointOptions { tolerance: 1e-12, max_iterations: 10 };
+        if let Ok(s) = thesis::sagittal_two_joint_fixpoint(&chain, target, o, false) {
+            check_solution(ik::clamp_solution(&chain, s, &V::from(target), None))?;
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn subproblems_twists_and_groups(
+        w1 in any_axis(), r1 in any_point(), w2 in any_axis(), r2 in any_point(),
+        p in any_point(), k in any_point(), delta in any_number(), theta in any_number(),
+        m in [[any_number(), any_number(), any_number()], [any_number(), any_number(), any_number()], [any_number(), any_number(), any_number()]],
+        quat in [any_number(), any_number(), any_number(), any_number()],
+        u in [any_number(), any_number(), any_number()],
+    ) {
+        let (p, k) = (V::from(p), V::from(k));
+        if let (Ok(a1), Ok(a2)) = (RotationAxis::<B>::new(w1, r1), RotationAxis::<B>::new(w2, r2)) {
+            if let Ok(s) = pk1(&a1, &p, &k) { prop_assert!(finite(s.theta)); }
+            if let Ok(s) = pk2(&a1, &a2, &p, &k) {
+                prop_assert!(s.solutions.as_slice().iter().all(|(a, b)| finite(*a) && finite(*b)));
+            }
+            if let Ok(s) = pk3(&a1, &p, &k, delta) {
+                prop_assert!(!s.solutions.is_empty());
+                prop_assert!(finite(s.solutions.first()));
+            }
+        }
+        if let Ok(t) = Twist::<B>::revolute(w1, r1) {
+            let _ = RotationAxis::from_twist(&t);
+            if screwkin::validate::check_angles("theta", &[theta]).is_ok() {
+                let g = t.exp(theta);
+                prop_assert!(finite_pose(&g), "{g:?}");
+                let (xi, th) = Twist::log(&g);
+                prop_assert!(finite(th) && xi.to_vw_array().iter().all(|x| finite(*x)));
+            }
+        }
+        let _ = Twist::<B>::prismatic(w1);
+        let _ = Twist::<B>::new(r1, r2);
+        if let Ok(r) = SO3::<B>::from_matrix(m) {
+            prop_assert!(r.rows().iter().flatten().all(|x| finite(*x)));
+            prop_assert!(finite(r.log().angle()));
+        }
+        let _ = SO3::<B>::from_axis_angle(w1, theta);
+        if let Ok(r) = SO3::<B>::from_rotation_vector(u) {
+            prop_assert!(r.rows().iter().flatten().all(|x| finite(*x)));
+        }
+        let _ = SO3::<B>::from_quaternion_wxyz(quat);
+        let _ = SO3::<B>::from_uniform_samples(u[0], u[1], u[2]);
+        let rows = [
+            [m[0][0], m[0][1], m[0][2], p.x],
+            [m[1][0], m[1][1], m[1][2], p.y],
+            [m[2][0], m[2][1], m[2][2], p.z],
+            [0.0, 0.0, 0.0, 1.0],
+        ];
+        if let Ok(g) = SE3::<B>::from_matrix(rows) {
+            prop_assert!(finite_pose(&g));
+            let tau = g.log();
+            prop_assert!(tau.to_vw_array().iter().all(|x| finite(*x)));
+        }
+        let _ = SE3::<B>::from_axis_angle(w1, theta, r1);
+        if let Ok(g) = SE3::<B>::from_rotation_translation(SO3::identity(), r1) {
+            prop_assert!(finite_pose(&g));
+        }
+    }
+}
