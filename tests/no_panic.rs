@@ -81,23 +81,24 @@ fn any_joint() -> BoxedStrategy<JointSpec> {
 /// A chain of 0 to 8 joints, built from the joints the constructors accept (so that odd but
 /// valid geometry reaches the algorithms), with a home pose from any translation.
 fn random_chain() -> BoxedStrategy<Option<Chain<B>>> {
-    (prop::collection::vec(any_joint(), 0..=8), any_point()).prop_map(|(specs, home)| {
-        let joints: Vec<Joint<B>> = specs
-            .iter()
-            .enumerate()
-            .filter_map(|(i, s)| {
-                let name = format!("j{i}");
-                if s.revolute {
-                    Joint::revolute(&name, s.axis, s.point, s.limits).ok()
-                } else {
-                    Joint::prismatic(&name, s.axis, s.point, s.limits).ok()
-                }
-            })
-            .collect();
-        let home = SE3::<B>::from_translation(home).ok()?;
-        Chain::new(joints, home).ok()
-    })
-    .boxed()
+    (prop::collection::vec(any_joint(), 0..=8), any_point())
+        .prop_map(|(specs, home)| {
+            let joints: Vec<Joint<B>> = specs
+                .iter()
+                .enumerate()
+                .filter_map(|(i, s)| {
+                    let name = format!("j{i}");
+                    if s.revolute {
+                        Joint::revolute(&name, s.axis, s.point, s.limits).ok()
+                    } else {
+                        Joint::prismatic(&name, s.axis, s.point, s.limits).ok()
+                    }
+                })
+                .collect();
+            let home = SE3::<B>::from_translation(home).ok()?;
+            Chain::new(joints, home).ok()
+        })
+        .boxed()
 }
 
 /// A leg-like chain of 1 to 8 valid joints (so that the leg methods run to their end on
@@ -108,22 +109,23 @@ fn leg_like_chain() -> BoxedStrategy<Option<Chain<B>>> {
         prop_oneof![Just([1.0, 0.0, 0.0]), Just([0.0, 1.0, 0.0]), any_axis()],
         (-3.0..3.0f64, -3.0..3.0f64, -20.0..0.0f64),
     );
-    (prop::collection::vec(joint, 1..=8), -25.0..-5.0f64).prop_map(|(specs, foot)| {
-        let joints: Vec<Joint<B>> = specs
-            .iter()
-            .enumerate()
-            .filter_map(|(i, (revolute, axis, (x, y, z)))| {
-                let (name, point, limits) = (format!("j{i}"), [*x, *y, *z], (-2.0, 2.0));
-                if *revolute {
-                    Joint::revolute(&name, *axis, point, limits).ok()
-                } else {
-                    Joint::prismatic(&name, *axis, point, limits).ok()
-                }
-            })
-            .collect();
-        Chain::new(joints, SE3::from_translation([2.5, 0.0, foot]).ok()?).ok()
-    })
-    .boxed()
+    (prop::collection::vec(joint, 1..=8), -25.0..-5.0f64)
+        .prop_map(|(specs, foot)| {
+            let joints: Vec<Joint<B>> = specs
+                .iter()
+                .enumerate()
+                .filter_map(|(i, (revolute, axis, (x, y, z)))| {
+                    let (name, point, limits) = (format!("j{i}"), [*x, *y, *z], (-2.0, 2.0));
+                    if *revolute {
+                        Joint::revolute(&name, *axis, point, limits).ok()
+                    } else {
+                        Joint::prismatic(&name, *axis, point, limits).ok()
+                    }
+                })
+                .collect();
+            Chain::new(joints, SE3::from_translation([2.5, 0.0, foot]).ok()?).ok()
+        })
+        .boxed()
 }
 
 fn any_chain() -> BoxedStrategy<Option<Chain<B>>> {
