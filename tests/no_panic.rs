@@ -204,7 +204,7 @@ proptest! {
         positions in prop::collection::vec(any_point(), 0..3),
     ) {
         let Some(chain) = chain else { return Ok(()) };
-        let o = FixPointOptions { tolerance: 1e-12, max_iterations: 20 };
+        let o = FixPointOptions { tolerance: 1e-12, max_iterations: 20, ..FixPointOptions::default() };
         check_solution(thesis::pk1_single_joint(&chain, j, target, limits))?;
         if let Ok(desired) = SE3::<B>::from_translation(target) {
             check_solution(thesis::pk1_in_poe(&chain, j, &desired, limits))?;
@@ -292,7 +292,7 @@ proptest! {
     #[test]
     fn clamping_after_the_fact(chain in any_chain(), target in any_point()) {
         let Some(chain) = chain else { return Ok(()) };
-        let o = FixPointOptions { tolerance: 1e-12, max_iterations: 10 };
+        let o = FixPointOptions { tolerance: 1e-12, max_iterations: 10, ..FixPointOptions::default() };
         if let Ok(s) = thesis::sagittal_two_joint_fixpoint(&chain, target, o, false) {
             check_solution(ik::clamp_solution(&chain, s, &V::from(target), None))?;
         }

@@ -111,6 +111,7 @@ fn the_stopping_rule_is_honoured() {
     let capped = FixPointOptions {
         tolerance: 1e-12,
         max_iterations: 2,
+        ..FixPointOptions::default()
     };
     let target = [2.5, -4.0, -16.0];
     let s = sagittal_two_joint_fixpoint(&leg, target, capped, false).unwrap();
@@ -121,6 +122,7 @@ fn the_stopping_rule_is_honoured() {
     let loose = FixPointOptions {
         tolerance: 1.0,
         max_iterations: 100,
+        ..FixPointOptions::default()
     };
     assert_eq!(
         sagittal_two_joint_fixpoint(&leg, target, loose, false)

@@ -30,17 +30,25 @@ pub fn run(out: &Path, vectors: Option<&Path>) -> Result<(), ExperimentError> {
     std::fs::create_dir_all(out).map_err(io_error(out))?;
     let path = out.join("se3_peer_agreement.csv");
     std::fs::write(&path, to_csv(&rows)).map_err(io_error(&path))?;
-    let table = thesis_tables::thesis_table(REFERENCE_JSON)?;
+    let rep = thesis_tables::reproduce(REFERENCE_JSON)?;
     let csv = out.join("thesis_tables.csv");
-    std::fs::write(&csv, thesis_tables::to_csv(&table)).map_err(io_error(&csv))?;
+    std::fs::write(&csv, thesis_tables::to_csv(&rep.rows)).map_err(io_error(&csv))?;
     let md = out.join("thesis_tables.md");
-    std::fs::write(&md, thesis_tables::to_markdown(&table)).map_err(io_error(&md))?;
-    let reproduced = table.iter().filter(|r| r.verdict == "reproduced").count();
+    std::fs::write(&md, thesis_tables::to_markdown(&rep)).map_err(io_error(&md))?;
+    let model = out.join("thesis_recursion_model.csv");
+    std::fs::write(
+        &model,
+        thesis_tables::recursion_model_csv(&rep.rules, rep.adopted),
+    )
+    .map_err(io_error(&model))?;
+    let (reproduced, by_cause, not) = thesis_tables::counts(&rep.rows);
     println!(
-        "wrote {} ({reproduced} of {} printed quantities reproduced) and {}",
+        "wrote {} ({reproduced} of {} printed quantities reproduced, {} explained, {not} not explained), {} and {}",
         csv.display(),
-        table.len(),
-        md.display()
+        rep.rows.len(),
+        by_cause.values().sum::<usize>(),
+        md.display(),
+        model.display()
     );
     let mut targets = cmp::grid(1.0);
     let grid_len = targets.len();

@@ -92,6 +92,7 @@ pub fn fuzz_constructors(data: &[u8]) {
     let o = FixPointOptions {
         tolerance: 1e-12,
         max_iterations: 20,
+        ..FixPointOptions::default()
     };
     for s in [
         thesis::pk1_single_joint(&chain, 0, target, true),

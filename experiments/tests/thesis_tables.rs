@@ -7,7 +7,9 @@ use screwkin::prelude::*;
 use screwkin::robots::leg;
 use screwkin::robots::robonova_right_leg;
 use screwkin_experiments::thesis_data::{thesis, REFERENCE_JSON};
-use screwkin_experiments::thesis_tables::{thesis_table, TableRow};
+use screwkin_experiments::thesis_tables::{
+    read_reference, recursion_model, shows_all, shows_as, thesis_table, TableRow,
+};
 use std::collections::BTreeSet;
 
 type B = Nalgebra<f64>;
@@ -77,7 +79,7 @@ fn check_section(section: &str) {
                 r.ours
             );
         }
-        if r.verdict == "differs" {
+        if r.verdict != "reproduced" {
             assert!(
                 !r.explanation.is_empty(),
                 "{id:?} differs without an explanation"
@@ -179,12 +181,12 @@ fn section_5_walk() {
     assert_eq!(inc, ["14.1219", "-31.7245", "17.6026"]);
 }
 
-/// The mismatches no check explains are listed here; a new one fails this test.
+/// The mismatches no hypothesis predicts are listed here; a new one fails this test.
 #[test]
 fn only_the_known_mismatches_are_unexplained() {
     let unexplained: Vec<String> = fresh()
         .iter()
-        .filter(|r| r.explanation.starts_with("not explained"))
+        .filter(|r| r.verdict == "not explained")
         .map(|r| {
             format!(
                 "{} [{}] {}",
@@ -197,8 +199,86 @@ fn only_the_known_mismatches_are_unexplained() {
         [
             "4.2.3 [71] g(theta)",
             "4.2.5 [86] theta2_deg",
-            "4.2.5 [87] theta3_deg"
+            "4.2.5 [86] exp(xi2 theta2)",
+            "4.2.5 [87] theta3_deg",
+            "4.2.5 [87] exp(xi3 theta3)",
+            "4.3 [97] theta2_deg",
+            "4.3 [97] exp(xi2 theta2)",
+            "4.3 [98] theta3_deg",
+            "4.3 [99] theta4_deg",
+            "5 [108] h2 increments (theta2, theta3, theta4) deg",
+            "5 [110] h3 increments (theta2, theta3, theta4) deg",
+            "5 [111] h3 state: axis points r1..r5",
+            "5 [111] h3 state: foot pose",
+            "5 [112] h4 increments (theta2, theta3, theta4) deg",
+            "5 [114] h5 increments (theta2, theta3, theta4) deg",
+            "5 [115] h5 state: axis points r1..r5",
+            "5 [116] h6 increments (theta2, theta3, theta4) deg",
+            "5 [117] h6 state: axis points r1..r5",
+            "5 [119] h7 state: axis points r1..r5",
         ],
         "{unexplained:?}"
     );
+}
+
+/// Every explained row carries the value its hypothesis predicts, and that value, displayed
+/// as MATLAB displays it, is every printed digit; no explanation is of the kind "lies
+/// between" or "one unit in the last digit".
+#[test]
+fn every_explanation_is_a_prediction_of_the_printed_digits() {
+    let rows = fresh();
+    let mut explained = 0;
+    for r in rows {
+        match r.verdict {
+            "reproduced" => {
+                assert!(r.predicted.is_none() && r.cause.is_none());
+                assert!(shows_all(&r.ours, &r.printed.printed), "{:?}", r.printed);
+            }
+            "explained" => {
+                explained += 1;
+                let p = r.predicted.as_ref().expect("a prediction");
+                assert!(shows_all(p, &r.printed.printed), "{:?}: {p:?}", r.printed);
+                assert!(!shows_all(&r.ours, &r.printed.printed));
+                assert!(r.cause.is_some());
+            }
+            "not explained" => assert!(r.predicted.is_none()),
+            other => panic!("verdict {other}"),
+        }
+        assert!(!r.explanation.contains("lies between"), "{}", r.explanation);
+        assert!(!r.explanation.contains("one unit"), "{}", r.explanation);
+    }
+    assert!(explained >= 10, "{explained} explained");
+}
+
+/// MATLAB's `format short` display, on the cases the thesis shows: trailing zeros dropped by
+/// the typist, a negative zero, the rounding of the fourth decimal.
+#[test]
+fn the_display_rule_reads_the_printed_digits() {
+    assert!(shows_as(0.021974, "0.022"));
+    assert!(shows_as(-0.76604, "-0.766"));
+    assert!(shows_as(-0.00001, "0"));
+    assert!(shows_as(19.00003, "19"));
+    assert!(!shows_as(11.235446, "11.2355"));
+    assert!(shows_as(11.23545001, "11.2355"));
+    assert!(!shows_as(f64::NAN, "0"));
+    assert!(!shows_as(1.0, "x"));
+}
+
+/// The model of the recursion: one rule is adopted, it predicts at least the rows the
+/// converged recursion reproduces, and no candidate predicts more.
+#[test]
+fn one_stopping_rule_is_adopted_and_it_is_the_best() {
+    let printed = read_reference(REFERENCE_JSON).unwrap();
+    let (scores, adopted) = recursion_model(&printed).unwrap();
+    assert!(scores.len() > 100);
+    let best = scores.iter().map(|s| s.rows_predicted).max().unwrap();
+    assert_eq!(scores[adopted].rows_predicted, best);
+    // The converged recursion is among the candidates' limits: a tight tolerance predicts
+    // what the table reproduces.
+    let tight = scores
+        .iter()
+        .find(|s| s.name == "orientation change (rad) <= 1e-12")
+        .unwrap();
+    assert_eq!(tight.beyond_converged, 0);
+    assert!(tight.rows_predicted <= best);
 }

@@ -28,22 +28,55 @@ use crate::subproblems::{pk1, RotationAxis};
 use crate::validate::check_lengths;
 use num_traits::{Float, One, Zero};
 
-/// The stopping rule of the fix-point: stop when the orientation reached changes by less
-/// than `tolerance` radians between two passes, or after `max_iterations` passes.
+/// What the fix-point compares with its tolerance after each pass to decide that it has
+/// converged. The thesis does not print its rule (its MATLAB caps the recursion with a
+/// counter, eq. \[85\]); the reproduction compares these candidates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum StopOn {
+    /// The change of the orientation reached, `|log(R_{i-1}^T R_i)|` (radians): the default.
+    OrientationChange,
+    /// The largest change of the two joint angles between passes (radians; never met on the
+    /// first pass).
+    AngleChange,
+    /// The largest change of an entry of the orientation matrix between passes.
+    MatrixChange,
+    /// The position error of the pass (model units).
+    PositionError,
+}
+
+/// The stopping rule of the fix-point: stop when the quantity `stop_on` is at most
+/// `tolerance` after a pass, or after `max_iterations` passes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FixPointOptions<T> {
-    /// The change of orientation (radians, `|log(R_{i-1}^T R_i)|`) below which it stops.
+    /// The tolerance on `stop_on` (radians, matrix entries or model units).
     pub tolerance: T,
     /// The most passes it makes.
     pub max_iterations: usize,
+    /// What is compared with the tolerance.
+    pub stop_on: StopOn,
 }
 
 impl<T: Real> Default for FixPointOptions<T> {
-    /// `1e-12` rad in `f64` (`1e-5` in `f32`: `100 sqrt(eps)` at most) and 100 passes.
+    /// The orientation change, `1e-12` rad in `f64` (`1e-5` in `f32`: `100 sqrt(eps)` at
+    /// most), and 100 passes.
     fn default() -> Self {
         FixPointOptions {
             tolerance: T::lit(1e-12).max(T::lit(100.0) * T::EPSILON.sqrt() * T::EPSILON.sqrt()),
             max_iterations: 100,
+            stop_on: StopOn::OrientationChange,
+        }
+    }
+}
+
+impl<T: Real> FixPointOptions<T> {
+    /// Exactly `n` passes (a tolerance of zero on the orientation change is met only by an
+    /// exact fix-point).
+    pub fn passes(n: usize) -> Self {
+        FixPointOptions {
+            tolerance: T::zero(),
+            max_iterations: n,
+            stop_on: StopOn::OrientationChange,
         }
     }
 }
@@ -320,8 +353,16 @@ pub fn two_joint_fixpoint<B: Backend>(
         let desired = SE3::from_parts(rotation.clone(), target.clone());
         let pass = two_joint_pass(chain, a, b, tool_home, p_b, &desired)?;
         let reached = pass.reached.rotation().clone();
-        let change = reached.minus(&rotation).norm();
         let error = super::position_error(&pass.reached, target);
+        let change = match (options.stop_on, passes.last()) {
+            (StopOn::OrientationChange, _) => reached.minus(&rotation).norm(),
+            (StopOn::AngleChange, Some(last)) => (pass.theta_a - last.theta_a)
+                .abs()
+                .max((pass.theta_b - last.theta_b).abs()),
+            (StopOn::AngleChange, None) => B::Scalar::infinity(),
+            (StopOn::MatrixChange, _) => reached.max_abs_diff(&rotation),
+            (StopOn::PositionError, _) => error,
+        };
         rotation = reached;
         let least_squares = pass.is_least_squares;
         passes.push(pass);

@@ -1,14 +1,17 @@
-//! The explainers of a thesis mismatch: a list of named units, tried in order on a row that
-//! does not reproduce; the first whose check passes gives the row's explanation. Each is a
-//! plain function of one [`Case`] and returns `None` when its check fails, so each can be
-//! tested on its own (below, each on a case it must explain and on one it must not).
+//! The explainers of a thesis mismatch: a list of named hypotheses, tried in order on a row
+//! that does not reproduce. Each names a concrete change to the computation or the printout
+//! and computes the value under it ([`Prediction`]); [`explain`] accepts the first whose
+//! value, displayed as MATLAB's `format short` displays it, is every printed digit
+//! ([`shows_all`]). A hypothesis cannot accept a value that does not match: the check is
+//! made once, here, for all of them. Each is a plain function of one [`Case`], tested below
+//! on a case it must explain and on cases it must reject (a last digit changed, a value off
+//! its prediction, a sign flip without evidence).
 //!
-//! A row no explainer accepts is described by [`unexplained`], which lists the checks made.
+//! A row no hypothesis predicts is "not explained", and its text lists every hypothesis that
+//! made a prediction for it, with the value predicted.
 
-use super::{
-    compare, describe_flips, entries, is_iterative, shown, sign_corrected, tolerance, Alternatives,
-    Match, Printed, PRINTED_DECIMALS,
-};
+use super::{displayed, entries, is_iterative, shown, shows_all, Alternatives, Printed};
+use crate::thesis_data::thesis;
 use screwkin::backend::Nalgebra;
 use screwkin::robots::robonova_right_leg;
 
@@ -18,306 +21,457 @@ pub(crate) struct Case<'a> {
     pub p: &'a Printed,
     /// Its printed values, parsed.
     pub values: &'a [f64],
-    /// Our values under the default scenario.
+    /// Our values (the converged recursion, the inputs as given).
     pub ours: &'a [f64],
     /// The row's key in the scenario tables.
     pub key: &'a str,
     /// Every printed row of the table with its parsed values.
     pub all: &'a [(Printed, Vec<f64>)],
-    /// Our values under the alternative scenarios.
+    /// Our values under the alternative hypotheses.
     pub alt: &'a Alternatives,
+}
+
+/// The kind of cause a hypothesis names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Cause {
+    /// The printout has some entries with the wrong sign (with evidence that it is a typo).
+    SignTypo,
+    /// The computation used another input than the text gives.
+    DifferentInput,
+    /// The recursion stopped, by the adopted rule, before it converged.
+    UnconvergedRecursion,
+    /// The printout repeats another row.
+    CopiedRow,
+    /// The printout repeats another matrix's translation column.
+    CopiedColumn,
+}
+
+impl Cause {
+    /// The word of the table's `cause` column.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Cause::SignTypo => "sign typo",
+            Cause::DifferentInput => "different input",
+            Cause::UnconvergedRecursion => "unconverged recursion",
+            Cause::CopiedRow => "copied row",
+            Cause::CopiedColumn => "copied column",
+        }
+    }
+}
+
+/// A hypothesis's prediction: its kind of cause, what it says, and the value it computes.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Prediction {
+    /// The kind of cause.
+    pub cause: Cause,
+    /// The hypothesis and its evidence, in words.
+    pub text: String,
+    /// The value the hypothesis computes for the row (row-major).
+    pub predicted: Vec<f64>,
 }
 
 /// A named explainer.
 pub(crate) struct Explainer {
-    /// Its name, as the documentation of [`EXPLAINERS`] lists it.
+    /// Its name.
     pub name: &'static str,
-    /// The check: `Some(explanation)` when it passes.
-    pub explain: fn(&Case) -> Option<String>,
+    /// The hypothesis: its prediction for the case, if it makes one.
+    pub predict: fn(&Case) -> Option<Prediction>,
 }
 
 /// The explainers, in the order they are tried.
-pub(crate) const EXPLAINERS: [Explainer; 7] = [
+pub(crate) const EXPLAINERS: [Explainer; 8] = [
     Explainer {
-        name: "sign",
-        explain: sign,
-    },
-    Explainer {
-        name: "point reflected through an axis point",
-        explain: reflected_through_axis_point,
+        name: "unconverged recursion (the adopted rule)",
+        predict: unconverged_recursion,
     },
     Explainer {
         name: "reached point for the unreachable target",
-        explain: reached_point_for_target,
+        predict: reached_point_for_target,
+    },
+    Explainer {
+        name: "lateral point below the sole",
+        predict: lateral_point_below_sole,
     },
     Explainer {
         name: "walk's h7 as described",
-        explain: walk_h7_as_described,
+        predict: walk_h7_as_described,
     },
     Explainer {
-        name: "fix-point stopped after N passes",
-        explain: fixpoint_pass_count,
+        name: "sign typo",
+        predict: sign_typo,
     },
     Explainer {
-        name: "copy of another row",
-        explain: copy_of_another_row,
+        name: "copied row",
+        predict: copied_row,
     },
     Explainer {
-        name: "last digit",
-        explain: last_digit,
+        name: "copied translation column",
+        predict: copied_translation_column,
+    },
+    Explainer {
+        name: "sign typo on the walk with h7 as described",
+        predict: sign_typo_with_h7_as_described,
     },
 ];
 
-/// The explanation of a row that does not reproduce: the name and text of the first
-/// explainer that passes, or no name and what [`unexplained`] says.
-pub(crate) fn explain(case: &Case) -> (Option<&'static str>, String) {
-    EXPLAINERS
-        .iter()
-        .find_map(|e| (e.explain)(case).map(|text| (Some(e.name), text)))
-        .unwrap_or_else(|| (None, unexplained(case)))
-}
-
-/// Explainer 1: Signs: the whole value, or some entries, have the opposite sign of ours.
-pub(crate) fn sign(c: &Case) -> Option<String> {
-    let tol = tolerance(c.p);
-    match compare(c.values, c.ours, tol) {
-        Match::SignFlips(idx)
-            if idx.len() == c.values.iter().filter(|x| x.abs() > tol).count() =>
-        {
-            Some(
-                "the printed value has the opposite sign of ours; the magnitudes agree"
-                    .to_string(),
-            )
+/// The first prediction that displays as every printed digit, or the list of predictions
+/// tried (each with its value) when none does.
+pub(crate) fn explain(case: &Case) -> Result<Prediction, String> {
+    let mut tried = Vec::new();
+    for e in &EXPLAINERS {
+        if let Some(pred) = (e.predict)(case) {
+            if shows_all(&pred.predicted, &case.p.printed) {
+                return Ok(pred);
+            }
+            tried.push(format!(
+                "{} predicts {}",
+                e.name,
+                displayed_all(&pred.predicted)
+            ));
         }
-        Match::SignFlips(idx) => Some(format!(
-            "entries {} are printed with the opposite sign; the magnitudes agree and every other entry reproduces",
-            entries(c.p, &idx)
-        )),
-        _ => None,
     }
+    Err(unexplained(case, &tried))
 }
 
-/// Explainer 2: A printed point `k` is ours reflected through one of the joints' axis points.
-pub(crate) fn reflected_through_axis_point(c: &Case) -> Option<String> {
-    if c.values.len() != 3 || !c.p.quantity.starts_with('k') {
-        return None;
-    }
-    let tol = tolerance(c.p);
-    let leg = robonova_right_leg::<Nalgebra<f64>>();
-    leg.joints().iter().enumerate().find_map(|(j, joint)| {
-        let r = joint.point;
-        let reflected = [
-            2.0 * r.x - c.ours[0],
-            2.0 * r.y - c.ours[1],
-            2.0 * r.z - c.ours[2],
-        ];
-        (compare(c.values, &reflected, tol) == Match::Exact).then(|| {
-            format!(
-                "the printed point is ours reflected through the axis point r{} = {}: k - r has the opposite sign, as do the u and v printed with it, which leaves theta = atan2(w.(u x v), u.v) unchanged",
-                j + 1,
-                shown(&[r.x, r.y, r.z], 1)
-            )
-        })
-    })
+fn displayed_all(v: &[f64]) -> String {
+    format!(
+        "[{}]",
+        v.iter()
+            .map(|x| displayed(*x))
+            .collect::<Vec<_>>()
+            .join(" ")
+    )
 }
 
-/// Explainer 3: The printed value is computed from the point reached instead of the unreachable
-/// target.
-pub(crate) fn reached_point_for_target(c: &Case) -> Option<String> {
-    let o = c.alt.reached.get(c.key)?;
-    (o.as_slice() != c.ours && compare(c.values, o, tolerance(c.p)) == Match::Exact).then(|| {
-        format!(
-            "the printed value is computed from the point the foot reaches instead of the unreachable target: with it, ours is {}",
-            shown(o, PRINTED_DECIMALS + 2)
-        )
-    })
-}
-
-/// Explainer 4: The walk's printed `h7` is not the position the walk used.
-pub(crate) fn walk_h7_as_described(c: &Case) -> Option<String> {
-    if c.p.section != "5" {
-        return None;
-    }
-    let o = c.alt.h7.get(c.key)?;
-    let m = compare(c.values, o, tolerance(c.p));
-    (m != Match::No && o.as_slice() != c.ours).then(|| {
-        format!(
-            "the printed h7 = (2.5, -2, -19) [105] is not the position the walk used: with h7 = (2.5, 0, -17), as the text ('forward') and the state [119] have it, ours is {}{}",
-            shown(o, PRINTED_DECIMALS + 2),
-            describe_flips(c.p, &m)
-        )
-    })
-}
-
-/// Explainer 5: The fix-point stopped early: some pass count reproduces the row, or the printed value
-/// lies between two consecutive passes.
-pub(crate) fn fixpoint_pass_count(c: &Case) -> Option<String> {
+/// Explainer: the recursion stopped by the adopted rule (one rule for every experiment and
+/// walk step, [`super::recursion_model`]).
+pub(crate) fn unconverged_recursion(c: &Case) -> Option<Prediction> {
     if !is_iterative(&c.p.section) {
         return None;
     }
-    let tol = tolerance(c.p);
-    let d = PRINTED_DECIMALS;
-    let alt = c.alt;
-    for (label, runs) in [
-        ("", &alt.by_passes),
-        (" and h7 = (2.5, 0, -17) as described", &alt.by_passes_h7),
-    ] {
-        for (n, vals) in runs.iter() {
-            let Some(o) = vals.get(c.key) else { continue };
-            let m = compare(c.values, o, tol);
-            if m != Match::No {
-                return Some(format!(
-                    "reproduced by stopping the fix-point after {n} pass(es){label}{}: {}; ours, converged: {}",
-                    describe_flips(c.p, &m),
-                    shown(o, d + 2),
-                    shown(c.ours, d + 2)
-                ));
-            }
-        }
-    }
-    for (label, runs) in [
-        ("", &alt.by_passes),
-        (" (with h7 = (2.5, 0, -17) as described)", &alt.by_passes_h7),
-    ] {
-        let Some(last) = runs.last().and_then(|(_, v)| v.get(c.key)) else {
-            continue;
-        };
-        let (corrected, flipped) = sign_corrected(c.values, last, tol);
-        for w in runs.windows(2) {
-            let (Some(a), Some(b)) = (w[0].1.get(c.key), w[1].1.get(c.key)) else {
-                continue;
-            };
-            let between = corrected.iter().zip(a.iter().zip(b)).all(|(x, (lo, hi))| {
-                let (lo, hi) = if lo <= hi { (*lo, *hi) } else { (*hi, *lo) };
-                *x >= lo - tol && *x <= hi + tol
-            });
-            if between {
-                let flips = if flipped.is_empty() {
-                    String::new()
-                } else {
-                    format!(
-                        " (entries {} are printed with the opposite sign)",
-                        entries(c.p, &flipped)
-                    )
-                };
-                return Some(format!(
-                    "the printed value lies between our fix-point's passes {} and {}{label}{flips}: the thesis's recursion stopped before converging; pass {}: {}, pass {}: {}, converged: {}",
-                    w[0].0,
-                    w[1].0,
-                    w[0].0,
-                    shown(a, d + 2),
-                    w[1].0,
-                    shown(b, d + 2),
-                    shown(last, d + 2)
-                ));
-            }
-        }
-    }
-    None
+    let v = c.alt.model.get(c.key)?;
+    (v.as_slice() != c.ours).then(|| Prediction {
+        cause: Cause::UnconvergedRecursion,
+        text: format!(
+            "the recursion stopped by the adopted rule ({}) before converging: it gives {}; converged: {}",
+            c.alt.model_name,
+            shown(v, 6),
+            shown(c.ours, 6)
+        ),
+        predicted: v.clone(),
+    })
 }
 
-/// Explainer 6: The printed values repeat another row's digit for digit, or a matrix's translation
-/// column repeats another matrix's of the same section.
-pub(crate) fn copy_of_another_row(c: &Case) -> Option<String> {
-    let (p, values, ours) = (c.p, c.values, c.ours);
-    let tol = tolerance(p);
-    let d = PRINTED_DECIMALS;
-    let kind = |q: &str| q.split_whitespace().skip(1).collect::<Vec<_>>().join(" ");
-    for (other, other_values) in c.all {
-        if other.equation == p.equation || other.printed.len() != p.printed.len() {
-            continue;
-        }
-        let same_kind = other.quantity == p.quantity
-            || (p.section == "5" && kind(&other.quantity) == kind(&p.quantity));
-        if same_kind && other.printed == p.printed {
-            let described = match c.alt.h7.get(c.key) {
-                Some(o) if p.section == "5" && o.as_slice() != ours => {
-                    format!(
-                        " (with h7 = (2.5, 0, -17) as described: {})",
-                        shown(o, d + 2)
-                    )
+/// Explainer: the value computed from the point the foot reaches instead of the unreachable
+/// target.
+pub(crate) fn reached_point_for_target(c: &Case) -> Option<Prediction> {
+    let v = c.alt.reached.get(c.key)?;
+    (v.as_slice() != c.ours).then(|| Prediction {
+        cause: Cause::DifferentInput,
+        text: format!(
+            "computed from the point the foot reaches instead of the unreachable target: {}",
+            shown(v, 6)
+        ),
+        predicted: v.clone(),
+    })
+}
+
+/// Explainer: the lateral plane's second point (the virtual ankle roll's, eqs.
+/// \[53\]-\[56\]) taken 1 cm below the sole instead of above it.
+pub(crate) fn lateral_point_below_sole(c: &Case) -> Option<Prediction> {
+    let v = c.alt.below.get(c.key)?;
+    (v.as_slice() != c.ours).then(|| Prediction {
+        cause: Cause::DifferentInput,
+        text: format!(
+            "computed with the virtual ankle roll's point 1 cm below the sole, (2.5, 0, -20), instead of above it: {} (theta5 is the same either way, so the printed theta5 and g(theta) still reproduce)",
+            shown(v, 6)
+        ),
+        predicted: v.clone(),
+    })
+}
+
+/// Explainer: the walk's seventh position as the text ("forward", eq. \[118\]) and the
+/// state \[119\] describe it, not as \[105\] prints it.
+pub(crate) fn walk_h7_as_described(c: &Case) -> Option<Prediction> {
+    if c.p.section != "5" {
+        return None;
+    }
+    let v = c.alt.h7.get(c.key)?;
+    let h7 = thesis().ok()?.h7_as_described;
+    (v.as_slice() != c.ours).then(|| Prediction {
+        cause: Cause::DifferentInput,
+        text: format!(
+            "the walk computed with h7 = ({}, {}, {}) as the text ('forward') and the state [119] describe it, not (2.5, -2, -19) as [105] prints it: {}",
+            h7[0],
+            h7[1],
+            h7[2],
+            shown(v, 6)
+        ),
+        predicted: v.clone(),
+    })
+}
+
+/// The entries of `reference` whose sign the printout flips: both nonzero as displayed,
+/// opposite signs, the same magnitude as displayed.
+fn flipped_entries(printed: &[f64], reference: &[f64]) -> Vec<usize> {
+    (0..printed.len().min(reference.len()))
+        .filter(|&i| {
+            let (p, r) = (printed[i], reference[i]);
+            displayed(r.abs()) != "0.0000"
+                && p.signum() != r.signum()
+                && displayed(p.abs()) == displayed(r.abs())
+        })
+        .collect()
+}
+
+/// The evidence that a sign flip of the entries `idx` of `reference` is a typo of the
+/// printout, not a value the computation produced: another printed quantity that uses the
+/// unflipped value, or a printed value that is impossible with the flip.
+fn typo_evidence(c: &Case, reference: &[f64], idx: &[usize]) -> Option<String> {
+    let p = c.p;
+    let mut flipped = reference.to_vec();
+    for &i in idx {
+        flipped[i] = -flipped[i];
+    }
+    // (a) A matrix whose printed rotation block is not a rotation, while the unflipped is.
+    if p.shape == [4, 4] {
+        let dev = |m: &[f64]| {
+            let r = |i: usize, j: usize| m[4 * i + j];
+            let mut worst = 0.0f64;
+            for a in 0..3 {
+                for b in 0..3 {
+                    let dot: f64 = (0..3).map(|k| r(k, a) * r(k, b)).sum();
+                    worst = worst.max((dot - if a == b { 1.0 } else { 0.0 }).abs());
                 }
-                _ => String::new(),
-            };
+            }
+            worst
+        };
+        if dev(&flipped) > 1e-2 && dev(reference) < 1e-3 {
             return Some(format!(
-                "the printed values repeat those of [{}] ({}) digit for digit; ours for this row is {}{described}",
-                other.equation,
-                other.quantity,
-                shown(ours, d + 2)
+                "with the printed sign the rotation block is not a rotation (max |R^T R - I| = {:.3}), with ours it is",
+                dev(&flipped)
             ));
         }
-        if values.len() == 16 && other.section == p.section && other.quantity != p.quantity {
-            let t = [3usize, 7, 11];
-            let rotation_ok = (0..12)
-                .filter(|i| !t.contains(i))
-                .all(|i| (values[i] - ours[i]).abs() <= tol);
-            let copied = t
+        // (b) The translation column, unflipped, is the target the text gives.
+        let t = thesis().ok()?.target(&p.section).ok()?;
+        let column = [reference[3], reference[7], reference[11]];
+        if idx.iter().all(|i| [3, 7, 11].contains(i))
+            && column
                 .iter()
-                .all(|&i| (values[i] - other_values[i]).abs() <= 1e-12);
-            if rotation_ok && copied {
-                return Some(format!(
-                    "the rotation block reproduces; the translation column repeats that printed for [{}] ({}), while ours is {}",
-                    other.equation,
-                    other.quantity,
-                    shown(&[ours[3], ours[7], ours[11]], d + 2)
-                ));
-            }
+                .zip(t)
+                .all(|(a, b)| displayed(*a) == displayed(b))
+        {
+            return Some(format!(
+                "the unflipped translation is the target the text gives, ({}, {}, {})",
+                t[0], t[1], t[2]
+            ));
+        }
+    }
+    // (c) A printed theta whose matrix exp(xi theta), printed in the same section, reproduces
+    // with the unflipped angle.
+    if let Some(n) = p
+        .quantity
+        .strip_prefix("theta")
+        .and_then(|q| q.strip_suffix("_deg"))
+    {
+        let matrix = format!("exp(xi{n} theta{n})");
+        let later = c
+            .all
+            .iter()
+            .find(|(o, _)| o.section == p.section && o.quantity == matrix)?;
+        let ours = c.alt.converged.get(&super::key(
+            &later.0.section,
+            &later.0.equation,
+            &later.0.quantity,
+        ))?;
+        if shows_all(ours, &later.0.printed) {
+            return Some(format!(
+                "the matrix {} printed in [{}] reproduces with the unflipped angle",
+                matrix, later.0.equation
+            ));
+        }
+    }
+    // (d) A vector u or v whose theta, printed in the same equation, reproduces ours, while
+    // the angle computed from the printed u and v does not.
+    if p.shape == [3] && (p.quantity.starts_with('u') || p.quantity.starts_with('v')) {
+        let suffix = &p.quantity[1..];
+        let row = |q: &str| {
+            c.all.iter().find(|(o, _)| {
+                o.section == p.section && o.equation == p.equation && o.quantity == q
+            })
+        };
+        let (u, v) = (row(&format!("u{suffix}"))?, row(&format!("v{suffix}"))?);
+        let theta = c.all.iter().find(|(o, _)| {
+            o.section == p.section && o.equation == p.equation && o.quantity.starts_with("theta")
+        })?;
+        let joint: usize = theta.0.quantity[5..6].parse().ok()?;
+        let axis = robonova_right_leg::<Nalgebra<f64>>()
+            .joint(joint - 1)
+            .ok()?
+            .twist
+            .w;
+        let angle = |u: &[f64], v: &[f64]| {
+            let (u, v) = (
+                nalgebra::Vector3::from_column_slice(u),
+                nalgebra::Vector3::from_column_slice(v),
+            );
+            let (u, v) = (u - axis * axis.dot(&u), v - axis * axis.dot(&v));
+            axis.dot(&u.cross(&v)).atan2(u.dot(&v)).to_degrees()
+        };
+        // The printed vectors carry four decimals, so the angle computed from them is good to
+        // about 1e-3 degrees: the unflipped one must agree with the printed theta to 0.01,
+        // the printed one differ from it by more than 0.1.
+        let from_printed = angle(&u.1, &v.1);
+        let unflipped = angle(
+            if p.quantity.starts_with('u') {
+                reference
+            } else {
+                &u.1
+            },
+            if p.quantity.starts_with('v') {
+                reference
+            } else {
+                &v.1
+            },
+        );
+        let printed_theta = theta.1.first().copied()?;
+        if (unflipped - printed_theta).abs() < 0.01 && (from_printed - printed_theta).abs() > 0.1 {
+            return Some(format!(
+                "{} printed in [{}] is the angle of the unflipped vector; the printed {} and {} give {}",
+                theta.0.quantity,
+                theta.0.equation,
+                u.0.quantity,
+                v.0.quantity,
+                displayed(from_printed)
+            ));
         }
     }
     None
 }
 
-/// Explainer 7: The last printed digit: ours lies within one unit of it.
-pub(crate) fn last_digit(c: &Case) -> Option<String> {
-    let d = PRINTED_DECIMALS;
-    let unit = 10f64.powi(-(d as i32));
-    c.values
-        .iter()
-        .zip(c.ours)
-        .all(|(x, o)| (x - o).abs() <= unit + 1e-9)
-        .then(|| {
-            format!(
-                "differs by one unit in the fourth decimal: ours is {}, which rounds to {}",
-                shown(c.ours, d + 3),
-                shown(c.ours, d)
-            )
-        })
+fn sign_typo_against(c: &Case, reference: &[f64], label: &str) -> Option<Prediction> {
+    let idx = flipped_entries(c.values, reference);
+    if idx.is_empty() {
+        return None;
+    }
+    let mut predicted = reference.to_vec();
+    for &i in &idx {
+        predicted[i] = -predicted[i];
+    }
+    let evidence = typo_evidence(c, reference, &idx)?;
+    let which = if idx.len() == c.values.len() {
+        "the whole value".to_string()
+    } else {
+        format!("entries {}", entries(c.p, &idx))
+    };
+    Some(Prediction {
+        cause: Cause::SignTypo,
+        text: format!("{which} printed with the wrong sign{label}; evidence: {evidence}"),
+        predicted,
+    })
 }
 
-/// A row no explainer accepts: "not explained", with the checks made (and, for a matrix
-/// whose translation column reproduces, our rotation block).
-pub(crate) fn unexplained(c: &Case) -> String {
-    let (p, values, ours) = (c.p, c.values, c.ours);
-    let tol = tolerance(p);
-    let d = PRINTED_DECIMALS;
-    let mut checked = vec![
-        "signs",
-        "copies of other rows",
-        "reflections through axis points",
-        "the reached point for the target",
-    ];
-    if p.section == "5" {
-        checked.push("h7 as described");
+/// Explainer: a sign typo in the printout of our value, accepted only with its evidence.
+pub(crate) fn sign_typo(c: &Case) -> Option<Prediction> {
+    sign_typo_against(c, c.ours, "")
+}
+
+/// Explainer: a sign typo in the printout of the value the walk gives with h7 as described.
+pub(crate) fn sign_typo_with_h7_as_described(c: &Case) -> Option<Prediction> {
+    if c.p.section != "5" {
+        return None;
     }
-    if is_iterative(&p.section) {
-        checked.push("fix-point pass counts 1-40 and the values between them");
+    let v = c.alt.h7.get(c.key)?;
+    if v.as_slice() == c.ours {
+        return None;
     }
-    checked.push("the last digit");
-    if values.len() == 16 {
+    sign_typo_against(c, v, " (on the walk with h7 as described)")
+}
+
+/// Explainer: the printed values repeat, digit for digit, those of another equation's row of
+/// the same kind.
+pub(crate) fn copied_row(c: &Case) -> Option<Prediction> {
+    let p = c.p;
+    let kind = |q: &str| q.split_whitespace().skip(1).collect::<Vec<_>>().join(" ");
+    c.all.iter().find_map(|(other, other_values)| {
+        let same_kind = other.quantity == p.quantity
+            || (p.section == "5" && kind(&other.quantity) == kind(&p.quantity));
+        (other.equation != p.equation && same_kind && other.printed == p.printed).then(|| {
+            Prediction {
+                cause: Cause::CopiedRow,
+                text: format!(
+                    "the printout repeats [{}] ({}) digit for digit; ours for this row is {}",
+                    other.equation,
+                    other.quantity,
+                    shown(c.ours, 6)
+                ),
+                predicted: other_values.clone(),
+            }
+        })
+    })
+}
+
+/// Explainer: a matrix whose rotation block is ours and whose translation column repeats the
+/// one printed for another matrix of the same section.
+pub(crate) fn copied_translation_column(c: &Case) -> Option<Prediction> {
+    let p = c.p;
+    if c.values.len() != 16 {
+        return None;
+    }
+    let t = [3usize, 7, 11];
+    c.all.iter().find_map(|(other, other_values)| {
+        if other.section != p.section || other.quantity == p.quantity || other_values.len() != 16 {
+            return None;
+        }
+        let mut predicted = c.ours.to_vec();
+        for &i in &t {
+            predicted[i] = other_values[i];
+        }
+        shows_all(&predicted, &p.printed).then(|| Prediction {
+            cause: Cause::CopiedColumn,
+            text: format!(
+                "the rotation block is ours; the translation column repeats the one printed for [{}] ({}), while ours is {}",
+                other.equation,
+                other.quantity,
+                shown(&[c.ours[3], c.ours[7], c.ours[11]], 6)
+            ),
+            predicted,
+        })
+    })
+}
+
+/// A row no hypothesis predicts: "not explained", with what each hypothesis predicted, and
+/// for a recursive result the nearest fixed pass counts.
+pub(crate) fn unexplained(c: &Case, tried: &[String]) -> String {
+    let mut parts: Vec<String> = tried.to_vec();
+    if is_iterative(&c.p.section) {
+        let counts: Vec<String> = c
+            .alt
+            .by_passes
+            .iter()
+            .filter_map(|(n, vals)| vals.get(c.key).map(|v| (n, v)))
+            .take(6)
+            .map(|(n, v)| format!("{n}: {}", displayed_all(v)))
+            .collect();
+        parts.push(format!(
+            "a fixed count of passes (none of 1 to {} predicts it; the first: {})",
+            super::MAX_PASSES,
+            counts.join(", ")
+        ));
+    }
+    if c.values.len() == 16 {
         let t = [3usize, 7, 11];
-        if t.iter().all(|&i| (values[i] - ours[i]).abs() <= tol) {
-            let r: Vec<f64> = (0..12)
-                .filter(|i| !t.contains(i))
-                .map(|i| ours[i])
-                .collect();
-            return format!(
-                "not explained: the translation column reproduces, the rotation block does not (ours, rows of R: {}); checked {}",
-                shown(&r, d),
-                checked.join(", ")
-            );
+        if t.iter()
+            .all(|&i| displayed(c.values[i]) == displayed(c.ours[i]))
+        {
+            parts.push("the translation column reproduces; the rotation block does not".into());
         }
     }
-    format!("not explained; checked {}", checked.join(", "))
+    if parts.is_empty() {
+        "not explained: no hypothesis makes a prediction for this row".to_string()
+    } else {
+        format!("not explained; tried: {}", parts.join("; "))
+    }
 }
 
 #[cfg(test)]
@@ -325,254 +479,219 @@ mod tests {
     use super::*;
     use std::collections::BTreeMap;
 
-    fn printed(section: &str, quantity: &str, values: &[&str], shape: &[usize]) -> Printed {
+    fn printed(
+        section: &str,
+        equation: &str,
+        quantity: &str,
+        values: &[&str],
+        shape: &[usize],
+    ) -> Printed {
         Printed {
             section: section.into(),
-            equation: "1".into(),
+            equation: equation.into(),
             quantity: quantity.into(),
             printed: values.iter().map(|s| s.to_string()).collect(),
             shape: shape.to_vec(),
+            source: "printed".into(),
         }
     }
 
-    fn no_alternatives() -> Alternatives {
+    fn alternatives() -> Alternatives {
         Alternatives {
-            by_passes: vec![],
-            by_passes_h7: vec![],
             reached: BTreeMap::new(),
             h7: BTreeMap::new(),
+            below: BTreeMap::new(),
+            model: BTreeMap::new(),
+            model_name: "a fixed 3 passes".into(),
+            by_passes: vec![],
+            converged: BTreeMap::new(),
         }
     }
 
-    fn run(
-        f: fn(&Case) -> Option<String>,
-        p: &Printed,
-        values: &[f64],
-        ours: &[f64],
-        alt: &Alternatives,
-        all: &[(Printed, Vec<f64>)],
-    ) -> Option<String> {
-        f(&Case {
+    fn case<'a>(
+        p: &'a Printed,
+        values: &'a [f64],
+        ours: &'a [f64],
+        alt: &'a Alternatives,
+        all: &'a [(Printed, Vec<f64>)],
+    ) -> Case<'a> {
+        Case {
             p,
             values,
             ours,
             key: "k",
             all,
             alt,
-        })
+        }
     }
 
     #[test]
-    fn sign_accepts_flipped_entries_and_rejects_other_magnitudes() {
-        let p = printed("4.2.3", "u", &["-1", "2", "3"], &[3]);
-        let alt = no_alternatives();
-        let some = run(sign, &p, &[-1.0, 2.0, 3.0], &[1.0, 2.0, 3.0], &alt, &[]).unwrap();
-        assert!(some.contains("entries 1"), "{some}");
-        let all = run(sign, &p, &[-1.0, -2.0, -3.0], &[1.0, 2.0, 3.0], &alt, &[]).unwrap();
-        assert!(all.contains("opposite sign of ours"), "{all}");
-        assert!(run(sign, &p, &[-1.1, 2.0, 3.0], &[1.0, 2.0, 3.0], &alt, &[]).is_none());
-    }
-
-    #[test]
-    fn reflection_accepts_a_point_mirrored_through_an_axis_point_only() {
-        // r2 = (2.5, 0, -4): ours (2.5, 1, -6) reflected is (2.5, -1, -2).
-        let p = printed("4.2.3", "k", &["2.5", "-1", "-2"], &[3]);
-        let alt = no_alternatives();
-        let ours = [2.5, 1.0, -6.0];
-        let e = run(
-            reflected_through_axis_point,
-            &p,
-            &[2.5, -1.0, -2.0],
-            &ours,
-            &alt,
-            &[],
+    fn a_prediction_is_accepted_only_when_every_printed_digit_matches() {
+        let p = printed("4.2.5", "86", "theta2_deg", &["49.8092"], &[1]);
+        let mut alt = alternatives();
+        alt.model.insert("k".into(), vec![49.809_24]);
+        let ours = [49.807429];
+        assert_eq!(
+            explain(&case(&p, &[49.8092], &ours, &alt, &[]))
+                .unwrap()
+                .cause,
+            Cause::UnconvergedRecursion
         );
-        assert!(e.unwrap().contains("r2"));
-        let off = run(
-            reflected_through_axis_point,
-            &p,
-            &[2.5, -1.0, -2.1],
-            &ours,
-            &alt,
-            &[],
+        // The last digit changed: the same hypothesis now predicts a value that does not match.
+        let q = printed("4.2.5", "86", "theta2_deg", &["49.8093"], &[1]);
+        let err = explain(&case(&q, &[49.8093], &ours, &alt, &[])).unwrap_err();
+        assert!(
+            err.starts_with("not explained; tried: unconverged recursion"),
+            "{err}"
         );
-        assert!(off.is_none());
-        // Only points named k are tried.
-        let u = printed("4.2.3", "u", &["2.5", "-1", "-2"], &[3]);
-        assert!(run(
-            reflected_through_axis_point,
-            &u,
-            &[2.5, -1.0, -2.0],
-            &ours,
-            &alt,
-            &[]
-        )
-        .is_none());
+        assert!(err.contains("[49.8092]"), "{err}");
     }
 
     #[test]
-    fn reached_point_needs_the_alternative_to_match() {
-        let p = printed("4.1.2", "v", &["19", "0", "0"], &[3]);
-        let mut alt = no_alternatives();
+    fn the_recursion_applies_to_the_iterative_sections_only() {
+        let p = printed("4.2.3", "70", "theta3_deg", &["1"], &[1]);
+        let mut alt = alternatives();
+        alt.model.insert("k".into(), vec![1.0]);
+        assert!(unconverged_recursion(&case(&p, &[1.0], &[2.0], &alt, &[])).is_none());
+    }
+
+    #[test]
+    fn inputs_changed_predict_only_their_values() {
+        let p = printed("4.1.2", "36", "v", &["19", "0", "0"], &[3]);
+        let mut alt = alternatives();
         alt.reached.insert("k".into(), vec![19.0, 0.0, 0.0]);
         let ours = [20.0, 0.0, 0.0];
-        assert!(run(
-            reached_point_for_target,
-            &p,
-            &[19.0, 0.0, 0.0],
-            &ours,
-            &alt,
-            &[]
-        )
-        .is_some());
-        assert!(run(
-            reached_point_for_target,
-            &p,
-            &[19.001, 0.0, 0.0],
-            &ours,
-            &alt,
-            &[]
-        )
-        .is_none());
-        // An alternative equal to ours explains nothing.
-        assert!(run(
-            reached_point_for_target,
-            &p,
-            &[20.0, 0.0, 0.0],
-            &[20.0, 0.0, 0.0],
-            &alt,
-            &[]
-        )
-        .is_none());
-    }
-
-    #[test]
-    fn h7_applies_to_the_walk_only() {
-        let mut alt = no_alternatives();
+        let e = explain(&case(&p, &[19.0, 0.0, 0.0], &ours, &alt, &[])).unwrap();
+        assert_eq!(e.cause, Cause::DifferentInput);
+        assert_eq!(e.predicted, vec![19.0, 0.0, 0.0]);
+        let q = printed("4.1.2", "36", "v", &["19.001", "0", "0"], &[3]);
+        assert!(explain(&case(&q, &[19.001, 0.0, 0.0], &ours, &alt, &[])).is_err());
+        // h7 as described only for the walk.
+        let mut alt = alternatives();
         alt.h7.insert("k".into(), vec![1.0]);
-        let walk = printed("5", "h7 x", &["1"], &[1]);
-        assert!(run(walk_h7_as_described, &walk, &[1.0], &[2.0], &alt, &[]).is_some());
-        assert!(run(walk_h7_as_described, &walk, &[1.5], &[2.0], &alt, &[]).is_none());
-        let other = printed("4.3", "h7 x", &["1"], &[1]);
-        assert!(run(walk_h7_as_described, &other, &[1.0], &[2.0], &alt, &[]).is_none());
+        let w = printed("4.3", "99", "theta4_deg", &["1"], &[1]);
+        assert!(walk_h7_as_described(&case(&w, &[1.0], &[2.0], &alt, &[])).is_none());
     }
 
     #[test]
-    fn pass_count_applies_to_iterative_sections_only() {
-        let mut alt = no_alternatives();
-        for (n, v) in [(1, 10.0), (2, 11.0), (3, 11.5)] {
-            alt.by_passes
-                .push((n, BTreeMap::from([("k".to_string(), vec![v])])));
-        }
-        let p = printed("4.2.5", "theta2_deg", &["11"], &[1]);
-        let exact = run(fixpoint_pass_count, &p, &[11.0], &[11.6], &alt, &[]).unwrap();
-        assert!(exact.contains("after 2 pass(es)"), "{exact}");
-        let between = run(fixpoint_pass_count, &p, &[10.5], &[11.6], &alt, &[]).unwrap();
+    fn a_sign_flip_needs_its_evidence() {
+        // theta2 printed with the wrong sign, and exp(xi2 theta2) printed beside it reproduces
+        // with ours: a typo.
+        let theta = printed("4.2.4", "78", "theta2_deg", &["27.2281"], &[1]);
+        let matrix = printed("4.2.4", "79", "exp(xi2 theta2)", &["1"], &[1]);
+        let mut alt = alternatives();
+        alt.converged.insert(
+            super::super::key("4.2.4", "79", "exp(xi2 theta2)"),
+            vec![1.0],
+        );
+        let all = vec![(theta.clone(), vec![27.2281]), (matrix.clone(), vec![1.0])];
+        let e = explain(&case(&theta, &[27.2281], &[-27.228123], &alt, &all)).unwrap();
+        assert_eq!(e.cause, Cause::SignTypo);
         assert!(
-            between.contains("between our fix-point's passes 1 and 2"),
-            "{between}"
+            e.text.contains("reproduces with the unflipped angle"),
+            "{}",
+            e.text
         );
-        assert!(run(fixpoint_pass_count, &p, &[9.0], &[11.6], &alt, &[]).is_none());
-        let not_iterative = printed("4.2.3", "theta2_deg", &["11"], &[1]);
-        assert!(run(
-            fixpoint_pass_count,
-            &not_iterative,
-            &[11.0],
-            &[11.6],
-            &alt,
-            &[]
-        )
-        .is_none());
+        // Without the matrix (no evidence), the same flip is not explained.
+        let alone = vec![(theta.clone(), vec![27.2281])];
+        assert!(explain(&case(&theta, &[27.2281], &[-27.228123], &alt, &alone)).is_err());
+        // And when the matrix does not reproduce with ours, neither.
+        let mut wrong = alternatives();
+        wrong.converged.insert(
+            super::super::key("4.2.4", "79", "exp(xi2 theta2)"),
+            vec![0.5],
+        );
+        assert!(explain(&case(&theta, &[27.2281], &[-27.228123], &wrong, &all)).is_err());
     }
 
     #[test]
-    fn copy_needs_the_same_digits_of_another_equation() {
-        let alt = no_alternatives();
-        let p = printed("4.3", "g(theta)", &["1", "2", "3"], &[3]);
-        let mut other = printed("4.3", "g(theta)", &["1", "2", "3"], &[3]);
-        other.equation = "2".into();
-        let all = vec![(other.clone(), vec![1.0, 2.0, 3.0])];
-        let e = run(
-            copy_of_another_row,
-            &p,
-            &[1.0, 2.0, 3.0],
-            &[4.0, 5.0, 6.0],
-            &alt,
-            &all,
+    fn a_rotation_block_that_is_not_a_rotation_is_evidence() {
+        let rows = [
+            "1", "0", "0", "2.5", "0", "0.9877", "0.1566", "5", "0", "0.1566", "0.9877", "-15",
+            "0", "0", "0", "1",
+        ];
+        let p = printed("4.2.5", "88", "g(theta)", &rows, &[4, 4]);
+        let values: Vec<f64> = rows.iter().map(|s| s.parse().unwrap()).collect();
+        let mut ours = values.clone();
+        ours[6] = -0.156600187;
+        ours[5] = 0.98766208;
+        ours[10] = 0.98766208;
+        let alt = alternatives();
+        let e = sign_typo(&case(&p, &values, &ours, &alt, &[])).unwrap();
+        assert!(shows_all(&e.predicted, &p.printed));
+        assert!(e.text.contains("not a rotation"), "{}", e.text);
+        // A flipped translation entry whose unflipped column is the 4.2.5 target (2.5, 5,
+        // -15): evidence; the same flip when the column is not the target: none.
+        let q = printed(
+            "4.2.5",
+            "88",
+            "g(theta)",
+            &[
+                "1", "0", "0", "2.5", "0", "0.9877", "-0.1566", "-5", "0", "0.1566", "0.9877",
+                "-15", "0", "0", "0", "1",
+            ],
+            &[4, 4],
         );
-        assert!(e.unwrap().contains("repeat those of [2]"));
+        let moved: Vec<f64> = q.printed.iter().map(|s| s.parse().unwrap()).collect();
+        let mut ours2 = ours.clone();
+        ours2[7] = 5.0;
+        let e = sign_typo(&case(&q, &moved, &ours2, &alt, &[])).unwrap();
+        assert!(e.text.contains("the target the text gives"), "{}", e.text);
+        let mut q4 = q.clone();
+        q4.printed[7] = "-4".into();
+        let mut moved4 = moved.clone();
+        moved4[7] = -4.0;
+        let mut ours4 = ours.clone();
+        ours4[7] = 4.0;
+        assert!(sign_typo(&case(&q4, &moved4, &ours4, &alt, &[])).is_none());
+    }
+
+    #[test]
+    fn copies_need_the_same_digits_of_another_equation() {
+        let alt = alternatives();
+        let p = printed("4.3", "1", "g(theta)", &["1", "2", "3"], &[3]);
+        let other = printed("4.3", "2", "g(theta)", &["1", "2", "3"], &[3]);
+        let all = vec![(other.clone(), vec![1.0, 2.0, 3.0])];
+        let e = explain(&case(&p, &[1.0, 2.0, 3.0], &[4.0, 5.0, 6.0], &alt, &all)).unwrap();
+        assert_eq!(e.cause, Cause::CopiedRow);
         let mut changed = other.clone();
         changed.printed[2] = "3.0001".into();
         let all = vec![(changed, vec![1.0, 2.0, 3.0001])];
-        assert!(run(
-            copy_of_another_row,
-            &p,
-            &[1.0, 2.0, 3.0],
-            &[4.0, 5.0, 6.0],
-            &alt,
-            &all
-        )
-        .is_none());
+        assert!(explain(&case(&p, &[1.0, 2.0, 3.0], &[4.0, 5.0, 6.0], &alt, &all)).is_err());
         // The same equation is never its own copy.
         let all = vec![(p.clone(), vec![1.0, 2.0, 3.0])];
-        assert!(run(
-            copy_of_another_row,
-            &p,
-            &[1.0, 2.0, 3.0],
-            &[4.0, 5.0, 6.0],
-            &alt,
-            &all
-        )
-        .is_none());
+        assert!(copied_row(&case(&p, &[1.0, 2.0, 3.0], &[4.0, 5.0, 6.0], &alt, &all)).is_none());
     }
 
     #[test]
-    fn last_digit_accepts_one_unit_and_rejects_two() {
-        let alt = no_alternatives();
-        let p = printed("4.2.3", "theta2_deg", &["11.2355"], &[1]);
-        assert!(run(last_digit, &p, &[11.2355], &[11.23544], &alt, &[]).is_some());
-        assert!(run(last_digit, &p, &[11.2357], &[11.23544], &alt, &[]).is_none());
-    }
-
-    #[test]
-    fn explainers_have_distinct_names_and_the_first_that_passes_wins() {
+    fn explainers_have_distinct_names_and_causes_have_words() {
         let mut names: Vec<&str> = EXPLAINERS.iter().map(|e| e.name).collect();
         names.sort();
         names.dedup();
         assert_eq!(names.len(), EXPLAINERS.len());
-        // -1 printed for our 1: only the sign explainer accepts it.
-        let alt = no_alternatives();
-        let p = printed("4.2.3", "theta2_deg", &["-1"], &[1]);
-        let case = Case {
-            p: &p,
-            values: &[-1.0],
-            ours: &[1.0],
-            key: "k",
-            all: &[],
-            alt: &alt,
-        };
-        assert_eq!(explain(&case).0, Some("sign"));
-        let none = Case {
-            values: &[5.0],
-            ..case
-        };
-        assert_eq!(explain(&none).0, None);
+        for c in [
+            Cause::SignTypo,
+            Cause::DifferentInput,
+            Cause::UnconvergedRecursion,
+            Cause::CopiedRow,
+            Cause::CopiedColumn,
+        ] {
+            assert!(!c.as_str().is_empty());
+        }
     }
 
     #[test]
-    fn unexplained_lists_its_checks() {
-        let alt = no_alternatives();
-        let p = printed("4.2.5", "theta2_deg", &["49.8071"], &[1]);
-        let case = Case {
-            p: &p,
-            values: &[49.8071],
-            ours: &[49.807429],
-            key: "k",
-            all: &[],
-            alt: &alt,
-        };
-        let text = unexplained(&case);
-        assert!(text.starts_with("not explained; checked signs"), "{text}");
-        assert!(text.contains("fix-point pass counts"), "{text}");
+    fn unexplained_lists_the_hypotheses_tried_with_their_values() {
+        let alt = alternatives();
+        let p = printed("4.2.5", "86", "theta2_deg", &["49.8071"], &[1]);
+        let text = unexplained(
+            &case(&p, &[49.8071], &[49.807429], &alt, &[]),
+            &["x predicts [1.0000]".into()],
+        );
+        assert!(
+            text.starts_with("not explained; tried: x predicts [1.0000]"),
+            "{text}"
+        );
+        assert!(text.contains("a fixed count of passes"), "{text}");
     }
 }

@@ -2,30 +2,26 @@
 //! (`experiments/thesis_reference.json`) beside ours, at the thesis's printed precision, with
 //! a verdict and, for a mismatch, an explanation found by checking alternatives in code.
 //!
-//! A row is `reproduced` when every entry agrees within half a unit of the fourth decimal
-//! ([`PRINTED_DECIMALS`]). Otherwise it `differs`, and the explainers (module `explainers`,
-//! each a named unit with its own tests) are tried in order; each one states an explanation
-//! only if its check passes:
+//! A row is `reproduced` when every entry of ours, displayed as MATLAB's `format short`
+//! displays it (four decimals, [`shows_as`]), is the printed number. Otherwise the
+//! explainers (module `explainers`, each a named unit with its own tests) are tried in
+//! order. Each is a hypothesis that names a concrete change to the computation or the
+//! printout, computes the value under it, and is accepted only when that value, displayed
+//! the same way, is every printed digit ([`shows_all`]); the value is the row's `predicted`.
+//! A row no hypothesis predicts is `not explained`, with the hypotheses tried and what each
+//! predicted.
 //!
-//! 1. a sign: the whole value, or some entries, have the opposite sign;
-//! 2. a printed point is ours reflected through a joint's axis point;
-//! 3. a printed position is the point reached instead of the (unreachable) target;
-//! 4. the walk's printed `h7` is not the position the text and the state \[119\] use;
-//! 5. the fix-point stopped early: some pass count `N` reproduces the row, or the printed
-//!    value lies between passes `N` and `N + 1` for every entry;
-//! 6. the printed values repeat another row's (a copy), or a matrix's translation column
-//!    repeats another matrix's of the same section;
-//! 7. the last printed digit: ours lies within one unit of it;
-//! 8. a matrix whose translation column reproduces but whose rotation block does not.
-//!
-//! Anything else is reported as not explained, with the checks made.
+//! The recursion's stopping rule is one model for every experiment and walk step
+//! ([`recursion_model`]): every candidate rule (a fixed pass count, or a tolerance on the
+//! orientation change, the angle change, the matrix change or the position error) is scored
+//! by the printed values it predicts, and the best is adopted.
 
 mod explainers;
 
 use crate::thesis_data::thesis;
 use crate::ExperimentError;
 use screwkin::backend::Nalgebra;
-use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::ik::thesis::{self, FixPointOptions, StopOn};
 use screwkin::lie::{LieGroup, SE3};
 use screwkin::robots::leg;
 use screwkin::robots::robonova_right_leg;
@@ -48,6 +44,9 @@ pub struct Printed {
     pub printed: Vec<String>,
     /// The shape: `[n]` for a vector, `[rows, columns]` for a matrix.
     pub shape: Vec<usize>,
+    /// `"printed"` (in an equation), or where the value comes from when it is not: `"text:
+    /// ..."` (stated in the prose) or `"derived: ..."` (not printed as a number).
+    pub source: String,
 }
 
 /// One row of the reproduction table.
@@ -59,12 +58,15 @@ pub struct TableRow {
     pub ours: Vec<f64>,
     /// The largest `|ours - thesis|` over the entries.
     pub delta: f64,
-    /// `"reproduced"` or `"differs"`.
+    /// `"reproduced"`, `"explained"` or `"not explained"`.
     pub verdict: &'static str,
-    /// For a mismatch, the explanation found by checking (or what was checked).
+    /// For a mismatch, the hypothesis that predicts the printed value (or those tried).
     pub explanation: String,
-    /// For an explained mismatch, the name of the explainer that accepted it.
+    /// For an explained mismatch, the kind of cause (`"sign typo"`, `"different input"`,
+    /// `"unconverged recursion"`, `"copied row"`, `"copied column"`).
     pub cause: Option<&'static str>,
+    /// For an explained mismatch, the value its hypothesis predicts, as MATLAB displays it.
+    pub predicted: Option<Vec<f64>>,
 }
 
 fn parse(s: &str) -> Result<f64, ExperimentError> {
@@ -83,6 +85,9 @@ pub struct Scenario {
     pub h7: [f64; 3],
     /// Replace the unreachable targets of 4.1.2, 4.1.4 and 4.2.2 by the points reached.
     pub targets_as_reached: bool,
+    /// Take the lateral plane's second point (4.2.1, eqs. \[53\]-\[56\]) 1 cm below the sole
+    /// instead of above it.
+    pub lateral_point_below_sole: bool,
 }
 
 impl Scenario {
@@ -93,6 +98,7 @@ impl Scenario {
             options: FixPointOptions::default(),
             h7: thesis()?.walk[6],
             targets_as_reached: false,
+            lateral_point_below_sole: false,
         })
     }
 }
@@ -190,7 +196,21 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
         } else {
             target
         };
-        let pass = thesis::lateral_pass(&c, t)?;
+        let pass = if scenario.lateral_point_below_sole {
+            // The virtual ankle roll's point 1 cm below the sole instead of above it.
+            let below = c.home().act(&V::new(0.0, 0.0, -1.0));
+            let desired = SE3::from_parts(c.home().rotation().clone(), V::from(t));
+            thesis::two_joint_pass(
+                &c,
+                leg::HIP_ROLL,
+                leg::ANKLE_ROLL,
+                c.home(),
+                &below,
+                &desired,
+            )?
+        } else {
+            thesis::lateral_pass(&c, t)?
+        };
         let (ek, eu) = if s == "4.2.1" {
             ("51", "52")
         } else {
@@ -211,6 +231,12 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
                 "57",
                 "g(theta)",
                 m4(&thesis::lateral(&c, target, false)?.end_effector),
+            );
+            put(
+                s,
+                "58 (text)",
+                "theta5_deg with limits",
+                deg(thesis::lateral(&c, target, true)?.angles[leg::ANKLE_ROLL]),
             );
             put(
                 s,
@@ -340,39 +366,33 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
     Ok(out)
 }
 
-/// How printed and ours compare.
-#[derive(Clone, Debug, PartialEq)]
-enum Match {
-    Exact,
-    /// Equal in magnitude; these entries (row-major indices) have the opposite sign.
-    SignFlips(Vec<usize>),
-    No,
-}
-
-/// The decimals the thesis prints: MATLAB's `format short`, four, with trailing zeros
-/// dropped when the numbers were typed (the same matrix shows `0.6428` beside `-0.766`, and
-/// `0.022` is the `0.0220` of a computed `0.021974`).
+/// The decimals MATLAB's `format short` displays: four. The thesis's typist dropped trailing
+/// zeros (the same matrix shows `0.6428` beside `-0.766`; `0.022` is the `0.0220` of a
+/// computed `0.021974`), so a printed entry is read as its value padded to four decimals.
 pub const PRINTED_DECIMALS: usize = 4;
 
-fn tolerance(_p: &Printed) -> f64 {
-    0.5 * 10f64.powi(-(PRINTED_DECIMALS as i32)) + 1e-9
+/// How MATLAB's `format short` displays `x`: rounded to four decimals (correctly, from the
+/// binary value), `-0.0000` shown as `0.0000`.
+pub fn displayed(x: f64) -> String {
+    let t = format!("{:.*}", PRINTED_DECIMALS, x);
+    match t.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => t,
+    }
 }
 
-fn compare(printed: &[f64], ours: &[f64], tol: f64) -> Match {
-    if printed.len() != ours.len() {
-        return Match::No;
+/// Whether `x` displays as the printed entry `printed` (read as its value with four
+/// decimals): every printed digit matches.
+pub fn shows_as(x: f64, printed: &str) -> bool {
+    match printed.trim().parse::<f64>() {
+        Ok(p) => x.is_finite() && displayed(x) == displayed(p),
+        Err(_) => false,
     }
-    if printed.iter().zip(ours).all(|(p, o)| (p - o).abs() <= tol) {
-        return Match::Exact;
-    }
-    let flips: Vec<usize> = (0..printed.len())
-        .filter(|&i| (printed[i] - ours[i]).abs() > tol)
-        .collect();
-    if flips.iter().all(|&i| (printed[i] + ours[i]).abs() <= tol) {
-        Match::SignFlips(flips)
-    } else {
-        Match::No
-    }
+}
+
+/// Whether every entry of `values` displays as the printed entry beside it.
+pub fn shows_all(values: &[f64], printed: &[String]) -> bool {
+    values.len() == printed.len() && values.iter().zip(printed).all(|(x, p)| shows_as(*x, p))
 }
 
 fn shown(values: &[f64], decimals: usize) -> String {
@@ -402,32 +422,140 @@ fn entries(p: &Printed, idx: &[usize]) -> String {
     names.join(", ")
 }
 
-/// The scenarios tried by the explainers, computed once.
+/// Our values under the hypotheses that change an input, computed once.
 pub(crate) struct Alternatives {
-    by_passes: Vec<(usize, Values)>,
-    by_passes_h7: Vec<(usize, Values)>,
+    /// The unreachable targets replaced by the points reached.
     reached: Values,
+    /// The walk with h7 as the text and the state \[119\] describe it.
     h7: Values,
+    /// The lateral plane's second point below the sole.
+    below: Values,
+    /// Ours: the converged recursion, the inputs as given.
+    converged: Values,
+    /// Under the adopted stopping rule of the recursion.
+    model: Values,
+    /// The adopted rule, as the explanations name it.
+    model_name: String,
+    /// Under a fixed count of passes, 1 to [`MAX_PASSES`] (for the "tried" lists).
+    by_passes: Vec<(usize, Values)>,
 }
 
-const PASS_COUNTS: usize = 40;
+/// The sections whose values come from the recursion.
+fn is_iterative(section: &str) -> bool {
+    matches!(section, "4.2.5" | "4.2.6" | "4.3" | "5")
+}
 
-fn alternatives() -> Result<Alternatives, ExperimentError> {
-    let data = thesis()?;
-    let capped = |n: usize, h7: [f64; 3]| Scenario {
-        options: FixPointOptions {
-            tolerance: 0.0,
-            max_iterations: n,
-        },
-        h7,
-        targets_as_reached: false,
-    };
-    let mut by_passes = Vec::new();
-    let mut by_passes_h7 = Vec::new();
-    for n in 1..=PASS_COUNTS {
-        by_passes.push((n, compute(&capped(n, data.walk[6]))?));
-        by_passes_h7.push((n, compute(&capped(n, data.h7_as_described))?));
+/// The largest fixed pass count the model search tries.
+pub const MAX_PASSES: usize = 40;
+
+/// One candidate stopping rule of the recursion and the printed rows it predicts.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RuleScore {
+    /// The rule, in words.
+    pub name: String,
+    /// The rule as options of the fix-point.
+    pub options: FixPointOptions<f64>,
+    /// The printed rows of 4.2.5, 4.2.6, 4.3 and 5 whose every digit it predicts.
+    pub rows_predicted: usize,
+    /// Of those, the rows the converged recursion does not reproduce.
+    pub beyond_converged: usize,
+}
+
+/// The candidate stopping rules: a fixed count of 1 to [`MAX_PASSES`] passes; and a
+/// tolerance on each quantity of [`StopOn`] at `k * 10^-e` for `k` in 1, 2, 5 and `e` from 1
+/// to 12 (radians, matrix entries, cm), each capped at 100 passes.
+pub fn candidate_rules() -> Vec<(String, FixPointOptions<f64>)> {
+    let mut out: Vec<(String, FixPointOptions<f64>)> = (1..=MAX_PASSES)
+        .map(|n| (format!("a fixed {n} passes"), FixPointOptions::passes(n)))
+        .collect();
+    for (stop_on, what) in [
+        (StopOn::OrientationChange, "orientation change (rad)"),
+        (StopOn::AngleChange, "angle change (rad)"),
+        (StopOn::MatrixChange, "matrix entry change"),
+        (StopOn::PositionError, "position error (cm)"),
+    ] {
+        for e in 1..=12 {
+            for k in [5, 2, 1] {
+                let tolerance = f64::from(k) * 10f64.powi(-e);
+                out.push((
+                    format!("{what} <= {k}e-{e}"),
+                    FixPointOptions {
+                        tolerance,
+                        max_iterations: 100,
+                        stop_on,
+                    },
+                ));
+            }
+        }
     }
+    out
+}
+
+/// Scores every candidate rule on the printed rows of the iterative sections (computed with
+/// the walk as printed); returns the scores in the order of [`candidate_rules`] and the
+/// index of the adopted one: the most rows predicted, the earliest on a tie.
+pub fn recursion_model(printed: &[Printed]) -> Result<(Vec<RuleScore>, usize), ExperimentError> {
+    let converged = compute(&Scenario::as_printed()?)?;
+    let iterative: Vec<&Printed> = printed
+        .iter()
+        .filter(|p| is_iterative(&p.section))
+        .collect();
+    let predicted_by = |values: &Values, p: &Printed| {
+        values
+            .get(&key(&p.section, &p.equation, &p.quantity))
+            .is_some_and(|v| shows_all(v, &p.printed))
+    };
+    let mut scores = Vec::new();
+    for (name, options) in candidate_rules() {
+        let values = compute(&Scenario {
+            options,
+            ..Scenario::as_printed()?
+        })?;
+        let hits: Vec<&&Printed> = iterative
+            .iter()
+            .filter(|p| predicted_by(&values, p))
+            .collect();
+        let beyond = hits.iter().filter(|p| !predicted_by(&converged, p)).count();
+        scores.push(RuleScore {
+            name,
+            options,
+            rows_predicted: hits.len(),
+            beyond_converged: beyond,
+        });
+    }
+    let best = scores
+        .iter()
+        .enumerate()
+        .max_by(|(i, a), (j, b)| {
+            a.rows_predicted
+                .cmp(&b.rows_predicted)
+                .then(a.beyond_converged.cmp(&b.beyond_converged))
+                .then(j.cmp(i))
+        })
+        .map(|(i, _)| i)
+        .ok_or_else(|| ExperimentError::Malformed("no candidate rule".into()))?;
+    Ok((scores, best))
+}
+
+/// The model search as CSV: one row per candidate rule.
+pub fn recursion_model_csv(scores: &[RuleScore], adopted: usize) -> String {
+    let mut s = String::from("rule,rows_predicted,beyond_converged,adopted\n");
+    for (i, r) in scores.iter().enumerate() {
+        s.push_str(&format!(
+            "{},{},{},{}\n",
+            csv_field(&r.name),
+            r.rows_predicted,
+            r.beyond_converged,
+            i == adopted
+        ));
+    }
+    s
+}
+
+fn alternatives(
+    printed: &[Printed],
+) -> Result<(Alternatives, Vec<RuleScore>, usize), ExperimentError> {
+    let data = thesis()?;
     let reached = compute(&Scenario {
         targets_as_reached: true,
         ..Scenario::as_printed()?
@@ -436,39 +564,36 @@ fn alternatives() -> Result<Alternatives, ExperimentError> {
         h7: data.h7_as_described,
         ..Scenario::as_printed()?
     })?;
-    Ok(Alternatives {
-        by_passes,
-        by_passes_h7,
+    let below = compute(&Scenario {
+        lateral_point_below_sole: true,
+        ..Scenario::as_printed()?
+    })?;
+    let (scores, adopted) = recursion_model(printed)?;
+    let model = compute(&Scenario {
+        options: scores[adopted].options,
+        ..Scenario::as_printed()?
+    })?;
+    let by_passes = (1..=MAX_PASSES)
+        .map(|n| {
+            Ok((
+                n,
+                compute(&Scenario {
+                    options: FixPointOptions::passes(n),
+                    ..Scenario::as_printed()?
+                })?,
+            ))
+        })
+        .collect::<Result<_, ExperimentError>>()?;
+    let alt = Alternatives {
         reached,
         h7,
-    })
-}
-
-fn is_iterative(section: &str) -> bool {
-    matches!(section, "4.2.5" | "4.2.6" | "4.3" | "5")
-}
-
-fn describe_flips(p: &Printed, m: &Match) -> String {
-    match m {
-        Match::SignFlips(idx) if !idx.is_empty() => {
-            format!(", with entries {} of the opposite sign", entries(p, idx))
-        }
-        _ => String::new(),
-    }
-}
-
-/// Flips the sign of the printed entries that have the opposite sign of `reference` (beyond
-/// the tolerance), returning the corrected values and the indices flipped.
-fn sign_corrected(values: &[f64], reference: &[f64], tol: f64) -> (Vec<f64>, Vec<usize>) {
-    let mut out = values.to_vec();
-    let mut flipped = Vec::new();
-    for (i, (x, r)) in values.iter().zip(reference).enumerate() {
-        if x.abs() > tol && r.abs() > tol && x.signum() != r.signum() {
-            out[i] = -x;
-            flipped.push(i);
-        }
-    }
-    (out, flipped)
+        below,
+        converged: compute(&Scenario::as_printed()?)?,
+        model,
+        model_name: scores[adopted].name.clone(),
+        by_passes,
+    };
+    Ok((alt, scores, adopted))
 }
 
 /// Reads the reference file's rows.
@@ -513,13 +638,37 @@ pub fn read_reference(json: &str) -> Result<Vec<Printed>, ExperimentError> {
                 quantity: text("quantity")?,
                 printed,
                 shape,
+                source: r
+                    .get("source")
+                    .and_then(Value::as_str)
+                    .unwrap_or("printed")
+                    .to_string(),
             })
         })
         .collect()
 }
 
+/// The reproduction: the table, the scores of the candidate stopping rules and the index of
+/// the adopted one.
+pub struct Reproduction {
+    /// Every printed quantity beside ours.
+    pub rows: Vec<TableRow>,
+    /// The MATLAB times the thesis prints, by section (seconds): printed results that no
+    /// computation here can reproduce (ours are measured by `cargo bench`, `timings.csv`).
+    pub times: Vec<(String, f64)>,
+    /// The candidate stopping rules of the recursion and what each predicts.
+    pub rules: Vec<RuleScore>,
+    /// The adopted rule's index in `rules`.
+    pub adopted: usize,
+}
+
 /// The whole table: every printed quantity beside ours, with its verdict and explanation.
 pub fn thesis_table(reference_json: &str) -> Result<Vec<TableRow>, ExperimentError> {
+    Ok(reproduce(reference_json)?.rows)
+}
+
+/// The reproduction of every printed result (see [`Reproduction`]).
+pub fn reproduce(reference_json: &str) -> Result<Reproduction, ExperimentError> {
     let printed = read_reference(reference_json)?;
     let all: Vec<(Printed, Vec<f64>)> = printed
         .iter()
@@ -534,19 +683,14 @@ pub fn thesis_table(reference_json: &str) -> Result<Vec<TableRow>, ExperimentErr
         })
         .collect::<Result<_, ExperimentError>>()?;
     let ours = compute(&Scenario::as_printed()?)?;
-    let mut alt: Option<Alternatives> = None;
+    let (alt, rules, adopted) = alternatives(&printed)?;
     let mut rows = Vec::with_capacity(printed.len());
-    for p in printed {
+    for (p, values) in &all {
         let k = key(&p.section, &p.equation, &p.quantity);
         let o = ours
             .get(&k)
             .ok_or_else(|| ExperimentError::Malformed(format!("no value of ours for {k}")))?
             .clone();
-        let values = p
-            .printed
-            .iter()
-            .map(|s| parse(s))
-            .collect::<Result<Vec<_>, _>>()?;
         if values.len() != o.len() {
             return Err(ExperimentError::Malformed(format!(
                 "{k}: {} printed entries, {} of ours",
@@ -558,38 +702,48 @@ pub fn thesis_table(reference_json: &str) -> Result<Vec<TableRow>, ExperimentErr
             .iter()
             .zip(&o)
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-        let (verdict, (cause, explanation)) = if compare(&values, &o, tolerance(&p)) == Match::Exact
-        {
-            ("reproduced", (None, String::new()))
+        let (verdict, cause, predicted, explanation) = if shows_all(&o, &p.printed) {
+            ("reproduced", None, None, String::new())
         } else {
-            if alt.is_none() {
-                alt = Some(alternatives()?);
+            let case = explainers::Case {
+                p,
+                values,
+                ours: &o,
+                key: &k,
+                all: &all,
+                alt: &alt,
+            };
+            match explainers::explain(&case) {
+                Ok(pred) => (
+                    "explained",
+                    Some(pred.cause.as_str()),
+                    Some(pred.predicted),
+                    pred.text,
+                ),
+                Err(tried) => ("not explained", None, None, tried),
             }
-            let a = alt
-                .as_ref()
-                .ok_or_else(|| ExperimentError::Malformed("alternatives".into()))?;
-            (
-                "differs",
-                explainers::explain(&explainers::Case {
-                    p: &p,
-                    values: &values,
-                    ours: &o,
-                    key: &k,
-                    all: &all,
-                    alt: a,
-                }),
-            )
         };
         rows.push(TableRow {
-            printed: p,
+            printed: p.clone(),
             ours: o,
             delta,
             verdict,
             explanation,
             cause,
+            predicted,
         });
     }
-    Ok(rows)
+    let times = thesis()?
+        .matlab_times_s
+        .iter()
+        .map(|(k, v)| (k.clone(), *v))
+        .collect();
+    Ok(Reproduction {
+        rows,
+        times,
+        rules,
+        adopted,
+    })
 }
 
 fn csv_field(s: &str) -> String {
@@ -600,23 +754,43 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-fn cells(r: &TableRow) -> [String; 8] {
+fn cells(r: &TableRow) -> [String; 11] {
     let d = PRINTED_DECIMALS;
     [
         r.printed.section.clone(),
         format!("[{}]", r.printed.equation),
         r.printed.quantity.clone(),
+        r.printed.source.clone(),
         format!("[{}]", r.printed.printed.join(" ")),
         shown(&r.ours, d + 2),
         format!("{:.1e}", r.delta),
         r.verdict.to_string(),
+        r.cause.unwrap_or("").to_string(),
+        r.predicted.as_ref().map_or(String::new(), |v| shown(v, d)),
         r.explanation.clone(),
     ]
 }
 
-/// The table as CSV: `section,equation,quantity,thesis,ours,delta,verdict,explanation`.
+const HEADER: [&str; 11] = [
+    "section",
+    "equation",
+    "quantity",
+    "source",
+    "thesis",
+    "ours",
+    "delta",
+    "verdict",
+    "cause",
+    "predicted",
+    "explanation",
+];
+
+/// The table as CSV: `section,equation,quantity,source,thesis,ours,delta,verdict,cause,
+/// predicted,explanation` (`predicted`: the value the accepted hypothesis predicts, as
+/// MATLAB displays it; empty for reproduced and unexplained rows).
 pub fn to_csv(rows: &[TableRow]) -> String {
-    let mut s = String::from("section,equation,quantity,thesis,ours,delta,verdict,explanation\n");
+    let mut s = HEADER.join(",");
+    s.push('\n');
     for r in rows {
         let c = cells(r).map(|x| csv_field(&x));
         s.push_str(&c.join(","));
@@ -625,12 +799,44 @@ pub fn to_csv(rows: &[TableRow]) -> String {
     s
 }
 
-/// The table as Markdown, with a summary line.
-pub fn to_markdown(rows: &[TableRow]) -> String {
+/// The counts of the table: reproduced, explained by kind of cause, not explained.
+pub fn counts(rows: &[TableRow]) -> (usize, BTreeMap<&'static str, usize>, usize) {
     let reproduced = rows.iter().filter(|r| r.verdict == "reproduced").count();
+    let mut by_cause = BTreeMap::new();
+    for r in rows.iter().filter(|r| r.verdict == "explained") {
+        *by_cause.entry(r.cause.unwrap_or("?")).or_insert(0) += 1;
+    }
+    let not = rows.iter().filter(|r| r.verdict == "not explained").count();
+    (reproduced, by_cause, not)
+}
+
+/// The table as Markdown, with the real counts and the recursion model.
+pub fn to_markdown(rep: &Reproduction) -> String {
+    let rows = &rep.rows;
+    let (reproduced, by_cause, not) = counts(rows);
+    let explained: usize = by_cause.values().sum();
+    let causes: Vec<String> = by_cause.iter().map(|(k, v)| format!("{v} {k}")).collect();
+    let derived = rows
+        .iter()
+        .filter(|r| r.printed.source != "printed")
+        .count();
+    let adopted = &rep.rules[rep.adopted];
     let mut s = format!(
-        "# The thesis's tables, reproduced\n\n{reproduced} of {} printed quantities reproduce at the thesis's printed precision; each other one has its explanation.\nOurs is shown with two more decimals than the thesis prints. Angles in degrees, lengths in cm.\n\n| section | eq. | quantity | thesis | ours | delta | verdict | explanation |\n|---|---|---|---|---|---|---|---|\n",
-        rows.len()
+        "# The thesis's tables, reproduced\n\n{} printed results of sections 4 and 5 ({derived} of them stated in the text or derived, see `source`): {reproduced} reproduced, {explained} explained ({}), {not} not explained. Reproduced: every entry of ours, displayed as MATLAB's `format short` displays it (four decimals), is the printed number. Explained: a named hypothesis (a sign typo with its evidence, a different input, the unconverged recursion under the one adopted stopping rule, a copied row or column) computes a value that displays as every printed digit (`predicted`). Ours is shown with two more decimals than the thesis prints. Angles in degrees, lengths in cm.\n\nThe recursion's stopping rule (one for every experiment and walk step; the thesis does not print it): of {} candidate rules (`thesis_recursion_model.csv`), the adopted one is **{}**, which predicts {} printed rows of 4.2.5, 4.2.6, 4.3 and 5 ({} that the converged recursion does not reproduce).\n\nThe thesis also prints {} MATLAB times (seconds): {}. They are not reproduced here; screwkin's own times, beside them, are in `timings.csv` (`cargo bench`).\n\n| {} |\n|{}\n",
+        rows.len() + rep.times.len(),
+        causes.join(", "),
+        rep.rules.len(),
+        adopted.name,
+        adopted.rows_predicted,
+        adopted.beyond_converged,
+        rep.times.len(),
+        rep.times
+            .iter()
+            .map(|(k, v)| format!("{k}: {v}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        HEADER.join(" | "),
+        "---|".repeat(HEADER.len()),
     );
     for r in rows {
         let c = cells(r).map(|x| x.replace('|', "\\|"));
