@@ -96,9 +96,48 @@ pub struct Chain<B: Backend> {
 }
 
 impl<B: Backend> Chain<B> {
-    /// The chain of these joints (base to tip) with the home pose `g(0)`; checked: limits
-    /// finite with `lower <= upper`.
+    /// The chain of these joints (base to tip) with the home pose `g(0)`; checked, whatever
+    /// way the joints and the pose were built: each joint's twist and point finite and in the
+    /// domain ([`crate::validate`]), a revolute joint's axis `w` of unit length, a prismatic
+    /// joint's `w = 0` and `v` of unit length; limits finite with `lower <= upper`; the home
+    /// pose a rotation (within [`crate::validate::default_tolerance`]) with a translation in
+    /// the domain.
     pub fn new(joints: Vec<Joint<B>>, home: SE3<B>) -> Result<Self> {
+        let tol = crate::validate::default_tolerance::<B::Scalar>();
+        check_lengths("the home translation", &B::to_array3(home.translation()))?;
+        check_lengths("the home rotation", home.rotation().rows().as_flattened())?;
+        if !(home.rotation().orthonormality_error() <= tol) {
+            return Err(Error::NotOrthonormal {
+                deviation: home.rotation().orthonormality_error().to_f64_lossless(),
+                tolerance: tol.to_f64_lossless(),
+            });
+        }
+        for j in &joints {
+            check_lengths("a joint's twist", &j.twist.to_vw_array())?;
+            check_lengths("a joint's point", &B::to_array3(&j.point))?;
+            let (nv, nw) = (B::norm(&j.twist.v), B::norm(&j.twist.w));
+            let (what, unit) = match j.kind {
+                JointKind::Revolute => ("a revolute joint's axis", nw),
+                JointKind::Prismatic => ("a prismatic joint's direction", nv),
+            };
+            if unit <= B::Scalar::EPSILON {
+                return Err(Error::ZeroAxis { what });
+            }
+            if (unit - B::Scalar::one()).abs() > tol {
+                return Err(Error::NonUnitAxis {
+                    what,
+                    norm: unit.to_f64_lossless(),
+                    tolerance: tol.to_f64_lossless(),
+                });
+            }
+            if j.kind == JointKind::Prismatic && nw != B::Scalar::zero() {
+                return Err(Error::OutOfRange {
+                    what: "a prismatic joint's angular part |w|",
+                    value: nw.to_f64_lossless(),
+                    valid: "0 (a prismatic twist is (v, 0))",
+                });
+            }
+        }
         for (i, j) in joints.iter().enumerate() {
             let ok = j.lower.is_finite() && j.upper.is_finite() && j.lower <= j.upper;
             if !ok {

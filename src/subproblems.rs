@@ -21,7 +21,12 @@
 use crate::backend::{Backend, Real};
 use crate::error::{Error, Result};
 use crate::twist::Twist;
-use crate::validate::{check_lengths, default_tolerance, unit_axis};
+use crate::validate::{check_lengths_within, default_tolerance, unit_axis, SUBPROBLEM_MAX_LENGTH};
+
+/// Checks a point handed to a subproblem: finite, within [`SUBPROBLEM_MAX_LENGTH`].
+fn check_point<B: Backend>(what: &'static str, p: &B::Vec3) -> Result<()> {
+    check_lengths_within(what, &B::to_array3(p), SUBPROBLEM_MAX_LENGTH)
+}
 use num_traits::{Float, FloatConst, One, Zero};
 
 /// The exactness tolerance of the subproblems, in machine epsilons relative to the size of
@@ -42,7 +47,7 @@ impl<B: Backend> RotationAxis<B> {
     /// within the default tolerance; it is re-normalised).
     pub fn new(w: [B::Scalar; 3], r: [B::Scalar; 3]) -> Result<Self> {
         let w = unit_axis::<B>("the rotation axis", w, default_tolerance())?;
-        check_lengths("the point on the rotation axis", &r)?;
+        check_lengths_within("the point on the rotation axis", &r, SUBPROBLEM_MAX_LENGTH)?;
         Ok(RotationAxis {
             w,
             r: B::vec3(r[0], r[1], r[2]),
@@ -57,7 +62,7 @@ impl<B: Backend> RotationAxis<B> {
             return Err(Error::NotRevolute);
         }
         let w = unit_axis::<B>("the twist's rotation axis", w, default_tolerance())?;
-        check_lengths("the twist", &B::to_array3(&xi.v))?;
+        check_lengths_within("the twist", &B::to_array3(&xi.v), SUBPROBLEM_MAX_LENGTH)?;
         let r = B::cross(&w, &xi.v);
         Ok(RotationAxis { w, r })
     }
@@ -170,8 +175,8 @@ fn signed_angle<B: Backend>(w: &B::Vec3, a: &B::Vec3, b: &B::Vec3) -> B::Scalar 
 /// assert!((s.theta.to_degrees() - 90.0).abs() < 1e-12 && !s.is_least_squares);
 /// ```
 pub fn pk1<B: Backend>(axis: &RotationAxis<B>, p: &B::Vec3, k: &B::Vec3) -> Result<Pk1<B::Scalar>> {
-    check_lengths("the point p", &B::to_array3(p))?;
-    check_lengths("the target point k", &B::to_array3(k))?;
+    check_point::<B>("the point p", p)?;
+    check_point::<B>("the target point k", k)?;
     let (u, v) = (B::sub3(p, &axis.r), B::sub3(k, &axis.r));
     let (up, vp) = (project::<B>(&axis.w, &u), project::<B>(&axis.w, &v));
     let (nu, nv) = (B::norm(&up), B::norm(&vp));
@@ -268,8 +273,8 @@ pub fn pk2<B: Backend>(
     p: &B::Vec3,
     k: &B::Vec3,
 ) -> Result<Pk2<B::Scalar>> {
-    check_lengths("the point p", &B::to_array3(p))?;
-    check_lengths("the target point k", &B::to_array3(k))?;
+    check_point::<B>("the point p", p)?;
+    check_point::<B>("the target point k", k)?;
     let r = intersection(axis1, axis2)?;
     let (u, v) = (B::sub3(p, &r), B::sub3(k, &r));
     let (nu, nv) = (B::norm(&u), B::norm(&v));
@@ -386,9 +391,9 @@ pub fn pk3<B: Backend>(
     k: &B::Vec3,
     delta: B::Scalar,
 ) -> Result<Pk3<B::Scalar>> {
-    check_lengths("the point p", &B::to_array3(p))?;
-    check_lengths("the point k", &B::to_array3(k))?;
-    check_lengths("the distance delta", &[delta])?;
+    check_point::<B>("the point p", p)?;
+    check_point::<B>("the point k", k)?;
+    check_lengths_within("the distance delta", &[delta], SUBPROBLEM_MAX_LENGTH)?;
     if delta < B::Scalar::zero() {
         return Err(Error::OutOfRange {
             what: "the distance delta",

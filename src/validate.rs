@@ -64,14 +64,24 @@ pub const MAX_LENGTH: f64 = 1e9;
 /// The largest magnitude of an angle the library accepts (radians).
 pub const MAX_ANGLE: f64 = 1e6;
 
+/// The largest magnitude of a point the subproblems accept (model units): a thousand times
+/// [`MAX_LENGTH`], since the IK methods hand them points derived from targets and joint
+/// points that are each within [`MAX_LENGTH`] (a target's distance plus a leg's offsets).
+pub const SUBPROBLEM_MAX_LENGTH: f64 = 1e12;
+
 /// Checks that every value is a finite length within [`MAX_LENGTH`].
 pub fn check_lengths<T: Real>(what: &'static str, values: &[T]) -> Result<()> {
+    check_lengths_within(what, values, MAX_LENGTH)
+}
+
+/// Checks that every value is a finite length within `limit`.
+pub fn check_lengths_within<T: Real>(what: &'static str, values: &[T], limit: f64) -> Result<()> {
     check_finite(what, values)?;
-    match values.iter().find(|x| x.abs() > T::lit(MAX_LENGTH)) {
+    match values.iter().find(|x| x.abs() > T::lit(limit)) {
         Some(x) => Err(Error::OutOfDomain {
             what,
             value: x.to_f64_lossless(),
-            limit: MAX_LENGTH,
+            limit,
             unit: "length units",
             why: "larger lengths make products of lengths overflow or lose their digits",
         }),

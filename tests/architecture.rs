@@ -31,11 +31,30 @@ const LAYERS: [&str; 21] = [
     "testing",
 ];
 
+/// The experiments crate's modules, in the order data flows.
+const EXPERIMENT_LAYERS: [&str; 11] = [
+    "thesis_data",
+    "thesis_tables::printed",
+    "thesis_tables::explainers",
+    "thesis_tables",
+    "ik_comparison",
+    "peer_agreement",
+    "scenes",
+    "figures",
+    "reproduce",
+    "cli",
+    "robustness",
+];
+
 fn rank(module: &str) -> Option<usize> {
+    rank_in(&LAYERS, module)
+}
+
+fn rank_in(layers: &[&str], module: &str) -> Option<usize> {
     // backend::nalgebra_backend etc. are parts of the backend; testing::laws of testing.
     let mut m = module.to_string();
     loop {
-        if let Some(i) = LAYERS.iter().position(|l| *l == m) {
+        if let Some(i) = layers.iter().position(|l| *l == m) {
             return Some(i);
         }
         match m.rfind("::") {
@@ -155,21 +174,20 @@ fn referenced(module: &str, code: &str) -> Vec<String> {
     out
 }
 
-#[test]
-fn no_module_uses_one_downstream_of_it() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+/// The paths of every file under `src` that run downstream, by the order `layers`.
+fn violations(src: &Path, layers: &[&str]) -> (Vec<String>, usize) {
     let mut paths = Vec::new();
-    rust_files(&src, &mut paths);
+    rust_files(src, &mut paths);
     let files: Vec<(String, String)> = paths
         .iter()
-        .map(|p| (module_of(&src, p), std::fs::read_to_string(p).unwrap()))
-        .filter(|(m, _)| m != "lib")
+        .map(|p| (module_of(src, p), std::fs::read_to_string(p).unwrap()))
+        .filter(|(m, _)| m != "lib" && m != "main")
         .collect();
     let map = reexports(&files);
     let mut violations = Vec::new();
     let mut checked = 0;
     for (module, text) in &files {
-        let own = rank(module).unwrap_or_else(|| panic!("module {module} has no layer"));
+        let own = rank_in(layers, module).unwrap_or_else(|| panic!("module {module} has no layer"));
         for path in referenced(module, &code(text)) {
             // Resolve a re-exported name to its defining module, then find its layer.
             let mut resolved = path.clone();
@@ -184,9 +202,11 @@ fn no_module_uses_one_downstream_of_it() {
                     None => break,
                 }
             }
-            let Some(r) = rank(&resolved) else { continue };
+            let Some(r) = rank_in(layers, &resolved) else {
+                continue;
+            };
             checked += 1;
-            // A mod.rs may re-export its children; that is the only path downstream.
+            // A module may re-export and use its own children (they come before it).
             let is_reexport = text.lines().any(|l| {
                 let l = l.trim();
                 l.starts_with("pub use ") && l.contains(path.rsplit("::").next().unwrap())
@@ -196,8 +216,26 @@ fn no_module_uses_one_downstream_of_it() {
             }
         }
     }
+    (violations, checked)
+}
+
+#[test]
+fn no_module_uses_one_downstream_of_it() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let (violations, checked) = violations(&src, &LAYERS);
     assert!(
         checked > 50,
+        "only {checked} paths checked: the parser is broken"
+    );
+    assert!(violations.is_empty(), "{violations:#?}");
+}
+
+#[test]
+fn no_experiment_module_uses_one_downstream_of_it() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments/src");
+    let (violations, checked) = violations(&src, &EXPERIMENT_LAYERS);
+    assert!(
+        checked > 12,
         "only {checked} paths checked: the parser is broken"
     );
     assert!(violations.is_empty(), "{violations:#?}");
@@ -212,4 +250,10 @@ fn the_check_catches_a_path_upstream() {
     let refs = referenced("ik::thesis", "use super::{finish, closed_form::x};");
     assert_eq!(refs, ["ik::finish", "ik::closed_form::x"]);
     assert!(rank("ik::closed_form::x").unwrap() > rank("ik::thesis").unwrap());
+    // A child naming its parent is upstream use of a downstream module (the parent comes
+    // after its children).
+    let refs = referenced("thesis_tables::explainers", "use super::Alternatives;");
+    assert_eq!(refs, ["thesis_tables::Alternatives"]);
+    let parent = rank_in(&EXPERIMENT_LAYERS, "thesis_tables::Alternatives").unwrap();
+    assert!(parent > rank_in(&EXPERIMENT_LAYERS, "thesis_tables::explainers").unwrap());
 }

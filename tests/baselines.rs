@@ -126,7 +126,7 @@ fn three_joint_closed_form_keeps_the_sole_level() {
 #[test]
 fn bad_input_is_an_error() {
     let leg = robonova_right_leg::<B>();
-    let task = Task::<B>::position([2.5, 0.0, -17.0]);
+    let task = Task::<B>::position([2.5, 0.5, -17.5]);
     assert!(matches!(
         newton::solve(
             &leg,

@@ -153,11 +153,30 @@ fn finite_solution(s: &IkSolution<B>) -> bool {
         && s.iterations >= 1
 }
 
-fn check_solution(r: Result<IkSolution<B>>) -> std::result::Result<(), TestCaseError> {
-    if let Ok(s) = r {
-        prop_assert!(finite_solution(&s), "non-finite solution {s:?}");
-        // "reached" is what forward kinematics says, and a status never claims more.
-        prop_assert!(!s.reached || s.position_error.is_finite());
+/// An `Ok` solution holds finite numbers, its errors and `reached` are what forward
+/// kinematics of its angles gives at `target`, and a status that claims success has reached.
+fn check_solution(
+    r: Result<IkSolution<B>>,
+    chain: &Chain<B>,
+    target: [f64; 3],
+) -> std::result::Result<(), TestCaseError> {
+    let Ok(s) = r else { return Ok(()) };
+    prop_assert!(finite_solution(&s), "non-finite solution {s:?}");
+    prop_assert!(
+        !s.status.claims_success() || s.reached,
+        "claims {:?} but missed: {s:?}",
+        s.status
+    );
+    let t = V::from(target);
+    let tol = ik::reach_tolerance(t.norm());
+    prop_assert!(!s.reached || s.position_error <= tol, "{s:?}");
+    if let Ok(pose) = chain.fk_space(&s.angles) {
+        let e = (pose.translation() - t).norm();
+        prop_assert!(
+            (e - s.position_error).abs() <= 1e-9 * (1.0 + e),
+            "{e} vs {s:?}"
+        );
+        prop_assert!(pose.max_abs_diff(&s.end_effector) <= 1e-9 * (1.0 + e));
     }
     Ok(())
 }
@@ -205,9 +224,9 @@ proptest! {
     ) {
         let Some(chain) = chain else { return Ok(()) };
         let o = FixPointOptions { tolerance: 1e-12, max_iterations: 20, ..FixPointOptions::default() };
-        check_solution(thesis::pk1_single_joint(&chain, j, target, limits))?;
+        check_solution(thesis::pk1_single_joint(&chain, j, target, limits), &chain, target)?;
         if let Ok(desired) = SE3::<B>::from_translation(target) {
-            check_solution(thesis::pk1_in_poe(&chain, j, &desired, limits))?;
+            check_solution(thesis::pk1_in_poe(&chain, j, &desired, limits), &chain, target)?;
             let p = V::from(other);
             if let Ok(pass) = thesis::two_joint_pass(&chain, a, b, chain.home(), &p, &desired) {
                 prop_assert!(finite(pass.theta_a) && finite(pass.theta_b));
@@ -220,12 +239,12 @@ proptest! {
                 prop_assert!(passes.iter().all(|p| finite_pose(&p.reached)));
             }
         }
-        check_solution(thesis::lateral(&chain, target, limits))?;
+        check_solution(thesis::lateral(&chain, target, limits), &chain, target)?;
         let _ = thesis::lateral_pass(&chain, target);
-        check_solution(thesis::sagittal_two_joint(&chain, target, limits))?;
+        check_solution(thesis::sagittal_two_joint(&chain, target, limits), &chain, target)?;
         let _ = thesis::sagittal_pass(&chain, &V::from(target), SO3::identity());
-        check_solution(thesis::sagittal_two_joint_fixpoint(&chain, target, o, limits))?;
-        check_solution(thesis::sagittal_three_joint_fixpoint(&chain, target, o, limits))?;
+        check_solution(thesis::sagittal_two_joint_fixpoint(&chain, target, o, limits), &chain, target)?;
+        check_solution(thesis::sagittal_three_joint_fixpoint(&chain, target, o, limits), &chain, target)?;
         let _ = thesis::sagittal_three_joint_passes(&chain, target, o);
         let _ = thesis::ankle_target(&chain, &V::from(target));
         if let Ok(steps) = thesis::step_sequence(&chain, &positions, o, limits) {
@@ -249,9 +268,11 @@ proptest! {
             prop_assert!(branches.iter().all(|(q, _)| q.iter().all(|x| finite(*x))));
             let _ = closed_form::choose_branch(&chain, target, &branches);
         }
-        if let Ok(s) = closed_form::sagittal_three_joint_ik(&chain, target, limits) {
-            prop_assert!(finite_solution(&s.solution));
-        }
+        check_solution(
+            closed_form::sagittal_three_joint_ik(&chain, target, limits).map(|s| s.solution),
+            &chain,
+            target,
+        )?;
     }
 }
 
@@ -264,21 +285,29 @@ proptest! {
         chain in any_chain(),
         target in any_point(),
         q0 in prop::collection::vec(any_number(), 0..=9),
+        fit in prop::bool::weighted(0.85),
         weight in prop_oneof![Just(None), Just(Some(1.0)), any_number().prop_map(Some)],
         damping in any_number(),
         limits in any::<bool>(),
     ) {
         let Some(chain) = chain else { return Ok(()) };
+        // Mostly one value per joint (so that the methods iterate), sometimes a wrong count.
+        let q0: Vec<f64> = if fit {
+            (0..chain.dof()).map(|i| q0.get(i).copied().filter(|x| x.abs() < 10.0).unwrap_or(0.1)).collect()
+        } else {
+            q0
+        };
         let task = Task::<B> {
             position: V::from(target),
             orientation: weight.map(|w| (SO3::identity(), w)),
         };
         let it = IterationOptions { max_iterations: 30, ..IterationOptions::default() };
-        check_solution(newton::solve(&chain, &task, &q0, NewtonStep::PseudoInverse, it))?;
-        check_solution(newton::solve(&chain, &task, &q0, NewtonStep::Damped(damping), it))?;
+        check_solution(newton::solve(&chain, &task, &q0, NewtonStep::PseudoInverse, it), &chain, target)?;
+        check_solution(newton::solve(&chain, &task, &q0, NewtonStep::Damped(damping), it), &chain, target)?;
         let options = QpOptions { iterations: it, limits, ..QpOptions::default() };
-        if let Ok(s) = qp::solve(&chain, &task, &q0, options) {
-            prop_assert!(finite_solution(&s.solution));
+        let qp = qp::solve(&chain, &task, &q0, options);
+        check_solution(qp.clone().map(|s| s.solution), &chain, target)?;
+        if let Ok(s) = qp {
             if limits {
                 prop_assert!(chain.limit_violations(&s.solution.angles).is_ok_and(|v| v.is_empty()));
             }
@@ -294,7 +323,7 @@ proptest! {
         let Some(chain) = chain else { return Ok(()) };
         let o = FixPointOptions { tolerance: 1e-12, max_iterations: 10, ..FixPointOptions::default() };
         if let Ok(s) = thesis::sagittal_two_joint_fixpoint(&chain, target, o, false) {
-            check_solution(ik::clamp_solution(&chain, s, &V::from(target), None))?;
+            check_solution(ik::clamp_solution(&chain, s, &V::from(target), None), &chain, target)?;
         }
     }
 }

@@ -17,7 +17,7 @@ use std::path::PathBuf;
 /// Screw-theory kinematics of the Robonova-I leg: reproduction of the 2013 thesis and
 /// comparisons. Lengths in cm, angles in degrees on the command line.
 #[derive(Parser, Debug)]
-#[command(name = "screwkin", version, about)]
+#[command(name = "screwkin", version, about, subcommand_required = true)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -51,7 +51,7 @@ enum Command {
         /// virtual ankle pitch, 4.3).
         #[arg(long, value_enum)]
         method: IkMethod,
-        /// The target foot position x,y,z in cm (e.g. 2.5,5,-15).
+        /// The target foot position x,y,z in cm (e.g. 2.5,4,-16).
         #[arg(long, allow_hyphen_values = true)]
         target: String,
         /// Clamp each angle to its motor's range after solving, as the thesis does.
@@ -186,7 +186,7 @@ fn emit(v: &serde_json::Value) -> Result<(), CliError> {
                 .into(),
         ));
     }
-    println!("{v}");
+    outln!("{v}");
     Ok(())
 }
 
@@ -213,7 +213,7 @@ fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
     let deg = parse_numbers("--angles-deg", angles_deg, chain.dof(), "-90,0,0,0,45")?;
     let q = radians("--angles-deg", &deg)?;
     if let Err(e) = chain.check_limits(&q) {
-        eprintln!("warning: {e}");
+        errln!("warning: {e}");
     }
     let state = chain.state(&q)?;
     let foot = state.end_effector.rows();
@@ -227,19 +227,25 @@ fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
         emit(&value)?;
         return Ok(());
     }
-    println!("{leg} leg, angles (deg) {deg:?}");
-    println!("foot pose g(theta) (cm):");
+    outln!("{leg} leg, angles (deg) {deg:?}");
+    outln!("foot pose g(theta) (cm):");
     for r in foot {
-        println!(
+        outln!(
             "  [{:>10.4} {:>10.4} {:>10.4} {:>10.4}]",
-            r[0], r[1], r[2], r[3]
+            r[0],
+            r[1],
+            r[2],
+            r[3]
         );
     }
-    println!("joint axis points (cm):");
+    outln!("joint axis points (cm):");
     for (j, p) in chain.joints().iter().zip(&points) {
-        println!(
+        outln!(
             "  {:<12} ({:>9.4}, {:>9.4}, {:>9.4})",
-            j.name, p[0], p[1], p[2]
+            j.name,
+            p[0],
+            p[1],
+            p[2]
         );
     }
     Ok(())
@@ -257,7 +263,7 @@ fn leg_chain(leg: &str) -> Result<screwkin::chain::Chain<B>, CliError> {
 }
 
 fn point3(option: &str, text: &str) -> Result<[f64; 3], CliError> {
-    let v = parse_numbers(option, text, 3, "2.5,5,-15")?;
+    let v = parse_numbers(option, text, 3, "2.5,4,-16")?;
     Ok([v[0], v[1], v[2]])
 }
 
@@ -283,26 +289,29 @@ fn print_solution(s: &IkSolution<B>) {
         .iter()
         .map(|a| format!("{:.4}", a.to_degrees()))
         .collect();
-    println!("angles (deg, joints 1-5): {}", deg.join(", "));
-    println!("foot pose reached (cm):");
+    outln!("angles (deg, joints 1-5): {}", deg.join(", "));
+    outln!("foot pose reached (cm):");
     for r in s.end_effector.rows() {
-        println!(
+        outln!(
             "  [{:>10.4} {:>10.4} {:>10.4} {:>10.4}]",
-            r[0], r[1], r[2], r[3]
+            r[0],
+            r[1],
+            r[2],
+            r[3]
         );
     }
-    println!("position error: {:.6e} cm", s.position_error);
+    outln!("position error: {:.6e} cm", s.position_error);
     if let Some(o) = s.orientation_error {
-        println!("orientation error: {o:.6e} rad");
+        outln!("orientation error: {o:.6e} rad");
     }
-    println!(
+    outln!(
         "reached: {} (status: {}, iterations: {})",
         if s.reached { "yes" } else { "no" },
         s.status.as_str(),
         s.iterations
     );
     if !s.clamped.is_empty() {
-        println!("clamped to limits: joints {:?}", s.clamped);
+        outln!("clamped to limits: joints {:?}", s.clamped);
     }
 }
 
@@ -404,7 +413,7 @@ fn step(leg: &str, positions: &str, limits: bool, json: bool) -> Result<(), CliE
         return Ok(());
     }
     for (i, (s, t)) in steps.iter().zip(&targets).enumerate() {
-        println!(
+        outln!(
             "position {} {:?}: increments from the previous state",
             i + 1,
             t
@@ -473,7 +482,7 @@ fn plot(a: PlotArgs) -> Result<(), CliError> {
         scene = scene.with_target(t);
     }
     crate::figures::write_leg_figure_to(&a.out, &scene)?;
-    println!("wrote {}", a.out.display());
+    outln!("wrote {}", a.out.display());
     Ok(())
 }
 
@@ -489,7 +498,7 @@ where
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
             // --help and --version
-            print!("{e}");
+            out!("{e}");
             return 0;
         }
         Err(e) => {
@@ -503,7 +512,7 @@ where
                 .collect();
             let message = message.join(" ");
             let message = message.trim_start_matches("error: ");
-            eprintln!("screwkin: {message} (see `screwkin --help`)");
+            errln!("screwkin: {message} (see `screwkin --help`)");
             return 2;
         }
     };
@@ -534,7 +543,7 @@ where
     match result {
         Ok(()) => 0,
         Err(CliError(message)) => {
-            eprintln!("screwkin: {message}");
+            errln!("screwkin: {message}");
             1
         }
     }

@@ -237,7 +237,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// Whether a trial's status claims the target was met: `exact` or `converged`.
 pub fn claims_success(t: &Trial) -> bool {
-    matches!(t.status, IkStatus::Exact | IkStatus::Converged)
+    t.status.claims_success()
 }
 
 /// The summary per method: `(csv without times, csv of the median times)`. Besides the
@@ -246,8 +246,13 @@ pub fn claims_success(t: &Trial) -> bool {
 /// missed (`claimed_but_missed`).
 pub fn summary(trials: &[Trial]) -> (String, String) {
     let mut csv = String::from(
-        "method,targets,reachable,success_rate_reachable,reachable_within_limits,success_rate_within_limits,position_error_median_cm,position_error_max_cm,position_error_max_reachable_cm,orientation_error_median_deg,orientation_error_max_deg,iterations_median,iterations_max,limit_violations,reached,exact,least_squares,converged,max_iterations,stalled,single_pass,claimed_but_missed\n",
+        "method,targets,reachable,success_rate_reachable,reachable_within_limits,success_rate_within_limits,position_error_median_cm,position_error_max_cm,position_error_max_reachable_cm,orientation_error_median_deg,orientation_error_max_deg,iterations_median,iterations_max,limit_violations,reached,",
     );
+    for st in IkStatus::ALL {
+        csv.push_str(st.as_str());
+        csv.push(',');
+    }
+    csv.push_str("claimed_but_missed\n");
     let mut times = String::from("method,median_time_per_solve_us\n");
     for m in METHODS {
         let t: Vec<&Trial> = trials.iter().filter(|x| x.method == m).collect();
@@ -306,7 +311,8 @@ pub struct Convergence {
     pub reachable: bool,
     /// Passes used.
     pub iterations: usize,
-    /// The median of `e_{k+1} / e_k` over the passes with `e_k > 1e-12` cm.
+    /// The median of `e_{k+1} / e_k` over the passes with `e_k > 1e-12` cm (NaN when there
+    /// is no such pass; the CSV leaves the field empty then).
     pub rate: f64,
     /// Whether the error grew from one pass to the next.
     pub oscillates: bool,
@@ -357,12 +363,17 @@ pub fn convergence_csv(rows: &[Convergence]) -> String {
     );
     for c in rows {
         s.push_str(&format!(
-            "{},{},{},{},{:.4},{},{},{:.3e}\n",
+            "{},{},{},{},{},{},{},{:.3e}\n",
             c.target.0,
             c.target.1,
             c.reachable,
             c.iterations,
-            c.rate,
+            // No rate when fewer than two passes had an error above 1e-12 cm.
+            if c.rate.is_finite() {
+                format!("{:.4}", c.rate)
+            } else {
+                String::new()
+            },
             c.oscillates,
             c.status.as_str(),
             c.position_error

@@ -1,6 +1,31 @@
 //! The experiments behind `screwkin reproduce`: each computes a table from the library and
 //! committed reference data. Downstream of everything else; nothing imports from here.
 
+/// `println!` that never panics: a closed or broken standard output ends the output quietly
+/// (the command line must not exit 101 when its reader goes away).
+macro_rules! outln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
+/// `print!` that never panics (see `outln!`).
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout(), $($t)*);
+    }};
+}
+
+/// `eprintln!` that never panics (see `outln!`).
+macro_rules! errln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($t)*);
+    }};
+}
+
 pub mod cli;
 pub mod figures;
 pub mod ik_comparison;

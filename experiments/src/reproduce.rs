@@ -42,7 +42,7 @@ pub fn run(out: &Path, vectors: Option<&Path>) -> Result<(), ExperimentError> {
     )
     .map_err(io_error(&model))?;
     let (reproduced, by_cause, not) = thesis_tables::counts(&rep.rows);
-    println!(
+    outln!(
         "wrote {} ({reproduced} of {} printed quantities reproduced, {} explained, {not} not explained), {} and {}",
         csv.display(),
         rep.rows.len(),
@@ -65,7 +65,7 @@ pub fn run(out: &Path, vectors: Option<&Path>) -> Result<(), ExperimentError> {
         let path = out.join(name);
         std::fs::write(&path, text).map_err(io_error(&path))?;
     }
-    println!(
+    outln!(
         "wrote {} ({} targets x {} methods)",
         out.join("ik_comparison.csv").display(),
         targets.len(),
@@ -77,13 +77,13 @@ pub fn run(out: &Path, vectors: Option<&Path>) -> Result<(), ExperimentError> {
         &trials[..grid_len * cmp::METHODS.len()],
         1.0,
     )?);
-    println!(
+    outln!(
         "wrote {} figures to {}",
         figures.len(),
         out.join("figures").display()
     );
     let worst = rows.iter().map(|r| r.max_abs_diff).fold(0.0f64, f64::max);
-    println!(
+    outln!(
         "wrote {} ({} comparisons, worst difference {worst:.1e})",
         path.display(),
         rows.len()

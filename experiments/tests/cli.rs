@@ -291,3 +291,62 @@ fn plot_writes_a_figure_and_rejects_bad_input_in_one_line() {
         assert!(stderr.contains(expected), "{args:?}: {stderr}");
     }
 }
+
+/// The measured failures, each now an honest answer or one clear line.
+#[test]
+fn the_measured_failures_are_honest_now() {
+    let json = |args: &[&str]| {
+        let (code, stdout, stderr) = screwkin(args);
+        assert_eq!(code, 0, "{args:?}: {stderr}");
+        serde_json::from_str::<serde_json::Value>(stdout.trim()).unwrap()
+    };
+    // PK1 on a point it cannot reach: least squares, not reached.
+    let v = json(&["ik", "--method", "pk1", "--target", "2.5,0,-4", "--json"]);
+    assert_eq!(
+        (v["reached"].as_bool(), v["status"].as_str()),
+        (Some(false), Some("least_squares"))
+    );
+    assert!((v["position_error"].as_f64().unwrap() - 15.0).abs() < 1e-9);
+    // The fix-point on an unreachable target: never "converged" and reached.
+    let v = json(&[
+        "ik",
+        "--method",
+        "sagittal2-fixpoint",
+        "--target",
+        "2.5,0,-40",
+        "--json",
+    ]);
+    assert_eq!(v["reached"], false);
+    assert_ne!(v["status"], "converged");
+    assert_ne!(v["status"], "exact");
+    // Clamping that misses the target says so.
+    let v = json(&[
+        "ik", "--method", "lateral", "--target", "21,0,-1", "--limits", "--json",
+    ]);
+    if v["reached"] == false && !v["clamped"].as_array().unwrap().is_empty() {
+        assert_eq!(v["status"], "clamped");
+    }
+    // Absurd magnitudes: one readable line, exit 1.
+    for args in [
+        &["ik", "--method", "pk1", "--target", "1e200,0,0", "--json"][..],
+        &[
+            "ik",
+            "--method",
+            "newton",
+            "--target",
+            "1e200,0,0",
+            "--json",
+        ][..],
+        &["fk", "--angles-deg", "1e300,0,0,0,0"][..],
+    ] {
+        let (code, stdout, stderr) = screwkin(args);
+        assert_eq!(code, 1, "{args:?}");
+        assert!(stdout.is_empty());
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+        assert!(stderr.len() < 300 && stderr.contains("domain"), "{stderr}");
+    }
+    // No subcommand: one line, exit 2.
+    let (code, _, stderr) = screwkin(&[]);
+    assert_eq!(code, 2);
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+}

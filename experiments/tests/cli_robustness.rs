@@ -177,6 +177,19 @@ fn reached_is_what_forward_kinematics_says() {
                     "{args:?}: {stdout}"
                 );
             }
+            // The targets made by forward kinematics of level-sole configurations inside the
+            // limits are reached by the methods that solve for the position and the sole.
+            let made = t[0] == 2.5
+                && t[2] > -30.0
+                && t[1].abs() < 20.0
+                && t[2] < -4.5
+                && t != [2.5, 25.0, -5.0];
+            if made && ["sagittal3-fixpoint", "closed", "newton", "dls", "qp"].contains(&method) {
+                assert!(
+                    reached,
+                    "{args:?}: a reachable target not reached: {stdout}"
+                );
+            }
             let far = t[2] < -30.0 || t[0] > 25.0 || t[1] > 20.0;
             if far {
                 assert!(!reached, "{args:?}: an unreachable target reported reached");

@@ -50,3 +50,37 @@ fn the_comparison_on_a_coarse_grid() {
         assert_eq!(img.dimensions(), screwkin_experiments::figures::FRAME_SIZE);
     }
 }
+
+/// No committed output holds NaN, infinity or null (issue: "no output, JSON or CSV, ever
+/// holds null, NaN or infinity").
+#[test]
+fn no_committed_output_holds_a_non_number() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("out");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+        if ext != "csv" && ext != "md" {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        // Every line of a CSV; the table rows of a Markdown file (its prose may name NaN).
+        for (i, line) in text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| ext == "csv" || l.starts_with('|'))
+        {
+            for field in line.split([',', '|', ' ', '[', ']']) {
+                let f = field.trim().to_ascii_lowercase();
+                assert!(
+                    !["nan", "inf", "-inf", "infinity", "null"].contains(&f.as_str()),
+                    "{}:{}: {line}",
+                    path.display(),
+                    i + 1
+                );
+            }
+        }
+        checked += 1;
+    }
+    assert!(checked >= 6, "{checked} files checked");
+}

@@ -12,6 +12,7 @@ use crate::error::{Error, Result};
 use crate::lie::LieGroup;
 use crate::robots::leg;
 use crate::subproblems::{pk1, pk3, RotationAxis};
+use crate::validate::check_lengths;
 
 fn axis<B: Backend<Scalar = f64>>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
     let joint = chain.joints().get(j).ok_or(Error::WrongCount {
@@ -55,6 +56,11 @@ pub fn two_joint_point<B: Backend<Scalar = f64>>(
     tool: &B::Vec3,
     target: &B::Vec3,
 ) -> Result<Vec<(Vec<f64>, bool)>> {
+    crate::validate::check_lengths_within(
+        "the point's target",
+        &B::to_array3(target),
+        crate::validate::SUBPROBLEM_MAX_LENGTH,
+    )?;
     let (hip, knee) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::KNEE)?);
     let r_hip = chain.joints()[leg::HIP_PITCH].point.clone();
     let delta = B::norm(&B::sub3(target, &r_hip));
@@ -76,6 +82,7 @@ pub fn sagittal_two_joint<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
 ) -> Result<Vec<(Vec<f64>, bool)>> {
+    check_lengths("the target", &target)?;
     let t = B::vec3(target[0], target[1], target[2]);
     two_joint_point(chain, chain.home().translation(), &t)
 }
@@ -86,6 +93,7 @@ pub fn sagittal_three_joint<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
 ) -> Result<Vec<(Vec<f64>, bool)>> {
+    check_lengths("the target", &target)?;
     let (ankle, t) = ankle_target(chain, &B::vec3(target[0], target[1], target[2]))?;
     let mut out = two_joint_point(chain, &ankle, &t)?;
     for (q, _) in out.iter_mut() {

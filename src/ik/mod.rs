@@ -20,6 +20,7 @@ use num_traits::Float;
 /// converge to a point that misses the target, and a single pass can happen to land on it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum IkStatus {
     /// A closed form or a subproblem whose solution meets the target exactly (to rounding).
     Exact,
@@ -40,11 +41,15 @@ pub enum IkStatus {
     /// sagittal method, 4.2.3): the pass ran to its end and claims nothing; a reachable
     /// target is in general missed ([`IkSolution::reached`] says whether).
     SinglePass,
+    /// The method's answer was clamped to the joint limits after it ended (as the thesis
+    /// does, `limits`), and misses the target there. (A clamp that still reaches the target
+    /// keeps the method's status.)
+    Clamped,
 }
 
 impl IkStatus {
     /// The word used in JSON and tables: `"exact"`, `"least_squares"`, `"converged"`,
-    /// `"max_iterations"`, `"stalled"` or `"single_pass"`.
+    /// `"max_iterations"`, `"stalled"`, `"single_pass"` or `"clamped"`.
     pub fn as_str(&self) -> &'static str {
         match self {
             IkStatus::Exact => "exact",
@@ -53,18 +58,35 @@ impl IkStatus {
             IkStatus::MaxIterations => "max_iterations",
             IkStatus::Stalled => "stalled",
             IkStatus::SinglePass => "single_pass",
+            IkStatus::Clamped => "clamped",
         }
     }
 
     /// Every status, in the order of the documentation.
-    pub const ALL: [IkStatus; 6] = [
+    pub const ALL: [IkStatus; 7] = [
         IkStatus::Exact,
         IkStatus::LeastSquares,
         IkStatus::Converged,
         IkStatus::MaxIterations,
         IkStatus::Stalled,
         IkStatus::SinglePass,
+        IkStatus::Clamped,
     ];
+
+    /// Whether the status claims that the target was met (`exact` or `converged`).
+    pub fn claims_success(&self) -> bool {
+        matches!(self, IkStatus::Exact | IkStatus::Converged)
+    }
+
+    /// The status after clamping to the limits: [`IkStatus::Clamped`] when joints were
+    /// clamped and the result misses the target, the status itself otherwise.
+    pub fn after_clamping(self, clamped: &[usize], reached: bool) -> Self {
+        if !clamped.is_empty() && !reached {
+            IkStatus::Clamped
+        } else {
+            self
+        }
+    }
 }
 
 /// The iterations without improvement after which an iterative method reports
@@ -156,12 +178,14 @@ pub fn clamp_solution<B: Backend>(
     if !clamped.is_empty() {
         residuals.push(position_error);
     }
+    let status = solution.status.after_clamping(&clamped, reached);
     Ok(IkSolution {
         angles,
         end_effector,
         position_error,
         orientation_error,
         reached,
+        status,
         clamped,
         residuals,
         ..solution
@@ -231,7 +255,8 @@ pub(crate) fn finish<B: Backend>(
         IkStatus::LeastSquares if reached && ending.iterations > 1 => IkStatus::Converged,
         IkStatus::LeastSquares if reached => IkStatus::Exact,
         other => other,
-    };
+    }
+    .after_clamping(&clamped, reached);
     Ok(IkSolution {
         angles,
         end_effector,

@@ -163,9 +163,10 @@ pub fn solve<B: Backend<Scalar = f64>>(
             status = IkStatus::Stalled;
             break;
         }
-        // No improvement of the task error on its best for STALL_WINDOW iterations.
+        // No improvement of the task error on its best (by at least a relative 1e-9) for
+        // STALL_WINDOW iterations.
         let cost = norm(&task.error(&pose));
-        if cost < best {
+        if cost < best * (1.0 - 1e-9) {
             (best, since_best) = (cost, 0);
         } else {
             since_best += 1;

@@ -267,7 +267,9 @@ pub fn solve<B: Backend<Scalar = f64>>(
             ending = IkStatus::Stalled;
             break;
         }
-        if current < best {
+        // No improvement of the cost on its best (by at least a relative 1e-9) for
+        // STALL_WINDOW iterations.
+        if current < best * (1.0 - 1e-9) {
             (best, since_best) = (current, 0);
         } else {
             since_best += 1;

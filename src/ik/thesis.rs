@@ -337,7 +337,11 @@ pub fn two_joint_fixpoint<B: Backend>(
     target: &B::Vec3,
     options: FixPointOptions<B::Scalar>,
 ) -> Result<(Vec<TwoJointPass<B>>, IkStatus)> {
-    let target = &vec3::<B>(B::to_array3(target), "the target")?;
+    crate::validate::check_lengths_within(
+        "the fix-point's target",
+        &B::to_array3(target),
+        crate::validate::SUBPROBLEM_MAX_LENGTH,
+    )?;
     if !(options.tolerance.is_finite() && options.tolerance >= B::Scalar::zero()) {
         return Err(Error::OutOfRange {
             what: "the fix-point's tolerance",
@@ -560,6 +564,7 @@ pub fn step_sequence<B: Backend>(
         solution.position_error = e;
         solution.orientation_error = o;
         solution.reached = reached;
+        solution.status = solution.status.after_clamping(&solution.clamped, reached);
         if limits && !solution.clamped.is_empty() {
             solution.residuals.push(e);
         }

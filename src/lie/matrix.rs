@@ -20,7 +20,7 @@ pub trait TangentVector: Clone + Debug + Send + Sync {
 
     /// The vector whose coordinate `i` is `f(i)`.
     fn from_fn(f: impl FnMut(usize) -> Self::Scalar) -> Self;
-    /// Coordinate `i` (`i < DIM`).
+    /// Coordinate `i`; an index `i >= DIM` gives NaN (never a panic).
     fn coord(&self, i: usize) -> Self::Scalar;
 
     /// The zero vector.
@@ -67,7 +67,7 @@ pub trait SquareMatrix: Clone + Debug + Send + Sync {
 
     /// The matrix whose entry `(i, j)` is `f(i, j)`.
     fn from_fn(f: impl FnMut(usize, usize) -> Self::Scalar) -> Self;
-    /// Entry `(i, j)`.
+    /// Entry `(i, j)`; an index `>= DIM` gives NaN (never a panic).
     fn entry(&self, i: usize, j: usize) -> Self::Scalar;
     /// The product `self other`.
     fn mul(&self, other: &Self) -> Self {
@@ -187,7 +187,11 @@ impl<B: Backend> SquareMatrix for Mat3<B> {
         })))
     }
     fn entry(&self, i: usize, j: usize) -> B::Scalar {
-        B::mat3_to_rows(&self.0)[i][j]
+        let rows = B::mat3_to_rows(&self.0);
+        rows.get(i)
+            .and_then(|r| r.get(j))
+            .copied()
+            .unwrap_or_else(B::Scalar::nan)
     }
     fn mul(&self, other: &Self) -> Self {
         Mat3(B::mat3_mul(&self.0, &other.0))
@@ -212,7 +216,11 @@ impl<B: Backend> SquareMatrix for Mat4<B> {
         })))
     }
     fn entry(&self, i: usize, j: usize) -> B::Scalar {
-        B::mat4_to_rows(&self.0)[i][j]
+        let rows = B::mat4_to_rows(&self.0);
+        rows.get(i)
+            .and_then(|r| r.get(j))
+            .copied()
+            .unwrap_or_else(B::Scalar::nan)
     }
     fn mul(&self, other: &Self) -> Self {
         Mat4(B::mat4_mul(&self.0, &other.0))
@@ -232,6 +240,9 @@ impl<B: Backend> SquareMatrix for Mat6<B> {
         Self::from_blocks(a, b, c, d)
     }
     fn entry(&self, i: usize, j: usize) -> B::Scalar {
+        if i >= 6 || j >= 6 {
+            return B::Scalar::nan();
+        }
         B::mat3_to_rows(&self.blocks[i / 3][j / 3])[i % 3][j % 3]
     }
     fn mul(&self, o: &Self) -> Self {

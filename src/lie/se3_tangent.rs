@@ -9,7 +9,7 @@ use super::so3::{skew, unskew};
 use crate::backend::Backend;
 use crate::error::Result;
 use crate::validate;
-use num_traits::Zero;
+use num_traits::{Float, Zero};
 
 /// A twist `xi = (v, w)`: linear part `v`, angular part `w`, in the thesis's order (eq. \[2\]).
 ///
@@ -103,10 +103,10 @@ impl<B: Backend> TangentVector for Twist<B> {
         Twist { v, w }
     }
     fn coord(&self, i: usize) -> B::Scalar {
-        if i < 3 {
-            B::to_array3(&self.v)[i]
-        } else {
-            B::to_array3(&self.w)[i - 3]
+        match i {
+            0..=2 => B::to_array3(&self.v)[i],
+            3..=5 => B::to_array3(&self.w)[i - 3],
+            _ => B::Scalar::nan(),
         }
     }
     fn add(&self, o: &Self) -> Self {

@@ -82,7 +82,10 @@ impl<B: Backend> TangentVector for SO3Tangent<B> {
         SO3Tangent(B::vec3(f(0), f(1), f(2)))
     }
     fn coord(&self, i: usize) -> B::Scalar {
-        B::to_array3(&self.0)[i]
+        B::to_array3(&self.0)
+            .get(i)
+            .copied()
+            .unwrap_or_else(B::Scalar::nan)
     }
     fn add(&self, o: &Self) -> Self {
         SO3Tangent(B::add3(&self.0, &o.0))

@@ -10,9 +10,12 @@
 //! A row no hypothesis predicts is "not explained", and its text lists every hypothesis that
 //! made a prediction for it, with the value predicted.
 
-use super::{displayed, entries, is_iterative, shown, shows_all, Alternatives, Printed};
+use super::printed::{
+    displayed, entries, is_iterative, key, shown, shows_all, Alternatives, Printed, MAX_PASSES,
+};
 use crate::thesis_data::thesis;
 use screwkin::backend::Nalgebra;
+use screwkin::lie::LieGroup;
 use screwkin::robots::robonova_right_leg;
 
 /// What an explainer sees: one printed quantity, its values, ours, and the table around it.
@@ -144,7 +147,7 @@ fn displayed_all(v: &[f64]) -> String {
 }
 
 /// Explainer: the recursion stopped by the adopted rule (one rule for every experiment and
-/// walk step, [`super::recursion_model`]).
+/// walk step, the recursion model of the table).
 pub(crate) fn unconverged_recursion(c: &Case) -> Option<Prediction> {
     if !is_iterative(&c.p.section) {
         return None;
@@ -180,10 +183,15 @@ pub(crate) fn reached_point_for_target(c: &Case) -> Option<Prediction> {
 /// \[53\]-\[56\]) taken 1 cm below the sole instead of above it.
 pub(crate) fn lateral_point_below_sole(c: &Case) -> Option<Prediction> {
     let v = c.alt.below.get(c.key)?;
+    let leg = robonova_right_leg::<Nalgebra<f64>>();
+    let below = leg.home().act(&nalgebra::Vector3::new(0.0, 0.0, -1.0));
     (v.as_slice() != c.ours).then(|| Prediction {
         cause: Cause::DifferentInput,
         text: format!(
-            "computed with the virtual ankle roll's point 1 cm below the sole, (2.5, 0, -20), instead of above it: {} (theta5 is the same either way, so the printed theta5 and g(theta) still reproduce)",
+            "computed with the virtual ankle roll's point 1 cm below the sole, ({}, {}, {}), instead of above it: {} (theta5 is the same either way, so the printed theta5 and g(theta) still reproduce)",
+            below.x,
+            below.y,
+            below.z,
             shown(v, 6)
         ),
         predicted: v.clone(),
@@ -197,14 +205,18 @@ pub(crate) fn walk_h7_as_described(c: &Case) -> Option<Prediction> {
         return None;
     }
     let v = c.alt.h7.get(c.key)?;
-    let h7 = thesis().ok()?.h7_as_described;
+    let data = thesis().ok()?;
+    let (h7, printed) = (data.h7_as_described, data.walk.get(6)?);
     (v.as_slice() != c.ours).then(|| Prediction {
         cause: Cause::DifferentInput,
         text: format!(
-            "the walk computed with h7 = ({}, {}, {}) as the text ('forward') and the state [119] describe it, not (2.5, -2, -19) as [105] prints it: {}",
+            "the walk computed with h7 = ({}, {}, {}) as the text ('forward') and the state [119] describe it, not ({}, {}, {}) as [105] prints it: {}",
             h7[0],
             h7[1],
             h7[2],
+            printed[0],
+            printed[1],
+            printed[2],
             shown(v, 6)
         ),
         predicted: v.clone(),
@@ -279,11 +291,10 @@ fn typo_evidence(c: &Case, reference: &[f64], idx: &[usize]) -> Option<String> {
             .all
             .iter()
             .find(|(o, _)| o.section == p.section && o.quantity == matrix)?;
-        let ours = c.alt.converged.get(&super::key(
-            &later.0.section,
-            &later.0.equation,
-            &later.0.quantity,
-        ))?;
+        let ours =
+            c.alt
+                .converged
+                .get(&key(&later.0.section, &later.0.equation, &later.0.quantity))?;
         if shows_all(ours, &later.0.printed) {
             return Some(format!(
                 "the matrix {} printed in [{}] reproduces with the unflipped angle",
@@ -455,7 +466,7 @@ pub(crate) fn unexplained(c: &Case, tried: &[String]) -> String {
             .collect();
         parts.push(format!(
             "a fixed count of passes (none of 1 to {} predicts it; the first: {})",
-            super::MAX_PASSES,
+            MAX_PASSES,
             counts.join(", ")
         ));
     }
@@ -580,10 +591,8 @@ mod tests {
         let theta = printed("4.2.4", "78", "theta2_deg", &["27.2281"], &[1]);
         let matrix = printed("4.2.4", "79", "exp(xi2 theta2)", &["1"], &[1]);
         let mut alt = alternatives();
-        alt.converged.insert(
-            super::super::key("4.2.4", "79", "exp(xi2 theta2)"),
-            vec![1.0],
-        );
+        alt.converged
+            .insert(key("4.2.4", "79", "exp(xi2 theta2)"), vec![1.0]);
         let all = vec![(theta.clone(), vec![27.2281]), (matrix.clone(), vec![1.0])];
         let e = explain(&case(&theta, &[27.2281], &[-27.228123], &alt, &all)).unwrap();
         assert_eq!(e.cause, Cause::SignTypo);
@@ -597,10 +606,9 @@ mod tests {
         assert!(explain(&case(&theta, &[27.2281], &[-27.228123], &alt, &alone)).is_err());
         // And when the matrix does not reproduce with ours, neither.
         let mut wrong = alternatives();
-        wrong.converged.insert(
-            super::super::key("4.2.4", "79", "exp(xi2 theta2)"),
-            vec![0.5],
-        );
+        wrong
+            .converged
+            .insert(key("4.2.4", "79", "exp(xi2 theta2)"), vec![0.5]);
         assert!(explain(&case(&theta, &[27.2281], &[-27.228123], &wrong, &all)).is_err());
     }
 
