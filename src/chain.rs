@@ -106,7 +106,8 @@ impl<B: Backend> Chain<B> {
         let tol = crate::validate::default_tolerance::<B::Scalar>();
         check_lengths("the home translation", &B::to_array3(home.translation()))?;
         check_lengths("the home rotation", home.rotation().rows().as_flattened())?;
-        if !(home.rotation().orthonormality_error() <= tol) {
+        let deviation = home.rotation().orthonormality_error();
+        if deviation.is_nan() || deviation > tol {
             return Err(Error::NotOrthonormal {
                 deviation: home.rotation().orthonormality_error().to_f64_lossless(),
                 tolerance: tol.to_f64_lossless(),
