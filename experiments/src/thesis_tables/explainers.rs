@@ -47,6 +47,10 @@ pub(crate) enum Cause {
     CopiedRow,
     /// The printout repeats another matrix's translation column.
     CopiedColumn,
+    /// The printout exchanges rows and columns, or axes.
+    Transcription,
+    /// The computation fed back values rounded as MATLAB displays them.
+    Rounding,
 }
 
 impl Cause {
@@ -58,6 +62,8 @@ impl Cause {
             Cause::UnconvergedRecursion => "unconverged recursion",
             Cause::CopiedRow => "copied row",
             Cause::CopiedColumn => "copied column",
+            Cause::Transcription => "transcription",
+            Cause::Rounding => "rounding",
         }
     }
 }
@@ -133,7 +139,112 @@ pub(crate) fn explain(case: &Case) -> Result<Prediction, String> {
             ));
         }
     }
+    for (name, pred) in further_hypotheses(case) {
+        if shows_all(&pred.predicted, &case.p.printed) {
+            return Ok(pred);
+        }
+        tried.push(format!(
+            "{name} predicts {}",
+            displayed_all(&pred.predicted)
+        ));
+    }
     Err(unexplained(case, &tried))
+}
+
+/// Hypotheses tried on the rows the others leave: for a pose whose translation column
+/// reproduces but whose rotation does not (\[71\]), the rotation block transposed (rows and
+/// columns exchanged), and the same angle about the y or the z axis instead of x (axes
+/// exchanged); for the recursion of 4.2.5, the orientation fed back as MATLAB displays it
+/// (each entry rounded to four decimals, then made a rotation again) until it settles.
+pub(crate) fn further_hypotheses(c: &Case) -> Vec<(&'static str, Prediction)> {
+    let mut out = Vec::new();
+    let o = c.ours;
+    let t = [3usize, 7, 11];
+    if o.len() == 16 && t.iter().all(|&i| displayed(c.values[i]) == displayed(o[i])) {
+        let mut transposed = o.to_vec();
+        for i in 0..3 {
+            for j in 0..3 {
+                transposed[4 * i + j] = o[4 * j + i];
+            }
+        }
+        out.push((
+            "the rotation block transposed",
+            Cause::Transcription,
+            transposed,
+        ));
+        // The angle of our rotation about x, put about y and about z.
+        let phi = o[9].atan2(o[5]);
+        let (cs, sn) = (phi.cos(), phi.sin());
+        let about_y = [cs, 0.0, sn, 0.0, 1.0, 0.0, -sn, 0.0, cs];
+        let about_z = [cs, -sn, 0.0, sn, cs, 0.0, 0.0, 0.0, 1.0];
+        for (name, r) in [
+            ("the same angle about y (axes exchanged)", about_y),
+            ("the same angle about z (axes exchanged)", about_z),
+        ] {
+            let mut m = o.to_vec();
+            for i in 0..3 {
+                for j in 0..3 {
+                    m[4 * i + j] = r[3 * i + j];
+                }
+            }
+            out.push((name, Cause::Transcription, m));
+        }
+    }
+    if c.p.section == "4.2.5" {
+        if let Some(v) = rounded_feedback(c.p) {
+            out.push((
+                "the orientation fed back as displayed (four decimals)",
+                Cause::Rounding,
+                v,
+            ));
+        }
+    }
+    out.into_iter()
+        .map(|(name, cause, predicted)| {
+            (
+                name,
+                Prediction {
+                    cause,
+                    text: format!("{name}: {}", shown(&predicted, 6)),
+                    predicted,
+                },
+            )
+        })
+        .collect()
+}
+
+/// The 4.2.5 recursion with each pass's orientation rounded to four decimals (as MATLAB's
+/// display shows it) before it is fed back, run until the rounded orientation repeats (at
+/// most 40 passes); the value of `p` (theta2, theta3 or their matrices) at the end.
+fn rounded_feedback(p: &Printed) -> Option<Vec<f64>> {
+    use screwkin::ik::thesis::sagittal_pass;
+    use screwkin::lie::SO3;
+    let leg = robonova_right_leg::<Nalgebra<f64>>();
+    let target = nalgebra::Vector3::from(thesis().ok()?.target("4.2.5").ok()?);
+    let round = |x: f64| (x * 1e4).round() / 1e4;
+    let mut rotation = leg.home().rotation().clone();
+    let mut pass = sagittal_pass(&leg, &target, rotation.clone()).ok()?;
+    for _ in 0..40 {
+        let rows = pass.reached.rotation().rows().map(|r| r.map(round));
+        let next = SO3::from_matrix_with_tolerance(rows, 1e-3).ok()?;
+        let settled = next.max_abs_diff(&rotation) == 0.0;
+        rotation = next;
+        pass = sagittal_pass(&leg, &target, rotation.clone()).ok()?;
+        if settled {
+            break;
+        }
+    }
+    let m4 = |g: &screwkin::lie::SE3<Nalgebra<f64>>| -> Vec<f64> {
+        g.rows().iter().flatten().copied().collect()
+    };
+    match p.quantity.as_str() {
+        "theta2_deg" => Some(vec![pass.theta_a.to_degrees()]),
+        "theta3_deg" => Some(vec![pass.theta_b.to_degrees()]),
+        "exp(xi2 theta2)" => Some(m4(&pass.exp_a)),
+        "exp(xi3 theta3)" => Some(m4(&pass.exp_b)),
+        "g(theta)" => Some(m4(&pass.reached)),
+        _ => None,
+    }
 }
 
 fn displayed_all(v: &[f64]) -> String {
@@ -683,9 +794,49 @@ mod tests {
             Cause::UnconvergedRecursion,
             Cause::CopiedRow,
             Cause::CopiedColumn,
+            Cause::Transcription,
+            Cause::Rounding,
         ] {
             assert!(!c.as_str().is_empty());
         }
+    }
+
+    #[test]
+    fn further_hypotheses_on_a_pose_whose_translation_reproduces() {
+        // Ours: a rotation about x by 10 deg; the printout: the same rotation transposed.
+        let (c, s) = (10f64.to_radians().cos(), 10f64.to_radians().sin());
+        let ours = [
+            1.0, 0.0, 0.0, 2.5, 0.0, c, -s, 5.0, 0.0, s, c, -15.0, 0.0, 0.0, 0.0, 1.0,
+        ];
+        let shown: Vec<String> = [
+            1.0, 0.0, 0.0, 2.5, 0.0, c, s, 5.0, 0.0, -s, c, -15.0, 0.0, 0.0, 0.0, 1.0,
+        ]
+        .iter()
+        .map(|x| displayed(*x))
+        .collect();
+        let strs: Vec<&str> = shown.iter().map(String::as_str).collect();
+        let p = printed("4.2.3", "71", "g(theta)", &strs, &[4, 4]);
+        let values: Vec<f64> = shown.iter().map(|x| x.parse().unwrap()).collect();
+        let alt = alternatives();
+        let e = explain(&case(&p, &values, &ours, &alt, &[])).unwrap();
+        assert_eq!(e.cause, Cause::Transcription);
+        // The thesis's [71] (a rotation about y by 5 deg): no further hypothesis predicts it.
+        let y5: Vec<String> = [
+            "0.9962", "0", "0.0872", "2.5", "0", "1", "0", "5", "-0.0872", "0", "0.9962", "-15",
+            "0", "0", "0", "1",
+        ]
+        .iter()
+        .map(|x| x.to_string())
+        .collect();
+        let strs: Vec<&str> = y5.iter().map(String::as_str).collect();
+        let q = printed("4.2.3", "71", "g(theta)", &strs, &[4, 4]);
+        let qv: Vec<f64> = y5.iter().map(|x| x.parse().unwrap()).collect();
+        let err = explain(&case(&q, &qv, &ours, &alt, &[])).unwrap_err();
+        assert!(
+            err.contains("the rotation block transposed predicts"),
+            "{err}"
+        );
+        assert!(err.contains("about y"), "{err}");
     }
 
     #[test]
