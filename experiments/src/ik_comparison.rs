@@ -414,11 +414,12 @@ pub fn markdown(summary_csv: &str, conv: &[Convergence]) -> String {
     let unreach: Vec<&Convergence> = conv.iter().filter(|c| !c.reachable).collect();
     let count = |v: &[&Convergence], st: IkStatus| v.iter().filter(|c| c.status == st).count();
     let unreach_ends = format!(
-        "{} least squares (the orientation settles at the closest point), {} converged, {} stalled, {} at the 100-pass cap",
+        "{} least squares (the orientation settles at the closest point), {} converged, {} stalled, {} at the {}-pass cap",
         count(&unreach, IkStatus::LeastSquares),
         count(&unreach, IkStatus::Converged),
         count(&unreach, IkStatus::Stalled),
-        count(&unreach, IkStatus::MaxIterations)
+        count(&unreach, IkStatus::MaxIterations),
+        FixPointOptions::<f64>::default().max_iterations
     );
     let reach_ends = format!(
         "{} stalled, {} at the cap",

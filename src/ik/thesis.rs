@@ -59,11 +59,12 @@ pub struct FixPointOptions<T> {
 
 impl<T: Real> Default for FixPointOptions<T> {
     /// The orientation change, `1e-12` rad in `f64` (`1e-5` in `f32`: `100 sqrt(eps)` at
-    /// most), and 100 passes.
+    /// most), and 1000 passes (near the workspace's boundaries the recursion contracts by a
+    /// factor close to 1 per pass, and 100 passes leave reachable targets unreached there).
     fn default() -> Self {
         FixPointOptions {
             tolerance: T::lit(1e-12).max(T::lit(100.0) * T::EPSILON.sqrt() * T::EPSILON.sqrt()),
-            max_iterations: 100,
+            max_iterations: 1000,
             stop_on: StopOn::OrientationChange,
         }
     }
