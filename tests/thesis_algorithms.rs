@@ -136,13 +136,15 @@ fn the_stopping_rule_is_honoured() {
 fn unreachable_targets_give_a_result_with_its_error() {
     let leg = robonova_right_leg::<B>();
     for target in [[2.5, 40.0, -10.0], [2.5, 0.0, -40.0], [100.0, 0.0, 0.0]] {
-        let s =
-            sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
-        assert!(s.position_error > 1.0);
-        assert!(s.iterations <= 100);
-        let s =
-            sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
-        assert!(s.position_error > 1.0 && s.iterations <= 100);
+        let cap = FixPointOptions::<f64>::default().max_iterations;
+        for s in [
+            sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap(),
+            sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap(),
+        ] {
+            assert!(s.position_error > 1.0 && s.iterations <= cap, "{s:?}");
+            // Never a claim of success, whatever the reason the loop ended.
+            assert!(!s.reached && !s.status.claims_success(), "{:?}", s.status);
+        }
     }
     assert!(matches!(
         lateral(&leg, [f64::NAN, 0.0, 0.0], false),

@@ -16,7 +16,15 @@ fn the_comparison_on_a_coarse_grid() {
     assert_eq!(trials.len(), targets.len() * METHODS.len());
     for t in &trials {
         assert!(t.position_error.is_finite());
-        assert!(t.iterations <= 200, "{} used {}", t.method, t.iterations);
+        // Each method within its own cap: the fix-point's default, the iterative methods' 200.
+        let cap = if t.method == "fixpoint" {
+            screwkin::ik::thesis::FixPointOptions::<f64>::default().max_iterations
+        } else {
+            200
+        };
+        assert!(t.iterations <= cap, "{} used {}", t.method, t.iterations);
+        // A status that claims success has reached the target (forward kinematics).
+        assert!(!t.status.claims_success() || t.reached, "{t:?}");
         if t.method == "qp-limits" {
             assert!(
                 !t.violates_limits,
