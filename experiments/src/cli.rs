@@ -229,15 +229,7 @@ fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
     }
     outln!("{leg} leg, angles (deg) {deg:?}");
     outln!("foot pose g(theta) (cm):");
-    for r in foot {
-        outln!(
-            "  [{:>10.4} {:>10.4} {:>10.4} {:>10.4}]",
-            r[0],
-            r[1],
-            r[2],
-            r[3]
-        );
-    }
+    print_pose(&foot);
     outln!("joint axis points (cm):");
     for (j, p) in chain.joints().iter().zip(&points) {
         outln!(
@@ -283,15 +275,9 @@ fn solution_json(s: &IkSolution<B>) -> serde_json::Value {
     v
 }
 
-fn print_solution(s: &IkSolution<B>) {
-    let deg: Vec<String> = s
-        .angles
-        .iter()
-        .map(|a| format!("{:.4}", a.to_degrees()))
-        .collect();
-    outln!("angles (deg, joints 1-5): {}", deg.join(", "));
-    outln!("foot pose reached (cm):");
-    for r in s.end_effector.rows() {
+/// A 4x4 pose, one row a line, four decimals.
+fn print_pose(rows: &[[f64; 4]; 4]) {
+    for r in rows {
         outln!(
             "  [{:>10.4} {:>10.4} {:>10.4} {:>10.4}]",
             r[0],
@@ -300,6 +286,17 @@ fn print_solution(s: &IkSolution<B>) {
             r[3]
         );
     }
+}
+
+fn print_solution(s: &IkSolution<B>) {
+    let deg: Vec<String> = s
+        .angles
+        .iter()
+        .map(|a| format!("{:.4}", a.to_degrees()))
+        .collect();
+    outln!("angles (deg, joints 1-5): {}", deg.join(", "));
+    outln!("foot pose reached (cm):");
+    print_pose(&s.end_effector.rows());
     outln!("position error: {:.6e} cm", s.position_error);
     if let Some(o) = s.orientation_error {
         outln!("orientation error: {o:.6e} rad");

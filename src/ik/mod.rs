@@ -227,8 +227,8 @@ pub(crate) struct Ending<B: Backend> {
     pub orientation: Option<SO3<B>>,
 }
 
-/// Finishes a solution: clamps if asked, evaluates the pose reached, its errors, and
-/// whether it reaches the target.
+/// Finishes a solution: evaluates the pose reached, its errors, and whether it reaches the
+/// target; then, if asked, clamps to the limits ([`clamp_solution`]).
 pub(crate) fn finish<B: Backend>(
     chain: &Chain<B>,
     angles: Vec<B::Scalar>,
@@ -236,16 +236,11 @@ pub(crate) fn finish<B: Backend>(
     limits: bool,
     ending: Ending<B>,
 ) -> Result<IkSolution<B>> {
-    let (angles, clamped) = if limits {
-        clamp_to_limits(chain, &angles)
-    } else {
-        (angles, Vec::new())
-    };
     let end_effector = chain.fk_space(&angles)?;
-    let (position_error, orientation_error, reached) =
-        reaches(&end_effector, target, ending.orientation.as_ref());
+    let orientation = ending.orientation.as_ref();
+    let (position_error, orientation_error, reached) = reaches(&end_effector, target, orientation);
     let mut residuals = ending.residuals;
-    if residuals.is_empty() || !clamped.is_empty() {
+    if residuals.is_empty() {
         residuals.push(position_error);
     }
     // A subproblem's least-squares flag is set when its point misses its circle by more than
@@ -255,9 +250,8 @@ pub(crate) fn finish<B: Backend>(
         IkStatus::LeastSquares if reached && ending.iterations > 1 => IkStatus::Converged,
         IkStatus::LeastSquares if reached => IkStatus::Exact,
         other => other,
-    }
-    .after_clamping(&clamped, reached);
-    Ok(IkSolution {
+    };
+    let solution = IkSolution {
         angles,
         end_effector,
         position_error,
@@ -265,7 +259,12 @@ pub(crate) fn finish<B: Backend>(
         reached,
         status,
         iterations: ending.iterations.max(1),
-        clamped,
+        clamped: Vec::new(),
         residuals,
-    })
+    };
+    if limits {
+        clamp_solution(chain, solution, target, orientation)
+    } else {
+        Ok(solution)
+    }
 }
