@@ -199,11 +199,8 @@ fn only_the_known_mismatches_are_unexplained() {
         [
             "4.2.3 [71] g(theta)",
             "4.2.5 [86] theta2_deg",
-            "4.2.5 [86] exp(xi2 theta2)",
             "4.2.5 [87] theta3_deg",
-            "4.2.5 [87] exp(xi3 theta3)",
             "4.3 [97] theta2_deg",
-            "4.3 [97] exp(xi2 theta2)",
             "4.3 [98] theta3_deg",
             "4.3 [99] theta4_deg",
             "5 [108] h2 increments (theta2, theta3, theta4) deg",
@@ -219,6 +216,55 @@ fn only_the_known_mismatches_are_unexplained() {
         ],
         "{unexplained:?}"
     );
+}
+
+/// The story of every explained row is pinned: a change of cause (a row that switches from
+/// one hypothesis to another) fails here.
+#[test]
+fn each_explained_row_keeps_its_cause() {
+    let explained: Vec<(String, &str)> = fresh()
+        .iter()
+        .filter(|r| r.verdict == "explained")
+        .map(|r| {
+            (
+                format!(
+                    "{} [{}] {}",
+                    r.printed.section, r.printed.equation, r.printed.quantity
+                ),
+                r.cause.unwrap_or(""),
+            )
+        })
+        .collect();
+    let expected = [
+        ("4.1.2 [36] v", "different input"),
+        ("4.1.4 [45] k", "different input"),
+        ("4.2.1 [55] k2", "different input"),
+        ("4.2.1 [56] u2", "different input"),
+        ("4.2.1 [56] v2", "different input"),
+        ("4.2.2 [60] k", "different input"),
+        ("4.2.2 [61] v", "different input"),
+        ("4.2.4 [78] theta2_deg", "sign typo"),
+        ("4.2.4 [81] u2", "sign typo"),
+        ("4.2.5 [86] exp(xi2 theta2)", "follows a printed value"),
+        ("4.2.5 [87] exp(xi3 theta3)", "follows a printed value"),
+        ("4.2.5 [88] g(theta)", "sign typo"),
+        ("4.2.6 [89] exp(xi2 theta2)", "unconverged recursion"),
+        ("4.3 [97] exp(xi2 theta2)", "follows a printed value"),
+        ("4.3 [98] exp(xi3 theta3)", "follows a printed value"),
+        ("4.3 [99] exp(xi4 theta4)", "copied column"),
+        ("4.3 [100] g(theta)", "sign typo"),
+        (
+            "5 [118] h7 increments (theta2, theta3, theta4) deg",
+            "different input",
+        ),
+        ("5 [119] h7 state: foot pose", "different input"),
+        (
+            "5 [120] h8 increments (theta2, theta3, theta4) deg",
+            "copied row",
+        ),
+    ];
+    let expected: Vec<(String, &str)> = expected.iter().map(|(r, c)| (r.to_string(), *c)).collect();
+    assert_eq!(explained, expected);
 }
 
 /// Every explained row carries the value its hypothesis predicts, and that value, displayed

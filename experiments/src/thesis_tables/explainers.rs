@@ -51,6 +51,8 @@ pub(crate) enum Cause {
     Transcription,
     /// The computation fed back values rounded as MATLAB displays them.
     Rounding,
+    /// The value follows from another printed value (itself explained or not).
+    FollowsPrinted,
 }
 
 impl Cause {
@@ -64,6 +66,7 @@ impl Cause {
             Cause::CopiedColumn => "copied column",
             Cause::Transcription => "transcription",
             Cause::Rounding => "rounding",
+            Cause::FollowsPrinted => "follows a printed value",
         }
     }
 }
@@ -88,7 +91,7 @@ pub(crate) struct Explainer {
 }
 
 /// The explainers, in the order they are tried.
-pub(crate) const EXPLAINERS: [Explainer; 8] = [
+pub(crate) const EXPLAINERS: [Explainer; 9] = [
     Explainer {
         name: "unconverged recursion (the adopted rule)",
         predict: unconverged_recursion,
@@ -110,6 +113,10 @@ pub(crate) const EXPLAINERS: [Explainer; 8] = [
         predict: sign_typo,
     },
     Explainer {
+        name: "matrix of the printed angle",
+        predict: matrix_of_printed_angle,
+    },
+    Explainer {
         name: "copied row",
         predict: copied_row,
     },
@@ -128,8 +135,13 @@ pub(crate) const EXPLAINERS: [Explainer; 8] = [
 pub(crate) fn explain(case: &Case) -> Result<Prediction, String> {
     let mut tried = Vec::new();
     for e in &EXPLAINERS {
-        if let Some(pred) = (e.predict)(case) {
+        if let Some(mut pred) = (e.predict)(case) {
             if shows_all(&pred.predicted, &case.p.printed) {
+                let also = also_predicted_by(case, e.name);
+                if !also.is_empty() {
+                    pred.text
+                        .push_str(&format!(" (also predicted by: {})", also.join(", ")));
+                }
                 return Ok(pred);
             }
             tried.push(format!(
@@ -140,7 +152,9 @@ pub(crate) fn explain(case: &Case) -> Result<Prediction, String> {
         }
     }
     for (name, pred) in further_hypotheses(case) {
-        if shows_all(&pred.predicted, &case.p.printed) {
+        // An exchange of rows, columns or axes in the printout is a sign pattern without
+        // evidence of its own: recorded, never accepted.
+        if pred.cause != Cause::Transcription && shows_all(&pred.predicted, &case.p.printed) {
             return Ok(pred);
         }
         tried.push(format!(
@@ -149,6 +163,17 @@ pub(crate) fn explain(case: &Case) -> Result<Prediction, String> {
         ));
     }
     Err(unexplained(case, &tried))
+}
+
+/// The names of the other explainers whose predictions also display as every printed digit
+/// (besides the one accepted, `accepted`).
+pub(crate) fn also_predicted_by(case: &Case, accepted: &str) -> Vec<&'static str> {
+    EXPLAINERS
+        .iter()
+        .filter(|e| e.name != accepted)
+        .filter(|e| (e.predict)(case).is_some_and(|p| shows_all(&p.predicted, &case.p.printed)))
+        .map(|e| e.name)
+        .collect()
 }
 
 /// Hypotheses tried on the rows the others leave: for a pose whose translation column
@@ -188,6 +213,15 @@ pub(crate) fn further_hypotheses(c: &Case) -> Vec<(&'static str, Prediction)> {
                 }
             }
             out.push((name, Cause::Transcription, m));
+        }
+    }
+    if matches!(c.p.section.as_str(), "4.2.3" | "4.2.4" | "4.2.5" | "4.2.6") {
+        if let Some(v) = c.alt.swapped.get(c.key) {
+            out.push((
+                "the other sagittal target (4.2.3 and 4.2.4 exchanged)",
+                Cause::DifferentInput,
+                v.clone(),
+            ));
         }
     }
     if c.p.section == "4.2.5" {
@@ -295,15 +329,20 @@ pub(crate) fn reached_point_for_target(c: &Case) -> Option<Prediction> {
 pub(crate) fn lateral_point_below_sole(c: &Case) -> Option<Prediction> {
     let v = c.alt.below.get(c.key)?;
     let leg = robonova_right_leg::<Nalgebra<f64>>();
-    let below = leg.home().act(&nalgebra::Vector3::new(0.0, 0.0, -1.0));
+    let below = leg
+        .home()
+        .act(&nalgebra::Vector3::from(super::printed::BELOW_SOLE_CM));
+    let theta5 = super::printed::key("4.2.1", "56", "theta5_deg");
+    let same = c.alt.below.get(&theta5)? == c.alt.converged.get(&theta5)?;
     (v.as_slice() != c.ours).then(|| Prediction {
         cause: Cause::DifferentInput,
         text: format!(
-            "computed with the virtual ankle roll's point 1 cm below the sole, ({}, {}, {}), instead of above it: {} (theta5 is the same either way, so the printed theta5 and g(theta) still reproduce)",
+            "computed with the virtual ankle roll's point below the sole, ({}, {}, {}), instead of above it: {}; theta5 [56] is {} either way",
             below.x,
             below.y,
             below.z,
-            shown(v, 6)
+            shown(v, 6),
+            if same { "the same" } else { "not the same" }
         ),
         predicted: v.clone(),
     })
@@ -510,12 +549,60 @@ pub(crate) fn sign_typo_with_h7_as_described(c: &Case) -> Option<Prediction> {
     sign_typo_against(c, v, " (on the walk with h7 as described)")
 }
 
-/// Explainer: the printed values repeat, digit for digit, those of another equation's row of
-/// the same kind.
+/// Explainer: a joint's matrix `exp(xi_N theta_N)` computed from the angle `theta_N` as the
+/// thesis prints it in the same equation (the matrix follows the printed angle, whatever
+/// explains the angle).
+pub(crate) fn matrix_of_printed_angle(c: &Case) -> Option<Prediction> {
+    let n: usize =
+        c.p.quantity
+            .strip_prefix("exp(xi")?
+            .split(' ')
+            .next()?
+            .parse()
+            .ok()?;
+    let theta = format!("theta{n}_deg");
+    let (row, values) = c.all.iter().find(|(o, _)| {
+        o.section == c.p.section && o.equation == c.p.equation && o.quantity == theta
+    })?;
+    let leg = robonova_right_leg::<Nalgebra<f64>>();
+    let g = leg
+        .joint(n.checked_sub(1)?)
+        .ok()?
+        .twist
+        .exp(values.first()?.to_radians());
+    let predicted: Vec<f64> = g.rows().iter().flatten().copied().collect();
+    let angle = row.printed.first()?;
+    (predicted.as_slice() != c.ours).then(|| Prediction {
+        cause: Cause::FollowsPrinted,
+        text: format!(
+            "the matrix of the angle printed beside it, {} = {} deg ([{}]): {}",
+            theta,
+            angle,
+            row.equation,
+            shown(&predicted, 6)
+        ),
+        predicted,
+    })
+}
+
+/// The rows of the table before `p` (a copy repeats an earlier printout, not a later one).
+fn earlier<'a>(c: &'a Case) -> &'a [(Printed, Vec<f64>)] {
+    let at = c
+        .all
+        .iter()
+        .position(|(o, _)| {
+            o.section == c.p.section && o.equation == c.p.equation && o.quantity == c.p.quantity
+        })
+        .unwrap_or(c.all.len());
+    &c.all[..at]
+}
+
+/// Explainer: the printed values repeat, digit for digit, those of an earlier equation's row
+/// of the same kind.
 pub(crate) fn copied_row(c: &Case) -> Option<Prediction> {
     let p = c.p;
     let kind = |q: &str| q.split_whitespace().skip(1).collect::<Vec<_>>().join(" ");
-    c.all.iter().find_map(|(other, other_values)| {
+    earlier(c).iter().find_map(|(other, other_values)| {
         let same_kind = other.quantity == p.quantity
             || (p.section == "5" && kind(&other.quantity) == kind(&p.quantity));
         (other.equation != p.equation && same_kind && other.printed == p.printed).then(|| {
@@ -534,14 +621,14 @@ pub(crate) fn copied_row(c: &Case) -> Option<Prediction> {
 }
 
 /// Explainer: a matrix whose rotation block is ours and whose translation column repeats the
-/// one printed for another matrix of the same section.
+/// one printed for an earlier matrix of the same section.
 pub(crate) fn copied_translation_column(c: &Case) -> Option<Prediction> {
     let p = c.p;
     if c.values.len() != 16 {
         return None;
     }
     let t = [3usize, 7, 11];
-    c.all.iter().find_map(|(other, other_values)| {
+    earlier(c).iter().find_map(|(other, other_values)| {
         if other.section != p.section || other.quantity == p.quantity || other_values.len() != 16 {
             return None;
         }
@@ -567,19 +654,67 @@ pub(crate) fn copied_translation_column(c: &Case) -> Option<Prediction> {
 pub(crate) fn unexplained(c: &Case, tried: &[String]) -> String {
     let mut parts: Vec<String> = tried.to_vec();
     if is_iterative(&c.p.section) {
-        let counts: Vec<String> = c
+        let path: Vec<(usize, &Vec<f64>)> = c
             .alt
             .by_passes
             .iter()
-            .filter_map(|(n, vals)| vals.get(c.key).map(|v| (n, v)))
-            .take(6)
-            .map(|(n, v)| format!("{n}: {}", displayed_all(v)))
+            .filter_map(|(n, vals)| vals.get(c.key).map(|v| (*n, v)))
             .collect();
-        parts.push(format!(
-            "a fixed count of passes (none of 1 to {} predicts it; the first: {})",
-            MAX_PASSES,
-            counts.join(", ")
-        ));
+        let hits: Vec<String> = path
+            .iter()
+            .filter(|(_, v)| shows_all(v, &c.p.printed))
+            .map(|(n, _)| n.to_string())
+            .collect();
+        if hits.is_empty() {
+            let first: Vec<String> = path
+                .iter()
+                .take(6)
+                .map(|(n, v)| format!("{n}: {}", displayed_all(v)))
+                .collect();
+            parts.push(format!(
+                "a fixed count of passes (none of 1 to {MAX_PASSES} predicts it; the first: {})",
+                first.join(", ")
+            ));
+        } else {
+            parts.push(format!(
+                "a fixed count of {} pass(es) predicts it, but that rule is not the one adopted for every experiment and step (it predicts fewer rows in all)",
+                hits.join(", ")
+            ));
+        }
+        // A scalar outside the whole path of the recursion, from its first pass to its limit.
+        if c.values.len() == 1 && !path.is_empty() {
+            let along: Vec<f64> = path.iter().map(|(_, v)| v[0]).chain([c.ours[0]]).collect();
+            let (lo, hi) = along
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+            let x = c.values[0];
+            if x < lo - 0.5e-4 || x > hi + 0.5e-4 {
+                parts.push(format!(
+                    "the printed value lies outside the recursion's whole path (from pass 1, {}, to its limit, {}): no stopping rule gives it",
+                    displayed(path[0].1[0]),
+                    displayed(c.ours[0])
+                ));
+            }
+        }
+        // A walk state whose printed r5 is not the printed foot position of the same state.
+        if c.p.quantity.ends_with("axis points r1..r5") && c.values.len() == 15 {
+            let foot_q = c.p.quantity.replace("axis points r1..r5", "foot pose");
+            if let Some((_, foot)) = c
+                .all
+                .iter()
+                .find(|(o, _)| o.equation == c.p.equation && o.quantity == foot_q)
+            {
+                let r5 = &c.values[12..15];
+                let f = [foot[3], foot[7], foot[11]];
+                if r5.iter().zip(f).any(|(a, b)| displayed(*a) != displayed(b)) {
+                    parts.push(format!(
+                        "the printed r5 {} is not the printed foot position {} of the same state (in ours they are one point, the foot on the ankle roll's axis): no computation of the state gives both",
+                        displayed_all(r5),
+                        displayed_all(&f)
+                    ));
+                }
+            }
+        }
     }
     if c.values.len() == 16 {
         let t = [3usize, 7, 11];
@@ -627,6 +762,7 @@ mod tests {
             model_name: "a fixed 3 passes".into(),
             by_passes: vec![],
             converged: BTreeMap::new(),
+            swapped: BTreeMap::new(),
         }
     }
 
@@ -818,8 +954,12 @@ mod tests {
         let p = printed("4.2.3", "71", "g(theta)", &strs, &[4, 4]);
         let values: Vec<f64> = shown.iter().map(|x| x.parse().unwrap()).collect();
         let alt = alternatives();
-        let e = explain(&case(&p, &values, &ours, &alt, &[])).unwrap();
-        assert_eq!(e.cause, Cause::Transcription);
+        // A transposition is a sign pattern without evidence: recorded, not accepted.
+        let err = explain(&case(&p, &values, &ours, &alt, &[])).unwrap_err();
+        assert!(
+            err.contains("the rotation block transposed predicts"),
+            "{err}"
+        );
         // The thesis's [71] (a rotation about y by 5 deg): no further hypothesis predicts it.
         let y5: Vec<String> = [
             "0.9962", "0", "0.0872", "2.5", "0", "1", "0", "5", "-0.0872", "0", "0.9962", "-15",
@@ -837,6 +977,111 @@ mod tests {
             "{err}"
         );
         assert!(err.contains("about y"), "{err}");
+    }
+
+    #[test]
+    fn the_lateral_point_below_the_sole_predicts_from_its_scenario_only() {
+        let p = printed("4.2.1", "55", "k2", &["1.5", "0", "-19"], &[3]);
+        let mut alt = alternatives();
+        alt.below.insert("k".into(), vec![1.5, 0.0, -19.0]);
+        let theta5 = key("4.2.1", "56", "theta5_deg");
+        alt.below.insert(theta5.clone(), vec![90.0]);
+        alt.converged.insert(theta5, vec![90.0]);
+        let ours = [3.5, 0.0, -19.0];
+        let e = explain(&case(&p, &[1.5, 0.0, -19.0], &ours, &alt, &[])).unwrap();
+        assert_eq!(e.cause, Cause::DifferentInput);
+        assert!(e.text.contains("is the same either way"), "{}", e.text);
+        let q = printed("4.2.1", "55", "k2", &["1.6", "0", "-19"], &[3]);
+        assert!(explain(&case(&q, &[1.6, 0.0, -19.0], &ours, &alt, &[])).is_err());
+    }
+
+    #[test]
+    fn a_copied_column_must_come_from_an_earlier_matrix() {
+        let alt = alternatives();
+        let rows = |t: [&str; 3]| -> Vec<String> {
+            [
+                "1", "0", "0", t[0], "0", "1", "0", t[1], "0", "0", "1", t[2], "0", "0", "0", "1",
+            ]
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
+        };
+        let first = Printed {
+            printed: rows(["0", "4.4962", "0.2889"]),
+            ..printed("4.3", "98", "exp(xi3 theta3)", &[], &[4, 4])
+        };
+        let second = Printed {
+            printed: rows(["0", "4.4962", "0.2889"]),
+            ..printed("4.3", "99", "exp(xi4 theta4)", &[], &[4, 4])
+        };
+        let values: Vec<f64> = first.printed.iter().map(|s| s.parse().unwrap()).collect();
+        let all = vec![
+            (first.clone(), values.clone()),
+            (second.clone(), values.clone()),
+        ];
+        let mut ours = values.clone();
+        ours[7] = -8.0;
+        ours[11] = -2.3;
+        // The later matrix repeats the earlier one's column: a copy.
+        let later = explain(&case(&second, &values, &ours, &alt, &all)).unwrap();
+        assert_eq!(later.cause, Cause::CopiedColumn);
+        // The earlier one is not a copy of the later.
+        assert!(copied_translation_column(&case(&first, &values, &ours, &alt, &all)).is_none());
+    }
+
+    #[test]
+    fn a_matrix_follows_the_angle_printed_beside_it() {
+        let alt = alternatives();
+        let theta = printed("4.3", "98", "theta3_deg", &["-24.9908"], &[1]);
+        let leg = robonova_right_leg::<Nalgebra<f64>>();
+        let g = leg.joint(2).unwrap().twist.exp((-24.9908f64).to_radians());
+        let m: Vec<f64> = g.rows().iter().flatten().copied().collect();
+        let shown_m: Vec<String> = m.iter().map(|x| displayed(*x)).collect();
+        let strs: Vec<&str> = shown_m.iter().map(String::as_str).collect();
+        let matrix = printed("4.3", "98", "exp(xi3 theta3)", &strs, &[4, 4]);
+        let values: Vec<f64> = shown_m.iter().map(|x| x.parse().unwrap()).collect();
+        let all = vec![
+            (theta.clone(), vec![-24.9908]),
+            (matrix.clone(), values.clone()),
+        ];
+        let ours: Vec<f64> = leg
+            .joint(2)
+            .unwrap()
+            .twist
+            .exp((-24.9935f64).to_radians())
+            .rows()
+            .iter()
+            .flatten()
+            .copied()
+            .collect();
+        let e = matrix_of_printed_angle(&case(&matrix, &values, &ours, &alt, &all)).unwrap();
+        assert!(shows_all(&e.predicted, &matrix.printed));
+        // With another printed angle the prediction no longer matches.
+        let other = vec![
+            (
+                printed("4.3", "98", "theta3_deg", &["-24.0"], &[1]),
+                vec![-24.0],
+            ),
+            (matrix.clone(), values.clone()),
+        ];
+        let e = matrix_of_printed_angle(&case(&matrix, &values, &ours, &alt, &other)).unwrap();
+        assert!(!shows_all(&e.predicted, &matrix.printed));
+    }
+
+    #[test]
+    fn a_sign_typo_on_the_described_walk_needs_the_walk_and_its_evidence() {
+        let mut alt = alternatives();
+        alt.h7.insert("k".into(), vec![-27.2281]);
+        let theta = printed("5", "118", "theta2_deg", &["27.2281"], &[1]);
+        // No evidence (no matrix printed): rejected.
+        assert!(
+            sign_typo_with_h7_as_described(&case(&theta, &[27.2281], &[1.0], &alt, &[])).is_none()
+        );
+        // Outside the walk: not tried.
+        let other = printed("4.3", "118", "theta2_deg", &["27.2281"], &[1]);
+        assert!(
+            sign_typo_with_h7_as_described(&case(&other, &[27.2281], &[1.0], &alt, &[])).is_none()
+        );
     }
 
     #[test]

@@ -74,6 +74,8 @@ pub struct Scenario {
     /// Take the lateral plane's second point (4.2.1, eqs. \[53\]-\[56\]) 1 cm below the sole
     /// instead of above it.
     pub lateral_point_below_sole: bool,
+    /// Exchange the two sagittal targets (4.2.3 with 4.2.4, 4.2.5 with 4.2.6).
+    pub swap_sagittal_targets: bool,
 }
 
 impl Scenario {
@@ -85,6 +87,7 @@ impl Scenario {
             h7: thesis()?.walk[6],
             targets_as_reached: false,
             lateral_point_below_sole: false,
+            swap_sagittal_targets: false,
         })
     }
 }
@@ -104,6 +107,16 @@ fn deg(x: f64) -> Vec<f64> {
 /// Our value of every printed quantity under `scenario`.
 pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
     let data = thesis()?;
+    let sagittal = |section: &str| {
+        let other = match (scenario.swap_sagittal_targets, section) {
+            (true, "4.2.3") => "4.2.4",
+            (true, "4.2.4") => "4.2.3",
+            (true, "4.2.5") => "4.2.6",
+            (true, "4.2.6") => "4.2.5",
+            (_, s) => s,
+        };
+        data.target(other)
+    };
     let c = robonova_right_leg::<B>();
     let r = |j: usize| c.joints()[j].point;
     let foot0 = *c.home().translation();
@@ -178,7 +191,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
         };
         let pass = if scenario.lateral_point_below_sole {
             // The virtual ankle roll's point 1 cm below the sole instead of above it.
-            let below = c.home().act(&V::new(0.0, 0.0, -1.0));
+            let below = c.home().act(&V::from(printed::BELOW_SOLE_CM));
             let desired = SE3::from_parts(c.home().rotation().clone(), V::from(t));
             thesis::two_joint_pass(
                 &c,
@@ -230,12 +243,12 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
     for (s, target, eqs) in [
         (
             "4.2.3",
-            data.target("4.2.3")?,
+            sagittal("4.2.3")?,
             ["67", "68", "62'", "69", "70", "70", "71", "72"],
         ),
         (
             "4.2.4",
-            data.target("4.2.4")?,
+            sagittal("4.2.4")?,
             ["77", "78", "79", "80", "81", "81", "82", "83"],
         ),
     ] {
@@ -263,8 +276,8 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
     }
     // 4.2.5 and 4.2.6: the recursive fix-point.
     for (s, target, eqs) in [
-        ("4.2.5", data.target("4.2.5")?, ["86", "87", "88"]),
-        ("4.2.6", data.target("4.2.6")?, ["89", "90", "91"]),
+        ("4.2.5", sagittal("4.2.5")?, ["86", "87", "88"]),
+        ("4.2.6", sagittal("4.2.6")?, ["89", "90", "91"]),
     ] {
         let (passes, _) = thesis::two_joint_fixpoint(
             &c,
@@ -466,6 +479,10 @@ fn alternatives(
         lateral_point_below_sole: true,
         ..Scenario::as_printed()?
     })?;
+    let swapped = compute(&Scenario {
+        swap_sagittal_targets: true,
+        ..Scenario::as_printed()?
+    })?;
     let (scores, adopted) = recursion_model(printed)?;
     let model = compute(&Scenario {
         options: scores[adopted].options,
@@ -487,6 +504,7 @@ fn alternatives(
         h7,
         below,
         converged: compute(&Scenario::as_printed()?)?,
+        swapped,
         model,
         model_name: scores[adopted].name.clone(),
         by_passes,
@@ -719,20 +737,25 @@ pub fn to_markdown(rep: &Reproduction) -> String {
         .filter(|r| r.printed.source != "printed")
         .count();
     let adopted = &rep.rules[rep.adopted];
+    let ties = rep
+        .rules
+        .iter()
+        .filter(|r| r.rows_predicted == adopted.rows_predicted)
+        .count();
     let mut s = format!(
-        "# The thesis's tables, reproduced\n\n{} printed results of sections 4 and 5 ({derived} of them stated in the text or derived, see `source`): {reproduced} reproduced, {explained} explained ({}), {not} not explained. Reproduced: every entry of ours, displayed as MATLAB's `format short` displays it (four decimals), is the printed number. Explained: a named hypothesis (a sign typo with its evidence, a different input, the unconverged recursion under the one adopted stopping rule, a copied row or column) computes a value that displays as every printed digit (`predicted`). Ours is shown with two more decimals than the thesis prints. Angles in degrees, lengths in cm.\n\nThe recursion's stopping rule (one for every experiment and walk step; the thesis does not print it): of {} candidate rules (`thesis_recursion_model.csv`), the adopted one is **{}**, which predicts {} printed rows of 4.2.5, 4.2.6, 4.3 and 5 ({} that the converged recursion does not reproduce).\n\nThe thesis also prints {} MATLAB times (seconds): {}. They are not reproduced here; screwkin's own times, beside them, are in `timings.csv` (`cargo bench`).\n\n| {} |\n|{}\n",
-        rows.len() + rep.times.len(),
+        "# The thesis's tables, reproduced\n\n{} printed results of sections 4 and 5 in the table ({derived} of them stated in the text or derived from it, see `source`): {reproduced} reproduced, {explained} explained ({}), {not} not explained. Besides these, the thesis prints {} MATLAB times (seconds): {}; they are not reproduced here (screwkin's own times are in `timings.csv`, from `cargo bench`).\n\nReproduced: every entry of ours, displayed as MATLAB's `format short` displays it (four decimals), is the printed number. Explained: a named hypothesis (a sign typo with its evidence, a different input, the unconverged recursion under the one adopted stopping rule, a matrix that follows a printed angle, a copy of an earlier row or column) computes a value that displays as every printed digit (`predicted`). Not explained: every hypothesis tried is listed with the value it predicts. Ours is shown with two more decimals than the thesis prints. Angles in degrees, lengths in cm.\n\nThe recursion's stopping rule (one for every experiment and walk step; the thesis does not print it): of {} candidate rules (`thesis_recursion_model.csv`), {ties} predict the most printed rows of 4.2.5, 4.2.6, 4.3 and 5, {}, of which {} the converged recursion does not reproduce; the first of them in the list is adopted: **{}**. Rows that some other rule predicts but the adopted one does not say so in their explanation.\n\n| {} |\n|{}\n",
+        rows.len(),
         causes.join(", "),
-        rep.rules.len(),
-        adopted.name,
-        adopted.rows_predicted,
-        adopted.beyond_converged,
         rep.times.len(),
         rep.times
             .iter()
             .map(|(k, v)| format!("{k}: {v}"))
             .collect::<Vec<_>>()
             .join(", "),
+        rep.rules.len(),
+        adopted.rows_predicted,
+        adopted.beyond_converged,
+        adopted.name,
         HEADER.join(" | "),
         "---|".repeat(HEADER.len()),
     );

@@ -3,6 +3,10 @@
 
 use std::collections::BTreeMap;
 
+/// The hypothesis of 4.2.1's virtual ankle roll point: this offset from the foot (cm, in the
+/// foot's frame), 1 cm below the sole, instead of the text's 1 cm above it.
+pub(crate) const BELOW_SOLE_CM: [f64; 3] = [0.0, 0.0, -1.0];
+
 /// One printed quantity of the thesis.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Printed {
@@ -93,6 +97,8 @@ pub(crate) struct Alternatives {
     pub below: Values,
     /// Ours: the converged recursion, the inputs as given.
     pub converged: Values,
+    /// The two sagittal targets exchanged.
+    pub swapped: Values,
     /// Under the adopted stopping rule of the recursion.
     pub model: Values,
     /// The adopted rule, as the explanations name it.
