@@ -498,6 +498,18 @@ where
             out!("{e}");
             return 0;
         }
+        Err(e)
+            if matches!(
+                e.kind(),
+                clap::error::ErrorKind::MissingSubcommand
+                    | clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) =>
+        {
+            errln!(
+                "screwkin: a subcommand is required: fk, ik, step, plot or reproduce (see `screwkin --help`)"
+            );
+            return 2;
+        }
         Err(e) => {
             // clap's message, up to its usage block, on one line.
             let text = e.to_string();

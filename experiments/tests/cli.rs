@@ -349,4 +349,5 @@ fn the_measured_failures_are_honest_now() {
     let (code, _, stderr) = screwkin(&[]);
     assert_eq!(code, 2);
     assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("a subcommand is required"), "{stderr}");
 }
