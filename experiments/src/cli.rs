@@ -10,6 +10,7 @@ use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::ik::{closed_form, IkSolution};
+use screwkin::lie::LieGroup;
 use screwkin::robots::leg;
 use screwkin::robots::{robonova_leg, LEG_NAMES};
 use std::path::PathBuf;
@@ -57,6 +58,12 @@ enum Command {
         /// Clamp each angle to its motor's range after solving, as the thesis does.
         #[arg(long)]
         limits: bool,
+        /// For full5: the sole's orientation as roll, pitch, yaw in degrees, R = Rz(yaw)
+        /// Ry(pitch) Rx(roll) about the model's x (lateral), y (forward), z (up) axes; level
+        /// (0,0,0) by default. Five joints reach the orientations Ry(t1) Rx(phi) Ry(t5) only,
+        /// with the hip roll t1 set by the position: others are least squares, and say so.
+        #[arg(long, allow_hyphen_values = true)]
+        sole_rpy_deg: Option<String>,
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
@@ -119,6 +126,9 @@ enum IkMethod {
     Dls,
     /// Hip pitch, knee and ankle pitch in closed form (the branch inside the limits).
     Closed,
+    /// All five joints in closed form (foot position and sole orientation, every branch,
+    /// the nearest inside the limits chosen); prints the branches too.
+    Full5,
 }
 
 /// An error of the command line: one line, printed as it is.
@@ -368,17 +378,70 @@ fn solve(
             }
         }
         IkMethod::Closed => closed_form::sagittal_three_joint_ik(chain, t, limits)?.solution,
+        IkMethod::Full5 => {
+            closed_form::full_leg_ik(chain, t, chain.home().rotation(), limits)?.solution
+        }
     })
 }
 
-fn ik(leg: &str, method: IkMethod, target: &str, limits: bool, json: bool) -> Result<(), CliError> {
+fn ik(
+    leg: &str,
+    method: IkMethod,
+    target: &str,
+    limits: bool,
+    sole_rpy_deg: Option<&str>,
+    json: bool,
+) -> Result<(), CliError> {
     let chain = leg_chain(leg)?;
     let t = point3("--target", target)?;
-    let s = solve(&chain, method, t, limits)?;
+    if !matches!(method, IkMethod::Full5) {
+        if sole_rpy_deg.is_some() {
+            return Err(CliError(
+                "--sole-rpy-deg: applies to --method full5 only".into(),
+            ));
+        }
+        let s = solve(&chain, method, t, limits)?;
+        if json {
+            emit(&solution_json(&s))?;
+        } else {
+            print_solution(&s);
+        }
+        return Ok(());
+    }
+    let rpy = match sole_rpy_deg {
+        Some(text) => radians(
+            "--sole-rpy-deg",
+            &parse_numbers("--sole-rpy-deg", text, 3, "5,0,0")?,
+        )?,
+        None => vec![0.0; 3],
+    };
+    let r = |axis: [f64; 3], a: f64| screwkin::lie::SO3::<B>::from_axis_angle(axis, a);
+    let sole = r([0.0, 0.0, 1.0], rpy[2])?
+        .compose(&r([0.0, 1.0, 0.0], rpy[1])?)
+        .compose(&r([1.0, 0.0, 0.0], rpy[0])?)
+        .compose(chain.home().rotation());
+    let answer = closed_form::full_leg_ik(&chain, t, &sole, limits)?;
+    let branches: Vec<Vec<f64>> = answer
+        .branches
+        .iter()
+        .map(|(q, _)| q.iter().map(|a| a.to_degrees()).collect())
+        .collect();
     if json {
-        emit(&solution_json(&s))?;
+        let mut v = solution_json(&answer.solution);
+        v["branches"] = serde_json::json!(branches);
+        let exact: Vec<bool> = answer.branches.iter().map(|(_, e)| *e).collect();
+        v["branches_exact"] = serde_json::json!(exact);
+        emit(&v)?;
     } else {
-        print_solution(&s);
+        print_solution(&answer.solution);
+        for (b, (_, exact)) in branches.iter().zip(&answer.branches) {
+            let deg: Vec<String> = b.iter().map(|a| format!("{a:.4}")).collect();
+            outln!(
+                "branch: {} ({})",
+                deg.join(", "),
+                if *exact { "exact" } else { "least squares" }
+            );
+        }
     }
     Ok(())
 }
@@ -534,8 +597,9 @@ where
             method,
             target,
             limits,
+            sole_rpy_deg,
             json,
-        } => ik(&leg, method, &target, limits, json),
+        } => ik(&leg, method, &target, limits, sole_rpy_deg.as_deref(), json),
         Command::Step {
             leg,
             positions,

@@ -351,3 +351,62 @@ fn the_measured_failures_are_honest_now() {
     assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
     assert!(stderr.contains("a subcommand is required"), "{stderr}");
 }
+
+/// All five joints: the JSON of the other methods plus every branch; one branch is the
+/// answer, and each branch's forward kinematics reaches the target with a level sole.
+#[test]
+fn full5_prints_its_branches_and_reaches_with_a_level_sole() {
+    let leg = robonova_leg::<Nalgebra<f64>>("right").unwrap();
+    let q = [-0.2, 0.4, -0.9, 0.5, 0.2];
+    let target: [f64; 3] = (*leg.fk_space(&q).unwrap().translation()).into();
+    let arg = target.map(|x| x.to_string()).join(",");
+    let (code, stdout, stderr) = screwkin(&["ik", "--method", "full5", "--target", &arg, "--json"]);
+    assert_eq!(code, 0, "{stderr}");
+    let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+    assert_eq!(v["reached"], true);
+    assert_eq!(v["status"], "exact");
+    let branches = v["branches"].as_array().unwrap();
+    assert!(!branches.is_empty() && branches.len() <= 4);
+    assert!(branches.contains(&v["angles_deg"]));
+    let exact = v["branches_exact"].as_array().unwrap();
+    assert_eq!(exact.len(), branches.len());
+    for (b, e) in branches.iter().zip(exact) {
+        if e != true {
+            continue;
+        }
+        let q: Vec<f64> = b
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_f64().unwrap().to_radians())
+            .collect();
+        let g = leg.fk_space(&q).unwrap();
+        assert!((g.translation() - nalgebra::Vector3::from(target)).norm() < 1e-9);
+        assert!(g.rotation().angle() < 1e-9, "the sole is level");
+    }
+    // A sole turned about the vertical is out of the leg's reach: least squares, said.
+    let (_, stdout, _) = screwkin(&[
+        "ik",
+        "--method",
+        "full5",
+        "--target",
+        &arg,
+        "--sole-rpy-deg",
+        "0,0,20",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+    assert_eq!(v["reached"], false);
+    assert!(v["orientation_error"].as_f64().unwrap() > 0.1);
+    // The option belongs to full5.
+    let (code, _, stderr) = screwkin(&[
+        "ik",
+        "--method",
+        "pk1",
+        "--target",
+        &arg,
+        "--sole-rpy-deg",
+        "0,0,0",
+    ]);
+    assert_eq!(code, 1, "{stderr}");
+}

@@ -147,3 +147,143 @@ pub fn sagittal_three_joint_ik<B: Backend<Scalar = f64>>(
     )?;
     Ok(ClosedFormSolution { solution, branches })
 }
+
+/// The hip roll that brings the foot's plane into reach: `theta_1` such that
+/// `exp(-xi_1 theta_1) target` lies in the plane `w_2 . x = w_2 . p_foot` that the three
+/// parallel pitch joints keep the foot in (they rotate about axes parallel to `w_2`, so
+/// they preserve `w_2 . x`). With `u = target - r_1` split along and across `w_1`, and
+/// `R(phi) u = u_par + cos(phi) u_perp + sin(phi) (w_1 x u_perp)`, this is
+/// `A cos(phi) + B sin(phi) = C` for `phi = -theta_1`: both roots, or the nearest angle
+/// (least squares) when `|C| > sqrt(A^2 + B^2)`.
+fn hip_roll_roots<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: &B::Vec3,
+) -> Result<(Vec<f64>, bool)> {
+    let (a1, w2) = (axis(chain, leg::HIP_ROLL)?, axis(chain, leg::HIP_PITCH)?.w);
+    let foot = chain.home().translation();
+    let u = B::sub3(target, &a1.r);
+    let u_perp = B::sub3(&u, &B::scale3(&a1.w, B::dot(&a1.w, &u)));
+    let a = B::dot(&w2, &u_perp);
+    let b = B::dot(&w2, &B::cross(&a1.w, &u_perp));
+    let c = B::dot(&w2, foot) - B::dot(&w2, &a1.r) - B::dot(&w2, &B::sub3(&u, &u_perp));
+    let rho = a.hypot(b);
+    if rho <= f64::EPSILON * (1.0 + B::norm(&u)) {
+        return Ok((vec![0.0], c.abs() <= 1e-12 * (1.0 + c.abs())));
+    }
+    let base = b.atan2(a);
+    let ratio = c / rho;
+    if ratio.abs() > 1.0 {
+        // Least squares: the angle that brings w_2 . x nearest to C.
+        let phi = if ratio > 0.0 {
+            base
+        } else {
+            base + std::f64::consts::PI
+        };
+        return Ok((vec![-phi], false));
+    }
+    let d = ratio.acos();
+    Ok((vec![-(base + d), -(base - d)], true))
+}
+
+/// All five joints of the leg at once in closed form (beyond the thesis, which never solves
+/// the lateral and the sagittal motion together): the foot at `target` with the sole at
+/// `sole` (the home orientation for a level sole). By subproblem decomposition:
+///
+/// 1. the hip roll from the plane the pitch joints keep the foot in (`hip_roll_roots`: two
+///    roots);
+/// 2. the sole orientation left after the hip roll, `R' = R_1(theta_1)^T R_sole`, as
+///    `R_2(phi) R_5(theta_5)`: `phi` by PK1 on directions (`R_2(phi) w_5 = R' w_5`), then
+///    `theta_5` by PK1 on `w_2` (Murray, Li & Sastry 1994, Sec. 3.2);
+/// 3. the ankle point's target, `q - R_2(phi) (p_foot - r_ankle)` with `q` the target
+///    brought back by the hip roll, then hip pitch and knee by PK3 and PK1
+///    ([`two_joint_point`]), and `theta_4 = phi - theta_2 - theta_3`.
+///
+/// Every branch (up to two hip rolls times two knees), each with whether it is exact: its
+/// forward kinematics reaches the target and the sole ([`super::reaches`]); false when a
+/// subproblem returned its least-squares answer for a real gap, for example a sole
+/// orientation that the leg's two orientation degrees of freedom cannot give.
+pub fn full_leg<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: [f64; 3],
+    sole: &crate::lie::SO3<B>,
+) -> Result<Vec<(Vec<f64>, bool)>> {
+    check_lengths("the target", &target)?;
+    let t = B::vec3(target[0], target[1], target[2]);
+    let (a2, a5) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::ANKLE_ROLL)?);
+    let ankle = chain.joint(leg::ANKLE_PITCH)?.point.clone();
+    let foot = chain.home().translation().clone();
+    let origin = B::vec3(0.0, 0.0, 0.0);
+    let on_origin = |w: &B::Vec3| RotationAxis::<B> {
+        w: w.clone(),
+        r: origin.clone(),
+    };
+    let (rolls, roll_exact) = hip_roll_roots(chain, &t)?;
+    let mut out = Vec::new();
+    for theta1 in rolls {
+        let e1 = chain.joint(leg::HIP_ROLL)?.twist.exp(theta1);
+        // The orientation the pitch joints and the ankle roll must give (relative to home).
+        let rest = e1
+            .rotation()
+            .inverse()
+            .compose(sole)
+            .compose(&chain.home().rotation().inverse());
+        let s_phi = pk1(&on_origin(&a2.w), &a5.w, &rest.act(&a5.w))?;
+        let r2 = crate::lie::SO3::<B>::exp(&crate::lie::SO3Tangent(B::scale3(&a2.w, s_phi.theta)));
+        let left = r2.inverse().compose(&rest);
+        let s5 = pk1(&on_origin(&a5.w), &a2.w, &left.act(&a2.w))?;
+        // The ankle point's target in the frame the hip roll leaves.
+        let q = e1.inverse().act(&t);
+        let ankle_target = B::sub3(&q, &r2.act(&B::sub3(&foot, &ankle)));
+        for (mut angles, exact) in two_joint_point(chain, &ankle, &ankle_target)? {
+            angles[leg::HIP_ROLL] = theta1;
+            // In (-pi, pi]: the same joint position as any angle 2 pi away.
+            let theta4 = s_phi.theta - angles[leg::HIP_PITCH] - angles[leg::KNEE];
+            angles[leg::ANKLE_PITCH] = theta4.sin().atan2(theta4.cos());
+            angles[leg::ANKLE_ROLL] = s5.theta;
+            // The subproblems' flags are set by gaps above their own 1000-eps tolerances;
+            // whether the branch is exact is what its forward kinematics says (within the
+            // reach tolerance), when they say least squares at the rounding level.
+            let flags = exact && roll_exact && !s_phi.is_least_squares && !s5.is_least_squares;
+            let reaches = super::reaches(&chain.fk_space(&angles)?, &t, Some(sole)).2;
+            out.push((angles, flags || reaches));
+        }
+    }
+    Ok(out)
+}
+
+/// [`full_leg`] as an IK solution: the branch [`choose_branch`] picks (the nearest inside the
+/// limits), evaluated by forward kinematics with the sole orientation asked for, clamped after
+/// the fact with `limits` (status `clamped` when no branch fits and the clamp misses).
+pub fn full_leg_ik<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: [f64; 3],
+    sole: &crate::lie::SO3<B>,
+    limits: bool,
+) -> Result<ClosedFormSolution<B>> {
+    let branches = full_leg(chain, target, sole)?;
+    let (q, exact) = choose_branch(chain, target, &branches)
+        .cloned()
+        .ok_or(Error::WrongCount {
+            what: "closed-form branches",
+            expected: 1,
+            got: 0,
+        })?;
+    let t = B::vec3(target[0], target[1], target[2]);
+    let solution = finish(
+        chain,
+        q,
+        &t,
+        limits,
+        Ending {
+            iterations: 1,
+            status: if exact {
+                IkStatus::Exact
+            } else {
+                IkStatus::LeastSquares
+            },
+            residuals: vec![],
+            orientation: Some(sole.clone()),
+        },
+    )?;
+    Ok(ClosedFormSolution { solution, branches })
+}
