@@ -94,7 +94,7 @@ fn an_unreachable_sole_or_target_is_least_squares_never_exact() {
     let leg = robonova_right_leg::<B>();
     // A sole turned about the vertical: the leg has no yaw joint.
     let yaw = SO3::<B>::from_axis_angle([0.0, 0.0, 1.0], 0.5).unwrap();
-    let s = full_leg_ik(&leg, [2.5, 0.0, -17.0], &yaw, false)
+    let s = full_leg_ik(&leg, [2.5, 0.5, -17.5], &yaw, false)
         .unwrap()
         .solution;
     assert!(!s.reached && s.status != IkStatus::Exact, "{s:?}");
@@ -107,7 +107,7 @@ fn an_unreachable_sole_or_target_is_least_squares_never_exact() {
     assert!(full_leg(&leg, [f64::NAN, 0.0, 0.0], &SO3::identity()).is_err());
     assert!(full_leg(
         &leg.subchain(&[0, 1, 2]).unwrap(),
-        [2.5, 0.0, -17.0],
+        [2.5, 0.5, -17.5],
         &SO3::identity()
     )
     .is_err());
