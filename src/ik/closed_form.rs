@@ -113,14 +113,16 @@ pub struct ClosedFormSolution<B: Backend<Scalar = f64>> {
     pub branches: Vec<(Vec<f64>, bool)>,
 }
 
-/// Three joints (hip pitch, knee, ankle pitch) in closed form as an IK solution: the foot
-/// at `target` with the sole at its home orientation (which `reached` checks too).
-pub fn sagittal_three_joint_ik<B: Backend<Scalar = f64>>(
+/// The closed form's answer from its branches: the one [`choose_branch`] picks, evaluated
+/// by forward kinematics with `orientation` asked for (status `Exact`, or `LeastSquares`
+/// when the branch is not exact), clamped after the fact with `limits`.
+fn answer<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
+    branches: Vec<(Vec<f64>, bool)>,
+    orientation: crate::lie::SO3<B>,
     limits: bool,
 ) -> Result<ClosedFormSolution<B>> {
-    let branches = sagittal_three_joint(chain, target)?;
     let (q, exact) = choose_branch(chain, target, &branches)
         .cloned()
         .ok_or(Error::WrongCount {
@@ -142,10 +144,27 @@ pub fn sagittal_three_joint_ik<B: Backend<Scalar = f64>>(
                 IkStatus::LeastSquares
             },
             residuals: vec![],
-            orientation: Some(chain.home().rotation().clone()),
+            orientation: Some(orientation),
         },
     )?;
     Ok(ClosedFormSolution { solution, branches })
+}
+
+/// Three joints (hip pitch, knee, ankle pitch) in closed form as an IK solution: the foot
+/// at `target` with the sole at its home orientation (which `reached` checks too).
+pub fn sagittal_three_joint_ik<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: [f64; 3],
+    limits: bool,
+) -> Result<ClosedFormSolution<B>> {
+    let branches = sagittal_three_joint(chain, target)?;
+    answer(
+        chain,
+        target,
+        branches,
+        chain.home().rotation().clone(),
+        limits,
+    )
 }
 
 /// The hip roll that brings the foot's plane into reach: `theta_1` such that
@@ -261,29 +280,5 @@ pub fn full_leg_ik<B: Backend<Scalar = f64>>(
     limits: bool,
 ) -> Result<ClosedFormSolution<B>> {
     let branches = full_leg(chain, target, sole)?;
-    let (q, exact) = choose_branch(chain, target, &branches)
-        .cloned()
-        .ok_or(Error::WrongCount {
-            what: "closed-form branches",
-            expected: 1,
-            got: 0,
-        })?;
-    let t = B::vec3(target[0], target[1], target[2]);
-    let solution = finish(
-        chain,
-        q,
-        &t,
-        limits,
-        Ending {
-            iterations: 1,
-            status: if exact {
-                IkStatus::Exact
-            } else {
-                IkStatus::LeastSquares
-            },
-            residuals: vec![],
-            orientation: Some(sole.clone()),
-        },
-    )?;
-    Ok(ClosedFormSolution { solution, branches })
+    answer(chain, target, branches, sole.clone(), limits)
 }
