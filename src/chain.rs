@@ -376,6 +376,67 @@ impl<B: Backend> Chain<B> {
         })
     }
 
+    /// The same chain seen from another base frame: `T g(theta)` for every `theta`, where
+    /// `base` is the pose of this chain's base frame in the new one. Twists become
+    /// `Ad(T) xi_i`, axis points `T r_i`, the home pose `T g(0)` (from
+    /// `T exp(xi theta) = exp((Ad(T) xi) theta) T`, Murray, Li & Sastry 1994, eq. 2.58).
+    /// Errors when a moved point or the home pose leaves the domain.
+    pub fn based_at(&self, base: &SE3<B>) -> Result<Self> {
+        let ad = base.adjoint();
+        let joints = self
+            .joints
+            .iter()
+            .map(|j| Joint {
+                twist: ad.apply(&j.twist),
+                point: base.act(&j.point),
+                ..j.clone()
+            })
+            .collect();
+        Chain::new(joints, base.compose(&self.home))
+    }
+
+    /// The chain run backwards, re-rooted at its tip: base the tool frame, tool the old base
+    /// frame, joints in reverse order, so that
+    /// `reversed().fk_space(q_reversed) = fk_space(q)⁻¹` with `q_reversed` the joint values in
+    /// reverse order (same values, same limits, same names). From
+    /// `g(theta)⁻¹ = g(0)⁻¹ exp(-xi_n theta_n) ... exp(-xi_1 theta_1)
+    ///  = exp(-(Ad(g(0)⁻¹) xi_n) theta_n) ... exp(-(Ad(g(0)⁻¹) xi_1) theta_1) g(0)⁻¹`.
+    /// The thesis proposes this for a walking robot: the support foot as the base (its
+    /// future work, section 6).
+    pub fn reversed(&self) -> Result<Self> {
+        let g0_inv = self.home.inverse();
+        let ad = g0_inv.adjoint();
+        let joints = self
+            .joints
+            .iter()
+            .rev()
+            .map(|j| {
+                let t = ad.apply(&j.twist);
+                let minus = -B::Scalar::one();
+                Joint {
+                    twist: Twist {
+                        v: B::scale3(&t.v, minus),
+                        w: B::scale3(&t.w, minus),
+                    },
+                    point: g0_inv.act(&j.point),
+                    ..j.clone()
+                }
+            })
+            .collect();
+        Chain::new(joints, g0_inv)
+    }
+
+    /// This chain followed by `next`, whose base is fixed to this chain's tool frame: the
+    /// chain of `dof() + next.dof()` joints with `fk_space([q, q_next]) = fk_space(q)
+    /// next.fk_space(q_next)` (the second chain's twists moved by `Ad(g(0))`). For example a
+    /// support leg reversed then the swing leg: the swing foot from the support foot.
+    pub fn then(&self, next: &Chain<B>) -> Result<Self> {
+        let moved = next.based_at(&self.home)?;
+        let mut joints = self.joints.clone();
+        joints.extend(moved.joints);
+        Chain::new(joints, moved.home)
+    }
+
     /// The mirror image of the chain in the plane `x = 0` (`x -> -x`): points and directions
     /// are reflected, rotation axes (pseudovectors) are reflected and negated, and the home
     /// pose is conjugated, `g(0) -> M g(0) M` with `M = diag(-1, 1, 1)`. The same joint

@@ -152,6 +152,20 @@ pub enum Error {
         /// The valid names.
         valid: String,
     },
+    /// A target that no solution reaches within the joint limits.
+    #[error("{what}")]
+    NoSolution {
+        /// What could not be reached, and where.
+        what: String,
+    },
+    /// A robot description (URDF) that cannot be made into a serial chain.
+    #[error("URDF {element}: {problem}")]
+    Urdf {
+        /// The element at fault, for example `joint "knee"` or `link "foot"`.
+        element: String,
+        /// What is wrong with it.
+        problem: String,
+    },
 }
 
 /// Shorthand for results whose error is [`Error`].

@@ -42,6 +42,7 @@
 pub mod backend;
 pub mod chain;
 pub mod error;
+pub mod gait;
 pub mod ik;
 pub mod lie;
 pub mod robots;

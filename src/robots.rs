@@ -119,3 +119,103 @@ pub fn robonova_leg<B: Backend>(name: &str) -> Result<Chain<B>> {
         }),
     }
 }
+
+/// A leg of a two-legged robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Side {
+    /// The right leg (positive x in the waist frame).
+    Right,
+    /// The left leg (negative x).
+    Left,
+}
+
+impl Side {
+    /// `"right"` or `"left"`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Side::Right => "right",
+            Side::Left => "left",
+        }
+    }
+
+    /// The other leg.
+    pub fn other(&self) -> Side {
+        match self {
+            Side::Right => Side::Left,
+            Side::Left => Side::Right,
+        }
+    }
+}
+
+/// The distance between the two hip-roll axes, cm: twice the lateral offset `x = 2.5` cm of
+/// the right hip's axis point `r_1` in thesis eq. \[14\] (the left leg is its mirror image).
+pub const HIP_SPACING_CM: f64 = 2.0 * 2.5;
+
+/// Both Robonova-I legs from the waist: the right leg of the thesis and its mirror image
+/// (thesis eqs. \[13\], \[14\]; the hips [`HIP_SPACING_CM`] apart), all in the waist frame
+/// (x towards the right leg, y forward, z up; cm). The joint values of the pair are the
+/// right leg's five, then the left leg's five.
+///
+/// ```
+/// use screwkin::prelude::*;
+/// use screwkin::robots::{Biped, Side};
+/// let robot = Biped::<Nalgebra<f64>>::robonova();
+/// // With the right foot as the base, the waist is 19 cm above it at home.
+/// let waist = robot.waist_from_foot(Side::Right).unwrap().fk_space(&[0.0; 5]).unwrap();
+/// assert_eq!(waist.translation(), &nalgebra::Vector3::new(-2.5, 0.0, 19.0));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Biped<B: Backend> {
+    /// The right leg, waist to right foot.
+    pub right: Chain<B>,
+    /// The left leg, waist to left foot.
+    pub left: Chain<B>,
+}
+
+impl<B: Backend> Biped<B> {
+    /// The Robonova-I's two legs ([`robonova_right_leg`], [`robonova_left_leg`]).
+    pub fn robonova() -> Self {
+        Biped {
+            right: robonova_right_leg(),
+            left: robonova_left_leg(),
+        }
+    }
+
+    /// One leg, waist to foot.
+    pub fn leg(&self, side: Side) -> &Chain<B> {
+        match side {
+            Side::Right => &self.right,
+            Side::Left => &self.left,
+        }
+    }
+
+    /// Both feet's poses in the waist frame for the ten joint values (right leg's five, then
+    /// the left's). Errors on a wrong count or a value outside the domain.
+    pub fn feet(&self, q: &[B::Scalar]) -> Result<(SE3<B>, SE3<B>)> {
+        let (n, m) = (self.right.dof(), self.left.dof());
+        if q.len() != n + m {
+            return Err(Error::WrongCount {
+                what: "joint values (right leg, then left leg)",
+                expected: n + m,
+                got: q.len(),
+            });
+        }
+        Ok((self.right.fk_space(&q[..n])?, self.left.fk_space(&q[n..])?))
+    }
+
+    /// The support leg re-rooted at its foot ([`Chain::reversed`]): base the support foot,
+    /// tool the waist, joints from ankle roll back to hip roll. Its forward kinematics is the
+    /// waist's pose in the support foot's frame.
+    pub fn waist_from_foot(&self, support: Side) -> Result<Chain<B>> {
+        self.leg(support).reversed()
+    }
+
+    /// The swing foot from the support foot: the support leg reversed, then the swing leg
+    /// ([`Chain::then`]); ten joints, the support leg's five in reverse order (ankle roll to
+    /// hip roll), then the swing leg's five (hip roll to ankle roll).
+    pub fn swing_from_support(&self, support: Side) -> Result<Chain<B>> {
+        self.waist_from_foot(support)?
+            .then(self.leg(support.other()))
+    }
+}

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The modules in the order data flows; a module may use only those before it (and itself).
-const LAYERS: [&str; 21] = [
+const LAYERS: [&str; 22] = [
     "error",
     "backend",
     "validate",
@@ -28,6 +28,7 @@ const LAYERS: [&str; 21] = [
     "ik::closed_form",
     "ik::newton",
     "ik::qp",
+    "gait",
     "testing",
 ];
 
