@@ -50,6 +50,8 @@ pub mod subproblems;
 #[cfg(feature = "testing")]
 pub mod testing;
 pub mod twist;
+#[cfg(feature = "urdf")]
+pub mod urdf;
 pub mod validate;
 
 pub use error::{Error, Result};

@@ -229,8 +229,9 @@ pub struct Pk2<T> {
     pub case: Pk2Case,
 }
 
-/// The intersection point of two axes, or why there is none.
-fn intersection<B: Backend>(a: &RotationAxis<B>, b: &RotationAxis<B>) -> Result<B::Vec3> {
+/// The intersection point of two axes, or why there is none (parallel axes, or axes that
+/// pass farther apart than the subproblems' tolerance).
+pub fn intersection<B: Backend>(a: &RotationAxis<B>, b: &RotationAxis<B>) -> Result<B::Vec3> {
     let n = B::cross(&a.w, &b.w);
     let s = B::norm(&n);
     let d = B::sub3(&b.r, &a.r);

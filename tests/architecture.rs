@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The modules in the order data flows; a module may use only those before it (and itself).
-const LAYERS: [&str; 22] = [
+const LAYERS: [&str; 23] = [
     "error",
     "backend",
     "validate",
@@ -22,6 +22,7 @@ const LAYERS: [&str; 22] = [
     "subproblems",
     "chain",
     "robots",
+    "urdf",
     "ik",
     "ik::task",
     "ik::thesis",

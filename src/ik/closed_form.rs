@@ -24,9 +24,11 @@ fn axis<B: Backend<Scalar = f64>>(chain: &Chain<B>, j: usize) -> Result<Rotation
 }
 
 /// The branch a closed form answers with: among the branches whose angles are inside the
-/// chain's limits, the one whose forward kinematics lands nearest `target`; when none is
-/// inside, the nearest of all. `None` only when there is no branch. This is the one rule
-/// for picking a branch, used by the command line and the comparison alike.
+/// chain's limits, an exact one if there is one (its forward kinematics reaches the whole
+/// target, orientation included), and among those the one whose forward kinematics lands
+/// nearest `target`; when none is inside, the same rule over all. `None` only when there is
+/// no branch. This is the one rule for picking a branch, used by the command line and the
+/// comparison alike.
 pub fn choose_branch<'a, B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
@@ -41,7 +43,7 @@ pub fn choose_branch<'a, B: Backend<Scalar = f64>>(
     };
     let inside = |q: &Vec<f64>| chain.limit_violations(q).is_ok_and(|v| v.is_empty());
     let nearest = |it: &mut dyn Iterator<Item = &'a (Vec<f64>, bool)>| {
-        it.min_by(|a, b| error(&a.0).total_cmp(&error(&b.0)))
+        it.min_by(|a, b| (!a.1).cmp(&!b.1).then(error(&a.0).total_cmp(&error(&b.0))))
     };
     nearest(&mut branches.iter().filter(|(q, _)| inside(q)))
         .or_else(|| nearest(&mut branches.iter()))
@@ -281,4 +283,112 @@ pub fn full_leg_ik<B: Backend<Scalar = f64>>(
 ) -> Result<ClosedFormSolution<B>> {
     let branches = full_leg(chain, target, sole)?;
     answer(chain, target, branches, sole.clone(), limits)
+}
+
+/// Six revolute joints whose first three axes meet at one point (the hip) and whose last two
+/// meet at another (the ankle), the fourth (the knee) anywhere: the usual humanoid leg, in
+/// closed form for a full foot pose `target` (beyond the thesis's five-joint Robonova leg).
+/// With `g = target g(0)⁻¹ = exp(xi_1 theta_1) ... exp(xi_6 theta_6)`, the hip point `h` and the
+/// ankle point `a` (home):
+///
+/// 1. the knee by PK3: joints 5 and 6 fix `a` and joints 1 to 3 fix `h`, so
+///    `|exp(xi_4 theta_4) a - h| = |g a - h|`;
+/// 2. the ankle by PK2 on the reversed product: joints 1 to 3 fix `h`, so
+///    `exp(-xi_6 theta_6) exp(-xi_5 theta_5) exp(-xi_4 theta_4) h = g⁻¹ h`;
+/// 3. the hip by PK2 then PK1: `M = g exp(-xi_6 theta_6) exp(-xi_5 theta_5) exp(-xi_4
+///    theta_4) = exp(xi_1 theta_1) exp(xi_2 theta_2) exp(xi_3 theta_3)`; a point `p` on axis
+///    3 (fixed by joint 3) gives `exp(xi_1 theta_1) exp(xi_2 theta_2) p = M p` (PK2), and a
+///    point off axis 3 gives `theta_3` (PK1).
+///
+/// (Murray, Li & Sastry 1994, Sec. 3.3.) Every branch (up to 2 x 2 x 2), each with whether it
+/// is exact: its forward kinematics reaches the target position and orientation
+/// ([`super::reaches`]). Errors when the chain is not six revolute joints, or the axes do not
+/// meet as required ([`Error::AxesDoNotIntersect`], [`Error::ParallelAxes`]).
+pub fn six_joint_leg<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: &crate::lie::SE3<B>,
+) -> Result<Vec<(Vec<f64>, bool)>> {
+    use crate::subproblems::{intersection, pk2};
+    if chain.dof() != 6 {
+        return Err(Error::WrongCount {
+            what: "revolute joints in a six-joint leg",
+            expected: 6,
+            got: chain.dof(),
+        });
+    }
+    check_lengths("the target", &B::to_array3(target.translation()))?;
+    let axes = (0..6).map(|j| axis(chain, j)).collect::<Result<Vec<_>>>()?;
+    let twist = |j: usize| chain.joints()[j].twist.clone();
+    let hip = intersection(&axes[0], &axes[1])?;
+    let on_hip = crate::subproblems::RotationAxis::<B> {
+        w: axes[2].w.clone(),
+        r: axes[2].r.clone(),
+    };
+    // Axis 3 must pass through the hip point too.
+    let _ = intersection(&axes[0], &on_hip).and_then(|x| {
+        let gap = B::norm(&B::sub3(&x, &hip));
+        if gap <= 1e-9 * (1.0 + B::norm(&hip)) {
+            Ok(x)
+        } else {
+            Err(Error::AxesDoNotIntersect { distance: gap })
+        }
+    })?;
+    let ankle = intersection(&axes[4], &axes[5])?;
+    let g = target.compose(&chain.home().inverse());
+    let g_inv = g.inverse();
+    let reversed = |a: &RotationAxis<B>| RotationAxis::<B> {
+        w: B::scale3(&a.w, -1.0),
+        r: a.r.clone(),
+    };
+    let delta = B::norm(&B::sub3(&g.act(&ankle), &hip));
+    let knee = pk3(&axes[3], &ankle, &hip, delta)?;
+    let mut out = Vec::new();
+    for &t4 in knee.solutions.as_slice() {
+        let e4_inv = twist(3).exp(-t4);
+        let y = e4_inv.act(&hip);
+        let ankle_pair = pk2(
+            &reversed(&axes[5]),
+            &reversed(&axes[4]),
+            &y,
+            &g_inv.act(&hip),
+        )?;
+        for &(t6, t5) in ankle_pair.solutions.as_slice() {
+            let m = g
+                .compose(&twist(5).exp(-t6))
+                .compose(&twist(4).exp(-t5))
+                .compose(&e4_inv);
+            let p = B::add3(&hip, &axes[2].w);
+            let hip_pair = pk2(&axes[0], &axes[1], &p, &m.act(&p))?;
+            for &(t1, t2) in hip_pair.solutions.as_slice() {
+                let e3 = twist(1).exp(-t2).compose(&twist(0).exp(-t1)).compose(&m);
+                // A point off axis 3: the hip point plus a direction across it.
+                let w3 = B::to_array3(&axes[2].w);
+                let across = if w3[0].abs() < 0.9 {
+                    B::cross(&axes[2].w, &B::vec3(1.0, 0.0, 0.0))
+                } else {
+                    B::cross(&axes[2].w, &B::vec3(0.0, 1.0, 0.0))
+                };
+                let off = B::add3(&hip, &across);
+                let s3 = pk1(&axes[2], &off, &e3.act(&off))?;
+                let q = vec![t1, t2, s3.theta, t4, t5, t6];
+                let pose = chain.fk_space(&q)?;
+                let exact = super::reaches(&pose, target.translation(), Some(target.rotation())).2;
+                out.push((q, exact));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// [`six_joint_leg`] as an IK solution: the branch [`choose_branch`] picks, evaluated by
+/// forward kinematics with the target's orientation asked for, clamped after the fact with
+/// `limits`.
+pub fn six_joint_leg_ik<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: &crate::lie::SE3<B>,
+    limits: bool,
+) -> Result<ClosedFormSolution<B>> {
+    let branches = six_joint_leg(chain, target)?;
+    let t = B::to_array3(target.translation());
+    answer(chain, t, branches, target.rotation().clone(), limits)
 }

@@ -1,0 +1,309 @@
+//! Serial chains from URDF robot descriptions (feature `urdf`, through the urdf-rs crate):
+//! the chain of the movable joints between a base link and a tip link, in the product of
+//! exponentials form of [`Chain`], in the URDF's own units (metres, radians).
+//!
+//! URDF's kinematics (<http://wiki.ros.org/urdf/XML/joint>): a joint's frame is its parent
+//! link's frame moved by the joint's origin, `T = Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll)`; the
+//! child link's frame is the joint's frame moved by the joint's motion about (or along) its
+//! axis, given in the joint's frame. At zero joint values the chain's frames are the products
+//! of the origins, so that a joint's spatial twist is its axis carried to the base frame by
+//! that product (Lynch & Park 2017, Sec. 4.1.1), and the home pose `g(0)` is the tip link's
+//! frame.
+//!
+//! The path from base to tip may climb the tree as well as descend it (from one foot to the
+//! other through the waist): a joint walked from child to parent moves by
+//! `exp(-xi theta) origin⁻¹`, so it enters the chain with its axis reversed, through the
+//! child link's frame, and its value is still the URDF joint's value.
+//!
+//! Joint values are in the URDF's order along the path, radians for revolute and continuous
+//! joints, the URDF's length unit for prismatic ones. Limits are the URDF's; a continuous
+//! joint, or a limit that URDF 1.2 leaves out (read as infinite), gets the library's domain
+//! bound ([`crate::validate::MAX_ANGLE`] or [`crate::validate::MAX_LENGTH`]). Axes are
+//! normalised. Fixed joints only move the frames. Mimic tags are not followed (each joint is
+//! its own variable). Anything that cannot be a serial chain is an [`Error::Urdf`] naming the
+//! element: a file that does not parse (an unknown joint type among them), a link named but
+//! not declared, a link with two parents (a closed loop), a floating, planar or spherical
+//! joint on the path, a zero or non-finite axis, non-finite or unordered limits, a base or tip
+//! that is not a link, or a base and tip with no path between them.
+
+use crate::backend::{Backend, Real};
+use crate::chain::{Chain, Joint};
+use crate::error::{Error, Result};
+use crate::lie::{LieGroup, SE3, SO3};
+use crate::validate::{check_lengths, MAX_ANGLE, MAX_LENGTH};
+use std::collections::HashMap;
+
+fn urdf_error(element: impl Into<String>, problem: impl Into<String>) -> Error {
+    Error::Urdf {
+        element: element.into(),
+        problem: problem.into().replace(['\n', '\r'], " "),
+    }
+}
+
+/// The rotation `Rz(yaw) Ry(pitch) Rx(roll)` of a URDF origin's `rpy` (fixed axes x, y, z).
+pub fn rpy_rotation(rpy: [f64; 3]) -> [[f64; 3]; 3] {
+    let (sr, cr) = rpy[0].sin_cos();
+    let (sp, cp) = rpy[1].sin_cos();
+    let (sy, cy) = rpy[2].sin_cos();
+    [
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ]
+}
+
+fn lit3<B: Backend>(a: [f64; 3]) -> B::Vec3 {
+    B::vec3(
+        B::Scalar::lit(a[0]),
+        B::Scalar::lit(a[1]),
+        B::Scalar::lit(a[2]),
+    )
+}
+
+fn to_arr<B: Backend>(v: &B::Vec3) -> [B::Scalar; 3] {
+    B::to_array3(v)
+}
+
+/// A joint's origin as a pose, checked finite and in the domain.
+fn origin<B: Backend>(j: &urdf_rs::Joint) -> Result<SE3<B>> {
+    let element = || format!("joint \"{}\"", j.name);
+    let (xyz, rpy) = (j.origin.xyz.0, j.origin.rpy.0);
+    check_lengths("origin", &xyz)
+        .and_then(|_| check_lengths("origin", &rpy))
+        .map_err(|e| urdf_error(element(), format!("its origin is unusable: {e}")))?;
+    let r = rpy_rotation(rpy).map(|row| row.map(B::Scalar::lit));
+    let rotation = SO3::<B>::from_matrix(r)
+        .map_err(|e| urdf_error(element(), format!("its rpy gives no rotation: {e}")))?;
+    Ok(SE3::from_parts(rotation, lit3::<B>(xyz)))
+}
+
+/// The unit axis of a movable joint.
+fn unit_axis(j: &urdf_rs::Joint) -> Result<[f64; 3]> {
+    let a = j.axis.xyz.0;
+    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+    if !n.is_finite() || a.iter().any(|x| !x.is_finite()) {
+        return Err(urdf_error(
+            format!("joint \"{}\"", j.name),
+            format!("its axis ({}, {}, {}) is not finite", a[0], a[1], a[2]),
+        ));
+    }
+    if n <= 1e-12 {
+        return Err(urdf_error(
+            format!("joint \"{}\"", j.name),
+            format!(
+                "its axis ({}, {}, {}) is zero; a movable joint needs a direction",
+                a[0], a[1], a[2]
+            ),
+        ));
+    }
+    Ok(a.map(|x| x / n))
+}
+
+/// A movable joint's limits: the URDF's, with the domain bound for a continuous joint or an
+/// infinite (omitted, URDF 1.2) limit.
+fn limits(j: &urdf_rs::Joint, bound: f64) -> Result<(f64, f64)> {
+    if j.joint_type == urdf_rs::JointType::Continuous {
+        return Ok((-bound, bound));
+    }
+    let clip = |x: f64| {
+        if x == f64::INFINITY {
+            bound
+        } else if x == f64::NEG_INFINITY {
+            -bound
+        } else {
+            x
+        }
+    };
+    let (lo, hi) = (clip(j.limit.lower), clip(j.limit.upper));
+    if !(lo.is_finite() && hi.is_finite() && lo <= hi && lo.abs() <= bound && hi.abs() <= bound) {
+        return Err(urdf_error(
+            format!("joint \"{}\"", j.name),
+            format!(
+                "its limits [{}, {}] are not finite and ordered within |x| <= {bound:e}",
+                j.limit.lower, j.limit.upper
+            ),
+        ));
+    }
+    Ok((lo, hi))
+}
+
+/// The serial chain from `base` to `tip` of a parsed URDF robot ([module docs](self)).
+///
+/// ```
+/// # #[cfg(feature = "urdf")] {
+/// use screwkin::prelude::*;
+/// let xml = r#"<robot name="arm">
+///   <link name="base"/> <link name="upper"/> <link name="hand"/>
+///   <joint name="shoulder" type="revolute">
+///     <parent link="base"/> <child link="upper"/>
+///     <origin xyz="0 0 0.1"/> <axis xyz="0 0 2"/>
+///     <limit lower="-1.5" upper="1.5" effort="1" velocity="1"/>
+///   </joint>
+///   <joint name="wrist" type="fixed">
+///     <parent link="upper"/> <child link="hand"/> <origin xyz="0.3 0 0"/>
+///   </joint>
+/// </robot>"#;
+/// let chain = screwkin::urdf::chain_from_str::<Nalgebra<f64>>(xml, "base", "hand").unwrap();
+/// assert_eq!(chain.dof(), 1);
+/// let hand = chain.fk_space(&[std::f64::consts::FRAC_PI_2]).unwrap();
+/// assert!((hand.translation() - nalgebra::Vector3::new(0.0, 0.3, 0.1)).norm() < 1e-15);
+/// # }
+/// ```
+pub fn chain_from_robot<B: Backend>(
+    robot: &urdf_rs::Robot,
+    base: &str,
+    tip: &str,
+) -> Result<Chain<B>> {
+    let links: HashMap<&str, &urdf_rs::Link> =
+        robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
+    for (name, role) in [(base, "base"), (tip, "tip")] {
+        if !links.contains_key(name) {
+            return Err(urdf_error(
+                format!("link \"{name}\""),
+                format!("the {role} link is not in the robot \"{}\"", robot.name),
+            ));
+        }
+    }
+    // Each link's parent joint; a link with two parents closes a loop.
+    let mut parent_joint: HashMap<&str, &urdf_rs::Joint> = HashMap::new();
+    for j in &robot.joints {
+        for (end, link) in [("parent", &j.parent.link), ("child", &j.child.link)] {
+            if !links.contains_key(link.as_str()) {
+                return Err(urdf_error(
+                    format!("joint \"{}\"", j.name),
+                    format!("its {end} link \"{link}\" is not declared"),
+                ));
+            }
+        }
+        if let Some(other) = parent_joint.insert(j.child.link.as_str(), j) {
+            return Err(urdf_error(
+                format!("link \"{}\"", j.child.link),
+                format!(
+                    "it is the child of two joints, \"{}\" and \"{}\": a closed loop, not a tree",
+                    other.name, j.name
+                ),
+            ));
+        }
+    }
+    // The joints from a link up to the root, checking for a cycle.
+    let ancestry = |start: &str| -> Result<Vec<&urdf_rs::Joint>> {
+        let mut out = Vec::new();
+        let mut link = start.to_string();
+        while let Some(j) = parent_joint.get(link.as_str()) {
+            if out.len() > robot.joints.len() {
+                return Err(urdf_error(
+                    format!("link \"{start}\""),
+                    "its ancestors form a cycle: a closed loop, not a tree",
+                ));
+            }
+            out.push(*j);
+            link = j.parent.link.clone();
+        }
+        Ok(out)
+    };
+    let (up, down) = (ancestry(base)?, ancestry(tip)?);
+    let root = |a: &[&urdf_rs::Joint], start: &str| {
+        a.last()
+            .map_or(start.to_string(), |j| j.parent.link.clone())
+    };
+    if root(&up, base) != root(&down, tip) {
+        return Err(urdf_error(
+            format!("links \"{base}\" and \"{tip}\""),
+            "no path joins them: they are in different trees",
+        ));
+    }
+    // Drop the common part above the lowest common ancestor.
+    let common = up
+        .iter()
+        .rev()
+        .zip(down.iter().rev())
+        .take_while(|(a, b)| a.name == b.name)
+        .count();
+    let climb = &up[..up.len() - common];
+    let descend: Vec<&urdf_rs::Joint> = down[..down.len() - common].iter().rev().copied().collect();
+
+    let mut frame = SE3::<B>::identity();
+    let mut joints = Vec::new();
+    let walk = climb
+        .iter()
+        .map(|j| (*j, false))
+        .chain(descend.iter().map(|j| (*j, true)));
+    for (j, forward) in walk {
+        let o = origin::<B>(j)?;
+        use urdf_rs::JointType as T;
+        let prismatic = match j.joint_type {
+            T::Fixed => {
+                frame = if forward {
+                    frame.compose(&o)
+                } else {
+                    frame.compose(&o.inverse())
+                };
+                continue;
+            }
+            T::Revolute | T::Continuous => false,
+            T::Prismatic => true,
+            T::Floating | T::Planar | T::Spherical => {
+                return Err(urdf_error(
+                    format!("joint \"{}\"", j.name),
+                    format!(
+                        "its type {:?} is not a one-degree-of-freedom joint; a serial chain takes revolute, continuous, prismatic and fixed joints",
+                        j.joint_type
+                    )
+                    .to_lowercase(),
+                ));
+            }
+        };
+        let axis = unit_axis(j)?;
+        let (lo, hi) = limits(j, if prismatic { MAX_LENGTH } else { MAX_ANGLE })?;
+        // The joint's frame: after the origin walking down; the current (child) frame
+        // walking up, where the motion is exp(-xi theta).
+        let joint_frame = if forward {
+            frame.compose(&o)
+        } else {
+            frame.clone()
+        };
+        let sign = if forward { 1.0 } else { -1.0 };
+        let local = lit3::<B>(axis.map(|x| sign * x));
+        let w = to_arr::<B>(&joint_frame.rotation().act(&local));
+        let p = to_arr::<B>(joint_frame.translation());
+        let limits = (B::Scalar::lit(lo), B::Scalar::lit(hi));
+        let joint = if prismatic {
+            Joint::prismatic(&j.name, w, p, limits)
+        } else {
+            Joint::revolute(&j.name, w, p, limits)
+        }
+        .map_err(|e| urdf_error(format!("joint \"{}\"", j.name), e.to_string()))?;
+        joints.push(joint);
+        frame = if forward {
+            joint_frame
+        } else {
+            frame.compose(&o.inverse())
+        };
+    }
+    Chain::new(joints, frame).map_err(|e| {
+        urdf_error(
+            format!("chain \"{base}\" to \"{tip}\""),
+            format!("not a valid chain: {e}"),
+        )
+    })
+}
+
+/// The serial chain from `base` to `tip` of a URDF document ([`chain_from_robot`]).
+pub fn chain_from_str<B: Backend>(xml: &str, base: &str, tip: &str) -> Result<Chain<B>> {
+    let robot =
+        urdf_rs::read_from_string(xml).map_err(|e| urdf_error("document", e.to_string()))?;
+    chain_from_robot(&robot, base, tip)
+}
+
+/// The serial chain from `base` to `tip` of a URDF file ([`chain_from_robot`]).
+pub fn chain_from_file<B: Backend>(
+    path: &std::path::Path,
+    base: &str,
+    tip: &str,
+) -> Result<Chain<B>> {
+    let xml = std::fs::read_to_string(path)
+        .map_err(|e| urdf_error(format!("file {}", path.display()), e.to_string()))?;
+    let robot = urdf_rs::read_from_string(&xml)
+        .map_err(|e| urdf_error(format!("file {}", path.display()), e.to_string()))?;
+    chain_from_robot(&robot, base, tip)
+}
