@@ -34,13 +34,14 @@ const LAYERS: [&str; 23] = [
 ];
 
 /// The experiments crate's modules, in the order data flows.
-const EXPERIMENT_LAYERS: [&str; 11] = [
+const EXPERIMENT_LAYERS: [&str; 12] = [
     "thesis_data",
     "thesis_tables::printed",
     "thesis_tables::explainers",
     "thesis_tables",
     "ik_comparison",
     "peer_agreement",
+    "walk_table",
     "scenes",
     "figures",
     "reproduce",

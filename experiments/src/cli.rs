@@ -33,10 +33,15 @@ enum Command {
         #[arg(long, default_value = "right")]
         leg: String,
         /// Five comma-separated joint angles in degrees, joints 1 to 5
-        /// (e.g. -90,0,0,0,45).
+        /// (e.g. -90,0,0,0,45). With --urdf: one value per movable joint along the chain,
+        /// in the URDF's order, degrees (a prismatic joint's value in the URDF's length unit).
         #[arg(long, allow_hyphen_values = true)]
         angles_deg: String,
-        /// Print one JSON object {"foot": 4x4 rows, "axis_points": 5 x [x, y, z]}.
+        #[command(flatten)]
+        urdf: UrdfArgs,
+        /// Print one JSON object {"foot": 4x4 rows, "axis_points": 5 x [x, y, z]}; with
+        /// --urdf {"tip": 4x4 rows (the tip link's pose in the base link's frame, the URDF's
+        /// length unit), "joint_names": [...]}.
         #[arg(long)]
         json: bool,
     },
@@ -64,6 +69,8 @@ enum Command {
         /// with the hip roll t1 set by the position: others are least squares, and say so.
         #[arg(long, allow_hyphen_values = true)]
         sole_rpy_deg: Option<String>,
+        #[command(flatten)]
+        urdf: UrdfArgs,
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
@@ -84,6 +91,13 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// A walking cycle of both legs (beyond the thesis): the swing foot and the waist on
+    /// planned paths (cycloid forward profile, the foot raised by (1 - cos) / 2, the waist
+    /// swaying towards the support foot), every frame solved by the five-joint closed form
+    /// within the joint limits, the support switched at each step. One line per frame; with
+    /// --json an array of {"t", "support", "angles_deg" (right leg's 5, then left leg's 5),
+    /// "right_foot", "left_foot", "waist" (4x4, world frame, cm)}.
+    Walk(WalkArgs),
     /// Draw a leg figure (3-D view, X-Z and Y-Z projections): one configuration
     /// (--angles-deg) against the home pose, or one IK result before and after
     /// (--method and --target).
@@ -100,6 +114,50 @@ enum Command {
         #[arg(long)]
         vectors: Option<PathBuf>,
     },
+}
+
+/// A chain from a URDF file, for `fk` and `ik` (instead of --leg).
+#[derive(clap::Args, Debug)]
+struct UrdfArgs {
+    /// A URDF file: the chain from --base to --tip replaces the Robonova leg.
+    #[arg(long, requires_all = ["base", "tip"])]
+    urdf: Option<PathBuf>,
+    /// The base link of the URDF chain.
+    #[arg(long, requires = "urdf")]
+    base: Option<String>,
+    /// The tip link of the URDF chain.
+    #[arg(long, requires = "urdf")]
+    tip: Option<String>,
+}
+
+/// The options of `screwkin walk` (lengths in cm, times in seconds; defaults those of
+/// `screwkin::gait::GaitParameters::default()`).
+#[derive(clap::Args, Debug)]
+struct WalkArgs {
+    /// The number of steps (the right foot swings first).
+    #[arg(long, default_value_t = 4)]
+    steps: usize,
+    /// How far ahead of the support foot the swing foot lands, cm.
+    #[arg(long, default_value_t = 3.0, allow_hyphen_values = true)]
+    step_length: f64,
+    /// The swing foot's highest point above the ground, cm.
+    #[arg(long, default_value_t = 1.5, allow_hyphen_values = true)]
+    step_height: f64,
+    /// The waist's height above the ground, cm (the leg is 19 cm stretched).
+    #[arg(long, default_value_t = 17.5, allow_hyphen_values = true)]
+    waist_height: f64,
+    /// The waist's largest lateral shift towards the support foot, cm.
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+    sway: f64,
+    /// The duration of one step, seconds.
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    step_duration: f64,
+    /// Frames per step.
+    #[arg(long, default_value_t = 20)]
+    frames_per_step: usize,
+    /// Print a JSON array, one object per frame.
+    #[arg(long)]
+    json: bool,
 }
 
 /// The IK methods of `screwkin ik`.
@@ -216,6 +274,195 @@ fn radians(option: &str, deg: &[f64]) -> Result<Vec<f64>, CliError> {
             }
         })
         .collect()
+}
+
+/// The URDF chain the options name, if any.
+fn urdf_chain(a: &UrdfArgs) -> Result<Option<screwkin::chain::Chain<B>>, CliError> {
+    match (&a.urdf, &a.base, &a.tip) {
+        (Some(file), Some(base), Some(tip)) => {
+            Ok(Some(screwkin::urdf::chain_from_file::<B>(file, base, tip)?))
+        }
+        (None, None, None) => Ok(None),
+        _ => Err(CliError(
+            "--urdf: give --urdf FILE --base LINK --tip LINK together".into(),
+        )),
+    }
+}
+
+/// Joint values from the command line's units: degrees to radians for revolute joints,
+/// lengths as given for prismatic ones.
+fn joint_values(
+    chain: &screwkin::chain::Chain<B>,
+    option: &str,
+    values: &[f64],
+) -> Result<Vec<f64>, CliError> {
+    let rad = radians(option, values)?;
+    Ok(chain
+        .joints()
+        .iter()
+        .zip(values.iter().zip(rad))
+        .map(|(j, (&v, r))| match j.kind {
+            screwkin::chain::JointKind::Prismatic => v,
+            screwkin::chain::JointKind::Revolute => r,
+        })
+        .collect())
+}
+
+/// Joint values in the command line's units (degrees, or lengths for prismatic joints).
+fn display_values(chain: &screwkin::chain::Chain<B>, q: &[f64]) -> Vec<f64> {
+    chain
+        .joints()
+        .iter()
+        .zip(q)
+        .map(|(j, &v)| match j.kind {
+            screwkin::chain::JointKind::Prismatic => v,
+            screwkin::chain::JointKind::Revolute => v.to_degrees(),
+        })
+        .collect()
+}
+
+fn urdf_fk(
+    chain: &screwkin::chain::Chain<B>,
+    angles_deg: &str,
+    json: bool,
+) -> Result<(), CliError> {
+    let example = vec!["0"; chain.dof()].join(",");
+    let given = parse_numbers("--angles-deg", angles_deg, chain.dof(), &example)?;
+    let q = joint_values(chain, "--angles-deg", &given)?;
+    if let Err(e) = chain.check_limits(&q) {
+        errln!("warning: {e}");
+    }
+    let tip = chain.fk_space(&q)?.rows();
+    let names: Vec<&str> = chain.joints().iter().map(|j| j.name.as_str()).collect();
+    if json {
+        return emit(&serde_json::json!({ "tip": tip, "joint_names": names }));
+    }
+    outln!("joints: {}", names.join(", "));
+    outln!("tip pose in the base frame (URDF length unit):");
+    print_pose(&tip);
+    Ok(())
+}
+
+fn urdf_ik(
+    chain: &screwkin::chain::Chain<B>,
+    method: IkMethod,
+    target: &str,
+    limits: bool,
+    json: bool,
+) -> Result<(), CliError> {
+    if !matches!(method, IkMethod::Qp | IkMethod::Newton | IkMethod::Dls) {
+        return Err(CliError(
+            "--method: a URDF chain is solved by qp, newton or dls".into(),
+        ));
+    }
+    let t = parse_numbers("--target", target, 3, "0.1,0,0.2")?;
+    let task = Task::<B>::position([t[0], t[1], t[2]]);
+    // From zero where zero is strictly inside a joint's limits, else from the middle of
+    // its range (a joint at a limit, such as a straight knee, is a singular start).
+    let q0: Vec<f64> = chain
+        .joints()
+        .iter()
+        .map(|j| {
+            if j.lower < 0.0 && 0.0 < j.upper {
+                0.0
+            } else {
+                (j.lower + j.upper) / 2.0
+            }
+        })
+        .collect();
+    let it = IterationOptions::default();
+    let s = match method {
+        IkMethod::Qp => {
+            qp::solve(
+                chain,
+                &task,
+                &q0,
+                QpOptions {
+                    limits,
+                    ..QpOptions::default()
+                },
+            )?
+            .solution
+        }
+        IkMethod::Newton => newton::solve(chain, &task, &q0, NewtonStep::PseudoInverse, it)?,
+        _ => newton::solve(
+            chain,
+            &task,
+            &q0,
+            NewtonStep::Damped(DEFAULT_DLS_DAMPING),
+            it,
+        )?,
+    };
+    let s = if limits && !matches!(method, IkMethod::Qp) {
+        screwkin::ik::clamp_solution(chain, s, &task.position, None)?
+    } else {
+        s
+    };
+    let values = display_values(chain, &s.angles);
+    if json {
+        return emit(&serde_json::json!({
+            "angles_deg": values,
+            "tip": s.end_effector.rows(),
+            "position_error": s.position_error,
+            "reached": s.reached,
+            "status": s.status.as_str(),
+            "iterations": s.iterations,
+            "clamped": s.clamped,
+        }));
+    }
+    let text: Vec<String> = values.iter().map(|v| format!("{v:.4}")).collect();
+    outln!(
+        "joint values (deg; prismatic in the URDF's length unit): {}",
+        text.join(", ")
+    );
+    outln!("tip pose reached:");
+    print_pose(&s.end_effector.rows());
+    outln!("position error: {:.6e}", s.position_error);
+    outln!(
+        "reached: {} (status: {}, iterations: {})",
+        if s.reached { "yes" } else { "no" },
+        s.status.as_str(),
+        s.iterations
+    );
+    Ok(())
+}
+
+fn walk(a: &WalkArgs) -> Result<(), CliError> {
+    let p = screwkin::gait::GaitParameters {
+        steps: a.steps,
+        step_length_cm: a.step_length,
+        step_height_cm: a.step_height,
+        waist_height_cm: a.waist_height,
+        sway_cm: a.sway,
+        step_duration_s: a.step_duration,
+        frames_per_step: a.frames_per_step,
+    };
+    let frames = screwkin::gait::walk(&screwkin::robots::Biped::<B>::robonova(), &p)?;
+    if a.json {
+        return emit(&crate::walk_table::frames_json(&frames));
+    }
+    outln!("t (s), support, angles (deg: right leg 1-5, left leg 1-5), waist, right foot, left foot (cm, world frame)");
+    for f in &frames {
+        let deg: Vec<String> = f
+            .angles
+            .iter()
+            .map(|x| format!("{:.3}", x.to_degrees()))
+            .collect();
+        let p = |g: &screwkin::lie::SE3<B>| {
+            let t = B::to_array3(g.translation());
+            format!("({:.3}, {:.3}, {:.3})", t[0], t[1], t[2])
+        };
+        outln!(
+            "{:.3}  {:<5}  {}  waist {}  right {}  left {}",
+            f.planned.t_s,
+            f.planned.support.as_str(),
+            deg.join(" "),
+            p(&f.waist),
+            p(&f.right_foot),
+            p(&f.left_foot)
+        );
+    }
+    Ok(())
 }
 
 fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
@@ -569,7 +816,7 @@ where
             ) =>
         {
             errln!(
-                "screwkin: a subcommand is required: fk, ik, step, plot or reproduce (see `screwkin --help`)"
+                "screwkin: a subcommand is required: fk, ik, step, walk, plot or reproduce (see `screwkin --help`)"
             );
             return 2;
         }
@@ -598,8 +845,14 @@ where
             target,
             limits,
             sole_rpy_deg,
+            urdf,
             json,
-        } => ik(&leg, method, &target, limits, sole_rpy_deg.as_deref(), json),
+        } => match urdf_chain(&urdf) {
+            Ok(Some(chain)) => urdf_ik(&chain, method, &target, limits, json),
+            Ok(None) => ik(&leg, method, &target, limits, sole_rpy_deg.as_deref(), json),
+            Err(e) => Err(e),
+        },
+        Command::Walk(args) => walk(&args),
         Command::Step {
             leg,
             positions,
@@ -609,8 +862,13 @@ where
         Command::Fk {
             leg,
             angles_deg,
+            urdf,
             json,
-        } => fk(&leg, &angles_deg, json),
+        } => match urdf_chain(&urdf) {
+            Ok(Some(chain)) => urdf_fk(&chain, &angles_deg, json),
+            Ok(None) => fk(&leg, &angles_deg, json),
+            Err(e) => Err(e),
+        },
         Command::Plot(args) => plot(args),
     };
     match result {

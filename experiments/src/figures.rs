@@ -10,7 +10,7 @@
 //! [`crate::scenes`].
 
 use crate::ik_comparison::Trial;
-pub use crate::scenes::{Frame, LegScene, Scenes, Series};
+pub use crate::scenes::{BipedFrame, Frame, LegScene, Scenes, Series};
 use crate::ExperimentError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -446,6 +446,135 @@ pub fn write_gif(path: &Path, frames: &[Frame], delay_ms: u32) -> Result<usize, 
     Ok(frames.len())
 }
 
+/// The right leg's colour in the two-legged walk, and the left's.
+const RIGHT_LEG: RGBColor = RGBColor(210, 30, 30);
+const LEFT_LEG: RGBColor = RGBColor(30, 80, 220);
+
+/// Draws one frame of the two-legged walk: the front view (X-Z) and the side view (Y-Z),
+/// with fixed ranges `ranges` (x, y, z in cm) for the whole animation, the ground at z = 0.
+pub fn draw_biped_frame<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    frame: &BipedFrame,
+    ranges: [(f64, f64); 3],
+) -> Result<(), ExperimentError>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(draw_error)?;
+    let (title, body) = root.split_vertically(50);
+    title
+        .draw_text(
+            &frame.title,
+            &(FONT, 22).into_font().color(&BLACK),
+            (16, 12),
+        )
+        .map_err(draw_error)?;
+    let (w, _) = body.dim_in_pixel();
+    let (front, side) = body.split_horizontally(w * 35 / 100);
+    let views: [(&DrawingArea<DB, Shift>, &str, &str, usize); 2] = [
+        (&front, "front view (X-Z)", "x (cm)", 0),
+        (&side, "side view (Y-Z)", "y (cm)", 1),
+    ];
+    for (area, caption, label, axis) in views {
+        let (h0, h1) = ranges[axis];
+        let (z0, z1) = ranges[2];
+        let mut chart = ChartBuilder::on(area)
+            .caption(caption, (FONT, 18))
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(44)
+            .build_cartesian_2d(h0..h1, z0..z1)
+            .map_err(draw_error)?;
+        chart
+            .configure_mesh()
+            .x_desc(label)
+            .y_desc("z (cm)")
+            .label_style((FONT, 14))
+            .draw()
+            .map_err(draw_error)?;
+        let flat = |p: &V| (p[axis], p.z);
+        chart
+            .draw_series(LineSeries::new(
+                vec![(h0, 0.0), (h1, 0.0)],
+                BLACK.stroke_width(2),
+            ))
+            .map_err(draw_error)?;
+        for (points, trace, colour, name) in [
+            (&frame.right, &frame.right_trace, RIGHT_LEG, "right leg"),
+            (&frame.left, &frame.left_trace, LEFT_LEG, "left leg"),
+        ] {
+            chart
+                .draw_series(LineSeries::new(
+                    trace.iter().map(flat),
+                    colour.mix(0.4).stroke_width(1),
+                ))
+                .map_err(draw_error)?;
+            chart
+                .draw_series(LineSeries::new(
+                    points.iter().map(flat),
+                    colour.stroke_width(3),
+                ))
+                .map_err(draw_error)?
+                .label(name)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(3))
+                });
+            chart
+                .draw_series(
+                    points[1..]
+                        .iter()
+                        .map(|p| Circle::new(flat(p), 4, colour.filled())),
+                )
+                .map_err(draw_error)?;
+        }
+        // The pelvis: the two legs' waist-to-hip segments meet at the waist centre.
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font((FONT, 14))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(draw_error)?;
+    }
+    root.present().map_err(draw_error)?;
+    Ok(())
+}
+
+/// The ranges (x, y, z, cm) that hold every point of the walk, with a margin; x and z
+/// symmetric enough to read.
+fn biped_ranges(frames: &[BipedFrame]) -> [(f64, f64); 3] {
+    let mut r = [(f64::MAX, f64::MIN); 3];
+    for p in frames.iter().flat_map(|f| f.right.iter().chain(&f.left)) {
+        for (i, range) in r.iter_mut().enumerate() {
+            range.0 = range.0.min(p[i]);
+            range.1 = range.1.max(p[i]);
+        }
+    }
+    let m = 2.0;
+    [
+        (r[0].0 - m, r[0].1 + m),
+        (r[1].0 - m, r[1].1 + m),
+        (r[2].0.min(0.0) - m, r[2].1 + m),
+    ]
+}
+
+/// Writes the two-legged walk as a GIF, `delay_ms` per frame; returns the number of frames.
+pub fn write_biped_gif(
+    path: &Path,
+    frames: &[BipedFrame],
+    delay_ms: u32,
+) -> Result<usize, ExperimentError> {
+    let ranges = biped_ranges(frames);
+    let root = BitMapBackend::gif(path, (1200, 560), delay_ms)
+        .map_err(|e| ExperimentError::Figure(format!("gif: {e}")))?
+        .into_drawing_area();
+    for frame in frames {
+        draw_biped_frame(root.clone(), frame, ranges)?;
+    }
+    Ok(frames.len())
+}
+
 /// The fix-point's position error against iteration (log scale) on each thesis target.
 pub fn draw_convergence<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
@@ -526,6 +655,9 @@ pub fn write_all(dir: &Path, scenes: &Scenes) -> Result<Vec<PathBuf>, Experiment
     let walk = dir.join("walk.gif");
     write_gif(&walk, &scenes.walk, 80)?;
     files.push(walk);
+    let biped = dir.join("biped_walk.gif");
+    write_biped_gif(&biped, &scenes.biped, 50)?;
+    files.push(biped);
     let fix = dir.join("fixpoint_4_2_4_target.gif");
     write_gif(&fix, &scenes.fixpoint, 400)?;
     files.push(fix);

@@ -35,6 +35,7 @@ pub mod robustness;
 pub mod scenes;
 pub mod thesis_data;
 pub mod thesis_tables;
+pub mod walk_table;
 
 /// What can go wrong while running an experiment.
 #[derive(Debug, thiserror::Error)]

@@ -71,6 +71,14 @@ pub fn run(out: &Path, vectors: Option<&Path>) -> Result<(), ExperimentError> {
         targets.len(),
         cmp::METHODS.len()
     );
+    let walk = crate::walk_table::default_walk()?;
+    let walk_csv = out.join("biped_walk.csv");
+    std::fs::write(&walk_csv, crate::walk_table::to_csv(&walk)).map_err(io_error(&walk_csv))?;
+    outln!(
+        "wrote {} ({} frames of both legs walking, every one within the limits and on its path)",
+        walk_csv.display(),
+        walk.len()
+    );
     let mut figures = figures::write_all(&out.join("figures"), &scenes::all()?)?;
     figures.extend(figures::write_workspace_figures(
         &out.join("figures"),

@@ -332,6 +332,58 @@ pub fn convergence_series() -> Result<Vec<Series>, ExperimentError> {
     ])
 }
 
+/// One frame of the two-legged walk: both legs' drawing points in the world frame (waist
+/// centre, hip, the five axis points, the foot), and each foot's path so far.
+#[derive(Clone, Debug)]
+pub struct BipedFrame {
+    /// The frame's title.
+    pub title: String,
+    /// The right leg: the waist centre, the axis points, the foot (cm, world frame).
+    pub right: Vec<V>,
+    /// The left leg, likewise.
+    pub left: Vec<V>,
+    /// The right foot's positions so far.
+    pub right_trace: Vec<V>,
+    /// The left foot's positions so far.
+    pub left_trace: Vec<V>,
+}
+
+/// The default two-legged walk (`screwkin::gait`) as animation frames: each leg drawn from
+/// the waist through its axis points to the foot, the poses from forward kinematics of the
+/// solved angles, placed in the world by the waist's pose.
+pub fn biped_frames() -> Result<Vec<BipedFrame>, ExperimentError> {
+    use screwkin::lie::LieGroup;
+    let robot = screwkin::robots::Biped::<B>::robonova();
+    let frames = crate::walk_table::default_walk()?;
+    let (mut right_trace, mut left_trace) = (Vec::new(), Vec::new());
+    let mut out = Vec::new();
+    for (n, f) in frames.iter().enumerate() {
+        let points = |chain: &Chain<B>, q: &[f64]| -> Result<Vec<V>, ExperimentError> {
+            let state = chain.state(q)?;
+            let mut p = vec![*f.waist.translation()];
+            p.extend(state.axis_points.iter().map(|x| f.waist.act(x)));
+            p.push(*f.waist.compose(&state.end_effector).translation());
+            Ok(p)
+        };
+        right_trace.push(*f.right_foot.translation());
+        left_trace.push(*f.left_foot.translation());
+        out.push(BipedFrame {
+            title: format!(
+                "both legs walking, t = {:.2} s, support: {} foot (frame {} of {})",
+                f.planned.t_s,
+                f.planned.support.as_str(),
+                n + 1,
+                frames.len()
+            ),
+            right: points(&robot.right, &f.angles[..5])?,
+            left: points(&robot.left, &f.angles[5..])?,
+            right_trace: right_trace.clone(),
+            left_trace: left_trace.clone(),
+        });
+    }
+    Ok(out)
+}
+
 /// Everything the figures of `screwkin reproduce` show, computed once.
 pub struct Scenes {
     /// The leg figures: (file stem, scene), the thesis's experiments then the walk's steps.
@@ -342,6 +394,8 @@ pub struct Scenes {
     pub fixpoint: Vec<Frame>,
     /// The convergence plot's series.
     pub convergence: Vec<Series>,
+    /// The two-legged walk's animation.
+    pub biped: Vec<BipedFrame>,
 }
 
 /// Computes every scene of `screwkin reproduce`.
@@ -354,6 +408,7 @@ pub fn all() -> Result<Scenes, ExperimentError> {
         walk: walk_frames()?,
         fixpoint: fixpoint_frames()?,
         convergence: convergence_series()?,
+        biped: biped_frames()?,
     })
 }
 
