@@ -369,3 +369,30 @@ fn malformed_urdf_is_an_error_naming_the_element() {
         .to_string();
     assert!(e.contains("/nonexistent.urdf"), "{e}");
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    /// Damaged files (characters cut, replaced, inserted) never panic: a chain that passes
+    /// `Chain::new`'s checks, or a one-line error.
+    #[test]
+    fn damaged_urdf_never_panics(cuts in prop::collection::vec((0.0..1.0f64, 0usize..3, any::<char>()), 1..6), base_is_pelvis in any::<bool>()) {
+        let mut text: Vec<char> = std::fs::read_to_string(robots_dir().join("humanoid_leg6.urdf")).unwrap().chars().collect();
+        for (at, op, c) in cuts {
+            let i = ((at * text.len() as f64) as usize).min(text.len().saturating_sub(1));
+            match op {
+                0 => { text.remove(i); }
+                1 => text[i] = c,
+                _ => text.insert(i, c),
+            }
+        }
+        let xml: String = text.into_iter().collect();
+        let base = if base_is_pelvis { "pelvis" } else { "sole" };
+        match chain_from_str::<B>(&xml, base, "foot") {
+            Ok(chain) => {
+                let g = chain.fk_space(&vec![0.1; chain.dof()]).unwrap();
+                prop_assert!(g.rows().iter().flatten().all(|x| x.is_finite()));
+            }
+            Err(e) => prop_assert!(!e.to_string().contains('\n')),
+        }
+    }
+}

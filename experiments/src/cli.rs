@@ -103,8 +103,9 @@ enum Command {
     /// (--method and --target).
     Plot(PlotArgs),
     /// Regenerate every experiment output: the thesis's tables reproduced
-    /// (thesis_tables.csv, .md) and the agreement of SE(3) with Pinocchio, Modern Robotics
-    /// and pytransform3d (se3_peer_agreement.csv).
+    /// (thesis_tables.csv, .md), the agreement of SE(3) with Pinocchio, Modern Robotics
+    /// and pytransform3d (se3_peer_agreement.csv), the IK comparison, both legs walking
+    /// (biped_walk.csv) and the figures.
     Reproduce {
         /// Folder to write the outputs to.
         #[arg(long, default_value = "experiments/out")]
