@@ -6,6 +6,8 @@
 //!
 //! - [`Nalgebra`]: fixed-size, stack-allocated `nalgebra` types (the default).
 //! - `Faer` (feature `faer`): heap-allocated `faer` columns and matrices.
+//! - [`Arrays`]: plain arrays over any [`Real`] scalar (for dual numbers and other
+//!   scalars no linear-algebra crate knows).
 //!
 //! The algorithms (the Lie groups, the twists, the subproblems, the chains and the IK
 //! methods) name no `nalgebra` or `faer` type. Those types appear only in the backends
@@ -26,12 +28,16 @@
 //! assert_eq!(B::to_array3(&B::cross(&x, &y)), [0.0, 0.0, 1.0]);
 //! ```
 
+pub mod arrays;
 pub mod dense;
+#[cfg(feature = "dual")]
+pub mod dual;
 #[cfg(feature = "faer")]
 pub mod faer_backend;
 pub mod nalgebra_backend;
 pub mod scalar;
 
+pub use arrays::Arrays;
 #[cfg(feature = "faer")]
 pub use faer_backend::Faer;
 pub use nalgebra_backend::Nalgebra;

@@ -44,8 +44,11 @@ fn factorial_series<T: Real>(theta_sq: T, n: u32) -> T {
     terms.iter().rev().fold(T::zero(), |acc, &x| acc + x)
 }
 
-fn in_series_branch<T: Real>(theta: T) -> bool {
-    theta.abs() < T::lit(SERIES_THRESHOLD)
+/// Whether `theta^2` is in the series branch: `theta^2 < SERIES_THRESHOLD^2`, which for a
+/// given `theta` is the same test as `|theta| < SERIES_THRESHOLD` (the square of the largest
+/// value below the threshold rounds below its square).
+fn in_series_branch<T: Real>(theta_sq: T) -> bool {
+    theta_sq < T::lit(SERIES_THRESHOLD * SERIES_THRESHOLD)
 }
 
 /// `1 - cos(theta)`, as `2 sin^2(theta / 2)`: the direct difference keeps only about
@@ -57,27 +60,63 @@ pub fn one_minus_cos<T: Real>(theta: T) -> T {
 
 /// `sin(theta) / theta` (1 at `theta = 0`).
 pub fn sin_over_theta<T: Real>(theta: T) -> T {
-    if in_series_branch(theta) {
-        factorial_series(theta * theta, 1)
+    sin_over_theta_impl(theta * theta, || theta)
+}
+
+/// The same function of `theta^2` (see [`sin_over_theta`]): its derivative is finite at
+/// `theta = 0`, where `theta = sqrt(theta^2)` has none, so that automatic differentiation
+/// through the exponential and the Jacobians works at the identity.
+pub fn sin_over_theta_from_sq<T: Real>(theta_sq: T) -> T {
+    sin_over_theta_impl(theta_sq, || theta_sq.sqrt())
+}
+
+fn sin_over_theta_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
+    if in_series_branch(theta_sq) {
+        factorial_series(theta_sq, 1)
     } else {
+        let theta = theta();
         theta.sin() / theta
     }
 }
 
 /// `(1 - cos(theta)) / theta^2` (1/2 at `theta = 0`).
 pub fn one_minus_cos_over_theta_sq<T: Real>(theta: T) -> T {
-    if in_series_branch(theta) {
-        factorial_series(theta * theta, 2)
+    one_minus_cos_over_theta_sq_impl(theta * theta, || theta)
+}
+
+/// The same function of `theta^2` (see [`one_minus_cos_over_theta_sq`]): its derivative is finite at
+/// `theta = 0`, where `theta = sqrt(theta^2)` has none, so that automatic differentiation
+/// through the exponential and the Jacobians works at the identity.
+pub fn one_minus_cos_over_theta_sq_from_sq<T: Real>(theta_sq: T) -> T {
+    one_minus_cos_over_theta_sq_impl(theta_sq, || theta_sq.sqrt())
+}
+
+fn one_minus_cos_over_theta_sq_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
+    if in_series_branch(theta_sq) {
+        factorial_series(theta_sq, 2)
     } else {
+        let theta = theta();
         one_minus_cos(theta) / (theta * theta)
     }
 }
 
 /// `(theta - sin(theta)) / theta^3` (1/6 at `theta = 0`).
 pub fn theta_minus_sin_over_theta_cubed<T: Real>(theta: T) -> T {
-    if in_series_branch(theta) {
-        factorial_series(theta * theta, 3)
+    theta_minus_sin_over_theta_cubed_impl(theta * theta, || theta)
+}
+
+/// The same function of `theta^2` (see [`theta_minus_sin_over_theta_cubed`]): its derivative is finite at
+/// `theta = 0`, where `theta = sqrt(theta^2)` has none, so that automatic differentiation
+/// through the exponential and the Jacobians works at the identity.
+pub fn theta_minus_sin_over_theta_cubed_from_sq<T: Real>(theta_sq: T) -> T {
+    theta_minus_sin_over_theta_cubed_impl(theta_sq, || theta_sq.sqrt())
+}
+
+fn theta_minus_sin_over_theta_cubed_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
+    if in_series_branch(theta_sq) {
+        factorial_series(theta_sq, 3)
     } else {
+        let theta = theta();
         (theta - theta.sin()) / (theta * theta * theta)
     }
 }
@@ -85,9 +124,19 @@ pub fn theta_minus_sin_over_theta_cubed<T: Real>(theta: T) -> T {
 /// `(1 - theta^2/2 - cos(theta)) / theta^4` (-1/24 at `theta = 0`), a coefficient of the
 /// SE(3) Jacobian block `Q` (Solà et al. 2018, eq. 180).
 pub fn se3_q_coefficient_4<T: Real>(theta: T) -> T {
-    if in_series_branch(theta) {
-        -factorial_series(theta * theta, 4)
+    se3_q_coefficient_4_impl(theta * theta, || theta)
+}
+
+/// The same function of `theta^2` (see [`se3_q_coefficient_4`]; finite derivative at 0).
+pub fn se3_q_coefficient_4_from_sq<T: Real>(theta_sq: T) -> T {
+    se3_q_coefficient_4_impl(theta_sq, || theta_sq.sqrt())
+}
+
+fn se3_q_coefficient_4_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
+    if in_series_branch(theta_sq) {
+        -factorial_series(theta_sq, 4)
     } else {
+        let theta = theta();
         let t2 = theta * theta;
         (T::one() - t2 / T::lit(2.0) - theta.cos()) / (t2 * t2)
     }
@@ -96,9 +145,19 @@ pub fn se3_q_coefficient_4<T: Real>(theta: T) -> T {
 /// `(theta - sin(theta) - theta^3/6) / theta^5` (-1/120 at `theta = 0`), a coefficient of the
 /// SE(3) Jacobian block `Q` (Solà et al. 2018, eq. 180).
 pub fn se3_q_coefficient_5<T: Real>(theta: T) -> T {
-    if in_series_branch(theta) {
-        -factorial_series(theta * theta, 5)
+    se3_q_coefficient_5_impl(theta * theta, || theta)
+}
+
+/// The same function of `theta^2` (see [`se3_q_coefficient_5`]; finite derivative at 0).
+pub fn se3_q_coefficient_5_from_sq<T: Real>(theta_sq: T) -> T {
+    se3_q_coefficient_5_impl(theta_sq, || theta_sq.sqrt())
+}
+
+fn se3_q_coefficient_5_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
+    if in_series_branch(theta_sq) {
+        -factorial_series(theta_sq, 5)
     } else {
+        let theta = theta();
         let t2 = theta * theta;
         (theta - theta.sin() - t2 * theta / T::lit(6.0)) / (t2 * t2 * theta)
     }
@@ -128,13 +187,23 @@ const INVERSE_JACOBIAN_SERIES: [f64; 10] = [
 /// at `theta = pi` (where the printed form is 0/0); it is singular at `theta = 2 pi`, outside
 /// the range `[0, pi]` that `SO3::log` returns.
 pub fn inverse_jacobian_coefficient<T: Real>(theta: T) -> T {
-    if in_series_branch(theta) {
-        let t2 = theta * theta;
+    inverse_jacobian_coefficient_impl(theta * theta, || theta)
+}
+
+/// The same function of `theta^2` (see [`inverse_jacobian_coefficient`]; finite derivative
+/// at 0).
+pub fn inverse_jacobian_coefficient_from_sq<T: Real>(theta_sq: T) -> T {
+    inverse_jacobian_coefficient_impl(theta_sq, || theta_sq.sqrt())
+}
+
+fn inverse_jacobian_coefficient_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
+    if in_series_branch(theta_sq) {
         INVERSE_JACOBIAN_SERIES
             .iter()
             .rev()
-            .fold(T::zero(), |acc, &c| acc * t2 + T::lit(c))
+            .fold(T::zero(), |acc, &c| acc * theta_sq + T::lit(c))
     } else {
+        let theta = theta();
         let half = theta / T::lit(2.0);
         T::one() / (theta * theta) - half.cos() / (T::lit(2.0) * theta * half.sin())
     }

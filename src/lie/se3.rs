@@ -13,7 +13,8 @@ use super::LieGroup;
 use crate::backend::{Backend, Real};
 use crate::error::{Error, Result};
 use crate::lie::coefficients::{
-    se3_q_coefficient_4, se3_q_coefficient_5, theta_minus_sin_over_theta_cubed,
+    se3_q_coefficient_4_from_sq, se3_q_coefficient_5_from_sq,
+    theta_minus_sin_over_theta_cubed_from_sq,
 };
 use crate::validate;
 use num_traits::{One, Zero};
@@ -119,7 +120,7 @@ impl<B: Backend> SE3<B> {
 /// The block `Q(rho, phi)` of the SE(3) left Jacobian (Solà eq. 180; Barfoot & Furgale 2014,
 /// eq. 102), coefficients with series branches near 0.
 fn q_block<B: Backend>(rho: &B::Vec3, phi: &B::Vec3) -> B::Mat3 {
-    let theta = B::norm(phi);
+    let theta_sq = B::dot(phi, phi);
     let (p, w) = (skew::<B>(rho), skew::<B>(phi));
     let m = |a: &B::Mat3, b: &B::Mat3| B::mat3_mul(a, b);
     let add = |a: &B::Mat3, b: &B::Mat3| B::mat3_add(a, b);
@@ -130,9 +131,9 @@ fn q_block<B: Backend>(rho: &B::Vec3, phi: &B::Vec3) -> B::Mat3 {
     let pww = m(&pw, &w);
     let wpww = m(&wpw, &w);
     let wwpw = m(&w, &wpw);
-    let c3 = theta_minus_sin_over_theta_cubed(theta);
-    let c4 = se3_q_coefficient_4(theta);
-    let c5 = se3_q_coefficient_5(theta);
+    let c3 = theta_minus_sin_over_theta_cubed_from_sq(theta_sq);
+    let c4 = se3_q_coefficient_4_from_sq(theta_sq);
+    let c5 = se3_q_coefficient_5_from_sq(theta_sq);
     let half = B::Scalar::lit(0.5);
     let three = B::Scalar::lit(3.0);
     let t1 = B::mat3_scale(&p, half);

@@ -2,8 +2,8 @@
 //! (the rotation vector `phi = theta w`, `w` a unit axis).
 
 use super::coefficients::{
-    inverse_jacobian_coefficient, one_minus_cos, one_minus_cos_over_theta_sq, sin_over_theta,
-    theta_minus_sin_over_theta_cubed,
+    inverse_jacobian_coefficient_from_sq, one_minus_cos, one_minus_cos_over_theta_sq_from_sq,
+    sin_over_theta_from_sq, theta_minus_sin_over_theta_cubed_from_sq,
 };
 use super::matrix::{Mat3, SquareMatrix, TangentVector};
 use super::LieGroup;
@@ -310,25 +310,47 @@ fn quadratic_in_skew<B: Backend>(k: &B::Mat3, a: B::Scalar, b: B::Scalar) -> B::
     )
 }
 
+/// Below this `tan^2(theta)`, [`theta_over_sin_from_sq`] sums the series of `atan(u) / u`.
+pub const LOG_SERIES_TAN_SQ: f64 = 0.01;
+
+/// `theta / sin(theta)` from `s^2 = sin^2(theta)` and `c = cos(theta)` (for `c > -1/2`), the
+/// factor that turns the skew part `sin(theta) w` of a rotation into its rotation vector.
+/// For small angles (`c > 0`, `u^2 = s^2 / c^2 < 0.01`) it is `atan(u) / (u c)` with
+/// `atan(u) / u = sum_k (-1)^k u^(2k) / (2k + 1)` (12 terms: the first omitted is below
+/// `1e-24`), a smooth function of `s^2` whose derivative is finite at the identity; else
+/// `atan2(s, c) / s`. 1 at `s = 0`.
+pub fn theta_over_sin_from_sq<T: Real>(s_sq: T, c: T) -> T {
+    if c > T::zero() && s_sq < T::lit(LOG_SERIES_TAN_SQ) * c * c {
+        let u_sq = s_sq / (c * c);
+        let series = (0..12).rev().fold(T::zero(), |acc, k| {
+            let sign = if k % 2 == 0 { T::one() } else { -T::one() };
+            acc * u_sq + sign / T::lit(f64::from(2 * k + 1))
+        });
+        series / c
+    } else {
+        let s = s_sq.sqrt();
+        s.atan2(c) / s
+    }
+}
+
 /// The SO(3) left Jacobian `J_l(phi) = I + (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3
 /// [phi]x^2` (Solà eq. 145); it is also the `V` of the SE(3) exponential (Solà eq. 174).
 pub fn left_jacobian<B: Backend>(phi: &B::Vec3) -> B::Mat3 {
-    let theta = B::norm(phi);
+    let theta_sq = B::dot(phi, phi);
     quadratic_in_skew::<B>(
         &skew::<B>(phi),
-        one_minus_cos_over_theta_sq(theta),
-        theta_minus_sin_over_theta_cubed(theta),
+        one_minus_cos_over_theta_sq_from_sq(theta_sq),
+        theta_minus_sin_over_theta_cubed_from_sq(theta_sq),
     )
 }
 
 /// The inverse SO(3) left Jacobian `J_l⁻¹(phi) = I - [phi]x / 2 + (1/theta^2 - (1 + cos) /
 /// (2 theta sin)) [phi]x^2` (Solà eq. 146).
 pub fn left_jacobian_inverse<B: Backend>(phi: &B::Vec3) -> B::Mat3 {
-    let theta = B::norm(phi);
     quadratic_in_skew::<B>(
         &skew::<B>(phi),
         -B::Scalar::lit(0.5),
-        inverse_jacobian_coefficient(theta),
+        inverse_jacobian_coefficient_from_sq(B::dot(phi, phi)),
     )
 }
 
@@ -368,12 +390,14 @@ impl<B: Backend> LieGroup for SO3<B> {
     /// `exp(phi) = I + sin(theta)/theta [phi]x + (1 - cos(theta))/theta^2 [phi]x^2`
     /// (Solà eq. 132, Rodrigues' formula \[9\] with `phi = theta w`), series near 0.
     fn exp(tau: &SO3Tangent<B>) -> Self {
-        let theta = tau.angle();
+        // The coefficients as functions of theta^2, so that the exponential is smooth (and
+        // differentiable by dual numbers) at phi = 0.
+        let theta_sq = B::dot(&tau.0, &tau.0);
         SO3 {
             r: quadratic_in_skew::<B>(
                 &skew::<B>(&tau.0),
-                sin_over_theta(theta),
-                one_minus_cos_over_theta_sq(theta),
+                sin_over_theta_from_sq(theta_sq),
+                one_minus_cos_over_theta_sq_from_sq(theta_sq),
             ),
         }
     }
@@ -405,12 +429,10 @@ impl<B: Backend> LieGroup for SO3<B> {
         if c >= B::Scalar::lit(LOG_SYMMETRIC_BRANCH_COS) {
             // skew_part = sin(theta) w, so phi = skew_part * theta / sin(theta); theta / s is
             // accurate for every angle of this branch (theta <= 2 pi / 3).
-            let s = B::norm(&skew_part);
-            if s == B::Scalar::zero() {
-                return SO3Tangent(skew_part);
-            }
-            let theta = s.atan2(c);
-            return SO3Tangent(B::scale3(&skew_part, theta / s));
+            return SO3Tangent(B::scale3(
+                &skew_part,
+                theta_over_sin_from_sq(B::dot(&skew_part, &skew_part), c),
+            ));
         }
         let sym = |i: usize, j: usize| {
             let d = if i == j { c } else { B::Scalar::zero() };
@@ -457,22 +479,21 @@ impl<B: Backend> LieGroup for SO3<B> {
     /// `J_r(phi) = I - (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3 [phi]x^2`
     /// (Solà eq. 143).
     fn right_jacobian(tau: &SO3Tangent<B>) -> Mat3<B> {
-        let theta = tau.angle();
+        let theta_sq = B::dot(&tau.0, &tau.0);
         Mat3(quadratic_in_skew::<B>(
             &skew::<B>(&tau.0),
-            -one_minus_cos_over_theta_sq(theta),
-            theta_minus_sin_over_theta_cubed(theta),
+            -one_minus_cos_over_theta_sq_from_sq(theta_sq),
+            theta_minus_sin_over_theta_cubed_from_sq(theta_sq),
         ))
     }
 
     /// `J_r⁻¹(phi) = I + [phi]x / 2 + (1/theta^2 - (1 + cos)/(2 theta sin)) [phi]x^2`
     /// (Solà eq. 144).
     fn right_jacobian_inverse(tau: &SO3Tangent<B>) -> Mat3<B> {
-        let theta = tau.angle();
         Mat3(quadratic_in_skew::<B>(
             &skew::<B>(&tau.0),
             B::Scalar::lit(0.5),
-            inverse_jacobian_coefficient(theta),
+            inverse_jacobian_coefficient_from_sq(B::dot(&tau.0, &tau.0)),
         ))
     }
 
