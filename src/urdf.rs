@@ -21,14 +21,16 @@
 //! bound ([`crate::validate::MAX_ANGLE`] or [`crate::validate::MAX_LENGTH`]). Axes are
 //! normalised. Fixed joints only move the frames. Mimic tags are not followed (each joint is
 //! its own variable). Anything that cannot be a serial chain is an [`Error::Urdf`] naming the
-//! element: a file that does not parse (an unknown joint type among them), a link named but
-//! not declared, a link with two parents (a closed loop), a floating, planar or spherical
-//! joint on the path, a zero or non-finite axis, non-finite or unordered limits, a base or tip
-//! that is not a link, or a base and tip with no path between them.
+//! element: a joint of an unknown type, a file that does not parse otherwise (named by the
+//! parser's message), two links or two joints of one name, a link named but not declared, a
+//! link with two parents (a closed loop), a floating, planar or spherical joint on the path,
+//! a zero or non-finite axis, a revolute or prismatic joint without a `<limit>` (urdf-rs
+//! reads its absence as `[0, 0]`; URDF requires it), non-finite or unordered limits, a base
+//! or tip that is not a link, or a base and tip with no path between them.
 
 use crate::backend::{Backend, Real};
 use crate::chain::{Chain, Joint};
-use crate::error::{Error, Result};
+use crate::error::{Error, Readable, Result};
 use crate::lie::{LieGroup, SE3, SO3};
 use crate::validate::{check_lengths, MAX_ANGLE, MAX_LENGTH};
 use std::collections::HashMap;
@@ -80,23 +82,35 @@ fn origin<B: Backend>(j: &urdf_rs::Joint) -> Result<SE3<B>> {
 /// The unit axis of a movable joint.
 fn unit_axis(j: &urdf_rs::Joint) -> Result<[f64; 3]> {
     let a = j.axis.xyz.0;
-    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-    if !n.is_finite() || a.iter().any(|x| !x.is_finite()) {
+    let shown = || {
+        format!(
+            "({}, {}, {})",
+            Readable(a[0]),
+            Readable(a[1]),
+            Readable(a[2])
+        )
+    };
+    if a.iter().any(|x| !x.is_finite()) {
         return Err(urdf_error(
             format!("joint \"{}\"", j.name),
-            format!("its axis ({}, {}, {}) is not finite", a[0], a[1], a[2]),
+            format!("its axis {} is not finite", shown()),
         ));
     }
-    if n <= 1e-12 {
+    // Scaled by the largest component first, so that huge or tiny axes neither overflow nor
+    // underflow.
+    let big = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if big <= 1e-12 {
         return Err(urdf_error(
             format!("joint \"{}\"", j.name),
             format!(
-                "its axis ({}, {}, {}) is zero; a movable joint needs a direction",
-                a[0], a[1], a[2]
+                "its axis {} is zero; a movable joint needs a direction",
+                shown()
             ),
         ));
     }
-    Ok(a.map(|x| x / n))
+    let b = a.map(|x| x / big);
+    let n = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+    Ok(b.map(|x| x / n))
 }
 
 /// A movable joint's limits: the URDF's, with the domain bound for a continuous joint or an
@@ -114,7 +128,17 @@ fn limits(j: &urdf_rs::Joint, bound: f64) -> Result<(f64, f64)> {
             x
         }
     };
-    let (lo, hi) = (clip(j.limit.lower), clip(j.limit.upper));
+    // urdf-rs reads a missing <limit> as all zeros; URDF requires the element for revolute
+    // and prismatic joints (urdfdom refuses the file), and a joint locked at [0, 0] would
+    // silently never move.
+    let l = &j.limit;
+    if l.lower == 0.0 && l.upper == 0.0 && l.effort == 0.0 && l.velocity == 0.0 {
+        return Err(urdf_error(
+            format!("joint \"{}\"", j.name),
+            "it has no <limit> element; URDF requires one for revolute and prismatic joints (use type \"continuous\" for an unbounded revolute joint)",
+        ));
+    }
+    let (lo, hi) = (clip(l.lower), clip(l.upper));
     if !(lo.is_finite() && hi.is_finite() && lo <= hi && lo.abs() <= bound && hi.abs() <= bound) {
         return Err(urdf_error(
             format!("joint \"{}\"", j.name),
@@ -154,8 +178,24 @@ pub fn chain_from_robot<B: Backend>(
     base: &str,
     tip: &str,
 ) -> Result<Chain<B>> {
-    let links: HashMap<&str, &urdf_rs::Link> =
-        robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
+    let mut links: HashMap<&str, &urdf_rs::Link> = HashMap::new();
+    for l in &robot.links {
+        if links.insert(l.name.as_str(), l).is_some() {
+            return Err(urdf_error(
+                format!("link \"{}\"", l.name),
+                "two links have this name; every link's name must be unique",
+            ));
+        }
+    }
+    let mut joint_names = std::collections::HashSet::new();
+    for j in &robot.joints {
+        if !joint_names.insert(j.name.as_str()) {
+            return Err(urdf_error(
+                format!("joint \"{}\"", j.name),
+                "two joints have this name; every joint's name must be unique",
+            ));
+        }
+    }
     for (name, role) in [(base, "base"), (tip, "tip")] {
         if !links.contains_key(name) {
             return Err(urdf_error(
@@ -217,7 +257,7 @@ pub fn chain_from_robot<B: Backend>(
         .iter()
         .rev()
         .zip(down.iter().rev())
-        .take_while(|(a, b)| a.name == b.name)
+        .take_while(|(a, b)| std::ptr::eq(**a, **b))
         .count();
     let climb = &up[..up.len() - common];
     let descend: Vec<&urdf_rs::Joint> = down[..down.len() - common].iter().rev().copied().collect();
@@ -288,11 +328,64 @@ pub fn chain_from_robot<B: Backend>(
     })
 }
 
+/// The URDF joint types.
+const JOINT_TYPES: [&str; 7] = [
+    "revolute",
+    "continuous",
+    "prismatic",
+    "fixed",
+    "floating",
+    "planar",
+    "spherical",
+];
+
+/// The value of the attribute `name="..."` in the text of one start tag.
+fn attribute<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    let key = format!("{name}=");
+    let mut rest = tag;
+    while let Some(i) = rest.find(&key) {
+        let before = rest[..i].chars().last();
+        let after = &rest[i + key.len()..];
+        if before.is_none_or(char::is_whitespace) {
+            let quote = after.chars().next()?;
+            if quote == '"' || quote == '\'' {
+                let value = &after[1..];
+                return value.find(quote).map(|end| &value[..end]);
+            }
+        }
+        rest = after;
+    }
+    None
+}
+
+/// Parses a URDF document, naming the joint whose type is unknown (the parser's own message
+/// names only the variant).
+fn parse(xml: &str, element: &str) -> Result<urdf_rs::Robot> {
+    for tag in xml.split("<joint").skip(1) {
+        let Some(end) = tag.find('>') else { break };
+        let tag = &tag[..end];
+        if !tag.starts_with(char::is_whitespace) {
+            continue;
+        }
+        if let Some(kind) = attribute(tag, "type") {
+            if !JOINT_TYPES.contains(&kind) {
+                let name = attribute(tag, "name").unwrap_or("?");
+                return Err(urdf_error(
+                    format!("joint \"{name}\""),
+                    format!(
+                        "its type \"{kind}\" is not a URDF joint type; valid: {}",
+                        JOINT_TYPES.join(", ")
+                    ),
+                ));
+            }
+        }
+    }
+    urdf_rs::read_from_string(xml).map_err(|e| urdf_error(element, e.to_string()))
+}
+
 /// The serial chain from `base` to `tip` of a URDF document ([`chain_from_robot`]).
 pub fn chain_from_str<B: Backend>(xml: &str, base: &str, tip: &str) -> Result<Chain<B>> {
-    let robot =
-        urdf_rs::read_from_string(xml).map_err(|e| urdf_error("document", e.to_string()))?;
-    chain_from_robot(&robot, base, tip)
+    chain_from_robot(&parse(xml, "document")?, base, tip)
 }
 
 /// The serial chain from `base` to `tip` of a URDF file ([`chain_from_robot`]).
@@ -303,7 +396,6 @@ pub fn chain_from_file<B: Backend>(
 ) -> Result<Chain<B>> {
     let xml = std::fs::read_to_string(path)
         .map_err(|e| urdf_error(format!("file {}", path.display()), e.to_string()))?;
-    let robot = urdf_rs::read_from_string(&xml)
-        .map_err(|e| urdf_error(format!("file {}", path.display()), e.to_string()))?;
+    let robot = parse(&xml, &format!("file {}", path.display()))?;
     chain_from_robot(&robot, base, tip)
 }

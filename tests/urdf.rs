@@ -341,8 +341,8 @@ fn malformed_urdf_is_an_error_naming_the_element() {
         (
             two(&joint("j1", "hinge", "a", "b", "0 0 1"), ""),
             "b",
-            "document",
-            "hinge",
+            "joint \"j1\"",
+            "type \"hinge\" is not a URDF joint type",
         ),
         (
             "<robot name=\"r\"><link name=\"a\"/>".to_string(),
@@ -386,8 +386,8 @@ proptest! {
             }
         }
         let xml: String = text.into_iter().collect();
-        let base = if base_is_pelvis { "pelvis" } else { "sole" };
-        match chain_from_str::<B>(&xml, base, "foot") {
+        let (base, tip) = if base_is_pelvis { ("pelvis", "foot") } else { ("sole", "pelvis") };
+        match chain_from_str::<B>(&xml, base, tip) {
             Ok(chain) => {
                 let g = chain.fk_space(&vec![0.1; chain.dof()]).unwrap();
                 prop_assert!(g.rows().iter().flatten().all(|x| x.is_finite()));
@@ -395,4 +395,130 @@ proptest! {
             Err(e) => prop_assert!(!e.to_string().contains('\n')),
         }
     }
+}
+
+/// A random tree of links, its joints written in a shuffled order: the chain between two
+/// random links (climbing to their common ancestor and descending) against URDF's forward
+/// kinematics computed here link by link from the root.
+fn tree_case(seed: u64) {
+    use rand::seq::SliceRandom;
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let n = rng.random_range(2..10);
+    let kinds = ["revolute", "continuous", "prismatic", "fixed"];
+    // Link i > 0 hangs from a random earlier link by joint i - 1.
+    let mut joints = Vec::new();
+    for i in 1..n {
+        let parent = rng.random_range(0..i);
+        let j = J {
+            kind: kinds[rng.random_range(0..4)],
+            xyz: std::array::from_fn(|_| rng.random_range(-1.0..1.0)),
+            rpy: std::array::from_fn(|_| rng.random_range(-3.0..3.0)),
+            axis: std::array::from_fn(|_| rng.random_range(0.2..1.0)),
+            limits: (-2.0, 2.0),
+        };
+        joints.push((parent, i, j));
+    }
+    let mut order: Vec<usize> = (0..joints.len()).collect();
+    order.shuffle(&mut rng);
+    let mut xml = String::from("<robot name=\"tree\">\n");
+    let mut links: Vec<usize> = (0..n).collect();
+    links.shuffle(&mut rng);
+    for l in &links {
+        xml += &format!("<link name=\"l{l}\"/>\n");
+    }
+    for &k in &order {
+        let (p, c, j) = &joints[k];
+        xml += &format!(
+            "<joint name=\"j{c}\" type=\"{}\"><parent link=\"l{p}\"/><child link=\"l{c}\"/>\
+             <origin xyz=\"{:?} {:?} {:?}\" rpy=\"{:?} {:?} {:?}\"/><axis xyz=\"{:?} {:?} {:?}\"/>\
+             <limit lower=\"-2\" upper=\"2\" effort=\"1\" velocity=\"1\"/></joint>\n",
+            j.kind,
+            j.xyz[0],
+            j.xyz[1],
+            j.xyz[2],
+            j.rpy[0],
+            j.rpy[1],
+            j.rpy[2],
+            j.axis[0],
+            j.axis[1],
+            j.axis[2]
+        );
+    }
+    xml += "</robot>\n";
+    let values: Vec<f64> = (0..n).map(|_| rng.random_range(-1.5..1.5)).collect();
+    // World poses by URDF's definition, parents first (link i's parent is < i).
+    let mut world = vec![Matrix4::<f64>::identity(); n];
+    for (p, c, j) in &joints {
+        world[*c] = world[*p] * reference_fk(std::slice::from_ref(j), &[values[*c]]);
+    }
+    let (base, tip) = (rng.random_range(0..n), rng.random_range(0..n));
+    let chain = chain_from_str::<B>(&xml, &format!("l{base}"), &format!("l{tip}")).unwrap();
+    let q: Vec<f64> = chain
+        .joints()
+        .iter()
+        .map(|j| values[j.name[1..].parse::<usize>().unwrap()])
+        .collect();
+    let expected = world[base].try_inverse().unwrap() * world[tip];
+    let got = chain.fk_space(&q).unwrap();
+    assert!(
+        max_diff(&got, &expected) < 1e-11,
+        "seed {seed}: base l{base} tip l{tip}\n{xml}"
+    );
+}
+
+#[test]
+fn chains_between_any_two_links_of_a_shuffled_tree_match_urdfs_definition() {
+    for seed in 0..400 {
+        tree_case(seed);
+    }
+}
+
+#[test]
+fn duplicate_names_and_missing_limits_are_errors() {
+    let joint = |name: &str, parent: &str, child: &str, limit: &str| {
+        format!(
+        "<joint name=\"{name}\" type=\"revolute\"><parent link=\"{parent}\"/><child link=\"{child}\"/>\
+         <axis xyz=\"0 0 1\"/>{limit}</joint>")
+    };
+    let limit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
+    let cases = [
+        (format!("<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><link name=\"a\"/>{}</robot>", joint("j", "a", "b", limit)), "link \"a\"", "two links"),
+        (format!("<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>{}{}</robot>", joint("j", "a", "b", limit), joint("j", "b", "c", limit)), "joint \"j\"", "two joints"),
+        (format!("<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>{}</robot>", joint("j", "a", "b", "")), "joint \"j\"", "no <limit>"),
+    ];
+    for (xml, element, problem) in cases {
+        let e = chain_from_str::<B>(&xml, "a", "b").unwrap_err().to_string();
+        assert!(e.contains(element) && e.contains(problem), "{e}");
+    }
+    // A huge but finite axis is normalised, not called infinite; a URDF 1.2 limit without an
+    // upper bound is unbounded above.
+    let xml = "<robot name=\"r\" version=\"1.2\"><link name=\"a\"/><link name=\"b\"/>\
+        <joint name=\"s\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>\
+        <axis xyz=\"1e200 1e200 0\"/><limit lower=\"0\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+    let chain = chain_from_str::<B>(xml, "a", "b").unwrap();
+    let j = &chain.joints()[0];
+    assert!(
+        (j.twist.v.x - 0.5f64.sqrt()).abs() < 1e-15 && (j.twist.v.y - 0.5f64.sqrt()).abs() < 1e-15
+    );
+    assert_eq!(j.lower, 0.0);
+    assert!(j.upper >= 1e6);
+}
+
+#[test]
+fn reversed_six_joint_leg_gives_the_inverse_pose() {
+    let chain = leg6();
+    assert!(
+        chain.home().rotation().angle() > 0.05,
+        "a home rotation that is not the identity"
+    );
+    let back = chain.reversed().unwrap();
+    let q = [0.3, -0.2, -0.9, 1.1, -0.5, 0.2];
+    let rev: Vec<f64> = q.iter().rev().copied().collect();
+    let a = chain.fk_space(&q).unwrap().inverse();
+    assert!(back.fk_space(&rev).unwrap().max_abs_diff(&a) < 1e-14);
+    // The same from URDF, walking from the sole up to the pelvis.
+    let up =
+        chain_from_file::<B>(&robots_dir().join("humanoid_leg6.urdf"), "sole", "pelvis").unwrap();
+    assert!(up.fk_space(&rev).unwrap().max_abs_diff(&a) < 1e-14);
 }

@@ -29,8 +29,8 @@ enum Command {
     /// Forward kinematics of a Robonova-I leg: the foot pose and the five joint-axis points
     /// (cm) for the given joint angles (degrees, hip roll to ankle roll).
     Fk {
-        /// Which leg: right or left.
-        #[arg(long, default_value = "right")]
+        /// Which leg: right or left (not with --urdf).
+        #[arg(long, default_value = "right", conflicts_with = "urdf")]
         leg: String,
         /// Five comma-separated joint angles in degrees, joints 1 to 5
         /// (e.g. -90,0,0,0,45). With --urdf: one value per movable joint along the chain,
@@ -48,8 +48,8 @@ enum Command {
     /// Inverse kinematics of a Robonova-I leg by one of the thesis's methods: the joint
     /// angles (degrees) that bring the foot to the target (cm).
     Ik {
-        /// Which leg: right or left.
-        #[arg(long, default_value = "right")]
+        /// Which leg: right or left (not with --urdf).
+        #[arg(long, default_value = "right", conflicts_with = "urdf")]
         leg: String,
         /// The method: pk1 (hip roll alone, 4.1.1), lateral (hip roll + virtual ankle roll,
         /// 4.2.1), sagittal2 (hip pitch + knee, not recursive, 4.2.3), sagittal2-fixpoint
@@ -63,11 +63,11 @@ enum Command {
         /// Clamp each angle to its motor's range after solving, as the thesis does.
         #[arg(long)]
         limits: bool,
-        /// For full5: the sole's orientation as roll, pitch, yaw in degrees, R = Rz(yaw)
+        /// For full5 (not with --urdf): the sole's orientation as roll, pitch, yaw in degrees, R = Rz(yaw)
         /// Ry(pitch) Rx(roll) about the model's x (lateral), y (forward), z (up) axes; level
         /// (0,0,0) by default. Five joints reach the orientations Ry(t1) Rx(phi) Ry(t5) only,
         /// with the hip roll t1 set by the position: others are least squares, and say so.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, conflicts_with = "urdf")]
         sole_rpy_deg: Option<String>,
         #[command(flatten)]
         urdf: UrdfArgs,
@@ -214,6 +214,9 @@ fn parse_numbers(
     example: &str,
 ) -> Result<Vec<f64>, CliError> {
     let valid = format!("give {count} comma-separated numbers, e.g. {option} {example}");
+    if count == 0 && text.trim().is_empty() {
+        return Ok(Vec::new());
+    }
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     if parts.len() != count {
         return Err(CliError(format!(
@@ -344,6 +347,26 @@ fn urdf_fk(
     Ok(())
 }
 
+/// Where `ik --urdf` starts: each joint at zero when zero is strictly inside its limits;
+/// else (zero at or outside a limit, such as a straight knee, a singular start) the middle of
+/// its range when the range is at most 2 pi, or zero moved 0.1 inside the limits for a wider
+/// (one-sided, unbounded) range.
+fn urdf_start(chain: &screwkin::chain::Chain<B>) -> Vec<f64> {
+    chain
+        .joints()
+        .iter()
+        .map(|j| {
+            if j.lower < 0.0 && 0.0 < j.upper {
+                0.0
+            } else if j.upper - j.lower <= std::f64::consts::TAU {
+                (j.lower + j.upper) / 2.0
+            } else {
+                0.0f64.clamp(j.lower + 0.1, j.upper - 0.1)
+            }
+        })
+        .collect()
+}
+
 fn urdf_ik(
     chain: &screwkin::chain::Chain<B>,
     method: IkMethod,
@@ -358,19 +381,12 @@ fn urdf_ik(
     }
     let t = parse_numbers("--target", target, 3, "0.1,0,0.2")?;
     let task = Task::<B>::position([t[0], t[1], t[2]]);
-    // From zero where zero is strictly inside a joint's limits, else from the middle of
-    // its range (a joint at a limit, such as a straight knee, is a singular start).
-    let q0: Vec<f64> = chain
-        .joints()
-        .iter()
-        .map(|j| {
-            if j.lower < 0.0 && 0.0 < j.upper {
-                0.0
-            } else {
-                (j.lower + j.upper) / 2.0
-            }
-        })
-        .collect();
+    let q0 = urdf_start(chain);
+    if chain.dof() == 0 {
+        return Err(CliError(
+            "--urdf: the chain from --base to --tip has no movable joint; there is nothing to solve (use fk)".into(),
+        ));
+    }
     let it = IterationOptions::default();
     let s = match method {
         IkMethod::Qp => {
@@ -878,5 +894,16 @@ where
             errln!("screwkin: {message}");
             1
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// clap's own consistency checks of the command-line definition (an option that
+    /// conflicts with one that does not exist, a duplicate name, ...).
+    #[test]
+    fn the_command_line_definition_is_consistent() {
+        use clap::CommandFactory;
+        super::Cli::command().debug_assert();
     }
 }

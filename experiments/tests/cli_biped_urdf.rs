@@ -338,3 +338,78 @@ fn malformed_urdf_gives_one_line_and_a_non_zero_exit() {
     ]);
     assert!(code == 1 && stderr.contains("got 2"), "{stderr}");
 }
+
+/// A slider bounded below only (URDF 1.2 leaves the upper limit out): the solve starts near
+/// zero, not in the middle of an unbounded range, and reaches.
+#[test]
+fn ik_urdf_starts_inside_one_sided_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("slider.urdf");
+    std::fs::write(
+        &file,
+        "<robot name=\"s\" version=\"1.2\"><link name=\"a\"/><link name=\"b\"/>\
+         <joint name=\"slide\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>\
+         <axis xyz=\"1 0 0\"/><limit lower=\"0\" effort=\"1\" velocity=\"1\"/></joint></robot>",
+    )
+    .unwrap();
+    let file = file.display().to_string();
+    for method in ["qp", "newton", "dls"] {
+        let (code, stdout, stderr) = screwkin(&[
+            "ik", "--urdf", &file, "--base", "a", "--tip", "b", "--method", method, "--target",
+            "0.5,0,0", "--limits", "--json",
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+        let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+        assert_eq!(v["reached"], true, "{method}: {v}");
+        assert!(
+            (v["angles_deg"][0].as_f64().unwrap() - 0.5).abs() < 1e-9,
+            "a length, not degrees: {v}"
+        );
+    }
+    // A chain without movable joints: fk with no values, ik refused in one line.
+    let leg = robot_file("humanoid_leg6.urdf");
+    let (code, stdout, _) = screwkin(&[
+        "fk",
+        "--urdf",
+        &leg,
+        "--base",
+        "pelvis",
+        "--tip",
+        "hip",
+        "--angles-deg",
+        "",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+    assert_eq!(v["joint_names"].as_array().unwrap().len(), 0);
+    assert_eq!(v["tip"][1][3], -0.05);
+    let (code, _, stderr) = screwkin(&[
+        "ik", "--urdf", &leg, "--base", "pelvis", "--tip", "hip", "--method", "dls", "--target",
+        "0,0,0",
+    ]);
+    assert!(
+        code == 1 && stderr.lines().count() == 1 && stderr.contains("no movable joint"),
+        "{stderr}"
+    );
+    // Options of the Robonova leg do not mix with --urdf.
+    let (code, _, stderr) = screwkin(&[
+        "ik",
+        "--urdf",
+        &leg,
+        "--base",
+        "pelvis",
+        "--tip",
+        "sole",
+        "--method",
+        "qp",
+        "--target",
+        "0,0,-0.3",
+        "--sole-rpy-deg",
+        "1,0,0",
+    ]);
+    assert!(
+        code == 2 && stderr.contains("cannot be used with"),
+        "{stderr}"
+    );
+}

@@ -73,6 +73,20 @@ fn every_figure_is_written_and_readable() {
         gif_frames(&dir.path().join("walk.gif")),
         8 * WALK_FRAMES_PER_SEGMENT + 1
     );
+    // Both legs walking: the default gait's frames (4 steps of 20, and the last), drawn
+    // with ink in both views.
+    let biped = dir.path().join("biped_walk.gif");
+    assert_eq!(gif_frames(&biped), 4 * 20 + 1);
+    let first = image::open(&biped).unwrap().to_rgb8();
+    let (w, h) = first.dimensions();
+    assert!(
+        ink(&first, 10, 60, w * 35 / 100 - 10, h - 60) > 0.01,
+        "front view"
+    );
+    assert!(
+        ink(&first, w * 36 / 100, 60, w * 64 / 100 - 10, h - 60) > 0.01,
+        "side view"
+    );
     // The 4.2.6 fix-point converges in 16 passes: the start plus one frame per pass.
     assert_eq!(
         gif_frames(&dir.path().join("fixpoint_4_2_4_target.gif")),
