@@ -16,6 +16,7 @@
 //! before the random cases: `theta = 0`, `1e-12`, each branch threshold and one ulp either
 //! side of it, `pi - 1e-9` and `pi`.
 
+pub mod ik_harness;
 pub mod laws;
 pub mod strategies;
 

@@ -1,0 +1,121 @@
+//! The IK property harness of `screwkin::testing::ik_harness` bites: an honest solver passes,
+//! a dishonest one, one that leaves the limits, one that answers the wrong count and one that
+//! never reaches are each caught, and the failure is shrunk to a minimal chain.
+
+use proptest::prelude::*;
+use screwkin::chain::Chain;
+use screwkin::ik::qp::{self, QpOptions};
+use screwkin::ik::task::Task;
+use screwkin::prelude::*;
+use screwkin::testing::ik_harness::{check_ik, serial_chain, ChainOptions, IkAnswer, IkHarness};
+
+type B = Nalgebra<f64>;
+
+fn qp_ik(chain: &Chain<B>, target: [f64; 3]) -> IkAnswer {
+    let q0: Vec<f64> = chain
+        .joints()
+        .iter()
+        .map(|j| 0.0f64.clamp(j.lower, j.upper))
+        .collect();
+    match qp::solve(chain, &Task::position(target), &q0, QpOptions::default()) {
+        Ok(s) => IkAnswer {
+            angles: s.solution.angles,
+            claims_reached: s.solution.reached,
+        },
+        Err(_) => IkAnswer {
+            angles: q0,
+            claims_reached: false,
+        },
+    }
+}
+
+#[test]
+fn the_clarabel_qp_is_honest_and_within_limits() {
+    let h = IkHarness {
+        cases: 48,
+        ..IkHarness::default()
+    };
+    check_ik(&h, qp_ik).unwrap();
+}
+
+#[test]
+fn a_dishonest_solver_is_caught_and_shrunk_to_one_joint() {
+    let liar = |chain: &Chain<B>, _: [f64; 3]| IkAnswer {
+        angles: vec![0.0; chain.dof()],
+        claims_reached: true,
+    };
+    let f = check_ik(&IkHarness::default(), liar).unwrap_err();
+    assert!(f.reason.contains("claims to reach"), "{f}");
+    assert_eq!(f.chain.dof(), 1, "shrunk: {f}");
+    // The witness does reach the target: the target was reachable.
+    let g = f.chain.fk_space(&f.witness).unwrap();
+    assert!((g.translation() - nalgebra::Vector3::from(f.target)).norm() < 1e-12);
+}
+
+#[test]
+fn limits_counts_and_reaching_are_each_checked() {
+    let outside = |chain: &Chain<B>, _: [f64; 3]| IkAnswer {
+        angles: chain.joints().iter().map(|j| j.upper + 1.0).collect(),
+        claims_reached: false,
+    };
+    let f = check_ik(&IkHarness::default(), outside).unwrap_err();
+    assert!(f.reason.contains("outside their limits"), "{f}");
+    assert!(check_ik(
+        &IkHarness {
+            require_limits: false,
+            ..IkHarness::default()
+        },
+        outside
+    )
+    .is_ok());
+
+    let short = |chain: &Chain<B>, _: [f64; 3]| IkAnswer {
+        angles: vec![0.0; chain.dof() + 1],
+        claims_reached: false,
+    };
+    assert!(check_ik(&IkHarness::default(), short)
+        .unwrap_err()
+        .reason
+        .contains("values for a chain"));
+
+    let nan = |chain: &Chain<B>, _: [f64; 3]| IkAnswer {
+        angles: vec![f64::NAN; chain.dof()],
+        claims_reached: false,
+    };
+    assert!(check_ik(&IkHarness::default(), nan)
+        .unwrap_err()
+        .reason
+        .contains("non-finite"));
+
+    let idle = |chain: &Chain<B>, _: [f64; 3]| IkAnswer {
+        angles: vec![0.0; chain.dof()],
+        claims_reached: false,
+    };
+    assert!(
+        check_ik(&IkHarness::default(), idle).is_ok(),
+        "honest and idle is allowed"
+    );
+    let f = check_ik(
+        &IkHarness {
+            require_reach: true,
+            ..IkHarness::default()
+        },
+        idle,
+    )
+    .unwrap_err();
+    assert!(f.reason.contains("misses a reachable target"), "{f}");
+}
+
+proptest! {
+    /// The chain strategy keeps its promises: joint counts within bounds, unit axes, ordered
+    /// limits, degenerate geometry when asked.
+    #[test]
+    fn chains_are_as_asked(chain in serial_chain(ChainOptions { min_joints: 2, max_joints: 5, degenerate: true, ..ChainOptions::default() })) {
+        prop_assert!((2..=5).contains(&chain.dof()));
+        for j in chain.joints() {
+            let a = if j.kind == screwkin::chain::JointKind::Revolute { j.twist.w } else { j.twist.v };
+            prop_assert!((a.norm() - 1.0).abs() < 1e-12);
+            prop_assert!(j.lower < 0.0 && j.upper > 0.0);
+        }
+    }
+}
