@@ -291,7 +291,7 @@ fn judge(h: &IkHarness, chain: &Chain<B>, target: [f64; 3], answer: &IkAnswer) -
 /// Runs `ik` on `h.cases` random chains and reachable targets and checks every answer
 /// ([module docs](self)); on a failure, proptest shrinks the case (fewer joints, simpler
 /// geometry, a simpler configuration) and the minimal failing case is returned.
-pub fn check_ik<F>(h: &IkHarness, ik: F) -> Result<(), IkFailure>
+pub fn check_ik<F>(h: &IkHarness, ik: F) -> Result<(), Box<IkFailure>>
 where
     F: Fn(&Chain<B>, [f64; 3]) -> IkAnswer,
 {
@@ -329,15 +329,15 @@ where
             let g = chain.fk_space(&q).expect("in the domain");
             let target = [g.translation().x, g.translation().y, g.translation().z];
             let answer = ik(&chain, target);
-            Err(IkFailure {
+            Err(Box::new(IkFailure {
                 chain,
                 target,
                 witness: q,
                 answer,
                 reason: reason.to_string(),
-            })
+            }))
         }
-        Err(TestError::Abort(reason)) => Err(IkFailure {
+        Err(TestError::Abort(reason)) => Err(Box::new(IkFailure {
             chain: Chain::new(Vec::new(), SE3::identity()).expect("the empty chain"),
             target: [0.0; 3],
             witness: Vec::new(),
@@ -346,7 +346,7 @@ where
                 claims_reached: false,
             },
             reason: format!("the harness aborted: {reason}"),
-        }),
+        })),
     }
 }
 
