@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Runs every machine proof listed by the lemmas in proofs/lemmas/ (sympy, Z3, Gappa) and fails
+# if one does not pass. Needs python3 with sympy and z3-solver, and gappa (Debian `gappa`).
+# tests/lemmas.rs checks that every proof a lemma names is run here.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+status=0
+for script in \
+    proofs/sympy/rodrigues.py \
+    proofs/sympy/point_on_axis.py \
+    proofs/sympy/pk1.py \
+    proofs/sympy/virtual_joint.py \
+    proofs/z3/polynomial_lemmas.py \
+    proofs/gappa/generate.py \
+    proofs/series_coefficients.py; do
+    echo "== $script"
+    if ! python3 "$script"; then
+        echo "FAILED: $script"
+        status=1
+    fi
+done
+exit $status
