@@ -3,6 +3,7 @@
 # if one does not pass. Needs python3 with sympy and z3-solver, and gappa (Debian `gappa`).
 # tests/lemmas.rs checks that every proof a lemma names is run here.
 set -euo pipefail
+export PYTHONDONTWRITEBYTECODE=1
 cd "$(dirname "$0")/.."
 status=0
 for script in \
