@@ -37,20 +37,35 @@ fn every_lemma_names_existing_tests_and_proofs_that_ci_runs() {
         lemmas += 1;
         let text = std::fs::read_to_string(&path).unwrap();
         let lemma = path.file_name().unwrap().to_string_lossy().to_string();
-        assert!(text.contains("**Statement.**") && text.contains("**Proof.**"), "{lemma}: statement and proof");
+        assert!(
+            text.contains("**Statement.**") && text.contains("**Proof.**"),
+            "{lemma}: statement and proof"
+        );
         let items = checked_by(&text);
         let tests: Vec<_> = items.iter().filter(|(k, _, _)| k == "test").collect();
         let proofs: Vec<_> = items.iter().filter(|(k, _, _)| k == "proof").collect();
         assert!(!tests.is_empty(), "{lemma}: no test named");
         assert!(!proofs.is_empty(), "{lemma}: no machine proof named");
         for (_, file, name) in tests {
-            let name = name.as_ref().unwrap_or_else(|| panic!("{lemma}: a test needs file::name"));
-            let source = std::fs::read_to_string(root().join(file)).unwrap_or_else(|_| panic!("{lemma}: {file} missing"));
-            assert!(source.contains(&format!("fn {name}(")), "{lemma}: no test `{name}` in {file}");
+            let name = name
+                .as_ref()
+                .unwrap_or_else(|| panic!("{lemma}: a test needs file::name"));
+            let source = std::fs::read_to_string(root().join(file))
+                .unwrap_or_else(|_| panic!("{lemma}: {file} missing"));
+            assert!(
+                source.contains(&format!("fn {name}(")),
+                "{lemma}: no test `{name}` in {file}"
+            );
         }
         for (_, file, _) in proofs {
-            assert!(Path::new(&root().join(file)).is_file(), "{lemma}: proof {file} missing");
-            assert!(check.contains(file.as_str()), "{lemma}: proof {file} is not run by proofs/check.sh");
+            assert!(
+                Path::new(&root().join(file)).is_file(),
+                "{lemma}: proof {file} missing"
+            );
+            assert!(
+                check.contains(file.as_str()),
+                "{lemma}: proof {file} is not run by proofs/check.sh"
+            );
             proofs_named.push(file.clone());
         }
     }
@@ -72,11 +87,20 @@ fn every_lemma_names_existing_tests_and_proofs_that_ci_runs() {
 #[test]
 fn cayley_rotations_are_accepted_as_rotations() {
     use screwkin::prelude::*;
-    for a in [[1.0, 2.0, 3.0], [0.5, -0.25, 0.125], [0.0, 0.0, 0.0], [-7.0, 3.0, 11.0], [1e-3, 0.0, 2e3]] {
+    for a in [
+        [1.0, 2.0, 3.0],
+        [0.5, -0.25, 0.125],
+        [0.0, 0.0, 0.0],
+        [-7.0, 3.0, 11.0],
+        [1e-3, 0.0, 2e3],
+    ] {
         let n2: f64 = a.iter().map(|x| x * x).sum();
         let skew = [[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]];
         let r: [[f64; 3]; 3] = std::array::from_fn(|i| {
-            std::array::from_fn(|j| ((if i == j { 1.0 - n2 } else { 0.0 }) + 2.0 * a[i] * a[j] + 2.0 * skew[i][j]) / (1.0 + n2))
+            std::array::from_fn(|j| {
+                ((if i == j { 1.0 - n2 } else { 0.0 }) + 2.0 * a[i] * a[j] + 2.0 * skew[i][j])
+                    / (1.0 + n2)
+            })
         });
         let rot = SO3::<Nalgebra<f64>>::from_matrix(r).unwrap();
         assert!(rot.orthonormality_error() < 1e-15);

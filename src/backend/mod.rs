@@ -32,6 +32,8 @@ pub mod arrays;
 pub mod dense;
 #[cfg(feature = "dual")]
 pub mod dual;
+#[cfg(feature = "exact")]
+pub mod exact;
 #[cfg(feature = "faer")]
 pub mod faer_backend;
 pub mod nalgebra_backend;

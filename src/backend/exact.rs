@@ -1,0 +1,549 @@
+//! Exact rational numbers as a library scalar (feature `exact`): `Rational`, a fraction of
+//! `i128`s (num-rational) with checked arithmetic, so that the library's polynomial code
+//! (compose, inverse, act, hat and vee, Ad, ad, the re-orthonormalisation of products), run on
+//! the [`super::Arrays`] backend, computes exactly and is compared with `==`, at zero
+//! tolerance (its [`Real::EPSILON`] is 0).
+//!
+//! Overflow is never a wrap: an operation whose exact result does not fit, a division by zero,
+//! and every transcendental function other than at the points where it is rational (`sqrt` of
+//! a perfect square, `sin 0`, `cos 0`, ...) give the value "not a number", which propagates,
+//! fails `is_finite`, and is refused by the library's input checks. Comparisons order the
+//! exact values; "not a number" compares unequal to everything.
+//!
+//! ```
+//! use screwkin::backend::{exact::Rational, Arrays, Real};
+//! use screwkin::lie::{LieGroup, SO3};
+//! let q = |n: i128, d: i128| Rational::new(n, d);
+//! // The Cayley rotation of a = (1/2, 0, 0): a rotation with rational entries.
+//! let r = SO3::<Arrays<Rational>>::from_matrix([
+//!     [q(1, 1), q(0, 1), q(0, 1)],
+//!     [q(0, 1), q(3, 5), q(-4, 5)],
+//!     [q(0, 1), q(4, 5), q(3, 5)],
+//! ]).unwrap();
+//! let rr = r.compose(&r).compose(&r.inverse());
+//! assert_eq!(rr.rows(), r.rows()); // exactly: the re-orthonormalisation changes nothing
+//! ```
+
+use super::Real;
+use num_rational::Ratio;
+use num_traits::{
+    CheckedAdd, CheckedDiv, CheckedMul, CheckedSub, Float, FloatConst, Num, NumCast, One, Signed,
+    ToPrimitive, Zero,
+};
+use std::cmp::Ordering;
+use std::fmt;
+use std::num::FpCategory;
+use std::ops::{
+    Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign,
+};
+
+/// An exact rational number, or "not a number" (`None`: an overflow, a division by zero, or a
+/// value that is not rational).
+#[derive(Copy, Clone, Debug)]
+pub struct Rational(pub Option<Ratio<i128>>);
+
+impl Rational {
+    /// `n / d` (not a number when `d = 0`).
+    pub fn new(n: i128, d: i128) -> Self {
+        if d == 0 {
+            Rational(None)
+        } else {
+            Rational(Some(Ratio::new(n, d)))
+        }
+    }
+
+    /// The integer `n`.
+    pub fn int(n: i128) -> Self {
+        Rational(Some(Ratio::from_integer(n)))
+    }
+
+    /// Not a number.
+    pub const NAN: Rational = Rational(None);
+
+    /// The exact value of a finite `f64` (every one is a dyadic fraction), or not a number
+    /// when it does not fit in `i128 / i128`.
+    pub fn from_f64(x: f64) -> Self {
+        if !x.is_finite() {
+            return Rational(None);
+        }
+        if x == 0.0 {
+            return Rational::int(0);
+        }
+        let (mantissa, exponent, sign) = Float::integer_decode(x);
+        let m = (sign as i128) * (mantissa as i128);
+        if exponent >= 0 {
+            let shift = exponent as u32;
+            Rational(
+                2i128
+                    .checked_pow(shift)
+                    .and_then(|p| m.checked_mul(p))
+                    .map(Ratio::from_integer),
+            )
+        } else {
+            let shift = (-exponent) as u32;
+            Rational(2i128.checked_pow(shift).map(|p| Ratio::new(m, p)))
+        }
+    }
+
+    fn map2(self, o: Self, f: impl Fn(&Ratio<i128>, &Ratio<i128>) -> Option<Ratio<i128>>) -> Self {
+        match (self.0, o.0) {
+            (Some(a), Some(b)) => Rational(f(&a, &b)),
+            _ => Rational(None),
+        }
+    }
+
+    fn to_float(self) -> f64 {
+        self.0.map_or(f64::NAN, |r| {
+            r.numer().to_f64().unwrap_or(f64::NAN) / r.denom().to_f64().unwrap_or(f64::NAN)
+        })
+    }
+}
+
+impl Default for Rational {
+    /// 0.
+    fn default() -> Self {
+        Rational::int(0)
+    }
+}
+
+impl PartialEq for Rational {
+    fn eq(&self, o: &Self) -> bool {
+        matches!((self.0, o.0), (Some(a), Some(b)) if a == b)
+    }
+}
+
+impl PartialOrd for Rational {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        match (self.0, o.0) {
+            (Some(a), Some(b)) => Some(a.cmp(&b)),
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for Rational {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some(r) => write!(f, "{r}"),
+            None => write!(f, "NaN"),
+        }
+    }
+}
+
+impl fmt::LowerExp for Rational {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{:e}", self.to_float())
+    }
+}
+
+macro_rules! op {
+    ($tr:ident, $m:ident, $tra:ident, $ma:ident, $checked:ident) => {
+        impl $tr for Rational {
+            type Output = Self;
+            fn $m(self, o: Self) -> Self {
+                self.map2(o, |a, b| a.$checked(b))
+            }
+        }
+        impl $tra for Rational {
+            fn $ma(&mut self, o: Self) {
+                *self = $tr::$m(*self, o);
+            }
+        }
+    };
+}
+op!(Add, add, AddAssign, add_assign, checked_add);
+op!(Sub, sub, SubAssign, sub_assign, checked_sub);
+op!(Mul, mul, MulAssign, mul_assign, checked_mul);
+op!(Div, div, DivAssign, div_assign, checked_div);
+
+impl Rem for Rational {
+    type Output = Self;
+    fn rem(self, o: Self) -> Self {
+        self.map2(o, |a, b| {
+            if b.is_zero() {
+                None
+            } else {
+                let q = a.checked_div(b)?.trunc();
+                a.checked_sub(&q.checked_mul(b)?)
+            }
+        })
+    }
+}
+impl RemAssign for Rational {
+    fn rem_assign(&mut self, o: Self) {
+        *self = *self % o;
+    }
+}
+impl Neg for Rational {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Rational(
+            self.0
+                .and_then(|r| Some(Ratio::new_raw(r.numer().checked_neg()?, *r.denom()))),
+        )
+    }
+}
+impl std::iter::Sum for Rational {
+    fn sum<I: Iterator<Item = Self>>(it: I) -> Self {
+        it.fold(Rational::int(0), |a, b| a + b)
+    }
+}
+impl Zero for Rational {
+    fn zero() -> Self {
+        Rational::int(0)
+    }
+    fn is_zero(&self) -> bool {
+        self.0.is_some_and(|r| r.is_zero())
+    }
+}
+impl One for Rational {
+    fn one() -> Self {
+        Rational::int(1)
+    }
+}
+impl Num for Rational {
+    type FromStrRadixErr = ();
+    fn from_str_radix(s: &str, radix: u32) -> Result<Self, ()> {
+        Ratio::<i128>::from_str_radix(s, radix)
+            .map(|r| Rational(Some(r)))
+            .map_err(|_| ())
+    }
+}
+impl ToPrimitive for Rational {
+    fn to_i64(&self) -> Option<i64> {
+        self.0?.to_integer().to_i64()
+    }
+    fn to_u64(&self) -> Option<u64> {
+        self.0?.to_integer().to_u64()
+    }
+    fn to_f64(&self) -> Option<f64> {
+        Some(self.to_float())
+    }
+}
+impl NumCast for Rational {
+    fn from<N: ToPrimitive>(n: N) -> Option<Self> {
+        n.to_f64().map(Rational::from_f64)
+    }
+}
+
+/// The exact square root of a perfect square, else not a number.
+fn isqrt(n: i128) -> Option<i128> {
+    if n < 0 {
+        return None;
+    }
+    let r = (n as f64).sqrt() as i128;
+    (r.saturating_sub(2)..=r.saturating_add(2))
+        .find(|x| *x >= 0 && i128::checked_mul(*x, *x) == Some(n))
+}
+
+/// A transcendental function: its value where it is rational (given), else not a number.
+fn only_at(x: Rational, at: i128, value: i128) -> Rational {
+    if x == Rational::int(at) {
+        Rational::int(value)
+    } else {
+        Rational::NAN
+    }
+}
+
+impl FloatConst for Rational {
+    fn E() -> Self {
+        Rational::NAN
+    }
+    fn FRAC_1_PI() -> Self {
+        Rational::NAN
+    }
+    fn FRAC_1_SQRT_2() -> Self {
+        Rational::NAN
+    }
+    fn FRAC_2_PI() -> Self {
+        Rational::NAN
+    }
+    fn FRAC_2_SQRT_PI() -> Self {
+        Rational::NAN
+    }
+    fn FRAC_PI_2() -> Self {
+        Rational::NAN
+    }
+    fn FRAC_PI_3() -> Self {
+        Rational::NAN
+    }
+    fn FRAC_PI_4() -> Self {
+        Rational::NAN
+    }
+    fn FRAC_PI_6() -> Self {
+        Rational::NAN
+    }
+    fn FRAC_PI_8() -> Self {
+        Rational::NAN
+    }
+    fn LN_10() -> Self {
+        Rational::NAN
+    }
+    fn LN_2() -> Self {
+        Rational::NAN
+    }
+    fn LOG10_E() -> Self {
+        Rational::NAN
+    }
+    fn LOG2_E() -> Self {
+        Rational::NAN
+    }
+    fn PI() -> Self {
+        Rational::NAN
+    }
+    fn SQRT_2() -> Self {
+        Rational::NAN
+    }
+}
+
+impl Float for Rational {
+    fn nan() -> Self {
+        Rational::NAN
+    }
+    fn infinity() -> Self {
+        Rational::NAN
+    }
+    fn neg_infinity() -> Self {
+        Rational::NAN
+    }
+    fn neg_zero() -> Self {
+        Rational::int(0)
+    }
+    fn min_value() -> Self {
+        Rational::int(i128::MIN + 1)
+    }
+    fn min_positive_value() -> Self {
+        Rational(Some(Ratio::new(1, i128::MAX)))
+    }
+    fn max_value() -> Self {
+        Rational::int(i128::MAX)
+    }
+    fn is_nan(self) -> bool {
+        self.0.is_none()
+    }
+    fn is_infinite(self) -> bool {
+        false
+    }
+    fn is_finite(self) -> bool {
+        self.0.is_some()
+    }
+    fn is_normal(self) -> bool {
+        self.0.is_some_and(|r| !r.is_zero())
+    }
+    fn classify(self) -> FpCategory {
+        match self.0 {
+            None => FpCategory::Nan,
+            Some(r) if r.is_zero() => FpCategory::Zero,
+            _ => FpCategory::Normal,
+        }
+    }
+    fn floor(self) -> Self {
+        Rational(self.0.map(|r| r.floor()))
+    }
+    fn ceil(self) -> Self {
+        Rational(self.0.map(|r| r.ceil()))
+    }
+    fn round(self) -> Self {
+        Rational(self.0.map(|r| r.round()))
+    }
+    fn trunc(self) -> Self {
+        Rational(self.0.map(|r| r.trunc()))
+    }
+    fn fract(self) -> Self {
+        Rational(self.0.map(|r| r.fract()))
+    }
+    fn abs(self) -> Self {
+        if self < Rational::int(0) {
+            -self
+        } else {
+            self
+        }
+    }
+    fn signum(self) -> Self {
+        Rational(self.0.map(|r| r.signum()))
+    }
+    fn is_sign_positive(self) -> bool {
+        self.0.is_some_and(|r| !r.is_negative())
+    }
+    fn is_sign_negative(self) -> bool {
+        self.0.is_some_and(|r| r.is_negative())
+    }
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
+    fn recip(self) -> Self {
+        Rational::int(1) / self
+    }
+    fn powi(self, n: i32) -> Self {
+        let base = if n < 0 { self.recip() } else { self };
+        (0..n.unsigned_abs()).fold(Rational::int(1), |acc, _| acc * base)
+    }
+    fn powf(self, n: Self) -> Self {
+        match n.0 {
+            Some(r) if r.is_integer() && r.numer().abs() <= 64 => self.powi(*r.numer() as i32),
+            _ => Rational::NAN,
+        }
+    }
+    /// Exact for the square of a rational, else not a number.
+    fn sqrt(self) -> Self {
+        match self.0 {
+            Some(r) => match (isqrt(*r.numer()), isqrt(*r.denom())) {
+                (Some(n), Some(d)) => Rational::new(n, d),
+                _ => Rational::NAN,
+            },
+            None => Rational::NAN,
+        }
+    }
+    fn exp(self) -> Self {
+        only_at(self, 0, 1)
+    }
+    fn exp2(self) -> Self {
+        only_at(self, 0, 1)
+    }
+    fn ln(self) -> Self {
+        only_at(self, 1, 0)
+    }
+    fn log(self, _base: Self) -> Self {
+        only_at(self, 1, 0)
+    }
+    fn log2(self) -> Self {
+        only_at(self, 1, 0)
+    }
+    fn log10(self) -> Self {
+        only_at(self, 1, 0)
+    }
+    fn max(self, o: Self) -> Self {
+        if self.is_nan() || o > self {
+            o
+        } else {
+            self
+        }
+    }
+    fn min(self, o: Self) -> Self {
+        if self.is_nan() || o < self {
+            o
+        } else {
+            self
+        }
+    }
+    fn abs_sub(self, o: Self) -> Self {
+        if self > o {
+            self - o
+        } else {
+            Rational::int(0)
+        }
+    }
+    fn cbrt(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn hypot(self, o: Self) -> Self {
+        (self * self + o * o).sqrt()
+    }
+    fn sin(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn cos(self) -> Self {
+        only_at(self, 0, 1)
+    }
+    fn tan(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn asin(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn acos(self) -> Self {
+        only_at(self, 1, 0)
+    }
+    fn atan(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn atan2(self, o: Self) -> Self {
+        if self.is_zero() && o > Rational::int(0) {
+            Rational::int(0)
+        } else {
+            Rational::NAN
+        }
+    }
+    fn sin_cos(self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
+    fn exp_m1(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn ln_1p(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn sinh(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn cosh(self) -> Self {
+        only_at(self, 0, 1)
+    }
+    fn tanh(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn asinh(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn acosh(self) -> Self {
+        only_at(self, 1, 0)
+    }
+    fn atanh(self) -> Self {
+        only_at(self, 0, 0)
+    }
+    fn integer_decode(self) -> (u64, i16, i8) {
+        Float::integer_decode(self.to_float())
+    }
+}
+
+impl Real for Rational {
+    /// 0: exact arithmetic, zero tolerance.
+    const EPSILON: Self = Rational(Some(Ratio::new_raw(0, 1)));
+    const NAME: &'static str = "rational";
+    /// The exact value of the literal ([`Rational::from_f64`]).
+    fn lit(x: f64) -> Self {
+        Rational::from_f64(x)
+    }
+    /// The nearest `f64` (exact for dyadic fractions that fit).
+    fn to_f64_lossless(self) -> f64 {
+        self.to_float()
+    }
+    /// Exact numbers have no next representable value: the same value.
+    fn next_up_ulp(self) -> Self {
+        self
+    }
+    /// Exact numbers have no next representable value: the same value.
+    fn next_down_ulp(self) -> Self {
+        self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn arithmetic_is_exact_and_overflow_is_not_a_number() {
+        let third = Rational::new(1, 3);
+        assert_eq!(third + third + third, Rational::int(1));
+        // 0.1 as a double is not 1/10: exactly its dyadic value.
+        assert_ne!(
+            Rational::from_f64(0.1) * Rational::int(10),
+            Rational::int(1)
+        );
+        assert_eq!(Rational::from_f64(0.375), Rational::new(3, 8));
+        let big = Rational::int(i128::MAX / 2);
+        assert!(
+            (big * Rational::int(3)).is_nan(),
+            "overflow is never a wrap"
+        );
+        assert!((Rational::int(1) / Rational::int(0)).is_nan());
+        assert_eq!(Rational::new(9, 4).sqrt(), Rational::new(3, 2));
+        assert!(Rational::int(2).sqrt().is_nan());
+        assert!(Rational::int(1).sin().is_nan());
+        assert!(Rational::NAN != Rational::NAN);
+        assert_eq!(-Rational::new(2, 3), Rational::new(-2, 3));
+        assert!(Rational::new(1, 3) < Rational::new(1, 2));
+        assert_eq!(Rational::default(), Rational::int(0));
+    }
+}
