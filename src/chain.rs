@@ -261,6 +261,29 @@ impl<B: Backend> Chain<B> {
         Ok(product.compose(&self.home))
     }
 
+    /// Forward kinematics of an all-revolute chain from the cosine and sine of each joint's
+    /// angle, `(c_i, s_i)` ([`Twist::exp_from_cos_sin`]), in the same product as
+    /// [`Chain::fk_space`]: a polynomial in the `(c_i, s_i)`, so exact on exact scalars (for
+    /// example rational points of the unit circle, `backend::exact`). Errors on a wrong count,
+    /// a prismatic joint, or a pair off the unit circle.
+    pub fn fk_space_cos_sin(&self, cs: &[(B::Scalar, B::Scalar)]) -> Result<SE3<B>> {
+        if cs.len() != self.dof() {
+            return Err(Error::WrongCount {
+                what: "(cos, sin) pairs",
+                expected: self.dof(),
+                got: cs.len(),
+            });
+        }
+        let mut product = SE3::identity();
+        for (j, &(c, s)) in self.joints.iter().zip(cs) {
+            if j.kind != JointKind::Revolute {
+                return Err(Error::NotRevolute);
+            }
+            product = product.compose(&j.twist.exp_from_cos_sin(c, s)?);
+        }
+        Ok(product.compose(&self.home))
+    }
+
     /// The body twists `B_i = Ad(g(0)⁻¹) xi_i` (Lynch & Park 2017, eq. 4.16).
     pub fn body_twists(&self) -> Vec<Twist<B>> {
         let ad = self.home.inverse().adjoint();

@@ -151,7 +151,25 @@ fn project<B: Backend>(w: &B::Vec3, x: &B::Vec3) -> B::Vec3 {
 /// The signed angle about the unit `w` from `a` to `b`, both normal to `w`:
 /// `atan2(w . (a x b), a . b)` (thesis eq. \[11\]).
 fn signed_angle<B: Backend>(w: &B::Vec3, a: &B::Vec3, b: &B::Vec3) -> B::Scalar {
-    B::dot(w, &B::cross(a, b)).atan2(B::dot(a, b))
+    let (s, c) = atan2_arguments::<B>(w, a, b);
+    s.atan2(c)
+}
+
+fn atan2_arguments<B: Backend>(w: &B::Vec3, a: &B::Vec3, b: &B::Vec3) -> (B::Scalar, B::Scalar) {
+    (B::dot(w, &B::cross(a, b)), B::dot(a, b))
+}
+
+/// The two arguments `(S, C) = (w . (u' x v'), u' . v')` of PK1's `atan2` (thesis eq.
+/// \[11\]), polynomials in the inputs: `pk1`'s angle is `atan2(S, C)`, and
+/// `C^2 + S^2 = |u'|^2 |v'|^2` (proofs/lemmas/pk1.md). Exact on exact scalars.
+pub fn pk1_atan2_arguments<B: Backend>(
+    axis: &RotationAxis<B>,
+    p: &B::Vec3,
+    k: &B::Vec3,
+) -> (B::Scalar, B::Scalar) {
+    let (u, v) = (B::sub3(p, &axis.r), B::sub3(k, &axis.r));
+    let (up, vp) = (project::<B>(&axis.w, &u), project::<B>(&axis.w, &v));
+    atan2_arguments::<B>(&axis.w, &up, &vp)
 }
 
 /// Paden-Kahan subproblem 1: the angle `theta` of the rotation about `axis` with

@@ -178,3 +178,85 @@ fn overflow_is_not_a_number_never_a_wrap() {
         "200 products of denominators 2, 3, 5 overflow i128"
     );
 }
+
+/// Rational points of the unit circle: `((1 - t^2) / (1 + t^2), 2 t / (1 + t^2))` for rational
+/// `t = tan(theta / 2)` (Pythagorean triples).
+fn circle_point() -> impl Strategy<Value = (Q, Q)> {
+    (-5i64..=5, 1i64..=4).prop_map(|(n, d)| {
+        let t = q(n, d);
+        let one = Q::int(1);
+        (
+            (one - t * t) / (one + t * t),
+            (Q::int(2) * t) / (one + t * t),
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Forward kinematics of the Robonova leg at rational angles, exactly: the same under any
+    /// bracketing of the product, and the left leg exactly the mirror image of the right.
+    #[test]
+    fn forward_kinematics_is_exact_under_any_bracketing_and_the_legs_mirror(cs in prop::collection::vec(circle_point(), 5)) {
+        let right = screwkin::robots::robonova_right_leg::<A>();
+        let g = right.fk_space_cos_sin(&cs).unwrap();
+        let e: Vec<SE3<A>> = right.joints().iter().zip(&cs).map(|(j, &(c, s))| j.twist.exp_from_cos_sin(c, s).unwrap()).collect();
+        let left_first = e[0].compose(&e[1]).compose(&e[2]).compose(&e[3]).compose(&e[4]).compose(right.home());
+        let right_first = e[0].compose(&e[1].compose(&e[2].compose(&e[3].compose(&e[4].compose(right.home())))));
+        let middle = e[0].compose(&e[1]).compose(&e[2].compose(&e[3])).compose(&e[4].compose(right.home()));
+        prop_assert_eq!(g.rows(), left_first.rows());
+        prop_assert_eq!(g.rows(), right_first.rows());
+        prop_assert_eq!(g.rows(), middle.rows());
+        // The left leg: M g M with M = diag(-1, 1, 1, 1).
+        let left = screwkin::robots::robonova_left_leg::<A>().fk_space_cos_sin(&cs).unwrap().rows();
+        let rows = g.rows();
+        let sign = |i: usize| if i == 0 { -Q::int(1) } else { Q::int(1) };
+        for i in 0..4 {
+            for j in 0..4 {
+                prop_assert_eq!(left[i][j], sign(i) * rows[i][j] * sign(j));
+            }
+        }
+    }
+
+    /// PK1's atan2 arguments encode the angle exactly: for a target reached by the rotation
+    /// `(c, s)`, `(S, C)` is `(s, c)` times `|u'|^2`, so the half-angle
+    /// `t = S / (|u'|^2 + C)` gives back `c = (1 - t^2)/(1 + t^2)`, `s = 2t/(1 + t^2)`.
+    #[test]
+    fn pk1_atan2_arguments_satisfy_the_half_angle_identity(cs in circle_point(), p in [small(), small(), small()], r in [small(), small(), small()]) {
+        let (c, s) = cs;
+        let xi = Twist::<A>::revolute([Q::int(0), Q::int(0), Q::int(1)], r).unwrap();
+        let k = xi.exp_from_cos_sin(c, s).unwrap().act(&p);
+        let axis = screwkin::subproblems::RotationAxis::<A>::from_twist(&xi).unwrap();
+        let (big_s, big_c) = screwkin::subproblems::pk1_atan2_arguments(&axis, &p, &k);
+        let u = [p[0] - r[0], p[1] - r[1]];
+        let n = u[0] * u[0] + u[1] * u[1];
+        prop_assume!(n != Q::int(0) && c != -Q::int(1));
+        prop_assert_eq!(big_c, n * c);
+        prop_assert_eq!(big_s, n * s);
+        let t = big_s / (n + big_c);
+        let one = Q::int(1);
+        prop_assert_eq!((one - t * t) / (one + t * t), c);
+        prop_assert_eq!((Q::int(2) * t) / (one + t * t), s);
+    }
+}
+
+#[test]
+fn exact_motions_refuse_points_off_the_circle() {
+    let xi = Twist::<A>::revolute(
+        [Q::int(0), Q::int(1), Q::int(0)],
+        [Q::int(1), Q::int(0), Q::int(0)],
+    )
+    .unwrap();
+    assert!(xi.exp_from_cos_sin(q(3, 5), q(4, 5)).is_ok());
+    assert!(xi.exp_from_cos_sin(q(3, 5), q(3, 5)).is_err());
+    let leg = screwkin::robots::robonova_right_leg::<A>();
+    assert!(leg.fk_space_cos_sin(&[(Q::int(1), Q::int(0)); 4]).is_err());
+    // At (1, 0) every joint is at 0: the home pose, exactly.
+    assert_eq!(
+        leg.fk_space_cos_sin(&[(Q::int(1), Q::int(0)); 5])
+            .unwrap()
+            .rows(),
+        leg.home().rows()
+    );
+}

@@ -163,3 +163,13 @@ fn thesis_eq_33_hip_roll_at_minus_90_degrees() {
     let g = xi.exp((-90.0f64).to_radians()).rows();
     assert!(max_diff4(&g, &printed) < 0.5e-4, "{g:?}");
 }
+
+proptest! {
+    /// The polynomial form from (cos, sin) is the exponential (a check of
+    /// `Twist::exp_from_cos_sin`, which the exact-arithmetic tests run on rationals).
+    #[test]
+    fn exp_from_cos_sin_is_the_exponential(xi in revolute_twist::<B>(), theta in -6.3..6.3f64) {
+        let a = xi.exp_from_cos_sin(theta.cos(), theta.sin()).unwrap();
+        prop_assert!(a.max_abs_diff(&xi.exp(theta)) < 1e-12);
+    }
+}
