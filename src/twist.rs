@@ -112,7 +112,7 @@ impl<B: Backend> Twist<B> {
             ("c^2 + s^2 - 1 of the angle", c * c + s * s - one),
         ];
         for (what, x) in checks {
-            if !(x.abs() <= tol) {
+            if x.is_nan() || x.abs() > tol {
                 return Err(Error::OutOfRange {
                     what,
                     value: x.to_f64_lossless(),
