@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Mutation testing of the library's core with cargo-mutants (install: cargo install
+# cargo-mutants --locked). For each file, the mutants are run against the tests that cover it
+# (test filters keep the run well under an hour here), and experiments/out/mutants.csv gets a
+# row: file, mutants, caught, missed, unviable, timeouts. Mutants listed in
+# .cargo/mutants.toml (exclude_re, each with its one-line reason) are not generated.
+#
+#   bash experiments/mutants.sh                  # every file of the core
+#   bash experiments/mutants.sh src/twist.rs     # one file
+#
+# The missed mutants of each file are listed in mutants.out/<file>/missed.txt: each is a
+# missing test (or, if it is equivalent, an exclusion to add with its reason).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+command -v cargo-mutants >/dev/null || { echo "cargo-mutants is not installed: cargo install cargo-mutants --locked"; exit 1; }
+
+# The tests that exercise each file (integration test targets of the screwkin package).
+tests_for() {
+  case "$1" in
+    src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test log_near_pi --test nalgebra_conversions --lib" ;;
+    src/twist.rs) echo "--test twist --test exact_laws --test chain" ;;
+    src/subproblems.rs) echo "--test subproblems --test exact_laws" ;;
+    src/chain.rs) echo "--test chain --test biped_walk --test dual_jacobians --test exact_laws" ;;
+    *) echo "" ;;
+  esac
+}
+
+files=("$@")
+if [ ${#files[@]} -eq 0 ]; then
+  files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/subproblems.rs src/chain.rs)
+fi
+out=experiments/out/mutants.csv
+[ -f "$out" ] || echo "file,mutants,caught,missed,unviable,timeouts" > "$out"
+for f in "${files[@]}"; do
+  dir="mutants.out/$(echo "$f" | tr '/' '_')"
+  rm -rf "$dir"
+  # shellcheck disable=SC2046
+  cargo mutants --package screwkin --file "$f" --output "$dir" --no-shuffle --timeout 120 \
+    -- $(tests_for "$f") >/dev/null 2>&1 || true
+  python3 - "$f" "$dir" "$out" <<'PY'
+import json, sys, pathlib
+f, d, out = sys.argv[1:4]
+data = json.loads((pathlib.Path(d) / "mutants.out" / "outcomes.json").read_text())
+counts = {"CaughtMutant": 0, "MissedMutant": 0, "Unviable": 0, "Timeout": 0}
+missed = []
+for o in data["outcomes"]:
+    if not isinstance(o.get("scenario"), dict) or "Mutant" not in o["scenario"]:
+        continue
+    s = o["summary"]
+    counts[s] = counts.get(s, 0) + 1
+    if s == "MissedMutant":
+        m = o["scenario"]["Mutant"]
+        missed.append(f'{m.get("file", f)}:{m.get("span", {}).get("start", {}).get("line", "?")}: {m.get("function", {}).get("function_name", "?")}: {m.get("replacement", m.get("genre", ""))}')
+total = sum(counts.values())
+(pathlib.Path(d) / "missed.txt").write_text("\n".join(missed) + ("\n" if missed else ""))
+rows = [l for l in pathlib.Path(out).read_text().splitlines() if not l.startswith(f + ",")]
+rows.append(f'{f},{total},{counts["CaughtMutant"]},{counts["MissedMutant"]},{counts["Unviable"]},{counts["Timeout"]}')
+pathlib.Path(out).write_text("\n".join([rows[0]] + sorted(rows[1:])) + "\n")
+print(f'{f}: {total} mutants, {counts["CaughtMutant"]} caught, {counts["MissedMutant"]} missed, {counts["Unviable"]} unviable, {counts["Timeout"]} timeouts')
+PY
+done
