@@ -33,7 +33,7 @@ out=experiments/out/mutants.csv
 [ -f "$out" ] || echo "file,mutants,caught,missed,unviable,timeouts" > "$out"
 for f in "${files[@]}"; do
   dir="mutants.out/$(echo "$f" | tr '/' '_')"
-  rm -rf "$dir"
+  rm -rf "$dir"; mkdir -p "$dir"
   # shellcheck disable=SC2046
   cargo mutants --package screwkin --file "$f" --output "$dir" --no-shuffle --timeout 120 \
     -- $(tests_for "$f") >/dev/null 2>&1 || true
@@ -49,8 +49,7 @@ for o in data["outcomes"]:
     s = o["summary"]
     counts[s] = counts.get(s, 0) + 1
     if s == "MissedMutant":
-        m = o["scenario"]["Mutant"]
-        missed.append(f'{m.get("file", f)}:{m.get("span", {}).get("start", {}).get("line", "?")}: {m.get("function", {}).get("function_name", "?")}: {m.get("replacement", m.get("genre", ""))}')
+        missed.append(o["scenario"]["Mutant"]["name"])
 total = sum(counts.values())
 (pathlib.Path(d) / "missed.txt").write_text("\n".join(missed) + ("\n" if missed else ""))
 rows = [l for l in pathlib.Path(out).read_text().splitlines() if not l.startswith(f + ",")]

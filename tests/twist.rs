@@ -173,3 +173,17 @@ proptest! {
         prop_assert!(a.max_abs_diff(&xi.exp(theta)) < 1e-12);
     }
 }
+
+#[test]
+fn exp_from_cos_sin_refuses_what_is_not_a_revolute_motion() {
+    let xi = Twist::<B>::revolute([0.0, 0.0, 1.0], [1.0, 2.0, 0.0]).unwrap();
+    assert!(xi.exp_from_cos_sin(0.6, 0.8).is_ok());
+    for (c, s) in [(f64::NAN, 0.0), (0.0, f64::NAN), (0.6, 0.6), (1.0, 1e-3)] {
+        assert!(xi.exp_from_cos_sin(c, s).is_err(), "({c}, {s})");
+    }
+    // A twist with pitch (w . v != 0) needs its angle, not only (cos, sin).
+    let pitched = Twist::<B>::new([0.0, 0.0, 0.5], [0.0, 0.0, 1.0]).unwrap();
+    assert!(pitched.exp_from_cos_sin(0.6, 0.8).is_err());
+    let long = Twist::<B>::new([0.0, 0.0, 0.0], [0.0, 0.0, 2.0]).unwrap();
+    assert!(long.exp_from_cos_sin(0.6, 0.8).is_err());
+}
