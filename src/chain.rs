@@ -152,6 +152,12 @@ impl<B: Backend> Chain<B> {
         Ok(Chain { joints, home })
     }
 
+    /// A chain from parts the crate itself built and knows to be valid (the thesis's
+    /// constants), without the checks of [`Chain::new`].
+    pub(crate) fn from_trusted_parts(joints: Vec<Joint<B>>, home: SE3<B>) -> Self {
+        Chain { joints, home }
+    }
+
     /// The joints, base to tip.
     pub fn joints(&self) -> &[Joint<B>] {
         &self.joints

@@ -3,9 +3,9 @@
 //! leg), y forward, z up.
 
 use crate::backend::Backend;
-use crate::chain::{Chain, Joint};
+use crate::chain::{Chain, Joint, JointKind};
 use crate::error::{Error, Result};
-use crate::lie::SE3;
+use crate::lie::{LieGroup, SE3};
 
 /// The Robonova leg's joints by index (0-based), hip to foot.
 pub mod leg {
@@ -81,22 +81,37 @@ fn lit<B: Backend>(a: [f64; 3]) -> [B::Scalar; 3] {
 /// let foot = leg.fk_space(&[0.0; 5]).unwrap();
 /// assert_eq!(foot.translation(), &nalgebra::Vector3::new(2.5, 0.0, -19.0));
 /// ```
+///
+/// The thesis's constants are built without the input checks of [`Chain::new`] (they hold
+/// for every ordered scalar, and `tests/chain.rs` checks that `Chain::new` accepts them in
+/// `f64`), so that any scalar can hold the model without a panic: over the prime field of
+/// `backend::exact::Modular`, where lengths have no magnitude and limits no order, the
+/// geometry is still exact.
 pub fn robonova_right_leg<B: Backend>() -> Chain<B> {
     use crate::backend::Real;
     let joints = RIGHT_LEG
         .iter()
         .zip(LEG_JOINT_NAMES)
         .map(|(j, name)| {
-            let limits = (
-                B::Scalar::lit(j.limits_deg.0.to_radians()),
-                B::Scalar::lit(j.limits_deg.1.to_radians()),
-            );
-            Joint::revolute(name, lit::<B>(j.axis), lit::<B>(j.point), limits)
-                .expect("the thesis's axes are unit vectors")
+            let (w, r) = (lit::<B>(j.axis), lit::<B>(j.point));
+            let (w, r) = (B::vec3(w[0], w[1], w[2]), B::vec3(r[0], r[1], r[2]));
+            // The revolute twist (-w x r, w), thesis eq. [15].
+            let v = B::scale3(&B::cross(&w, &r), -B::Scalar::lit(1.0));
+            Joint {
+                name: name.to_string(),
+                kind: JointKind::Revolute,
+                twist: crate::lie::Twist { v, w },
+                point: r,
+                lower: B::Scalar::lit(j.limits_deg.0.to_radians()),
+                upper: B::Scalar::lit(j.limits_deg.1.to_radians()),
+            }
         })
         .collect();
-    let home = SE3::from_translation(lit::<B>(RIGHT_FOOT_HOME_CM)).expect("finite home pose");
-    Chain::new(joints, home).expect("the thesis's limits are ordered")
+    let home = SE3::from_parts(crate::lie::SO3::identity(), {
+        let p = lit::<B>(RIGHT_FOOT_HOME_CM);
+        B::vec3(p[0], p[1], p[2])
+    });
+    Chain::from_trusted_parts(joints, home)
 }
 
 /// The Robonova-I left leg: the mirror image of the right leg in the sagittal plane

@@ -318,3 +318,19 @@ fn limits_wrong_counts_and_names() {
         ["hip roll", "hip pitch", "knee", "ankle pitch", "ankle roll"]
     );
 }
+
+/// The thesis's legs are built without the input checks (so that any scalar can hold them);
+/// the checks accept them in f64 and f32, unchanged.
+#[test]
+fn the_checked_constructor_accepts_the_built_in_legs() {
+    use screwkin::robots::{robonova_left_leg, robonova_right_leg};
+    for leg in [
+        robonova_right_leg::<Nalgebra<f64>>(),
+        robonova_left_leg::<Nalgebra<f64>>(),
+    ] {
+        let checked = Chain::new(leg.joints().to_vec(), leg.home().clone()).unwrap();
+        assert_eq!(checked, leg);
+    }
+    let leg = robonova_right_leg::<Nalgebra<f32>>();
+    assert!(Chain::new(leg.joints().to_vec(), leg.home().clone()).is_ok());
+}

@@ -547,3 +547,492 @@ mod tests {
         assert_eq!(Rational::default(), Rational::int(0));
     }
 }
+
+/// The prime `2^61 - 1` of [`Modular`].
+pub const MODULUS: u64 = (1 << 61) - 1;
+
+/// An element of the prime field of integers modulo [`MODULUS`] (`2^61 - 1`), or "not a
+/// number" (a division by zero, or a value the field does not have). The library's
+/// polynomial code run on random field points checks a polynomial identity of degree `d` in
+/// those points with a false-pass probability at most `d / p` per point (Schwartz-Zippel):
+/// the field's laws at random points are proofs with probability `1 - 1e-17` each. Literals
+/// map exactly: a finite `f64` is a dyadic fraction `m 2^e`, sent to `m (2^e mod p)`.
+/// Comparisons order the representatives in `[0, p)` (the field has no order; zero is the
+/// least, so "`|x| <= 0`" means `x = 0`, as the library's zero-tolerance checks need).
+#[derive(Copy, Clone, Debug)]
+pub struct Modular(pub Option<u64>);
+
+impl Modular {
+    /// The element `n mod p`.
+    pub fn new(n: i128) -> Self {
+        Modular(Some(n.rem_euclid(<i128 as From<_>>::from(MODULUS)) as u64))
+    }
+    /// Not a number.
+    pub const NAN: Modular = Modular(None);
+
+    fn pow(self, mut e: u64) -> Self {
+        let Some(mut b) = self.0 else {
+            return Modular::NAN;
+        };
+        let mut acc = 1u64;
+        while e > 0 {
+            if e & 1 == 1 {
+                acc = mul_mod(acc, b);
+            }
+            b = mul_mod(b, b);
+            e >>= 1;
+        }
+        Modular(Some(acc))
+    }
+
+    /// The multiplicative inverse (Fermat: `x^(p-2)`), not a number for 0.
+    pub fn inverse(self) -> Self {
+        match self.0 {
+            Some(0) | None => Modular::NAN,
+            Some(_) => self.pow(MODULUS - 2),
+        }
+    }
+}
+
+fn mul_mod(a: u64, b: u64) -> u64 {
+    ((<u128 as From<_>>::from(a) * <u128 as From<_>>::from(b)) % <u128 as From<_>>::from(MODULUS))
+        as u64
+}
+
+impl Default for Modular {
+    /// 0.
+    fn default() -> Self {
+        Modular(Some(0))
+    }
+}
+impl PartialEq for Modular {
+    fn eq(&self, o: &Self) -> bool {
+        matches!((self.0, o.0), (Some(a), Some(b)) if a == b)
+    }
+}
+impl PartialOrd for Modular {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        match (self.0, o.0) {
+            (Some(a), Some(b)) => Some(a.cmp(&b)),
+            _ => None,
+        }
+    }
+}
+impl fmt::Display for Modular {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some(x) => write!(f, "{x} (mod 2^61 - 1)"),
+            None => write!(f, "NaN"),
+        }
+    }
+}
+impl fmt::LowerExp for Modular {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+macro_rules! field_op {
+    ($tr:ident, $m:ident, $tra:ident, $ma:ident, $body:expr) => {
+        impl $tr for Modular {
+            type Output = Self;
+            fn $m(self, o: Self) -> Self {
+                match (self.0, o.0) {
+                    (Some(a), Some(b)) => {
+                        let f: fn(u64, u64, Modular) -> Modular = $body;
+                        f(a, b, o)
+                    }
+                    _ => Modular::NAN,
+                }
+            }
+        }
+        impl $tra for Modular {
+            fn $ma(&mut self, o: Self) {
+                *self = $tr::$m(*self, o);
+            }
+        }
+    };
+}
+field_op!(Add, add, AddAssign, add_assign, |a, b, _| Modular(Some(
+    (a + b) % MODULUS
+)));
+field_op!(Sub, sub, SubAssign, sub_assign, |a, b, _| Modular(Some(
+    (a + MODULUS - b) % MODULUS
+)));
+field_op!(Mul, mul, MulAssign, mul_assign, |a, b, _| Modular(Some(
+    mul_mod(a, b)
+)));
+field_op!(
+    Div,
+    div,
+    DivAssign,
+    div_assign,
+    |a, _, o| match o.inverse().0 {
+        Some(i) => Modular(Some(mul_mod(a, i))),
+        None => Modular::NAN,
+    }
+);
+impl Rem for Modular {
+    type Output = Self;
+    /// A field has no remainder: 0 for a non-zero divisor.
+    fn rem(self, o: Self) -> Self {
+        if o.is_zero() || self.0.is_none() {
+            Modular::NAN
+        } else {
+            Modular(Some(0))
+        }
+    }
+}
+impl RemAssign for Modular {
+    fn rem_assign(&mut self, o: Self) {
+        *self = *self % o;
+    }
+}
+impl Neg for Modular {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Modular(self.0.map(|a| (MODULUS - a) % MODULUS))
+    }
+}
+impl std::iter::Sum for Modular {
+    fn sum<I: Iterator<Item = Self>>(it: I) -> Self {
+        it.fold(Modular(Some(0)), |a, b| a + b)
+    }
+}
+impl Zero for Modular {
+    fn zero() -> Self {
+        Modular(Some(0))
+    }
+    fn is_zero(&self) -> bool {
+        self.0 == Some(0)
+    }
+}
+impl One for Modular {
+    fn one() -> Self {
+        Modular(Some(1))
+    }
+}
+impl Num for Modular {
+    type FromStrRadixErr = ();
+    fn from_str_radix(s: &str, radix: u32) -> Result<Self, ()> {
+        i128::from_str_radix(s, radix)
+            .map(Modular::new)
+            .map_err(|_| ())
+    }
+}
+impl ToPrimitive for Modular {
+    fn to_i64(&self) -> Option<i64> {
+        self.0.map(|x| x as i64)
+    }
+    fn to_u64(&self) -> Option<u64> {
+        self.0
+    }
+    fn to_f64(&self) -> Option<f64> {
+        Some(self.0.map_or(f64::NAN, |x| x as f64))
+    }
+}
+impl NumCast for Modular {
+    fn from<N: ToPrimitive>(n: N) -> Option<Self> {
+        n.to_f64().map(<Modular as Real>::lit)
+    }
+}
+
+/// A field function: its value at the points given, else not a number.
+fn field_at(x: Modular, at: u64, value: u64) -> Modular {
+    if x.0 == Some(at) {
+        Modular(Some(value))
+    } else {
+        Modular::NAN
+    }
+}
+
+impl FloatConst for Modular {
+    fn E() -> Self {
+        Modular::NAN
+    }
+    fn FRAC_1_PI() -> Self {
+        Modular::NAN
+    }
+    fn FRAC_1_SQRT_2() -> Self {
+        Modular::NAN
+    }
+    fn FRAC_2_PI() -> Self {
+        Modular::NAN
+    }
+    fn FRAC_2_SQRT_PI() -> Self {
+        Modular::NAN
+    }
+    fn FRAC_PI_2() -> Self {
+        Modular::NAN
+    }
+    fn FRAC_PI_3() -> Self {
+        Modular::NAN
+    }
+    fn FRAC_PI_4() -> Self {
+        Modular::NAN
+    }
+    fn FRAC_PI_6() -> Self {
+        Modular::NAN
+    }
+    fn FRAC_PI_8() -> Self {
+        Modular::NAN
+    }
+    fn LN_10() -> Self {
+        Modular::NAN
+    }
+    fn LN_2() -> Self {
+        Modular::NAN
+    }
+    fn LOG10_E() -> Self {
+        Modular::NAN
+    }
+    fn LOG2_E() -> Self {
+        Modular::NAN
+    }
+    fn PI() -> Self {
+        Modular::NAN
+    }
+    fn SQRT_2() -> Self {
+        Modular::NAN
+    }
+}
+
+impl Float for Modular {
+    fn nan() -> Self {
+        Modular::NAN
+    }
+    fn infinity() -> Self {
+        Modular::NAN
+    }
+    fn neg_infinity() -> Self {
+        Modular::NAN
+    }
+    fn neg_zero() -> Self {
+        Modular(Some(0))
+    }
+    fn min_value() -> Self {
+        Modular(Some(0))
+    }
+    fn min_positive_value() -> Self {
+        Modular(Some(1))
+    }
+    fn max_value() -> Self {
+        Modular(Some(MODULUS - 1))
+    }
+    fn is_nan(self) -> bool {
+        self.0.is_none()
+    }
+    fn is_infinite(self) -> bool {
+        false
+    }
+    fn is_finite(self) -> bool {
+        self.0.is_some()
+    }
+    fn is_normal(self) -> bool {
+        self.0.is_some_and(|x| x != 0)
+    }
+    fn classify(self) -> FpCategory {
+        match self.0 {
+            None => FpCategory::Nan,
+            Some(0) => FpCategory::Zero,
+            _ => FpCategory::Normal,
+        }
+    }
+    fn floor(self) -> Self {
+        self
+    }
+    fn ceil(self) -> Self {
+        self
+    }
+    fn round(self) -> Self {
+        self
+    }
+    fn trunc(self) -> Self {
+        self
+    }
+    fn fract(self) -> Self {
+        Modular(self.0.map(|_| 0))
+    }
+    /// The field has no absolute value: the element itself (so `|x| = 0` iff `x = 0`).
+    fn abs(self) -> Self {
+        self
+    }
+    fn signum(self) -> Self {
+        Modular(self.0.map(|x| <u64 as From<_>>::from(x != 0)))
+    }
+    fn is_sign_positive(self) -> bool {
+        self.0.is_some()
+    }
+    fn is_sign_negative(self) -> bool {
+        false
+    }
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
+    fn recip(self) -> Self {
+        self.inverse()
+    }
+    fn powi(self, n: i32) -> Self {
+        let p = self.pow(<u64 as From<_>>::from(n.unsigned_abs()));
+        if n < 0 {
+            p.inverse()
+        } else {
+            p
+        }
+    }
+    fn powf(self, _n: Self) -> Self {
+        Modular::NAN
+    }
+    fn sqrt(self) -> Self {
+        if self.0 == Some(0) || self.0 == Some(1) {
+            self
+        } else {
+            Modular::NAN
+        }
+    }
+    fn exp(self) -> Self {
+        field_at(self, 0, 1)
+    }
+    fn exp2(self) -> Self {
+        field_at(self, 0, 1)
+    }
+    fn ln(self) -> Self {
+        field_at(self, 1, 0)
+    }
+    fn log(self, _base: Self) -> Self {
+        field_at(self, 1, 0)
+    }
+    fn log2(self) -> Self {
+        field_at(self, 1, 0)
+    }
+    fn log10(self) -> Self {
+        field_at(self, 1, 0)
+    }
+    fn max(self, o: Self) -> Self {
+        if self.is_nan() || o > self {
+            o
+        } else {
+            self
+        }
+    }
+    fn min(self, o: Self) -> Self {
+        if self.is_nan() || o < self {
+            o
+        } else {
+            self
+        }
+    }
+    fn abs_sub(self, o: Self) -> Self {
+        self - o
+    }
+    fn cbrt(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn hypot(self, o: Self) -> Self {
+        (self * self + o * o).sqrt()
+    }
+    fn sin(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn cos(self) -> Self {
+        field_at(self, 0, 1)
+    }
+    fn tan(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn asin(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn acos(self) -> Self {
+        field_at(self, 1, 0)
+    }
+    fn atan(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn atan2(self, _o: Self) -> Self {
+        Modular::NAN
+    }
+    fn sin_cos(self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
+    fn exp_m1(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn ln_1p(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn sinh(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn cosh(self) -> Self {
+        field_at(self, 0, 1)
+    }
+    fn tanh(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn asinh(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn acosh(self) -> Self {
+        field_at(self, 1, 0)
+    }
+    fn atanh(self) -> Self {
+        field_at(self, 0, 0)
+    }
+    fn integer_decode(self) -> (u64, i16, i8) {
+        (self.0.unwrap_or(0), 0, 1)
+    }
+}
+
+impl Real for Modular {
+    /// 0: exact arithmetic, zero tolerance.
+    const EPSILON: Self = Modular(Some(0));
+    const NAME: &'static str = "integers mod 2^61 - 1";
+    /// A finite `f64`, a dyadic fraction `m 2^e`, as `m (2^e mod p)`; not a number otherwise.
+    fn lit(x: f64) -> Self {
+        if !x.is_finite() {
+            return Modular::NAN;
+        }
+        let (mantissa, exponent, sign) = Float::integer_decode(x);
+        let m = Modular::new(<i128 as From<_>>::from(sign) * <i128 as From<_>>::from(mantissa));
+        let two = Modular(Some(2));
+        let scale = if exponent >= 0 {
+            two.pow(exponent as u64)
+        } else {
+            two.inverse()
+                .pow(<u64 as From<_>>::from(exponent.unsigned_abs()))
+        };
+        m * scale
+    }
+    /// The representative in `[0, p)` as an `f64` (a field element has no real value).
+    fn to_f64_lossless(self) -> f64 {
+        self.0.map_or(f64::NAN, |x| x as f64)
+    }
+    /// No next representable value: the same element.
+    fn next_up_ulp(self) -> Self {
+        self
+    }
+    /// No next representable value: the same element.
+    fn next_down_ulp(self) -> Self {
+        self
+    }
+}
+
+#[cfg(test)]
+mod field_tests {
+    use super::*;
+
+    #[test]
+    fn the_field_has_inverses_and_exact_literals() {
+        let x = Modular::new(123_456_789);
+        assert_eq!(x * x.inverse(), Modular::one());
+        assert_eq!(Modular::new(-1) + Modular::one(), Modular::zero());
+        assert_eq!(
+            <Modular as Real>::lit(0.5) * Modular::new(2),
+            Modular::one()
+        );
+        assert_eq!(<Modular as Real>::lit(-3.0), Modular::new(-3));
+        assert!((Modular::one() / Modular::zero()).is_nan());
+        assert_eq!(Modular::new(3).powi(-1) * Modular::new(3), Modular::one());
+        assert!(Modular::new(5).sin().is_nan());
+    }
+}
