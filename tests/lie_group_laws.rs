@@ -45,3 +45,14 @@ fn se3_faer_f64() {
 fn se3_faer_f32() {
     assert_laws::<SE3<Faer<f32>>>(64);
 }
+
+/// The f32 edge list tries an angle just below pi (pi - 1e-9 would round to pi in f32).
+#[test]
+fn the_f32_edges_include_an_angle_just_below_pi() {
+    use screwkin::testing::edge_angles;
+    let e = edge_angles::<SO3<Nalgebra<f32>>>();
+    let pi = std::f32::consts::PI;
+    assert!(e.iter().any(|&x| x < pi && x > pi - 1e-5), "{e:?}");
+    let e64 = edge_angles::<SO3<Nalgebra<f64>>>();
+    assert!(e64.contains(&(std::f64::consts::PI - 1e-9)));
+}

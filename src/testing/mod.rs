@@ -14,7 +14,7 @@
 //! tangents, a tangent at a given rotation angle, and the angles at which its formulas
 //! switch branch. The edge cases are listed explicitly ([`edge_angles`]) and always run
 //! before the random cases: `theta = 0`, `1e-12`, each branch threshold and one ulp either
-//! side of it, `pi - 1e-9` and `pi`.
+//! side of it, just below pi (`pi - 1e-9`, four ulps of pi in f32) and `pi`.
 
 pub mod ik_harness;
 pub mod laws;
@@ -24,16 +24,19 @@ pub use laws::{check_laws, LawConfig, LawFailure, LAWS};
 pub use strategies::TestableGroup;
 
 use crate::backend::Real;
-use num_traits::{FloatConst, Zero};
+use num_traits::{Float, FloatConst, Zero};
 
 /// The tangent angles every law is checked at, whatever the random cases: 0, 1e-12, each
-/// branch threshold of `G` and one ulp either side, `pi - 1e-9` and `pi`.
+/// branch threshold of `G` and one ulp either side, just below pi (`pi - 1e-9`, or four ulps
+/// of pi where 1e-9 is below the spacing: f32) and `pi`.
 pub fn edge_angles<G: TestableGroup>() -> Vec<G::Scalar> {
     let mut angles = vec![G::Scalar::zero(), G::Scalar::lit(1e-12)];
     for t in G::branch_thresholds() {
         angles.extend([t.next_down_ulp(), t, t.next_up_ulp()]);
     }
     let pi = G::Scalar::PI();
-    angles.extend([pi - G::Scalar::lit(1e-9), pi]);
+    // Just below pi: 1e-9 in f64; in f32, where pi - 1e-9 rounds to pi, four ulps of pi.
+    let below = G::Scalar::lit(1e-9).max(G::Scalar::lit(4.0) * G::Scalar::EPSILON * pi);
+    angles.extend([pi - below, pi]);
     angles
 }
