@@ -547,3 +547,107 @@ fn a_wrong_jacobian_fails_the_check() {
         1e-13
     ));
 }
+
+/// Differentiating through IK: the derivative of the recursive fix-point's solution with
+/// respect to the target, by dual numbers through the library's own iteration, is the inverse
+/// of the forward-kinematics position Jacobian there (implicit function theorem), at random
+/// reachable sagittal targets.
+#[test]
+fn the_fixpoints_derivative_is_the_inverse_jacobian() {
+    use screwkin::ik::thesis::{sagittal_two_joint_fixpoint, FixPointOptions};
+    use screwkin::robots::leg;
+    let chain = robonova_right_leg::<Nalgebra<f64>>();
+    let chain_d = robonova_right_leg::<Arrays<Dual<f64>>>();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+    let mut checked = 0;
+    for _ in 0..60 {
+        let mut q = vec![0.0; 5];
+        q[leg::HIP_PITCH] = rng.random_range(-1.2..1.2);
+        q[leg::KNEE] = rng.random_range(-1.6..-0.2);
+        let p = *chain.fk_space(&q).unwrap().translation();
+        let s =
+            sagittal_two_joint_fixpoint(&chain, [p.x, p.y, p.z], FixPointOptions::default(), false)
+                .unwrap();
+        if !s.reached {
+            continue;
+        }
+        // The position Jacobian of the foot in (hip pitch, knee), rows y and z.
+        let js = chain.space_jacobian(&s.angles).unwrap();
+        let foot = *s.end_effector.translation();
+        let col = |i: usize| js[i].v + js[i].w.cross(&foot);
+        let (a, b) = (col(leg::HIP_PITCH), col(leg::KNEE));
+        let j = nalgebra::Matrix2::new(a.y, b.y, a.z, b.z);
+        let inv = j.try_inverse().unwrap();
+        for (row, dir) in [(0, [0.0, 1.0, 0.0]), (1, [0.0, 0.0, 1.0])] {
+            let t = [0, 1, 2].map(|k| Dual::<f64>::new([p.x, p.y, p.z][k], dir[k]));
+            let options = FixPointOptions {
+                tolerance: Dual::<f64>::constant(1e-13),
+                ..FixPointOptions::default()
+            };
+            let sd = sagittal_two_joint_fixpoint(&chain_d, t, options, false).unwrap();
+            let d = [
+                sd.angles[leg::HIP_PITCH].derivative(),
+                sd.angles[leg::KNEE].derivative(),
+            ];
+            let expected = [inv[(0, row)], inv[(1, row)]];
+            for k in 0..2 {
+                assert!(
+                    (d[k] - expected[k]).abs() <= 1e-7 * (1.0 + expected[k].abs()),
+                    "target {p:?}, d/d{} of joint {k}: {} vs {}",
+                    ["y", "z"][row],
+                    d[k],
+                    expected[k]
+                );
+            }
+        }
+        checked += 1;
+    }
+    assert!(checked > 40, "{checked} targets");
+}
+
+/// The closed form's branches, differentiated by dual numbers through the library's own
+/// PK3 and PK1, have the inverse position Jacobian as their derivative too (each exact branch
+/// at its own configuration).
+#[test]
+fn the_closed_forms_derivative_is_the_inverse_jacobian() {
+    use screwkin::ik::closed_form::sagittal_two_joint;
+    use screwkin::robots::leg;
+    let chain = robonova_right_leg::<Nalgebra<f64>>();
+    let chain_d = robonova_right_leg::<Arrays<Dual<f64>>>();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(8);
+    let mut checked = 0;
+    for _ in 0..200 {
+        let mut q = vec![0.0; 5];
+        q[leg::HIP_PITCH] = rng.random_range(-1.5..1.5);
+        q[leg::KNEE] = rng.random_range(-2.5..-0.1);
+        let p = *chain.fk_space(&q).unwrap().translation();
+        let branches = sagittal_two_joint(&chain, [p.x, p.y, p.z]).unwrap();
+        for (row, dir) in [(0, [0.0, 1.0, 0.0]), (1, [0.0, 0.0, 1.0])] {
+            let t = [0, 1, 2].map(|k| Dual::<f64>::new([p.x, p.y, p.z][k], dir[k]));
+            let dual_branches = sagittal_two_joint(&chain_d, t).unwrap();
+            assert_eq!(dual_branches.len(), branches.len());
+            for ((qb, exact), (qd, _)) in branches.iter().zip(&dual_branches) {
+                if !exact {
+                    continue;
+                }
+                let js = chain.space_jacobian(qb).unwrap();
+                let foot = *chain.fk_space(qb).unwrap().translation();
+                let col = |i: usize| js[i].v + js[i].w.cross(&foot);
+                let (a, b) = (col(leg::HIP_PITCH), col(leg::KNEE));
+                let Some(inv) = nalgebra::Matrix2::new(a.y, b.y, a.z, b.z).try_inverse() else {
+                    continue;
+                };
+                if inv.abs().max() > 1e3 {
+                    continue; // near the workspace's boundary the Jacobian is singular
+                }
+                for (k, joint) in [(0, leg::HIP_PITCH), (1, leg::KNEE)] {
+                    let d = qd[joint].derivative();
+                    let e = inv[(k, row)];
+                    assert!((d - e).abs() <= 1e-8 * (1.0 + e.abs()), "{p:?}: {d} vs {e}");
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 300, "{checked}");
+}

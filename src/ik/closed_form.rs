@@ -14,7 +14,7 @@ use crate::robots::leg;
 use crate::subproblems::{pk1, pk3, RotationAxis};
 use crate::validate::check_lengths;
 
-fn axis<B: Backend<Scalar = f64>>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
+fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
     let joint = chain.joints().get(j).ok_or(Error::WrongCount {
         what: "joints in the chain",
         expected: 5,
@@ -53,11 +53,11 @@ pub fn choose_branch<'a, B: Backend<Scalar = f64>>(
 /// (knee forward and backward), each as five joint values with the other joints at 0, with
 /// whether the branch is exact (false: the target is out of reach and the branch is the
 /// closest, least squares).
-pub fn two_joint_point<B: Backend<Scalar = f64>>(
+pub fn two_joint_point<B: Backend>(
     chain: &Chain<B>,
     tool: &B::Vec3,
     target: &B::Vec3,
-) -> Result<Vec<(Vec<f64>, bool)>> {
+) -> Result<Vec<(Vec<B::Scalar>, bool)>> {
     crate::validate::check_lengths_within(
         "the point's target",
         &B::to_array3(target),
@@ -71,7 +71,7 @@ pub fn two_joint_point<B: Backend<Scalar = f64>>(
     for &t3 in knee_solutions.solutions.as_slice() {
         let moved = chain.joints()[leg::KNEE].twist.exp(t3).act(tool);
         let s = pk1(&hip, &moved, target)?;
-        let mut q = vec![0.0; chain.dof()];
+        let mut q = vec![num_traits::Zero::zero(); chain.dof()];
         q[leg::HIP_PITCH] = s.theta;
         q[leg::KNEE] = t3;
         out.push((q, !(knee_solutions.is_least_squares || s.is_least_squares)));
@@ -79,11 +79,12 @@ pub fn two_joint_point<B: Backend<Scalar = f64>>(
     Ok(out)
 }
 
-/// Two joints (hip pitch, knee) placing the foot at `target`: every branch.
-pub fn sagittal_two_joint<B: Backend<Scalar = f64>>(
+/// Two joints (hip pitch, knee) placing the foot at `target`: every branch. Generic over the
+/// scalar, so that dual numbers differentiate it (`tests/dual_jacobians.rs`).
+pub fn sagittal_two_joint<B: Backend>(
     chain: &Chain<B>,
-    target: [f64; 3],
-) -> Result<Vec<(Vec<f64>, bool)>> {
+    target: [B::Scalar; 3],
+) -> Result<Vec<(Vec<B::Scalar>, bool)>> {
     check_lengths("the target", &target)?;
     let t = B::vec3(target[0], target[1], target[2]);
     two_joint_point(chain, chain.home().translation(), &t)
