@@ -387,34 +387,7 @@ fn urdf_ik(
             "--urdf: the chain from --base to --tip has no movable joint; there is nothing to solve (use fk)".into(),
         ));
     }
-    let it = IterationOptions::default();
-    let s = match method {
-        IkMethod::Qp => {
-            qp::solve(
-                chain,
-                &task,
-                &q0,
-                QpOptions {
-                    limits,
-                    ..QpOptions::default()
-                },
-            )?
-            .solution
-        }
-        IkMethod::Newton => newton::solve(chain, &task, &q0, NewtonStep::PseudoInverse, it)?,
-        _ => newton::solve(
-            chain,
-            &task,
-            &q0,
-            NewtonStep::Damped(DEFAULT_DLS_DAMPING),
-            it,
-        )?,
-    };
-    let s = if limits && !matches!(method, IkMethod::Qp) {
-        screwkin::ik::clamp_solution(chain, s, &task.position, None)?
-    } else {
-        s
-    };
+    let s = numerical(chain, method, &task, &q0, limits)?;
     let values = display_values(chain, &s.angles);
     if json {
         return emit(&serde_json::json!({
@@ -586,6 +559,52 @@ fn print_solution(s: &IkSolution<B>) {
     }
 }
 
+/// The numerical methods (qp, newton, dls) on any chain from `q0`: the limits inside the
+/// solve for the QP, clamped after the solve for Newton and DLS (as the thesis clamps).
+fn numerical(
+    chain: &screwkin::chain::Chain<B>,
+    method: IkMethod,
+    task: &Task<B>,
+    q0: &[f64],
+    limits: bool,
+) -> Result<IkSolution<B>, CliError> {
+    let it = IterationOptions::default();
+    let s = match method {
+        IkMethod::Qp => {
+            qp::solve(
+                chain,
+                task,
+                q0,
+                QpOptions {
+                    limits,
+                    ..QpOptions::default()
+                },
+            )?
+            .solution
+        }
+        IkMethod::Newton => newton::solve(chain, task, q0, NewtonStep::PseudoInverse, it)?,
+        IkMethod::Dls => {
+            newton::solve(chain, task, q0, NewtonStep::Damped(DEFAULT_DLS_DAMPING), it)?
+        }
+        other => {
+            return Err(CliError(format!(
+                "internal error: {other:?} is not a numerical method"
+            )))
+        }
+    };
+    if limits && !matches!(method, IkMethod::Qp) {
+        let orientation = task.orientation.as_ref().map(|(r, _)| r);
+        Ok(screwkin::ik::clamp_solution(
+            chain,
+            s,
+            &task.position,
+            orientation,
+        )?)
+    } else {
+        Ok(s)
+    }
+}
+
 fn solve(
     chain: &screwkin::chain::Chain<B>,
     method: IkMethod,
@@ -604,42 +623,11 @@ fn solve(
             thesis::sagittal_three_joint_fixpoint(chain, t, options, limits)?
         }
         IkMethod::Qp | IkMethod::Newton | IkMethod::Dls => {
-            let level = chain.home().rotation().clone();
             let task = Task {
                 position: B::vec3(t[0], t[1], t[2]),
-                orientation: Some((level.clone(), 1.0)),
+                orientation: Some((chain.home().rotation().clone(), 1.0)),
             };
-            let q0 = vec![0.0; chain.dof()];
-            let it = IterationOptions::default();
-            let s = match method {
-                IkMethod::Qp => {
-                    qp::solve(
-                        chain,
-                        &task,
-                        &q0,
-                        QpOptions {
-                            limits,
-                            ..QpOptions::default()
-                        },
-                    )?
-                    .solution
-                }
-                IkMethod::Newton => {
-                    newton::solve(chain, &task, &q0, NewtonStep::PseudoInverse, it)?
-                }
-                _ => newton::solve(
-                    chain,
-                    &task,
-                    &q0,
-                    NewtonStep::Damped(DEFAULT_DLS_DAMPING),
-                    it,
-                )?,
-            };
-            if limits && !matches!(method, IkMethod::Qp) {
-                screwkin::ik::clamp_solution(chain, s, &task.position, Some(&level))?
-            } else {
-                s
-            }
+            numerical(chain, method, &task, &vec![0.0; chain.dof()], limits)?
         }
         IkMethod::Closed => closed_form::sagittal_three_joint_ik(chain, t, limits)?.solution,
         IkMethod::Full5 => {
