@@ -548,6 +548,21 @@ fn a_wrong_jacobian_fails_the_check() {
     ));
 }
 
+/// The inverse of the foot's position Jacobian in (hip pitch, knee), rows y and z (the
+/// linear velocity `v_i + w_i x p` of the foot point, Lynch & Park 2017, Sec. 5.1.1), at `q`;
+/// `None` when singular.
+fn sagittal_jacobian_inverse(
+    chain: &Chain<Nalgebra<f64>>,
+    q: &[f64],
+) -> Option<nalgebra::Matrix2<f64>> {
+    use screwkin::robots::leg;
+    let js = chain.space_jacobian(q).ok()?;
+    let foot = *chain.fk_space(q).ok()?.translation();
+    let col = |i: usize| js[i].v + js[i].w.cross(&foot);
+    let (a, b) = (col(leg::HIP_PITCH), col(leg::KNEE));
+    nalgebra::Matrix2::new(a.y, b.y, a.z, b.z).try_inverse()
+}
+
 /// Differentiating through IK: the derivative of the recursive fix-point's solution with
 /// respect to the target, by dual numbers through the library's own iteration, is the inverse
 /// of the forward-kinematics position Jacobian there (implicit function theorem), at random
@@ -571,13 +586,7 @@ fn the_fixpoints_derivative_is_the_inverse_jacobian() {
         if !s.reached {
             continue;
         }
-        // The position Jacobian of the foot in (hip pitch, knee), rows y and z.
-        let js = chain.space_jacobian(&s.angles).unwrap();
-        let foot = *s.end_effector.translation();
-        let col = |i: usize| js[i].v + js[i].w.cross(&foot);
-        let (a, b) = (col(leg::HIP_PITCH), col(leg::KNEE));
-        let j = nalgebra::Matrix2::new(a.y, b.y, a.z, b.z);
-        let inv = j.try_inverse().unwrap();
+        let inv = sagittal_jacobian_inverse(&chain, &s.angles).unwrap();
         for (row, dir) in [(0, [0.0, 1.0, 0.0]), (1, [0.0, 0.0, 1.0])] {
             let t = [0, 1, 2].map(|k| Dual::<f64>::new([p.x, p.y, p.z][k], dir[k]));
             let options = FixPointOptions {
@@ -630,11 +639,7 @@ fn the_closed_forms_derivative_is_the_inverse_jacobian() {
                 if !exact {
                     continue;
                 }
-                let js = chain.space_jacobian(qb).unwrap();
-                let foot = *chain.fk_space(qb).unwrap().translation();
-                let col = |i: usize| js[i].v + js[i].w.cross(&foot);
-                let (a, b) = (col(leg::HIP_PITCH), col(leg::KNEE));
-                let Some(inv) = nalgebra::Matrix2::new(a.y, b.y, a.z, b.z).try_inverse() else {
+                let Some(inv) = sagittal_jacobian_inverse(&chain, qb) else {
                     continue;
                 };
                 if inv.abs().max() > 1e3 {

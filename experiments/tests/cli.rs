@@ -3,7 +3,9 @@
 use screwkin::prelude::*;
 use screwkin::robots::robonova_leg;
 use screwkin_experiments::thesis_data::thesis;
-use std::process::Command;
+
+mod common;
+use common::screwkin;
 
 /// A thesis target as the command line takes it: `x,y,z`.
 fn arg(section: &str) -> String {
@@ -23,18 +25,6 @@ fn walk_arg(n: usize) -> String {
         .map(|p| p.map(|x| x.to_string()).join(","))
         .collect();
     points.join(";")
-}
-
-fn screwkin(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_screwkin"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
 }
 
 #[test]
@@ -346,7 +336,7 @@ fn the_measured_failures_are_honest_now() {
         assert!(stderr.len() < 300 && stderr.contains("domain"), "{stderr}");
     }
     // No subcommand: one line, exit 2.
-    let (code, _, stderr) = screwkin(&[]);
+    let (code, _, stderr) = screwkin::<&str>(&[]);
     assert_eq!(code, 2);
     assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
     assert!(stderr.contains("a subcommand is required"), "{stderr}");

@@ -6,19 +6,9 @@ use screwkin::prelude::*;
 use screwkin::robots::{robonova_leg, Biped};
 use std::f64::consts::PI;
 use std::path::PathBuf;
-use std::process::Command;
 
-fn screwkin(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_screwkin"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+mod common;
+use common::{angles_rad, screwkin};
 
 fn robot_file(name: &str) -> String {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -215,12 +205,7 @@ fn ik_urdf_reaches_by_every_numerical_method_and_says_so() {
                 "sole",
             )
             .unwrap();
-            let q: Vec<f64> = v["angles_deg"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|a| a.as_f64().unwrap().to_radians())
-                .collect();
+            let q: Vec<f64> = angles_rad(&v);
             let p = chain.fk_space(&q).unwrap();
             let e = (p.translation() - nalgebra::Vector3::new(0.05, -0.06, -0.38)).norm();
             assert!((e - v["position_error"].as_f64().unwrap()).abs() < 1e-12);

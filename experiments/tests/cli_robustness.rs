@@ -6,19 +6,9 @@
 use proptest::prelude::*;
 use screwkin::prelude::*;
 use screwkin::robots::robonova_leg;
-use std::process::Command;
 
-fn screwkin(args: &[String]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_screwkin"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::{angles_rad, screwkin};
 
 /// A value as a user might type one: a number of any size, a word, an empty string, a list.
 fn value() -> impl Strategy<Value = String> {
@@ -154,12 +144,7 @@ fn reached_is_what_forward_kinematics_says() {
             let (code, stdout, stderr) = screwkin(&args);
             assert_eq!(code, 0, "{args:?}: {stderr}");
             let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
-            let q: Vec<f64> = v["angles_deg"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|a| a.as_f64().unwrap().to_radians())
-                .collect();
+            let q: Vec<f64> = angles_rad(&v);
             let g = leg.fk_space(&q).unwrap();
             let error = (g.translation() - nalgebra::Vector3::from(t)).norm();
             let reached = v["reached"].as_bool().unwrap();

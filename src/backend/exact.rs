@@ -99,25 +99,56 @@ impl Rational {
     }
 }
 
+/// What the two exact scalars share: equality and order of the values ("not a number" is
+/// unequal to everything and unordered), the remainder's assignment, sums, and the
+/// transcendental constants, none of which is exact ("not a number").
+macro_rules! exact_common {
+    ($t:ty) => {
+        impl PartialEq for $t {
+            fn eq(&self, o: &Self) -> bool {
+                matches!((self.0, o.0), (Some(a), Some(b)) if a == b)
+            }
+        }
+        impl PartialOrd for $t {
+            fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+                match (self.0, o.0) {
+                    (Some(a), Some(b)) => Some(a.cmp(&b)),
+                    _ => None,
+                }
+            }
+        }
+        impl RemAssign for $t {
+            fn rem_assign(&mut self, o: Self) {
+                *self = *self % o;
+            }
+        }
+        impl std::iter::Sum for $t {
+            fn sum<I: Iterator<Item = Self>>(it: I) -> Self {
+                it.fold(<$t as Zero>::zero(), |a, b| a + b)
+            }
+        }
+        impl FloatConst for $t {
+            exact_common!(@nan E, FRAC_1_PI, FRAC_1_SQRT_2, FRAC_2_PI, FRAC_2_SQRT_PI, FRAC_PI_2,
+                FRAC_PI_3, FRAC_PI_4, FRAC_PI_6, FRAC_PI_8, LN_10, LN_2, LOG10_E, LOG2_E, PI,
+                SQRT_2);
+        }
+    };
+    (@nan $($c:ident),*) => {
+        $(
+            fn $c() -> Self {
+                Self(None)
+            }
+        )*
+    };
+}
+
+exact_common!(Rational);
+exact_common!(Modular);
+
 impl Default for Rational {
     /// 0.
     fn default() -> Self {
         Rational::int(0)
-    }
-}
-
-impl PartialEq for Rational {
-    fn eq(&self, o: &Self) -> bool {
-        matches!((self.0, o.0), (Some(a), Some(b)) if a == b)
-    }
-}
-
-impl PartialOrd for Rational {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        match (self.0, o.0) {
-            (Some(a), Some(b)) => Some(a.cmp(&b)),
-            _ => None,
-        }
     }
 }
 
@@ -169,11 +200,6 @@ impl Rem for Rational {
         })
     }
 }
-impl RemAssign for Rational {
-    fn rem_assign(&mut self, o: Self) {
-        *self = *self % o;
-    }
-}
 impl Neg for Rational {
     type Output = Self;
     fn neg(self) -> Self {
@@ -181,11 +207,6 @@ impl Neg for Rational {
             self.0
                 .and_then(|r| Some(Ratio::new_raw(r.numer().checked_neg()?, *r.denom()))),
         )
-    }
-}
-impl std::iter::Sum for Rational {
-    fn sum<I: Iterator<Item = Self>>(it: I) -> Self {
-        it.fold(Rational::int(0), |a, b| a + b)
     }
 }
 impl Zero for Rational {
@@ -241,57 +262,6 @@ fn only_at(x: Rational, at: i128, value: i128) -> Rational {
     if x == Rational::int(at) {
         Rational::int(value)
     } else {
-        Rational::NAN
-    }
-}
-
-impl FloatConst for Rational {
-    fn E() -> Self {
-        Rational::NAN
-    }
-    fn FRAC_1_PI() -> Self {
-        Rational::NAN
-    }
-    fn FRAC_1_SQRT_2() -> Self {
-        Rational::NAN
-    }
-    fn FRAC_2_PI() -> Self {
-        Rational::NAN
-    }
-    fn FRAC_2_SQRT_PI() -> Self {
-        Rational::NAN
-    }
-    fn FRAC_PI_2() -> Self {
-        Rational::NAN
-    }
-    fn FRAC_PI_3() -> Self {
-        Rational::NAN
-    }
-    fn FRAC_PI_4() -> Self {
-        Rational::NAN
-    }
-    fn FRAC_PI_6() -> Self {
-        Rational::NAN
-    }
-    fn FRAC_PI_8() -> Self {
-        Rational::NAN
-    }
-    fn LN_10() -> Self {
-        Rational::NAN
-    }
-    fn LN_2() -> Self {
-        Rational::NAN
-    }
-    fn LOG10_E() -> Self {
-        Rational::NAN
-    }
-    fn LOG2_E() -> Self {
-        Rational::NAN
-    }
-    fn PI() -> Self {
-        Rational::NAN
-    }
-    fn SQRT_2() -> Self {
         Rational::NAN
     }
 }
@@ -605,19 +575,6 @@ impl Default for Modular {
         Modular(Some(0))
     }
 }
-impl PartialEq for Modular {
-    fn eq(&self, o: &Self) -> bool {
-        matches!((self.0, o.0), (Some(a), Some(b)) if a == b)
-    }
-}
-impl PartialOrd for Modular {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        match (self.0, o.0) {
-            (Some(a), Some(b)) => Some(a.cmp(&b)),
-            _ => None,
-        }
-    }
-}
 impl fmt::Display for Modular {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.0 {
@@ -682,20 +639,10 @@ impl Rem for Modular {
         }
     }
 }
-impl RemAssign for Modular {
-    fn rem_assign(&mut self, o: Self) {
-        *self = *self % o;
-    }
-}
 impl Neg for Modular {
     type Output = Self;
     fn neg(self) -> Self {
         Modular(self.0.map(|a| (MODULUS - a) % MODULUS))
-    }
-}
-impl std::iter::Sum for Modular {
-    fn sum<I: Iterator<Item = Self>>(it: I) -> Self {
-        it.fold(Modular(Some(0)), |a, b| a + b)
     }
 }
 impl Zero for Modular {
@@ -741,57 +688,6 @@ fn field_at(x: Modular, at: u64, value: u64) -> Modular {
     if x.0 == Some(at) {
         Modular(Some(value))
     } else {
-        Modular::NAN
-    }
-}
-
-impl FloatConst for Modular {
-    fn E() -> Self {
-        Modular::NAN
-    }
-    fn FRAC_1_PI() -> Self {
-        Modular::NAN
-    }
-    fn FRAC_1_SQRT_2() -> Self {
-        Modular::NAN
-    }
-    fn FRAC_2_PI() -> Self {
-        Modular::NAN
-    }
-    fn FRAC_2_SQRT_PI() -> Self {
-        Modular::NAN
-    }
-    fn FRAC_PI_2() -> Self {
-        Modular::NAN
-    }
-    fn FRAC_PI_3() -> Self {
-        Modular::NAN
-    }
-    fn FRAC_PI_4() -> Self {
-        Modular::NAN
-    }
-    fn FRAC_PI_6() -> Self {
-        Modular::NAN
-    }
-    fn FRAC_PI_8() -> Self {
-        Modular::NAN
-    }
-    fn LN_10() -> Self {
-        Modular::NAN
-    }
-    fn LN_2() -> Self {
-        Modular::NAN
-    }
-    fn LOG10_E() -> Self {
-        Modular::NAN
-    }
-    fn LOG2_E() -> Self {
-        Modular::NAN
-    }
-    fn PI() -> Self {
-        Modular::NAN
-    }
-    fn SQRT_2() -> Self {
         Modular::NAN
     }
 }
