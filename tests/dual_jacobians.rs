@@ -548,6 +548,20 @@ fn a_wrong_jacobian_fails_the_check() {
     ));
 }
 
+/// The foot position for a random hip pitch and knee in the given ranges (radians).
+fn sagittal_foot(
+    chain: &Chain<Nalgebra<f64>>,
+    rng: &mut rand::rngs::StdRng,
+    hip: (f64, f64),
+    knee: (f64, f64),
+) -> nalgebra::Vector3<f64> {
+    use screwkin::robots::leg;
+    let mut q = vec![0.0; 5];
+    q[leg::HIP_PITCH] = rng.random_range(hip.0..hip.1);
+    q[leg::KNEE] = rng.random_range(knee.0..knee.1);
+    *chain.fk_space(&q).unwrap().translation()
+}
+
 /// The inverse of the foot's position Jacobian in (hip pitch, knee), rows y and z (the
 /// linear velocity `v_i + w_i x p` of the foot point, Lynch & Park 2017, Sec. 5.1.1), at `q`;
 /// `None` when singular.
@@ -576,10 +590,7 @@ fn the_fixpoints_derivative_is_the_inverse_jacobian() {
     let mut rng = rand::rngs::StdRng::seed_from_u64(5);
     let mut checked = 0;
     for _ in 0..60 {
-        let mut q = vec![0.0; 5];
-        q[leg::HIP_PITCH] = rng.random_range(-1.2..1.2);
-        q[leg::KNEE] = rng.random_range(-1.6..-0.2);
-        let p = *chain.fk_space(&q).unwrap().translation();
+        let p = sagittal_foot(&chain, &mut rng, (-1.2, 1.2), (-1.6, -0.2));
         let s =
             sagittal_two_joint_fixpoint(&chain, [p.x, p.y, p.z], FixPointOptions::default(), false)
                 .unwrap();
@@ -588,7 +599,7 @@ fn the_fixpoints_derivative_is_the_inverse_jacobian() {
         }
         let inv = sagittal_jacobian_inverse(&chain, &s.angles).unwrap();
         for (row, dir) in [(0, [0.0, 1.0, 0.0]), (1, [0.0, 0.0, 1.0])] {
-            let t = [0, 1, 2].map(|k| Dual::<f64>::new([p.x, p.y, p.z][k], dir[k]));
+            let t = [0, 1, 2].map(|k| Dual::<f64>::new(p[k], dir[k]));
             let options = FixPointOptions {
                 tolerance: Dual::<f64>::constant(1e-13),
                 ..FixPointOptions::default()
@@ -626,13 +637,10 @@ fn the_closed_forms_derivative_is_the_inverse_jacobian() {
     let mut rng = rand::rngs::StdRng::seed_from_u64(8);
     let mut checked = 0;
     for _ in 0..200 {
-        let mut q = vec![0.0; 5];
-        q[leg::HIP_PITCH] = rng.random_range(-1.5..1.5);
-        q[leg::KNEE] = rng.random_range(-2.5..-0.1);
-        let p = *chain.fk_space(&q).unwrap().translation();
+        let p = sagittal_foot(&chain, &mut rng, (-1.5, 1.5), (-2.5, -0.1));
         let branches = sagittal_two_joint(&chain, [p.x, p.y, p.z]).unwrap();
         for (row, dir) in [(0, [0.0, 1.0, 0.0]), (1, [0.0, 0.0, 1.0])] {
-            let t = [0, 1, 2].map(|k| Dual::<f64>::new([p.x, p.y, p.z][k], dir[k]));
+            let t = [0, 1, 2].map(|k| Dual::<f64>::new(p[k], dir[k]));
             let dual_branches = sagittal_two_joint(&chain_d, t).unwrap();
             assert_eq!(dual_branches.len(), branches.len());
             for ((qb, exact), (qd, _)) in branches.iter().zip(&dual_branches) {

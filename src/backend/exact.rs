@@ -142,6 +142,97 @@ macro_rules! exact_common {
     };
 }
 
+/// The transcendental functions of the exact scalars: exact where their value is an integer
+/// (`sin 0 = 0`, `cos 0 = 1`, `ln 1 = 0`, ...; `at(x, a, v)` gives `v` at `x = a`), "not a
+/// number" elsewhere; `max` and `min` of the values; `hypot` by the exact square root.
+macro_rules! exact_transcendentals {
+    ($at:ident) => {
+        fn exp(self) -> Self {
+            $at(self, 0, 1)
+        }
+        fn exp2(self) -> Self {
+            $at(self, 0, 1)
+        }
+        fn ln(self) -> Self {
+            $at(self, 1, 0)
+        }
+        fn log(self, _base: Self) -> Self {
+            $at(self, 1, 0)
+        }
+        fn log2(self) -> Self {
+            $at(self, 1, 0)
+        }
+        fn log10(self) -> Self {
+            $at(self, 1, 0)
+        }
+        fn max(self, o: Self) -> Self {
+            if self.is_nan() || o > self {
+                o
+            } else {
+                self
+            }
+        }
+        fn min(self, o: Self) -> Self {
+            if self.is_nan() || o < self {
+                o
+            } else {
+                self
+            }
+        }
+        fn cbrt(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn hypot(self, o: Self) -> Self {
+            (self * self + o * o).sqrt()
+        }
+        fn sin(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn cos(self) -> Self {
+            $at(self, 0, 1)
+        }
+        fn tan(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn asin(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn acos(self) -> Self {
+            $at(self, 1, 0)
+        }
+        fn atan(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn sin_cos(self) -> (Self, Self) {
+            (self.sin(), self.cos())
+        }
+        fn exp_m1(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn ln_1p(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn sinh(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn cosh(self) -> Self {
+            $at(self, 0, 1)
+        }
+        fn tanh(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn asinh(self) -> Self {
+            $at(self, 0, 0)
+        }
+        fn acosh(self) -> Self {
+            $at(self, 1, 0)
+        }
+        fn atanh(self) -> Self {
+            $at(self, 0, 0)
+        }
+    };
+}
+
 exact_common!(Rational);
 exact_common!(Modular);
 
@@ -364,68 +455,12 @@ impl Float for Rational {
             None => Rational::NAN,
         }
     }
-    fn exp(self) -> Self {
-        only_at(self, 0, 1)
-    }
-    fn exp2(self) -> Self {
-        only_at(self, 0, 1)
-    }
-    fn ln(self) -> Self {
-        only_at(self, 1, 0)
-    }
-    fn log(self, _base: Self) -> Self {
-        only_at(self, 1, 0)
-    }
-    fn log2(self) -> Self {
-        only_at(self, 1, 0)
-    }
-    fn log10(self) -> Self {
-        only_at(self, 1, 0)
-    }
-    fn max(self, o: Self) -> Self {
-        if self.is_nan() || o > self {
-            o
-        } else {
-            self
-        }
-    }
-    fn min(self, o: Self) -> Self {
-        if self.is_nan() || o < self {
-            o
-        } else {
-            self
-        }
-    }
     fn abs_sub(self, o: Self) -> Self {
         if self > o {
             self - o
         } else {
             Rational::int(0)
         }
-    }
-    fn cbrt(self) -> Self {
-        only_at(self, 0, 0)
-    }
-    fn hypot(self, o: Self) -> Self {
-        (self * self + o * o).sqrt()
-    }
-    fn sin(self) -> Self {
-        only_at(self, 0, 0)
-    }
-    fn cos(self) -> Self {
-        only_at(self, 0, 1)
-    }
-    fn tan(self) -> Self {
-        only_at(self, 0, 0)
-    }
-    fn asin(self) -> Self {
-        only_at(self, 0, 0)
-    }
-    fn acos(self) -> Self {
-        only_at(self, 1, 0)
-    }
-    fn atan(self) -> Self {
-        only_at(self, 0, 0)
     }
     fn atan2(self, o: Self) -> Self {
         if self.is_zero() && o > Rational::int(0) {
@@ -434,36 +469,10 @@ impl Float for Rational {
             Rational::NAN
         }
     }
-    fn sin_cos(self) -> (Self, Self) {
-        (self.sin(), self.cos())
-    }
-    fn exp_m1(self) -> Self {
-        only_at(self, 0, 0)
-    }
-    fn ln_1p(self) -> Self {
-        only_at(self, 0, 0)
-    }
-    fn sinh(self) -> Self {
-        only_at(self, 0, 0)
-    }
-    fn cosh(self) -> Self {
-        only_at(self, 0, 1)
-    }
-    fn tanh(self) -> Self {
-        only_at(self, 0, 0)
-    }
-    fn asinh(self) -> Self {
-        only_at(self, 0, 0)
-    }
-    fn acosh(self) -> Self {
-        only_at(self, 1, 0)
-    }
-    fn atanh(self) -> Self {
-        only_at(self, 0, 0)
-    }
     fn integer_decode(self) -> (u64, i16, i8) {
         Float::integer_decode(self.to_float())
     }
+    exact_transcendentals!(only_at);
 }
 
 impl Real for Rational {
@@ -684,9 +693,9 @@ impl NumCast for Modular {
 }
 
 /// A field function: its value at the points given, else not a number.
-fn field_at(x: Modular, at: u64, value: u64) -> Modular {
-    if x.0 == Some(at) {
-        Modular(Some(value))
+fn field_at(x: Modular, at: i128, value: i128) -> Modular {
+    if x == Modular::new(at) {
+        Modular::new(value)
     } else {
         Modular::NAN
     }
@@ -785,98 +794,16 @@ impl Float for Modular {
             Modular::NAN
         }
     }
-    fn exp(self) -> Self {
-        field_at(self, 0, 1)
-    }
-    fn exp2(self) -> Self {
-        field_at(self, 0, 1)
-    }
-    fn ln(self) -> Self {
-        field_at(self, 1, 0)
-    }
-    fn log(self, _base: Self) -> Self {
-        field_at(self, 1, 0)
-    }
-    fn log2(self) -> Self {
-        field_at(self, 1, 0)
-    }
-    fn log10(self) -> Self {
-        field_at(self, 1, 0)
-    }
-    fn max(self, o: Self) -> Self {
-        if self.is_nan() || o > self {
-            o
-        } else {
-            self
-        }
-    }
-    fn min(self, o: Self) -> Self {
-        if self.is_nan() || o < self {
-            o
-        } else {
-            self
-        }
-    }
     fn abs_sub(self, o: Self) -> Self {
         self - o
-    }
-    fn cbrt(self) -> Self {
-        field_at(self, 0, 0)
-    }
-    fn hypot(self, o: Self) -> Self {
-        (self * self + o * o).sqrt()
-    }
-    fn sin(self) -> Self {
-        field_at(self, 0, 0)
-    }
-    fn cos(self) -> Self {
-        field_at(self, 0, 1)
-    }
-    fn tan(self) -> Self {
-        field_at(self, 0, 0)
-    }
-    fn asin(self) -> Self {
-        field_at(self, 0, 0)
-    }
-    fn acos(self) -> Self {
-        field_at(self, 1, 0)
-    }
-    fn atan(self) -> Self {
-        field_at(self, 0, 0)
     }
     fn atan2(self, _o: Self) -> Self {
         Modular::NAN
     }
-    fn sin_cos(self) -> (Self, Self) {
-        (self.sin(), self.cos())
-    }
-    fn exp_m1(self) -> Self {
-        field_at(self, 0, 0)
-    }
-    fn ln_1p(self) -> Self {
-        field_at(self, 0, 0)
-    }
-    fn sinh(self) -> Self {
-        field_at(self, 0, 0)
-    }
-    fn cosh(self) -> Self {
-        field_at(self, 0, 1)
-    }
-    fn tanh(self) -> Self {
-        field_at(self, 0, 0)
-    }
-    fn asinh(self) -> Self {
-        field_at(self, 0, 0)
-    }
-    fn acosh(self) -> Self {
-        field_at(self, 1, 0)
-    }
-    fn atanh(self) -> Self {
-        field_at(self, 0, 0)
-    }
     fn integer_decode(self) -> (u64, i16, i8) {
         (self.0.unwrap_or(0), 0, 1)
     }
+    exact_transcendentals!(field_at);
 }
 
 impl Real for Modular {
