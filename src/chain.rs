@@ -5,9 +5,9 @@
 //! Joint values are radians for revolute joints and the model's length unit for prismatic
 //! ones. Jacobians are lists of columns, one [`Twist`] per joint, in the `[v; w]` order.
 
-use crate::backend::{Backend, Real};
+use crate::backend::{Backend, FieldBackend, Real};
 use crate::error::{Error, Result};
-use crate::lie::{LieGroup, SquareMatrix, SE3, SO3};
+use crate::lie::{SquareMatrix, SE3, SO3};
 use crate::twist::Twist;
 use crate::validate::{check_angles, check_lengths};
 use num_traits::{Float, One, Zero};
@@ -25,7 +25,7 @@ pub enum JointKind {
 /// One joint of a chain: its twist in the home configuration, a point on its axis (the
 /// thesis's `r_i`), its name and its limits.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Joint<B: Backend> {
+pub struct Joint<B: FieldBackend> {
     /// The joint's name, for example `"knee"`.
     pub name: String,
     /// Revolute or prismatic.
@@ -81,7 +81,7 @@ impl<B: Backend> Joint<B> {
 /// The configuration-dependent state the thesis tracks between steps ("Estado", eq.
 /// \[104\]): where every joint's axis point is, and the end-effector (foot) pose.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ChainState<B: Backend> {
+pub struct ChainState<B: FieldBackend> {
     /// The axis points `r_i(theta)`, one per joint.
     pub axis_points: Vec<B::Vec3>,
     /// The end-effector pose `g(theta)`.
@@ -90,7 +90,7 @@ pub struct ChainState<B: Backend> {
 
 /// A serial chain `g(theta) = exp(xi_1^ theta_1) ... exp(xi_n^ theta_n) g(0)`.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Chain<B: Backend> {
+pub struct Chain<B: FieldBackend> {
     joints: Vec<Joint<B>>,
     home: SE3<B>,
 }
@@ -150,38 +150,6 @@ impl<B: Backend> Chain<B> {
             }
         }
         Ok(Chain { joints, home })
-    }
-
-    /// A chain from parts the crate itself built and knows to be valid (the thesis's
-    /// constants), without the checks of [`Chain::new`].
-    pub(crate) fn from_trusted_parts(joints: Vec<Joint<B>>, home: SE3<B>) -> Self {
-        Chain { joints, home }
-    }
-
-    /// The joints, base to tip.
-    pub fn joints(&self) -> &[Joint<B>] {
-        &self.joints
-    }
-
-    /// Joint `j` (0-based), or [`Error::WrongCount`] when the chain has no joint `j` (a chain
-    /// of `n` joints has joints `0..n`): the checked access every method that needs a
-    /// particular joint goes through.
-    pub fn joint(&self, j: usize) -> Result<&Joint<B>> {
-        self.joints.get(j).ok_or(Error::WrongCount {
-            what: "joints in the chain",
-            expected: j + 1,
-            got: self.joints.len(),
-        })
-    }
-
-    /// The number of joints.
-    pub fn dof(&self) -> usize {
-        self.joints.len()
-    }
-
-    /// The home pose `g(0)`.
-    pub fn home(&self) -> &SE3<B> {
-        &self.home
     }
 
     /// Checks that `q` has one finite value per joint.
@@ -264,29 +232,6 @@ impl<B: Backend> Chain<B> {
             .exponentials(q)
             .into_iter()
             .fold(SE3::identity(), |acc, e| acc.compose(&e));
-        Ok(product.compose(&self.home))
-    }
-
-    /// Forward kinematics of an all-revolute chain from the cosine and sine of each joint's
-    /// angle, `(c_i, s_i)` ([`Twist::exp_from_cos_sin`]), in the same product as
-    /// [`Chain::fk_space`]: a polynomial in the `(c_i, s_i)`, so exact on exact scalars (for
-    /// example rational points of the unit circle, `backend::exact`). Errors on a wrong count,
-    /// a prismatic joint, or a pair off the unit circle.
-    pub fn fk_space_cos_sin(&self, cs: &[(B::Scalar, B::Scalar)]) -> Result<SE3<B>> {
-        if cs.len() != self.dof() {
-            return Err(Error::WrongCount {
-                what: "(cos, sin) pairs",
-                expected: self.dof(),
-                got: cs.len(),
-            });
-        }
-        let mut product = SE3::identity();
-        for (j, &(c, s)) in self.joints.iter().zip(cs) {
-            if j.kind != JointKind::Revolute {
-                return Err(Error::NotRevolute);
-            }
-            product = product.compose(&j.twist.exp_from_cos_sin(c, s)?);
-        }
         Ok(product.compose(&self.home))
     }
 
@@ -464,6 +409,66 @@ impl<B: Backend> Chain<B> {
         let mut joints = self.joints.clone();
         joints.extend(moved.joints);
         Chain::new(joints, moved.home)
+    }
+}
+
+/// The parts of a chain and its polynomial operations, for any [`FieldBackend`] (exact
+/// scalars included): the joints, the home pose, forward kinematics from `(cos, sin)`, and
+/// the mirror image.
+impl<B: FieldBackend> Chain<B> {
+    /// A chain from parts the crate itself built and knows to be valid (the thesis's
+    /// constants), without the checks of [`Chain::new`].
+    pub(crate) fn from_trusted_parts(joints: Vec<Joint<B>>, home: SE3<B>) -> Self {
+        Chain { joints, home }
+    }
+
+    /// The joints, base to tip.
+    pub fn joints(&self) -> &[Joint<B>] {
+        &self.joints
+    }
+
+    /// Joint `j` (0-based), or [`Error::WrongCount`] when the chain has no joint `j` (a chain
+    /// of `n` joints has joints `0..n`): the checked access every method that needs a
+    /// particular joint goes through.
+    pub fn joint(&self, j: usize) -> Result<&Joint<B>> {
+        self.joints.get(j).ok_or(Error::WrongCount {
+            what: "joints in the chain",
+            expected: j + 1,
+            got: self.joints.len(),
+        })
+    }
+
+    /// The number of joints.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The home pose `g(0)`.
+    pub fn home(&self) -> &SE3<B> {
+        &self.home
+    }
+
+    /// Forward kinematics of an all-revolute chain from the cosine and sine of each joint's
+    /// angle, `(c_i, s_i)` ([`Twist::exp_from_cos_sin`]), in the same product as
+    /// [`Chain::fk_space`]: a polynomial in the `(c_i, s_i)`, so exact on exact scalars (for
+    /// example rational points of the unit circle, `backend::exact`). Errors on a wrong count,
+    /// a prismatic joint, or a pair off the unit circle.
+    pub fn fk_space_cos_sin(&self, cs: &[(B::Scalar, B::Scalar)]) -> Result<SE3<B>> {
+        if cs.len() != self.dof() {
+            return Err(Error::WrongCount {
+                what: "(cos, sin) pairs",
+                expected: self.dof(),
+                got: cs.len(),
+            });
+        }
+        let mut product = SE3::identity();
+        for (j, &(c, s)) in self.joints.iter().zip(cs) {
+            if j.kind != JointKind::Revolute {
+                return Err(Error::NotRevolute);
+            }
+            product = product.compose(&j.twist.exp_from_cos_sin(c, s)?);
+        }
+        Ok(product.compose(&self.home))
     }
 
     /// The mirror image of the chain in the plane `x = 0` (`x -> -x`): points and directions

@@ -24,7 +24,7 @@ use crate::chain::Chain;
 use crate::error::{Error, Readable, Result};
 use crate::ik::closed_form::full_leg;
 use crate::ik::reaches;
-use crate::lie::{LieGroup, SE3, SO3};
+use crate::lie::{SE3, SO3};
 use crate::robots::{Biped, Side, HIP_SPACING_CM};
 use crate::validate::check_lengths;
 use std::f64::consts::PI;

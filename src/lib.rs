@@ -60,7 +60,7 @@ pub use error::{Error, Result};
 pub mod prelude {
     #[cfg(feature = "faer")]
     pub use crate::backend::Faer;
-    pub use crate::backend::{Backend, Nalgebra, Real};
+    pub use crate::backend::{Backend, Field, FieldBackend, Nalgebra, Real};
     pub use crate::error::{Error, Result};
     pub use crate::lie::{
         LieGroup, Mat3, Mat4, Mat6, SO3Tangent, SquareMatrix, TangentVector, SE3, SO3,

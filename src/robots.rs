@@ -2,10 +2,10 @@
 //! \[18\]): centimetres, the frame at the waist centre with x lateral (towards the right
 //! leg), y forward, z up.
 
-use crate::backend::Backend;
+use crate::backend::{Backend, Field, FieldBackend};
 use crate::chain::{Chain, Joint, JointKind};
 use crate::error::{Error, Result};
-use crate::lie::{LieGroup, SE3};
+use crate::lie::SE3;
 
 /// The Robonova leg's joints by index (0-based), hip to foot.
 pub mod leg {
@@ -68,8 +68,8 @@ const RIGHT_LEG: [LegJoint; 5] = [
 /// The foot's home pose `g(0)`: identity rotation at (2.5, 0, -19) cm (thesis eq. \[13\]).
 pub const RIGHT_FOOT_HOME_CM: [f64; 3] = [2.5, 0.0, -19.0];
 
-fn lit<B: Backend>(a: [f64; 3]) -> [B::Scalar; 3] {
-    a.map(<B::Scalar as crate::backend::Real>::lit)
+fn lit<B: FieldBackend>(a: [f64; 3]) -> [B::Scalar; 3] {
+    a.map(<B::Scalar as Field>::lit)
 }
 
 /// The Robonova-I right leg: five revolute joints, lengths in cm, limits converted from the
@@ -84,11 +84,11 @@ fn lit<B: Backend>(a: [f64; 3]) -> [B::Scalar; 3] {
 ///
 /// The thesis's constants are built without the input checks of [`Chain::new`] (they hold
 /// for every ordered scalar, and `tests/chain.rs` checks that `Chain::new` accepts them in
-/// `f64`), so that any scalar can hold the model without a panic: over the prime field of
+/// `f64`), so that any [`Field`] scalar can hold the model: over the prime field of
 /// `backend::exact::Modular`, where lengths have no magnitude and limits no order, the
-/// geometry is still exact.
-pub fn robonova_right_leg<B: Backend>() -> Chain<B> {
-    use crate::backend::Real;
+/// geometry is still exact. The literals are converted by [`Field::lit`] (exactly, for an
+/// exact scalar).
+pub fn robonova_right_leg<B: FieldBackend>() -> Chain<B> {
     let joints = RIGHT_LEG
         .iter()
         .zip(LEG_JOINT_NAMES)
@@ -118,7 +118,7 @@ pub fn robonova_right_leg<B: Backend>() -> Chain<B> {
 /// `x = 0` ([`Chain::mirrored_x`]). The thesis models only the right leg; this choice makes
 /// equal joint values give mirror-symmetric poses (a roll of the left hip by `theta` mirrors
 /// a roll of the right hip by `theta`), with the same limits.
-pub fn robonova_left_leg<B: Backend>() -> Chain<B> {
+pub fn robonova_left_leg<B: FieldBackend>() -> Chain<B> {
     robonova_right_leg::<B>().mirrored_x()
 }
 

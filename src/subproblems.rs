@@ -18,7 +18,7 @@
 //! "Exact" is decided with the tolerance [`TOLERANCE_EPS`] `eps` times the size of the
 //! problem (`1 + |u| + |v|`), about `4e-12` cm for the Robonova leg in `f64`.
 
-use crate::backend::{Backend, Real};
+use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::error::{Error, Result};
 use crate::twist::Twist;
 use crate::validate::{check_lengths_within, default_tolerance, unit_axis, SUBPROBLEM_MAX_LENGTH};
@@ -35,7 +35,7 @@ pub const TOLERANCE_EPS: f64 = 1000.0;
 
 /// A rotation axis: a unit direction `w` through a point `r`.
 #[derive(Clone, Debug, PartialEq)]
-pub struct RotationAxis<B: Backend> {
+pub struct RotationAxis<B: FieldBackend> {
     /// The unit direction.
     pub w: B::Vec3,
     /// A point on the axis.
@@ -144,7 +144,7 @@ fn tolerance<T: Real>(size: T) -> T {
 }
 
 /// `x - w (w . x)`: the projection of `x` onto the plane normal to the unit `w`.
-fn project<B: Backend>(w: &B::Vec3, x: &B::Vec3) -> B::Vec3 {
+fn project<B: FieldBackend>(w: &B::Vec3, x: &B::Vec3) -> B::Vec3 {
     B::sub3(x, &B::scale3(w, B::dot(w, x)))
 }
 
@@ -155,14 +155,18 @@ fn signed_angle<B: Backend>(w: &B::Vec3, a: &B::Vec3, b: &B::Vec3) -> B::Scalar 
     s.atan2(c)
 }
 
-fn atan2_arguments<B: Backend>(w: &B::Vec3, a: &B::Vec3, b: &B::Vec3) -> (B::Scalar, B::Scalar) {
+fn atan2_arguments<B: FieldBackend>(
+    w: &B::Vec3,
+    a: &B::Vec3,
+    b: &B::Vec3,
+) -> (B::Scalar, B::Scalar) {
     (B::dot(w, &B::cross(a, b)), B::dot(a, b))
 }
 
 /// The two arguments `(S, C) = (w . (u' x v'), u' . v')` of PK1's `atan2` (thesis eq.
 /// \[11\]), polynomials in the inputs: `pk1`'s angle is `atan2(S, C)`, and
 /// `C^2 + S^2 = |u'|^2 |v'|^2` (proofs/lemmas/pk1.md). Exact on exact scalars.
-pub fn pk1_atan2_arguments<B: Backend>(
+pub fn pk1_atan2_arguments<B: FieldBackend>(
     axis: &RotationAxis<B>,
     p: &B::Vec3,
     k: &B::Vec3,
@@ -183,7 +187,7 @@ pub fn pk1_atan2_arguments<B: Backend>(
 /// [`Pk1::is_least_squares`] and [`RotationCase`].
 ///
 /// ```
-/// use screwkin::backend::{Backend, Nalgebra};
+/// use screwkin::backend::{FieldBackend, Nalgebra};
 /// use screwkin::subproblems::{pk1, RotationAxis};
 /// type B = Nalgebra<f64>;
 /// // The Robonova hip roll (axis y through (2.5, 0, 0)) swings the foot (2.5, 0, -19) to

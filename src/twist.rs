@@ -7,7 +7,7 @@
 //! (eq. \[7\]) moves a body by the joint's motion through `theta`; the logarithm (eq. \[8\])
 //! recovers `(xi, theta)` from a motion.
 
-use crate::backend::{Backend, Real};
+use crate::backend::{Backend, Field, FieldBackend};
 use crate::error::{Error, Result};
 use crate::lie::coefficients;
 use crate::lie::so3::{skew, SO3};
@@ -20,7 +20,7 @@ pub use crate::lie::Twist;
 /// `exp(xi^ theta)` for a unit `w` from `sin(theta)`, `1 - cos(theta)` and `theta` (eq.
 /// \[7\]): rotation `I + s [w]x + (1 - c) [w]x^2`, translation `(I - R)(w x v) + w w^T v
 /// theta`, with `I - R` formed directly (no subtraction from `I`).
-fn unit_motion<B: Backend>(
+fn unit_motion<B: FieldBackend>(
     w: &B::Vec3,
     v: &B::Vec3,
     sin: B::Scalar,
@@ -41,6 +41,44 @@ fn unit_motion<B: Backend>(
         &B::scale3(w, B::dot(w, v) * theta),
     );
     SE3::from_parts(rotation, p)
+}
+
+/// The joint motion from `(cos, sin)`, a polynomial, for any [`FieldBackend`] (exact scalars
+/// included).
+impl<B: FieldBackend> Twist<B> {
+    /// The motion of a revolute twist (unit `w`, `w . v = 0`, as [`Twist::revolute`] builds
+    /// it) from the cosine `c` and sine `s` of its angle: eq. \[7\] without its `w w^T v
+    /// theta` term (zero for such a twist), a polynomial in `(c, s)`. On exact scalars (a
+    /// rational `(c, s)` from a Pythagorean triple, `backend::exact`) it is exact. Errors
+    /// unless `|w| = 1`, `w . v = 0` and `c^2 + s^2 = 1` (within
+    /// [`validate::default_tolerance`], exactly for exact scalars: [`Field::is_negligible`]).
+    pub fn exp_from_cos_sin(&self, c: B::Scalar, s: B::Scalar) -> Result<SE3<B>> {
+        let one = B::Scalar::one();
+        let checks = [
+            (
+                "|w|^2 - 1 of the revolute twist",
+                B::dot(&self.w, &self.w) - one,
+            ),
+            ("w . v of the revolute twist", B::dot(&self.w, &self.v)),
+            ("c^2 + s^2 - 1 of the angle", c * c + s * s - one),
+        ];
+        for (what, x) in checks {
+            if !x.is_negligible() {
+                return Err(Error::OutOfRange {
+                    what,
+                    value: x.to_f64_approx(),
+                    valid: "0 (within the default tolerance)",
+                });
+            }
+        }
+        Ok(unit_motion::<B>(
+            &self.w,
+            &self.v,
+            s,
+            one - c,
+            B::Scalar::zero(),
+        ))
+    }
 }
 
 /// The screw constructors and the joint motion of a twist (Murray, Li & Sastry 1994,
@@ -92,41 +130,6 @@ impl<B: Backend> Twist<B> {
         let inv = B::Scalar::one() / n;
         let (w, v, th) = (B::scale3(&self.w, inv), B::scale3(&self.v, inv), theta * n);
         unit_motion::<B>(&w, &v, th.sin(), coefficients::one_minus_cos(th), th)
-    }
-
-    /// The motion of a revolute twist (unit `w`, `w . v = 0`, as [`Twist::revolute`] builds
-    /// it) from the cosine `c` and sine `s` of its angle: eq. \[7\] without its `w w^T v
-    /// theta` term (zero for such a twist), a polynomial in `(c, s)`. On exact scalars (a
-    /// rational `(c, s)` from a Pythagorean triple, `backend::exact`) it is exact. Errors
-    /// unless `|w| = 1`, `w . v = 0` and `c^2 + s^2 = 1` (within
-    /// [`validate::default_tolerance`], zero for exact scalars).
-    pub fn exp_from_cos_sin(&self, c: B::Scalar, s: B::Scalar) -> Result<SE3<B>> {
-        let tol = validate::default_tolerance::<B::Scalar>();
-        let one = B::Scalar::one();
-        let checks = [
-            (
-                "|w|^2 - 1 of the revolute twist",
-                B::dot(&self.w, &self.w) - one,
-            ),
-            ("w . v of the revolute twist", B::dot(&self.w, &self.v)),
-            ("c^2 + s^2 - 1 of the angle", c * c + s * s - one),
-        ];
-        for (what, x) in checks {
-            if x.is_nan() || x.abs() > tol {
-                return Err(Error::OutOfRange {
-                    what,
-                    value: x.to_f64_lossless(),
-                    valid: "0 (within the default tolerance)",
-                });
-            }
-        }
-        Ok(unit_motion::<B>(
-            &self.w,
-            &self.v,
-            s,
-            one - c,
-            B::Scalar::zero(),
-        ))
     }
 
     /// The logarithm of a motion (thesis eq. \[8\]; Murray, Li & Sastry 1994, Prop. 2.9):

@@ -28,10 +28,10 @@
 //! reads its absence as `[0, 0]`; URDF requires it), non-finite or unordered limits, a base
 //! or tip that is not a link, or a base and tip with no path between them.
 
-use crate::backend::{Backend, Real};
+use crate::backend::{Backend, Field};
 use crate::chain::{Chain, Joint};
 use crate::error::{Error, Readable, Result};
-use crate::lie::{LieGroup, SE3, SO3};
+use crate::lie::{SE3, SO3};
 use crate::validate::{check_lengths, MAX_ANGLE, MAX_LENGTH};
 use std::collections::HashMap;
 

@@ -5,7 +5,7 @@
 
 use proptest::prelude::*;
 use screwkin::gait::{cycloid, plan, walk, GaitParameters};
-use screwkin::lie::{LieGroup, SE3};
+use screwkin::lie::SE3;
 use screwkin::prelude::*;
 use screwkin::robots::{Biped, Side, HIP_SPACING_CM};
 

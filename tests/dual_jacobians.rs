@@ -9,6 +9,7 @@
 
 use rand::{Rng, SeedableRng};
 use screwkin::backend::dual::Dual;
+use screwkin::backend::Field;
 use screwkin::backend::{Arrays, Nalgebra, Real};
 use screwkin::chain::{Chain, Joint};
 use screwkin::lie::coefficients::SERIES_THRESHOLD;
@@ -215,7 +216,7 @@ fn so3_jacobians<T: Prec>(n: usize) {
             jr.push(vee3(&mul3(&t3(&v), &d)).to_vec());
             jl.push(vee3(&mul3(&d, &t3(&v))).to_vec());
         }
-        let what = format!("SO(3) {} at {phi:?}", <T as Real>::NAME);
+        let what = format!("SO(3) {} at {phi:?}", <T as Field>::NAME);
         close(
             &format!("J_r {what}"),
             &rows_of(&SO3::<N<T>>::right_jacobian(&tau)),
@@ -317,7 +318,7 @@ fn se3_jacobians<T: Prec>(n: usize) {
             jr.push(vee4(&mul4(&inv4(&val), &d)));
             jl.push(vee4(&mul4(&d, &inv4(&val))));
         }
-        let what = format!("SE(3) {} at {x:?}", <T as Real>::NAME);
+        let what = format!("SE(3) {} at {x:?}", <T as Field>::NAME);
         close(
             &format!("J_r {what}"),
             &rows_of(&SE3::<N<T>>::right_jacobian(&tau)),

@@ -7,8 +7,8 @@
 
 use proptest::prelude::*;
 use screwkin::backend::exact::Rational;
-use screwkin::backend::{Arrays, Backend};
-use screwkin::lie::{LieGroup, Mat4, SquareMatrix, Twist, SE3, SO3};
+use screwkin::backend::{Arrays, FieldBackend};
+use screwkin::lie::{Mat4, SquareMatrix, Twist, SE3, SO3};
 
 type A = Arrays<Rational>;
 type Q = Rational;
@@ -33,7 +33,7 @@ fn cayley(a: [Q; 3]) -> SO3<A> {
             (d + two * a[i] * a[j] + two * skew[i][j]) / (one + n2)
         })
     });
-    SO3::from_matrix(r).expect("a Cayley matrix is an exact rotation")
+    SO3::from_matrix_exact(r).expect("a Cayley matrix is an exact rotation")
 }
 
 fn small() -> impl Strategy<Value = Q> {
@@ -71,7 +71,7 @@ proptest! {
         // The stored product is the exact product of the matrices.
         let exact = A::mat3_mul(r.matrix(), s.matrix());
         prop_assert_eq!(r.compose(&s).rows(), A::mat3_to_rows(&exact));
-        prop_assert_eq!(r.compose(&s).orthonormality_error(), Q::int(0));
+        prop_assert!(SO3::<A>::from_matrix_exact(r.compose(&s).rows()).is_ok());
     }
 
     #[test]
@@ -161,17 +161,13 @@ fn overflow_is_not_a_number_never_a_wrap() {
     for _ in 0..200 {
         p = p.compose(&r);
         let rows = p.rows();
-        if rows
-            .iter()
-            .flatten()
-            .any(|x| !num_traits::Float::is_finite(*x))
-        {
+        if rows.iter().flatten().any(|x| x.is_nan()) {
             overflowed = true;
-            assert!(SO3::<A>::from_matrix(rows).is_err(), "refused");
+            assert!(SO3::<A>::from_matrix_exact(rows).is_err(), "refused");
             break;
         }
         // Until then every product is exactly orthonormal.
-        assert_eq!(p.orthonormality_error(), Q::int(0));
+        assert!(SO3::<A>::from_matrix_exact(rows).is_ok());
     }
     assert!(
         overflowed,
@@ -225,9 +221,9 @@ proptest! {
     #[test]
     fn pk1_atan2_arguments_satisfy_the_half_angle_identity(cs in circle_point(), p in [small(), small(), small()], r in [small(), small(), small()]) {
         let (c, s) = cs;
-        let xi = Twist::<A>::revolute([Q::int(0), Q::int(0), Q::int(1)], r).unwrap();
+        let xi = Twist::<A>::revolute_unchecked([Q::int(0), Q::int(0), Q::int(1)], r);
         let k = xi.exp_from_cos_sin(c, s).unwrap().act(&p);
-        let axis = screwkin::subproblems::RotationAxis::<A>::from_twist(&xi).unwrap();
+        let axis = screwkin::subproblems::RotationAxis::<A> { w: [Q::int(0), Q::int(0), Q::int(1)], r };
         let (big_s, big_c) = screwkin::subproblems::pk1_atan2_arguments(&axis, &p, &k);
         let u = [p[0] - r[0], p[1] - r[1]];
         let n = u[0] * u[0] + u[1] * u[1];
@@ -243,13 +239,26 @@ proptest! {
 
 #[test]
 fn exact_motions_refuse_points_off_the_circle() {
-    let xi = Twist::<A>::revolute(
+    let xi = Twist::<A>::revolute_unchecked(
         [Q::int(0), Q::int(1), Q::int(0)],
         [Q::int(1), Q::int(0), Q::int(0)],
-    )
-    .unwrap();
+    );
     assert!(xi.exp_from_cos_sin(q(3, 5), q(4, 5)).is_ok());
     assert!(xi.exp_from_cos_sin(q(3, 5), q(3, 5)).is_err());
+    // Off by the smallest amount an exact scalar can be: refused (zero tolerance).
+    let nearly = q(4, 5) + Q::new(1, i128::from(i64::MAX));
+    assert!(xi.exp_from_cos_sin(q(3, 5), nearly).is_err());
+    // A non-unit axis, and an axis not orthogonal to v, are refused too.
+    let long = Twist::<A>::revolute_unchecked(
+        [Q::int(0), Q::int(2), Q::int(0)],
+        [Q::int(1), Q::int(0), Q::int(0)],
+    );
+    assert!(long.exp_from_cos_sin(q(3, 5), q(4, 5)).is_err());
+    let pitched = Twist::<A> {
+        v: [Q::int(0), Q::int(1), Q::int(0)],
+        w: [Q::int(0), Q::int(1), Q::int(0)],
+    };
+    assert!(pitched.exp_from_cos_sin(q(3, 5), q(4, 5)).is_err());
     let leg = screwkin::robots::robonova_right_leg::<A>();
     assert!(leg.fk_space_cos_sin(&[(Q::int(1), Q::int(0)); 4]).is_err());
     // At (1, 0) every joint is at 0: the home pose, exactly.

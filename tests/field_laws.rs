@@ -10,7 +10,7 @@
 use proptest::prelude::*;
 use screwkin::backend::exact::{Modular, MODULUS};
 use screwkin::backend::Arrays;
-use screwkin::lie::{LieGroup, Mat4, Mat6, SquareMatrix, Twist, SE3, SO3};
+use screwkin::lie::{Mat4, Mat6, SquareMatrix, Twist, SE3, SO3};
 
 type A = Arrays<Modular>;
 type F = Modular;
@@ -35,7 +35,7 @@ fn cayley(a: [F; 3]) -> Option<SO3<A>> {
                 / d
         })
     });
-    Some(SO3::from_matrix(r).expect("a Cayley matrix over the field is orthogonal"))
+    Some(SO3::from_matrix_exact(r).expect("a Cayley matrix over the field is orthogonal"))
 }
 
 fn pose() -> impl Strategy<Value = SE3<A>> {

@@ -4,13 +4,12 @@
 
 use crate::ExperimentError;
 use clap::{Parser, Subcommand};
-use screwkin::backend::{Backend, Nalgebra};
+use screwkin::backend::{FieldBackend, Nalgebra};
 use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
 use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::ik::{closed_form, IkSolution};
-use screwkin::lie::LieGroup;
 use screwkin::robots::leg;
 use screwkin::robots::{robonova_leg, LEG_NAMES};
 use std::path::PathBuf;

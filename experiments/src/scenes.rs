@@ -352,7 +352,6 @@ pub struct BipedFrame {
 /// the waist through its axis points to the foot, the poses from forward kinematics of the
 /// solved angles, placed in the world by the waist's pose.
 pub fn biped_frames() -> Result<Vec<BipedFrame>, ExperimentError> {
-    use screwkin::lie::LieGroup;
     let robot = screwkin::robots::Biped::<B>::robonova();
     let frames = crate::walk_table::default_walk()?;
     let (mut right_trace, mut left_trace) = (Vec::new(), Vec::new());

@@ -2,7 +2,7 @@
 //! prints it (JSON) and as `screwkin reproduce` writes it (`biped_walk.csv`), from the
 //! library's default gait.
 
-use screwkin::backend::{Backend, Nalgebra};
+use screwkin::backend::{FieldBackend, Nalgebra};
 use screwkin::gait::{walk, GaitParameters, WalkFrame};
 use screwkin::robots::{Biped, LEG_JOINT_NAMES};
 

@@ -6,7 +6,7 @@
 //! comparison's median rate.
 
 use screwkin::backend::dual::Dual;
-use screwkin::backend::{Arrays, Backend, Nalgebra};
+use screwkin::backend::{Arrays, FieldBackend, Nalgebra};
 use screwkin::ik::thesis::{self, two_joint_pass, FixPointOptions};
 use screwkin::lie::{LieGroup, SE3, SO3};
 use screwkin::robots::{leg, robonova_right_leg};

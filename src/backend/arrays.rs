@@ -1,7 +1,8 @@
-//! A backend over plain arrays for any [`Real`] scalar: `[T; 3]`, `[[T; 3]; 3]` and
+//! A backend over plain arrays for any [`Field`] scalar: `[T; 3]`, `[[T; 3]; 3]` and
 //! `[[T; 4]; 4]`, every operation written out. It is how the library's generic code runs on
 //! scalars that no linear-algebra crate knows: dual numbers (automatic derivatives of the
-//! library's own formulas, feature `dual`), or any other type that implements [`Real`].
+//! library's own formulas, feature `dual`), exact numbers (feature `exact`, on the polynomial parts of the library), or any other type
+//! that implements [`Field`] (and [`Real`], for the rest of the library).
 //!
 //! ```
 //! use screwkin::backend::{Arrays, Backend};
@@ -11,14 +12,20 @@
 //! assert!((p[0]).abs() < 1e-15 && (p[1] - 1.0).abs() < 1e-15);
 //! ```
 
-use super::{singular3, Backend, Real};
+use super::{singular3, Backend, Field, FieldBackend, Real};
 use std::marker::PhantomData;
 
 /// The plain-array backend over the scalar `T`.
-#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct Arrays<T>(PhantomData<T>);
 
-impl<T: Real> Backend for Arrays<T> {
+impl<T> Default for Arrays<T> {
+    fn default() -> Self {
+        Arrays(PhantomData)
+    }
+}
+
+impl<T: Field> FieldBackend for Arrays<T> {
     type Scalar = T;
     type Vec3 = [T; 3];
     type Mat3 = [[T; 3]; 3];
@@ -79,6 +86,20 @@ impl<T: Real> Backend for Arrays<T> {
     fn determinant3(m: &[[T; 3]; 3]) -> T {
         Self::dot(&m[0], &Self::cross(&m[1], &m[2]))
     }
+    fn mat4_from_rows(rows: [[T; 4]; 4]) -> [[T; 4]; 4] {
+        rows
+    }
+    fn mat4_to_rows(m: &[[T; 4]; 4]) -> [[T; 4]; 4] {
+        *m
+    }
+    fn mat4_mul(a: &[[T; 4]; 4], b: &[[T; 4]; 4]) -> [[T; 4]; 4] {
+        std::array::from_fn(|i| {
+            std::array::from_fn(|j| (0..4).fold(T::zero(), |acc, k| acc + a[i][k] * b[k][j]))
+        })
+    }
+}
+
+impl<T: Real> Backend for Arrays<T> {
     /// Cramer's rule: `x_i = det(m with column i replaced by b) / det(m)`.
     fn solve3(m: &[[T; 3]; 3], b: &[T; 3]) -> Option<[T; 3]> {
         let det = Self::determinant3(m);
@@ -93,17 +114,6 @@ impl<T: Real> Backend for Arrays<T> {
             Self::determinant3(&c) / det
         });
         x.iter().all(|c| c.is_finite()).then_some(x)
-    }
-    fn mat4_from_rows(rows: [[T; 4]; 4]) -> [[T; 4]; 4] {
-        rows
-    }
-    fn mat4_to_rows(m: &[[T; 4]; 4]) -> [[T; 4]; 4] {
-        *m
-    }
-    fn mat4_mul(a: &[[T; 4]; 4], b: &[[T; 4]; 4]) -> [[T; 4]; 4] {
-        std::array::from_fn(|i| {
-            std::array::from_fn(|j| (0..4).fold(T::zero(), |acc, k| acc + a[i][k] * b[k][j]))
-        })
     }
 }
 

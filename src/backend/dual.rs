@@ -6,7 +6,7 @@
 //! branch taken. Comparisons look at the value only, as num-dual's do.
 //!
 //! ```
-//! use screwkin::backend::{dual::Dual, Arrays, Real};
+//! use screwkin::backend::{dual::Dual, Arrays, Field};
 //! use screwkin::lie::{LieGroup, SO3, SO3Tangent};
 //! // d/dt of exp(t e_z) at t = 0.3: the z rotation's derivative, [e_z]x exp(0.3 e_z).
 //! let t = Dual::<f64>::variable(0.3);
@@ -15,7 +15,7 @@
 //! assert!((m[0][1].derivative() + 0.3f64.cos()).abs() < 1e-15); // d(-sin t)/dt
 //! ```
 
-use super::Real;
+use super::{Field, Real};
 use num_traits::{Float, FloatConst, Num, NumCast, One, ToPrimitive, Zero};
 use std::cmp::Ordering;
 use std::fmt;
@@ -205,12 +205,24 @@ macro_rules! impl_dual {
             fn atanh(self) -> Self { Dual(num_dual::DualNum::atanh(&self.0)) }
             fn integer_decode(self) -> (u64, i16, i8) { Float::integer_decode(self.0.re) }
         }
-        impl Real for Dual<$f> {
-            const EPSILON: Self = Self::constant(<$f>::EPSILON);
+        impl Field for Dual<$f> {
             const NAME: &'static str = $name;
             fn lit(x: f64) -> Self {
                 Self::constant(x as $f)
             }
+            fn invalid() -> Self {
+                Self::constant(<$f>::NAN)
+            }
+            /// Whether the value part is negligible (as for its float).
+            fn is_negligible(self) -> bool {
+                self.0.re.is_negligible()
+            }
+            fn to_f64_approx(self) -> f64 {
+                self.0.re as f64
+            }
+        }
+        impl Real for Dual<$f> {
+            const EPSILON: Self = Self::constant(<$f>::EPSILON);
             fn to_f64_lossless(self) -> f64 {
                 self.0.re as f64
             }

@@ -5,7 +5,7 @@
 //! how much). It exists so that screwkin's algorithms are demonstrably backend-independent
 //! and checked against a second, independently written linear-algebra library.
 
-use super::{singular3, Backend};
+use super::{singular3, Backend, FieldBackend};
 use faer::linalg::solvers::Solve;
 use faer::{Col, Mat};
 use std::marker::PhantomData;
@@ -16,7 +16,7 @@ pub struct Faer<T>(PhantomData<T>);
 
 macro_rules! impl_faer {
     ($t:ty) => {
-        impl Backend for Faer<$t> {
+        impl FieldBackend for Faer<$t> {
             type Scalar = $t;
             type Vec3 = Col<$t>;
             type Mat3 = Mat<$t>;
@@ -48,9 +48,6 @@ macro_rules! impl_faer {
                     a[2] * b[0] - a[0] * b[2],
                     a[0] * b[1] - a[1] * b[0],
                 )
-            }
-            fn norm(a: &Col<$t>) -> $t {
-                a.norm_l2()
             }
             fn mat3_from_rows(r: [[$t; 3]; 3]) -> Mat<$t> {
                 Mat::from_fn(3, 3, |i, j| r[i][j])
@@ -85,14 +82,6 @@ macro_rules! impl_faer {
             fn determinant3(m: &Mat<$t>) -> $t {
                 m.determinant()
             }
-            fn solve3(m: &Mat<$t>, b: &Col<$t>) -> Option<Col<$t>> {
-                if singular3(&Self::mat3_to_rows(m), m.determinant()) {
-                    return None;
-                }
-                let x = m.full_piv_lu().solve(b);
-                let finite = x.iter().all(|c| c.is_finite());
-                finite.then_some(x)
-            }
             fn mat4_from_rows(r: [[$t; 4]; 4]) -> Mat<$t> {
                 Mat::from_fn(4, 4, |i, j| r[i][j])
             }
@@ -101,6 +90,20 @@ macro_rules! impl_faer {
             }
             fn mat4_mul(a: &Mat<$t>, b: &Mat<$t>) -> Mat<$t> {
                 a * b
+            }
+        }
+
+        impl Backend for Faer<$t> {
+            fn norm(a: &Col<$t>) -> $t {
+                a.norm_l2()
+            }
+            fn solve3(m: &Mat<$t>, b: &Col<$t>) -> Option<Col<$t>> {
+                if singular3(&Self::mat3_to_rows(m), m.determinant()) {
+                    return None;
+                }
+                let x = m.full_piv_lu().solve(b);
+                let finite = x.iter().all(|c| c.is_finite());
+                finite.then_some(x)
             }
         }
     };

@@ -6,8 +6,12 @@
 //!
 //! - [`Nalgebra`]: fixed-size, stack-allocated `nalgebra` types (the default).
 //! - `Faer` (feature `faer`): heap-allocated `faer` columns and matrices.
-//! - [`Arrays`]: plain arrays over any [`Real`] scalar (for dual numbers and other
-//!   scalars no linear-algebra crate knows).
+//! - [`Arrays`]: plain arrays over any [`Field`] scalar (for dual numbers, exact numbers and
+//!   other scalars no linear-algebra crate knows).
+//!
+//! The operations are split in two traits, as the scalars are ([`scalar`]):
+//! [`FieldBackend`] has the polynomial ones over a [`Field`], and [`Backend`] adds the norm
+//! and the checked solve over a [`Real`]. Every `Backend` is a `FieldBackend`.
 //!
 //! The algorithms (the Lie groups, the twists, the subproblems, the chains and the IK
 //! methods) name no `nalgebra` or `faer` type. Those types appear only in the backends
@@ -21,7 +25,7 @@
 //!
 //! # Example
 //! ```
-//! use screwkin::backend::{Backend, Nalgebra};
+//! use screwkin::backend::{FieldBackend, Nalgebra};
 //! type B = Nalgebra<f64>;
 //! let x = B::vec3(1.0, 0.0, 0.0);
 //! let y = B::vec3(0.0, 1.0, 0.0);
@@ -43,21 +47,23 @@ pub use arrays::Arrays;
 #[cfg(feature = "faer")]
 pub use faer_backend::Faer;
 pub use nalgebra_backend::Nalgebra;
-pub use scalar::Real;
+pub use scalar::{Field, Real};
 
 use num_traits::{Float, One, Zero};
 use std::fmt::Debug;
 
-/// Operations on 3-vectors and 3x3 / 4x4 matrices over the scalar [`Backend::Scalar`].
+/// The polynomial operations on 3-vectors and 3x3 / 4x4 matrices over a [`Field`] scalar
+/// [`FieldBackend::Scalar`]: sums, products, transposes, cross products, determinants.
+/// Everything the library's polynomial code needs, so that it runs on exact scalars too
+/// (see [`scalar`]).
 ///
 /// Matrices are exchanged with the outside world as row-major arrays
 /// (`[[T; 3]; 3]`, `[[T; 4]; 4]`), so that generic code never depends on a backend's storage
 /// order. Implementations must be exact to the scalar's rounding for products, sums and
-/// transposes; [`Backend::solve3`] returns `None` for a matrix that is singular to working
-/// precision instead of dividing by zero.
-pub trait Backend: Copy + Clone + Debug + Default + Send + Sync + 'static {
-    /// The scalar type, `f64` or `f32`.
-    type Scalar: Real;
+/// transposes.
+pub trait FieldBackend: Copy + Clone + Debug + Default + Send + Sync + 'static {
+    /// The scalar type: `f64` or `f32`, a dual number, an exact number.
+    type Scalar: Field;
     /// A column 3-vector.
     type Vec3: Clone + Debug + PartialEq + Send + Sync;
     /// A 3x3 matrix.
@@ -82,10 +88,6 @@ pub trait Backend: Copy + Clone + Debug + Default + Send + Sync + 'static {
     fn dot(a: &Self::Vec3, b: &Self::Vec3) -> Self::Scalar;
     /// The cross product `a x b`.
     fn cross(a: &Self::Vec3, b: &Self::Vec3) -> Self::Vec3;
-    /// The Euclidean norm `|a|`.
-    fn norm(a: &Self::Vec3) -> Self::Scalar {
-        Self::dot(a, a).sqrt()
-    }
 
     /// The matrix with the given rows.
     fn mat3_from_rows(rows: [[Self::Scalar; 3]; 3]) -> Self::Mat3;
@@ -119,9 +121,6 @@ pub trait Backend: Copy + Clone + Debug + Default + Send + Sync + 'static {
     }
     /// The determinant of `m`.
     fn determinant3(m: &Self::Mat3) -> Self::Scalar;
-    /// Solves `m x = b`; `None` when `m` is singular to working precision (its smallest
-    /// pivot is below `Scalar::EPSILON` times its largest entry) or the result is not finite.
-    fn solve3(m: &Self::Mat3, b: &Self::Vec3) -> Option<Self::Vec3>;
 
     /// The matrix with the given rows.
     fn mat4_from_rows(rows: [[Self::Scalar; 4]; 4]) -> Self::Mat4;
@@ -129,6 +128,22 @@ pub trait Backend: Copy + Clone + Debug + Default + Send + Sync + 'static {
     fn mat4_to_rows(m: &Self::Mat4) -> [[Self::Scalar; 4]; 4];
     /// `a b`.
     fn mat4_mul(a: &Self::Mat4, b: &Self::Mat4) -> Self::Mat4;
+}
+
+/// A [`FieldBackend`] over a [`Real`] scalar, with the operations that need one: the norm
+/// and a checked linear solve. Every algorithm that is not polynomial (the exponentials and
+/// logarithms, the subproblems, the IK methods, every input check) is written against it.
+///
+/// [`Backend::solve3`] returns `None` for a matrix that is singular to working precision
+/// instead of dividing by zero.
+pub trait Backend: FieldBackend<Scalar: Real> {
+    /// The Euclidean norm `|a|`.
+    fn norm(a: &Self::Vec3) -> Self::Scalar {
+        Self::dot(a, a).sqrt()
+    }
+    /// Solves `m x = b`; `None` when `m` is singular to working precision (its smallest
+    /// pivot is below `Scalar::EPSILON` times its largest entry) or the result is not finite.
+    fn solve3(m: &Self::Mat3, b: &Self::Vec3) -> Option<Self::Vec3>;
 }
 
 /// Whether a 3x3 matrix with this determinant and these rows is singular to working

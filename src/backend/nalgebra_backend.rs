@@ -1,7 +1,7 @@
 //! The default backend: `nalgebra`'s fixed-size, stack-allocated `Vector3`, `Matrix3` and
 //! `Matrix4`.
 
-use super::{singular3, Backend, Real};
+use super::{singular3, Backend, FieldBackend, Real};
 use nalgebra::{Matrix3, Matrix4, Vector3};
 use std::marker::PhantomData;
 
@@ -14,7 +14,7 @@ pub struct Nalgebra<T>(PhantomData<T>);
 
 macro_rules! impl_nalgebra {
     ($t:ty) => {
-        impl Backend for Nalgebra<$t> {
+        impl FieldBackend for Nalgebra<$t> {
             type Scalar = $t;
             type Vec3 = Vector3<$t>;
             type Mat3 = Matrix3<$t>;
@@ -48,10 +48,6 @@ macro_rules! impl_nalgebra {
             #[inline]
             fn cross(a: &Vector3<$t>, b: &Vector3<$t>) -> Vector3<$t> {
                 a.cross(b)
-            }
-            #[inline]
-            fn norm(a: &Vector3<$t>) -> $t {
-                a.norm()
             }
             #[inline]
             fn mat3_from_rows(r: [[$t; 3]; 3]) -> Matrix3<$t> {
@@ -103,13 +99,6 @@ macro_rules! impl_nalgebra {
             fn determinant3(m: &Matrix3<$t>) -> $t {
                 m.determinant()
             }
-            fn solve3(m: &Matrix3<$t>, b: &Vector3<$t>) -> Option<Vector3<$t>> {
-                if singular3(&Self::mat3_to_rows(m), m.determinant()) {
-                    return None;
-                }
-                let x = m.lu().solve(b)?;
-                x.iter().all(|c| c.is_finite()).then_some(x)
-            }
             #[inline]
             fn mat4_from_rows(r: [[$t; 4]; 4]) -> Matrix4<$t> {
                 Matrix4::from_fn(|i, j| r[i][j])
@@ -121,6 +110,20 @@ macro_rules! impl_nalgebra {
             #[inline]
             fn mat4_mul(a: &Matrix4<$t>, b: &Matrix4<$t>) -> Matrix4<$t> {
                 a * b
+            }
+        }
+
+        impl Backend for Nalgebra<$t> {
+            #[inline]
+            fn norm(a: &Vector3<$t>) -> $t {
+                a.norm()
+            }
+            fn solve3(m: &Matrix3<$t>, b: &Vector3<$t>) -> Option<Vector3<$t>> {
+                if singular3(&Self::mat3_to_rows(m), m.determinant()) {
+                    return None;
+                }
+                let x = m.lu().solve(b)?;
+                x.iter().all(|c| c.is_finite()).then_some(x)
             }
         }
     };

@@ -1,21 +1,76 @@
-//! The scalar types the algorithms are generic over.
+//! The scalar types the algorithms are generic over: a [`Field`] for the polynomial parts of
+//! the library, and a [`Real`] for the rest.
 //!
-//! Every formula in screwkin is written once for a [`Real`] scalar; the crate implements it
-//! for `f64` and `f32`. Tolerances throughout are expressed as multiples of
+//! The polynomial parts (compose, inverse and act, hat and vee, `Ad` and `ad`, the Rodrigues
+//! form of a joint motion given `(cos, sin)`, PK1's `atan2` arguments, products of
+//! exponentials) use only `+ - * /` and are written for a [`Field`] scalar, so that they run
+//! on exact numbers (`backend::exact`, feature `exact`) as well as on floating point. The
+//! transcendental parts (exp, log, the Jacobians' coefficients, the subproblems' square roots
+//! and `atan2`, every tolerance) need a [`Real`] scalar: a [`Field`] that is also a
+//! [`num_traits::Float`]. The crate implements both for `f64` and `f32` (and, feature `dual`,
+//! for dual numbers). Tolerances throughout are expressed as multiples of
 //! [`Real::EPSILON`], so that a law checked at `1e-12` for `f64` is checked at the
 //! corresponding precision for `f32`.
 
 use std::fmt::{Debug, Display};
 use std::iter::Sum;
-use std::ops::{AddAssign, DivAssign, MulAssign, SubAssign};
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A field scalar: exact or rounded `+ - * /`, the constants 0 and 1, and literals. Enough
+/// for the polynomial parts of the library (see the [module documentation](self)).
+///
+/// A field scalar may have a value "not a number" (a division by zero, an overflow of an
+/// exact type, NaN of a float), which [`Field::invalid`] returns and which is unequal to
+/// everything.
+pub trait Field:
+    Copy
+    + Debug
+    + PartialEq
+    + Send
+    + Sync
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + num_traits::Zero
+    + num_traits::One
+    + Sum
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + DivAssign
+    + 'static
+{
+    /// The type's name, for example `"f64"`, for reports.
+    const NAME: &'static str;
+
+    /// Converts a literal (or any `f64`) to this scalar: rounded to nearest for a float,
+    /// exactly (as the dyadic fraction that every finite `f64` is) for an exact type.
+    fn lit(x: f64) -> Self;
+
+    /// The value "not a number" (NaN for a float), for an undefined result (for example a
+    /// coordinate index out of range).
+    fn invalid() -> Self;
+
+    /// Whether the value is zero to this scalar's working precision: `|x| <=
+    /// sqrt(EPSILON)` (the library's default tolerance, `crate::validate::default_tolerance`)
+    /// for a float, `x == 0` for an exact type; never for "not a number".
+    fn is_negligible(self) -> bool;
+
+    /// The value as the nearest `f64`, for error reports (a prime-field element reports its
+    /// representative in `[0, p)`; "not a number" reports NaN).
+    fn to_f64_approx(self) -> f64;
+}
 
 /// A real floating-point scalar: the arithmetic, elementary functions and constants the
 /// kinematics needs.
 ///
-/// Built on [`num_traits::Float`]; adds literal conversion from `f64`, the machine epsilon
-/// as a constant, and ulp stepping (used by the branch-threshold tests).
+/// A [`Field`] that is also a [`num_traits::Float`]; adds the machine epsilon as a constant,
+/// lossless conversion to `f64`, and ulp stepping (used by the branch-threshold tests).
 pub trait Real:
-    num_traits::Float
+    Field
+    + num_traits::Float
     + num_traits::FloatConst
     + Debug
     + Display
@@ -32,12 +87,6 @@ pub trait Real:
 {
     /// Machine epsilon: the gap between 1 and the next representable number.
     const EPSILON: Self;
-    /// The type's name, `"f64"` or `"f32"`, for reports.
-    const NAME: &'static str;
-
-    /// Converts a literal (or any `f64`) to this scalar, rounding to nearest.
-    fn lit(x: f64) -> Self;
-
     /// Converts to `f64` exactly (every `f32` is an `f64`).
     fn to_f64_lossless(self) -> f64;
 
@@ -50,14 +99,32 @@ pub trait Real:
 
 macro_rules! impl_real {
     ($t:ty, $name:literal) => {
-        impl Real for $t {
-            const EPSILON: Self = <$t>::EPSILON;
+        impl Field for $t {
             const NAME: &'static str = $name;
 
             #[inline]
             fn lit(x: f64) -> Self {
                 x as $t
             }
+
+            #[inline]
+            fn invalid() -> Self {
+                <$t>::NAN
+            }
+
+            #[inline]
+            fn is_negligible(self) -> bool {
+                self.abs() <= <$t>::EPSILON.sqrt()
+            }
+
+            #[inline]
+            fn to_f64_approx(self) -> f64 {
+                self as f64
+            }
+        }
+
+        impl Real for $t {
+            const EPSILON: Self = <$t>::EPSILON;
 
             #[inline]
             fn to_f64_lossless(self) -> f64 {

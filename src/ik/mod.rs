@@ -9,10 +9,10 @@ pub mod qp;
 pub mod task;
 pub mod thesis;
 
-use crate::backend::{Backend, Real};
+use crate::backend::{Backend, Field, Real};
 use crate::chain::Chain;
 use crate::error::Result;
-use crate::lie::{LieGroup, SE3, SO3};
+use crate::lie::{SE3, SO3};
 use num_traits::Float;
 
 /// How an IK method ended. Whether the target was reached is a separate question, answered

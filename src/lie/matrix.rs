@@ -7,20 +7,21 @@
 //! [`crate::lie::SO3Tangent`] and [`crate::twist::Twist`] for tangents, and [`Mat3`],
 //! [`Mat4`] and [`Mat6`] for matrices.
 
-use crate::backend::{Backend, Real};
+use crate::backend::{Field, FieldBackend, Real};
 use num_traits::{Float, One, Zero};
 use std::fmt::Debug;
 
 /// A vector of a Lie algebra in coordinates: `DIM` scalars with vector-space operations.
 pub trait TangentVector: Clone + Debug + Send + Sync {
     /// The scalar type.
-    type Scalar: Real;
+    type Scalar: Field;
     /// The number of coordinates (the group's degrees of freedom).
     const DIM: usize;
 
     /// The vector whose coordinate `i` is `f(i)`.
     fn from_fn(f: impl FnMut(usize) -> Self::Scalar) -> Self;
-    /// Coordinate `i`; an index `i >= DIM` gives NaN (never a panic).
+    /// Coordinate `i`; an index `i >= DIM` gives [`Field::invalid`] (NaN for a float), never
+    /// a panic.
     fn coord(&self, i: usize) -> Self::Scalar;
 
     /// The zero vector.
@@ -40,7 +41,10 @@ pub trait TangentVector: Clone + Debug + Send + Sync {
         Self::from_fn(|i| self.coord(i) * s)
     }
     /// The Euclidean norm of the coordinates.
-    fn norm(&self) -> Self::Scalar {
+    fn norm(&self) -> Self::Scalar
+    where
+        Self::Scalar: Real,
+    {
         (0..Self::DIM)
             .map(|i| self.coord(i) * self.coord(i))
             .sum::<Self::Scalar>()
@@ -51,23 +55,27 @@ pub trait TangentVector: Clone + Debug + Send + Sync {
         (0..Self::DIM).map(|i| self.coord(i)).collect()
     }
     /// The largest absolute coordinate difference.
-    fn max_abs_diff(&self, other: &Self) -> Self::Scalar {
+    fn max_abs_diff(&self, other: &Self) -> Self::Scalar
+    where
+        Self::Scalar: Real,
+    {
         (0..Self::DIM).fold(Self::Scalar::zero(), |m, i| {
             m.max((self.coord(i) - other.coord(i)).abs())
         })
     }
 }
 
-/// A real square matrix of size `DIM` with the operations the law suite needs.
+/// A square matrix of size `DIM` with the operations the law suite needs.
 pub trait SquareMatrix: Clone + Debug + Send + Sync {
     /// The scalar type.
-    type Scalar: Real;
+    type Scalar: Field;
     /// Rows (= columns).
     const DIM: usize;
 
     /// The matrix whose entry `(i, j)` is `f(i, j)`.
     fn from_fn(f: impl FnMut(usize, usize) -> Self::Scalar) -> Self;
-    /// Entry `(i, j)`; an index `>= DIM` gives NaN (never a panic).
+    /// Entry `(i, j)`; an index `>= DIM` gives [`Field::invalid`] (NaN for a float), never a
+    /// panic.
     fn entry(&self, i: usize, j: usize) -> Self::Scalar;
     /// The product `self other`.
     fn mul(&self, other: &Self) -> Self {
@@ -100,7 +108,10 @@ pub trait SquareMatrix: Clone + Debug + Send + Sync {
         V::from_fn(|i| (0..Self::DIM).map(|j| self.entry(i, j) * v.coord(j)).sum())
     }
     /// The largest absolute entry.
-    fn max_abs(&self) -> Self::Scalar {
+    fn max_abs(&self) -> Self::Scalar
+    where
+        Self::Scalar: Real,
+    {
         let mut m = Self::Scalar::zero();
         for i in 0..Self::DIM {
             for j in 0..Self::DIM {
@@ -110,7 +121,10 @@ pub trait SquareMatrix: Clone + Debug + Send + Sync {
         m
     }
     /// The largest absolute entry-wise difference.
-    fn max_abs_diff(&self, other: &Self) -> Self::Scalar {
+    fn max_abs_diff(&self, other: &Self) -> Self::Scalar
+    where
+        Self::Scalar: Real,
+    {
         self.sub(other).max_abs()
     }
     /// The rows, as nested vectors (for printing and serialisation).
@@ -124,11 +138,11 @@ pub trait SquareMatrix: Clone + Debug + Send + Sync {
 /// A 3x3 matrix of the backend `B`: the SO(3) Jacobians and adjoints, and the elements of
 /// so(3).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Mat3<B: Backend>(pub B::Mat3);
+pub struct Mat3<B: FieldBackend>(pub B::Mat3);
 
 /// A 4x4 matrix of the backend `B`: homogeneous transforms and the elements of se(3).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Mat4<B: Backend>(pub B::Mat4);
+pub struct Mat4<B: FieldBackend>(pub B::Mat4);
 
 /// A 6x6 matrix as a 2x2 grid of 3x3 blocks of the backend `B`, in the tangent order
 /// `[v; w]`: the SE(3) Jacobians and adjoints.
@@ -136,12 +150,12 @@ pub struct Mat4<B: Backend>(pub B::Mat4);
 /// `blocks[0][0]` maps `v` to `v`, `blocks[0][1]` maps `w` to `v`, `blocks[1][0]` maps `v`
 /// to `w`, `blocks[1][1]` maps `w` to `w`.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Mat6<B: Backend> {
+pub struct Mat6<B: FieldBackend> {
     /// The four 3x3 blocks, row-major.
     pub blocks: [[B::Mat3; 2]; 2],
 }
 
-impl<B: Backend> Mat3<B> {
+impl<B: FieldBackend> Mat3<B> {
     /// The matrix with the given rows.
     pub fn from_rows(rows: [[B::Scalar; 3]; 3]) -> Self {
         Mat3(B::mat3_from_rows(rows))
@@ -152,7 +166,7 @@ impl<B: Backend> Mat3<B> {
     }
 }
 
-impl<B: Backend> Mat4<B> {
+impl<B: FieldBackend> Mat4<B> {
     /// The matrix with the given rows.
     pub fn from_rows(rows: [[B::Scalar; 4]; 4]) -> Self {
         Mat4(B::mat4_from_rows(rows))
@@ -163,7 +177,7 @@ impl<B: Backend> Mat4<B> {
     }
 }
 
-impl<B: Backend> Mat6<B> {
+impl<B: FieldBackend> Mat6<B> {
     /// The block matrix `[[a, b], [c, d]]`.
     pub fn from_blocks(a: B::Mat3, b: B::Mat3, c: B::Mat3, d: B::Mat3) -> Self {
         Mat6 {
@@ -178,7 +192,7 @@ impl<B: Backend> Mat6<B> {
     }
 }
 
-impl<B: Backend> SquareMatrix for Mat3<B> {
+impl<B: FieldBackend> SquareMatrix for Mat3<B> {
     type Scalar = B::Scalar;
     const DIM: usize = 3;
     fn from_fn(mut f: impl FnMut(usize, usize) -> B::Scalar) -> Self {
@@ -191,7 +205,7 @@ impl<B: Backend> SquareMatrix for Mat3<B> {
         rows.get(i)
             .and_then(|r| r.get(j))
             .copied()
-            .unwrap_or_else(B::Scalar::nan)
+            .unwrap_or_else(B::Scalar::invalid)
     }
     fn mul(&self, other: &Self) -> Self {
         Mat3(B::mat3_mul(&self.0, &other.0))
@@ -207,7 +221,7 @@ impl<B: Backend> SquareMatrix for Mat3<B> {
     }
 }
 
-impl<B: Backend> SquareMatrix for Mat4<B> {
+impl<B: FieldBackend> SquareMatrix for Mat4<B> {
     type Scalar = B::Scalar;
     const DIM: usize = 4;
     fn from_fn(mut f: impl FnMut(usize, usize) -> B::Scalar) -> Self {
@@ -220,14 +234,14 @@ impl<B: Backend> SquareMatrix for Mat4<B> {
         rows.get(i)
             .and_then(|r| r.get(j))
             .copied()
-            .unwrap_or_else(B::Scalar::nan)
+            .unwrap_or_else(B::Scalar::invalid)
     }
     fn mul(&self, other: &Self) -> Self {
         Mat4(B::mat4_mul(&self.0, &other.0))
     }
 }
 
-impl<B: Backend> SquareMatrix for Mat6<B> {
+impl<B: FieldBackend> SquareMatrix for Mat6<B> {
     type Scalar = B::Scalar;
     const DIM: usize = 6;
     fn from_fn(mut f: impl FnMut(usize, usize) -> B::Scalar) -> Self {
@@ -241,7 +255,7 @@ impl<B: Backend> SquareMatrix for Mat6<B> {
     }
     fn entry(&self, i: usize, j: usize) -> B::Scalar {
         if i >= 6 || j >= 6 {
-            return B::Scalar::nan();
+            return B::Scalar::invalid();
         }
         B::mat3_to_rows(&self.blocks[i / 3][j / 3])[i % 3][j % 3]
     }

@@ -10,7 +10,7 @@ use super::matrix::{Mat4, Mat6, TangentVector};
 use super::se3_tangent::Twist;
 use super::so3::{self, skew, SO3Tangent, SO3};
 use super::LieGroup;
-use crate::backend::{Backend, Real};
+use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::error::{Error, Result};
 use crate::lie::coefficients::{
     se3_q_coefficient_4_from_sq, se3_q_coefficient_5_from_sq,
@@ -31,9 +31,117 @@ use num_traits::{One, Zero};
 /// assert_eq!(foot, nalgebra::Vector3::new(2.5, 0.0, -19.0));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
-pub struct SE3<B: Backend> {
+pub struct SE3<B: FieldBackend> {
     rotation: SO3<B>,
     translation: B::Vec3,
+}
+
+/// The polynomial operations of SE(3), for any [`FieldBackend`] (exact scalars included):
+/// the parts, the group product, inverse and action, hat and vee, the adjoints, and the exact
+/// check of a matrix. [`LieGroup`] forwards to them for a [`Backend`].
+impl<B: FieldBackend> SE3<B> {
+    /// The motion with this rotation and translation vector (not checked).
+    pub fn from_parts(rotation: SO3<B>, translation: B::Vec3) -> Self {
+        SE3 {
+            rotation,
+            translation,
+        }
+    }
+
+    /// The rotation part `R`.
+    pub fn rotation(&self) -> &SO3<B> {
+        &self.rotation
+    }
+
+    /// The translation part `p`.
+    pub fn translation(&self) -> &B::Vec3 {
+        &self.translation
+    }
+
+    /// The homogeneous matrix, row-major.
+    pub fn rows(&self) -> [[B::Scalar; 4]; 4] {
+        let r = self.rotation.rows();
+        let p = B::to_array3(&self.translation);
+        let (z, o) = (B::Scalar::zero(), B::Scalar::one());
+        [
+            [r[0][0], r[0][1], r[0][2], p[0]],
+            [r[1][0], r[1][1], r[1][2], p[1]],
+            [r[2][0], r[2][1], r[2][2], p[2]],
+            [z, z, z, o],
+        ]
+    }
+
+    /// The motion of a homogeneous matrix, checked exactly with no tolerance: bottom row
+    /// `[0, 0, 0, 1]` and the rotation block as [`SO3::from_matrix_exact`] checks it.
+    pub fn from_matrix_exact(rows: [[B::Scalar; 4]; 4]) -> Result<Self> {
+        let (z, o) = (B::Scalar::zero(), B::Scalar::one());
+        if rows[3] != [z, z, z, o] {
+            return Err(Error::NotHomogeneous {
+                row: rows[3].map(|x| x.to_f64_approx()),
+            });
+        }
+        let r = std::array::from_fn(|i| [rows[i][0], rows[i][1], rows[i][2]]);
+        Ok(Self::from_parts(
+            SO3::from_matrix_exact(r)?,
+            B::vec3(rows[0][3], rows[1][3], rows[2][3]),
+        ))
+    }
+
+    /// The identity motion.
+    pub fn identity() -> Self {
+        Self::from_parts(
+            SO3::identity(),
+            B::vec3(Zero::zero(), Zero::zero(), Zero::zero()),
+        )
+    }
+
+    /// `(R1, p1)(R2, p2) = (R1 R2, R1 p2 + p1)`.
+    pub fn compose(&self, o: &Self) -> Self {
+        Self::from_parts(
+            self.rotation.compose(&o.rotation),
+            B::add3(&self.rotation.act(&o.translation), &self.translation),
+        )
+    }
+
+    /// `(R, p)⁻¹ = (R^T, -R^T p)`.
+    pub fn inverse(&self) -> Self {
+        let ri = self.rotation.inverse();
+        let p = B::scale3(&ri.act(&self.translation), -B::Scalar::one());
+        Self::from_parts(ri, p)
+    }
+
+    /// The action `R x + p`.
+    pub fn act(&self, x: &B::Vec3) -> B::Vec3 {
+        B::add3(&self.rotation.act(x), &self.translation)
+    }
+
+    /// `xi^ = [[w^, v], [0, 0]]` (thesis eq. \[6\]; Solà eq. 169).
+    pub fn hat(tau: &Twist<B>) -> Mat4<B> {
+        tau.hat()
+    }
+
+    /// The vee of se(3), the inverse of [`SE3::hat`].
+    pub fn vee(m: &Mat4<B>) -> Twist<B> {
+        Twist::vee(m)
+    }
+
+    /// The homogeneous matrix as a [`Mat4`].
+    pub fn to_matrix(&self) -> Mat4<B> {
+        Mat4::from_rows(self.rows())
+    }
+
+    /// `Ad(R, p) = [[R, p^ R], [0, R]]` in the `[v; w]` order (Murray, Li & Sastry 1994,
+    /// eq. 2.58; Solà Appendix D, in its order).
+    pub fn adjoint(&self) -> Mat6<B> {
+        let r = self.rotation.matrix().clone();
+        let pr = B::mat3_mul(&skew::<B>(&self.translation), &r);
+        Mat6::upper(r, pr)
+    }
+
+    /// `ad(v, w) = [[w^, v^], [0, w^]]`.
+    pub fn small_adjoint(tau: &Twist<B>) -> Mat6<B> {
+        Mat6::upper(skew::<B>(&tau.w), skew::<B>(&tau.v))
+    }
 }
 
 impl<B: Backend> SE3<B> {
@@ -47,14 +155,6 @@ impl<B: Backend> SE3<B> {
             rotation,
             B::vec3(translation[0], translation[1], translation[2]),
         ))
-    }
-
-    /// The motion with this rotation and translation vector (not checked).
-    pub fn from_parts(rotation: SO3<B>, translation: B::Vec3) -> Self {
-        SE3 {
-            rotation,
-            translation,
-        }
     }
 
     /// The motion of a homogeneous 4x4 matrix (rows), checked: finite, rotation block
@@ -91,29 +191,6 @@ impl<B: Backend> SE3<B> {
     /// The pure translation by `p` (checked: finite).
     pub fn from_translation(p: [B::Scalar; 3]) -> Result<Self> {
         Self::from_rotation_translation(SO3::identity(), p)
-    }
-
-    /// The rotation part `R`.
-    pub fn rotation(&self) -> &SO3<B> {
-        &self.rotation
-    }
-
-    /// The translation part `p`.
-    pub fn translation(&self) -> &B::Vec3 {
-        &self.translation
-    }
-
-    /// The homogeneous matrix, row-major.
-    pub fn rows(&self) -> [[B::Scalar; 4]; 4] {
-        let r = self.rotation.rows();
-        let p = B::to_array3(&self.translation);
-        let (z, o) = (B::Scalar::zero(), B::Scalar::one());
-        [
-            [r[0][0], r[0][1], r[0][2], p[0]],
-            [r[1][0], r[1][1], r[1][2], p[1]],
-            [r[2][0], r[2][1], r[2][2], p[2]],
-            [z, z, z, o],
-        ]
     }
 }
 
@@ -166,29 +243,21 @@ impl<B: Backend> LieGroup for SE3<B> {
     const NAME: &'static str = "SE(3)";
 
     fn identity() -> Self {
-        Self::from_parts(
-            SO3::identity(),
-            B::vec3(Zero::zero(), Zero::zero(), Zero::zero()),
-        )
+        SE3::identity()
     }
 
-    /// `(R1, p1)(R2, p2) = (R1 R2, R1 p2 + p1)`.
+    /// [`SE3::compose`].
     fn compose(&self, o: &Self) -> Self {
-        Self::from_parts(
-            self.rotation.compose(&o.rotation),
-            B::add3(&self.rotation.act(&o.translation), &self.translation),
-        )
+        SE3::compose(self, o)
     }
 
-    /// `(R, p)⁻¹ = (R^T, -R^T p)`.
+    /// [`SE3::inverse`].
     fn inverse(&self) -> Self {
-        let ri = self.rotation.inverse();
-        let p = B::scale3(&ri.act(&self.translation), -B::Scalar::one());
-        Self::from_parts(ri, p)
+        SE3::inverse(self)
     }
 
     fn act(&self, x: &B::Vec3) -> B::Vec3 {
-        B::add3(&self.rotation.act(x), &self.translation)
+        SE3::act(self, x)
     }
 
     /// `exp((v, w)) = (exp(w), J_l(w) v)`, where the SO(3) left Jacobian is the `V(theta)` of
@@ -207,30 +276,27 @@ impl<B: Backend> LieGroup for SE3<B> {
         Twist { v, w: phi }
     }
 
-    /// `xi^ = [[w^, v], [0, 0]]` (thesis eq. \[6\]; Solà eq. 169).
+    /// [`SE3::hat`] (thesis eq. \[6\]).
     fn hat(tau: &Twist<B>) -> Mat4<B> {
-        tau.hat()
+        SE3::hat(tau)
     }
 
     fn vee(m: &Mat4<B>) -> Twist<B> {
-        Twist::vee(m)
+        SE3::vee(m)
     }
 
     fn to_matrix(&self) -> Mat4<B> {
-        Mat4::from_rows(self.rows())
+        SE3::to_matrix(self)
     }
 
-    /// `Ad(R, p) = [[R, p^ R], [0, R]]` in the `[v; w]` order (Murray, Li & Sastry 1994,
-    /// eq. 2.58; Solà Appendix D, in its order).
+    /// [`SE3::adjoint`]: `Ad(R, p) = [[R, p^ R], [0, R]]`.
     fn adjoint(&self) -> Mat6<B> {
-        let r = self.rotation.matrix().clone();
-        let pr = B::mat3_mul(&skew::<B>(&self.translation), &r);
-        Mat6::upper(r, pr)
+        SE3::adjoint(self)
     }
 
-    /// `ad(v, w) = [[w^, v^], [0, w^]]`.
+    /// [`SE3::small_adjoint`]: `ad(v, w) = [[w^, v^], [0, w^]]`.
     fn small_adjoint(tau: &Twist<B>) -> Mat6<B> {
-        Mat6::upper(skew::<B>(&tau.w), skew::<B>(&tau.v))
+        SE3::small_adjoint(tau)
     }
 
     /// `J_r(v, w) = [[J_r(w), Q(-v, -w)], [0, J_r(w)]]` (Solà eq. 179 and the note after

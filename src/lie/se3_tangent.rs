@@ -6,10 +6,10 @@
 
 use super::matrix::{Mat4, TangentVector};
 use super::so3::{skew, unskew};
-use crate::backend::Backend;
+use crate::backend::{Backend, Field, FieldBackend};
 use crate::error::Result;
 use crate::validate;
-use num_traits::{Float, Zero};
+use num_traits::{One, Zero};
 
 /// A twist `xi = (v, w)`: linear part `v`, angular part `w`, in the thesis's order (eq. \[2\]).
 ///
@@ -27,7 +27,7 @@ use num_traits::{Float, Zero};
 /// assert!((on_axis - nalgebra::Vector3::new(2.5, 3.0, 0.0)).norm() < 1e-15);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
-pub struct Twist<B: Backend> {
+pub struct Twist<B: FieldBackend> {
     /// The linear part `v`.
     pub v: B::Vec3,
     /// The angular part `w`.
@@ -42,6 +42,20 @@ impl<B: Backend> Twist<B> {
             v: B::vec3(v[0], v[1], v[2]),
             w: B::vec3(w[0], w[1], w[2]),
         })
+    }
+}
+
+/// The coordinates, hat and vee of a twist, for any [`FieldBackend`] (exact scalars
+/// included).
+impl<B: FieldBackend> Twist<B> {
+    /// The twist of a revolute joint with axis `w` through the point `r`, `(-w x r, w)`
+    /// (thesis eq. \[15\]), not checked: a polynomial in `(w, r)`, for exact scalars. (For
+    /// floating point use [`Twist::revolute`](crate::twist), which checks and normalises the
+    /// axis.)
+    pub fn revolute_unchecked(w: [B::Scalar; 3], r: [B::Scalar; 3]) -> Self {
+        let (w, r) = (B::vec3(w[0], w[1], w[2]), B::vec3(r[0], r[1], r[2]));
+        let v = B::scale3(&B::cross(&w, &r), -B::Scalar::one());
+        Twist { v, w }
     }
 
     /// The twist from `[v; w]` coordinates (this crate's, Pinocchio's order); not checked.
@@ -94,7 +108,7 @@ impl<B: Backend> Twist<B> {
     }
 }
 
-impl<B: Backend> TangentVector for Twist<B> {
+impl<B: FieldBackend> TangentVector for Twist<B> {
     type Scalar = B::Scalar;
     const DIM: usize = 6;
     fn from_fn(mut f: impl FnMut(usize) -> B::Scalar) -> Self {
@@ -106,7 +120,7 @@ impl<B: Backend> TangentVector for Twist<B> {
         match i {
             0..=2 => B::to_array3(&self.v)[i],
             3..=5 => B::to_array3(&self.w)[i - 3],
-            _ => B::Scalar::nan(),
+            _ => B::Scalar::invalid(),
         }
     }
     fn add(&self, o: &Self) -> Self {
@@ -130,7 +144,7 @@ impl<B: Backend> TangentVector for Twist<B> {
 }
 
 /// The `[v; w]` coordinates of an se(3) matrix `[[w^, v], [0, 0]]`.
-fn vee4<B: Backend>(m: &Mat4<B>) -> (B::Vec3, B::Vec3) {
+fn vee4<B: FieldBackend>(m: &Mat4<B>) -> (B::Vec3, B::Vec3) {
     let r = m.rows();
     let w = unskew::<B>(&B::mat3_from_rows(std::array::from_fn(|i| {
         [r[i][0], r[i][1], r[i][2]]

@@ -7,7 +7,7 @@ use super::coefficients::{
 };
 use super::matrix::{Mat3, SquareMatrix, TangentVector};
 use super::LieGroup;
-use crate::backend::{Backend, Real};
+use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::error::{Error, Result};
 use crate::validate::{check_angles, check_finite, default_tolerance, unit_axis};
 use num_traits::{Float, FloatConst, One, Zero};
@@ -16,13 +16,13 @@ use num_traits::{Float, FloatConst, One, Zero};
 /// (Murray, Li & Sastry 1994, Sec. 2.2; Solà Example 3).
 ///
 /// ```
-/// use screwkin::backend::{Backend, Nalgebra};
+/// use screwkin::backend::{FieldBackend, Nalgebra};
 /// use screwkin::lie::so3::skew;
 /// type B = Nalgebra<f64>;
 /// let (v, u) = (B::vec3(1.0, 2.0, 3.0), B::vec3(-1.0, 0.5, 2.0));
 /// assert_eq!(B::mat3_mul_vec(&skew::<B>(&v), &u), B::cross(&v, &u));
 /// ```
-pub fn skew<B: Backend>(v: &B::Vec3) -> B::Mat3 {
+pub fn skew<B: FieldBackend>(v: &B::Vec3) -> B::Mat3 {
     let [x, y, z] = B::to_array3(v);
     let o = B::Scalar::zero();
     B::mat3_from_rows([[o, -z, y], [z, o, -x], [-y, x, o]])
@@ -30,7 +30,7 @@ pub fn skew<B: Backend>(v: &B::Vec3) -> B::Mat3 {
 
 /// The vector of a skew-symmetric matrix, the inverse of [`skew`] (reads the entries
 /// `(2,1)`, `(0,2)` and `(1,0)`; the other entries are not checked).
-pub fn unskew<B: Backend>(m: &B::Mat3) -> B::Vec3 {
+pub fn unskew<B: FieldBackend>(m: &B::Mat3) -> B::Vec3 {
     let r = B::mat3_to_rows(m);
     B::vec3(r[2][1], r[0][2], r[1][0])
 }
@@ -57,9 +57,9 @@ pub fn rodrigues<B: Backend>(w: &B::Vec3, theta: B::Scalar) -> B::Mat3 {
 /// A tangent vector of SO(3): the rotation vector `phi = theta w`, an element of so(3) in
 /// coordinates.
 #[derive(Clone, Debug, PartialEq)]
-pub struct SO3Tangent<B: Backend>(pub B::Vec3);
+pub struct SO3Tangent<B: FieldBackend>(pub B::Vec3);
 
-impl<B: Backend> SO3Tangent<B> {
+impl<B: FieldBackend> SO3Tangent<B> {
     /// The rotation vector with these components (not checked; see
     /// [`SO3::from_rotation_vector`] for the checked route to a rotation).
     pub fn new(x: B::Scalar, y: B::Scalar, z: B::Scalar) -> Self {
@@ -69,13 +69,16 @@ impl<B: Backend> SO3Tangent<B> {
     pub fn to_array(&self) -> [B::Scalar; 3] {
         B::to_array3(&self.0)
     }
+}
+
+impl<B: Backend> SO3Tangent<B> {
     /// The rotation angle `|phi|`.
     pub fn angle(&self) -> B::Scalar {
         B::norm(&self.0)
     }
 }
 
-impl<B: Backend> TangentVector for SO3Tangent<B> {
+impl<B: FieldBackend> TangentVector for SO3Tangent<B> {
     type Scalar = B::Scalar;
     const DIM: usize = 3;
     fn from_fn(mut f: impl FnMut(usize) -> B::Scalar) -> Self {
@@ -85,7 +88,7 @@ impl<B: Backend> TangentVector for SO3Tangent<B> {
         B::to_array3(&self.0)
             .get(i)
             .copied()
-            .unwrap_or_else(B::Scalar::nan)
+            .unwrap_or_else(B::Scalar::invalid)
     }
     fn add(&self, o: &Self) -> Self {
         SO3Tangent(B::add3(&self.0, &o.0))
@@ -95,9 +98,6 @@ impl<B: Backend> TangentVector for SO3Tangent<B> {
     }
     fn scale(&self, s: B::Scalar) -> Self {
         SO3Tangent(B::scale3(&self.0, s))
-    }
-    fn norm(&self) -> B::Scalar {
-        B::norm(&self.0)
     }
 }
 
@@ -113,7 +113,7 @@ impl<B: Backend> TangentVector for SO3Tangent<B> {
 /// assert!((quarter.log().angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
-pub struct SO3<B: Backend> {
+pub struct SO3<B: FieldBackend> {
     r: B::Mat3,
 }
 
@@ -125,13 +125,120 @@ pub const LOG_PI_SIN_TOLERANCE_EPS: f64 = 4.0;
 /// instead of its skew part: `cos(theta) < -1/2`, i.e. `theta > 2 pi / 3`.
 pub const LOG_SYMMETRIC_BRANCH_COS: f64 = -0.5;
 
-impl<B: Backend> SO3<B> {
+/// The polynomial operations of SO(3), for any [`FieldBackend`] (exact scalars included):
+/// the group product, inverse and action, hat and vee, the adjoints, and the exact check of a
+/// matrix. [`LieGroup`] forwards to them for a [`Backend`].
+impl<B: FieldBackend> SO3<B> {
     /// Wraps a matrix known to be a rotation (not checked: for matrices produced by this
     /// library's own operations).
     pub(crate) fn from_matrix_unchecked(r: B::Mat3) -> Self {
         SO3 { r }
     }
 
+    /// The rotation with this matrix (rows), checked exactly, with no tolerance and no
+    /// projection: `R^T R = I` and `det R = 1` to the scalar's working precision
+    /// ([`Field::is_negligible`]: exactly, for an exact scalar). For a floating-point matrix
+    /// use [`SO3::from_matrix`], which allows rounding and re-orthonormalises.
+    ///
+    /// ```
+    /// use screwkin::backend::Arrays;
+    /// use screwkin::lie::SO3;
+    /// // A Pythagorean rotation about x: exact in f64 too, since 3/5 and 4/5 round the same
+    /// // way in every product that the check forms.
+    /// let r = SO3::<Arrays<f64>>::from_matrix_exact([[1.0, 0.0, 0.0], [0.0, 0.6, -0.8], [0.0, 0.8, 0.6]]);
+    /// assert!(r.is_ok());
+    /// assert!(SO3::<Arrays<f64>>::from_matrix_exact([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]).is_err());
+    /// ```
+    pub fn from_matrix_exact(rows: [[B::Scalar; 3]; 3]) -> Result<Self> {
+        let r = B::mat3_from_rows(rows);
+        let rtr = B::mat3_to_rows(&B::mat3_mul(&B::mat3_transpose(&r), &r));
+        let one = B::Scalar::one();
+        for (i, row) in rtr.iter().enumerate() {
+            for (j, x) in row.iter().enumerate() {
+                let d = if i == j { *x - one } else { *x };
+                if !d.is_negligible() {
+                    return Err(Error::NotOrthonormal {
+                        deviation: d.to_f64_approx(),
+                        tolerance: 0.0,
+                    });
+                }
+            }
+        }
+        let det = B::determinant3(&r);
+        if !(det - one).is_negligible() {
+            return Err(Error::Reflection {
+                determinant: det.to_f64_approx(),
+            });
+        }
+        Ok(SO3 { r })
+    }
+
+    /// The rotation matrix.
+    pub fn matrix(&self) -> &B::Mat3 {
+        &self.r
+    }
+
+    /// The rows of the rotation matrix.
+    pub fn rows(&self) -> [[B::Scalar; 3]; 3] {
+        B::mat3_to_rows(&self.r)
+    }
+
+    /// The identity rotation.
+    pub fn identity() -> Self {
+        SO3 {
+            r: B::mat3_identity(),
+        }
+    }
+
+    /// The matrix product, re-orthonormalised (see [`reorthonormalize`]) so that a long
+    /// chain of compositions stays on SO(3) to working precision instead of drifting by
+    /// about one ulp per product. On exact rotations the re-orthonormalisation is the
+    /// identity.
+    pub fn compose(&self, other: &Self) -> Self {
+        SO3 {
+            r: reorthonormalize::<B>(&B::mat3_mul(&self.r, &other.r)),
+        }
+    }
+
+    /// The inverse, `R^T`.
+    pub fn inverse(&self) -> Self {
+        SO3 {
+            r: B::mat3_transpose(&self.r),
+        }
+    }
+
+    /// The action `R p`.
+    pub fn act(&self, p: &B::Vec3) -> B::Vec3 {
+        B::mat3_mul_vec(&self.r, p)
+    }
+
+    /// The hat `[phi]x` of so(3).
+    pub fn hat(tau: &SO3Tangent<B>) -> Mat3<B> {
+        Mat3(skew::<B>(&tau.0))
+    }
+
+    /// The vee of so(3), the inverse of [`SO3::hat`].
+    pub fn vee(m: &Mat3<B>) -> SO3Tangent<B> {
+        SO3Tangent(unskew::<B>(&m.0))
+    }
+
+    /// The rotation matrix as a [`Mat3`].
+    pub fn to_matrix(&self) -> Mat3<B> {
+        Mat3(self.r.clone())
+    }
+
+    /// `Ad(R) = R` (Solà Appendix B).
+    pub fn adjoint(&self) -> Mat3<B> {
+        Mat3(self.r.clone())
+    }
+
+    /// `ad(phi) = [phi]x`.
+    pub fn small_adjoint(tau: &SO3Tangent<B>) -> Mat3<B> {
+        Mat3(skew::<B>(&tau.0))
+    }
+}
+
+impl<B: Backend> SO3<B> {
     /// The rotation with this matrix (rows), checked: every entry finite, orthonormal within
     /// [`default_tolerance`], determinant +1. The stored matrix is re-orthonormalised.
     pub fn from_matrix(rows: [[B::Scalar; 3]; 3]) -> Result<Self> {
@@ -255,16 +362,6 @@ impl<B: Backend> SO3<B> {
         Self::from_quaternion_wxyz(q)
     }
 
-    /// The rotation matrix.
-    pub fn matrix(&self) -> &B::Mat3 {
-        &self.r
-    }
-
-    /// The rows of the rotation matrix.
-    pub fn rows(&self) -> [[B::Scalar; 3]; 3] {
-        B::mat3_to_rows(&self.r)
-    }
-
     /// `max |R^T R - I|`, the departure from orthonormality (0 up to rounding).
     pub fn orthonormality_error(&self) -> B::Scalar {
         orthonormality_error::<B>(&self.r)
@@ -283,7 +380,7 @@ impl<B: Backend> SO3<B> {
 /// `(|r| - 1)^2`. The change is of the size of the input's departure from orthonormality
 /// (a few ulp after a product); for a matrix far from a rotation use
 /// [`SO3::from_matrix_with_tolerance`], which iterates.
-pub fn reorthonormalize<B: Backend>(m: &B::Mat3) -> B::Mat3 {
+pub fn reorthonormalize<B: FieldBackend>(m: &B::Mat3) -> B::Mat3 {
     let [x, y, _] = B::mat3_to_rows(m);
     let (x, y) = (B::vec3(x[0], x[1], x[2]), B::vec3(y[0], y[1], y[2]));
     let half = B::Scalar::lit(0.5);
@@ -302,7 +399,7 @@ fn orthonormality_error<B: Backend>(r: &B::Mat3) -> B::Scalar {
 }
 
 /// `I + a [phi]x + b [phi]x^2`.
-fn quadratic_in_skew<B: Backend>(k: &B::Mat3, a: B::Scalar, b: B::Scalar) -> B::Mat3 {
+fn quadratic_in_skew<B: FieldBackend>(k: &B::Mat3, a: B::Scalar, b: B::Scalar) -> B::Mat3 {
     let k2 = B::mat3_mul(k, k);
     B::mat3_add(
         &B::mat3_identity(),
@@ -363,28 +460,20 @@ impl<B: Backend> LieGroup for SO3<B> {
     const NAME: &'static str = "SO(3)";
 
     fn identity() -> Self {
-        SO3 {
-            r: B::mat3_identity(),
-        }
+        SO3::identity()
     }
 
-    /// The matrix product, re-orthonormalised (see [`reorthonormalize`]) so that a long
-    /// chain of compositions stays on SO(3) to working precision instead of drifting by
-    /// about one ulp per product.
+    /// [`SO3::compose`]: the product, re-orthonormalised.
     fn compose(&self, other: &Self) -> Self {
-        SO3 {
-            r: reorthonormalize::<B>(&B::mat3_mul(&self.r, &other.r)),
-        }
+        SO3::compose(self, other)
     }
 
     fn inverse(&self) -> Self {
-        SO3 {
-            r: B::mat3_transpose(&self.r),
-        }
+        SO3::inverse(self)
     }
 
     fn act(&self, p: &B::Vec3) -> B::Vec3 {
-        B::mat3_mul_vec(&self.r, p)
+        SO3::act(self, p)
     }
 
     /// `exp(phi) = I + sin(theta)/theta [phi]x + (1 - cos(theta))/theta^2 [phi]x^2`
@@ -455,25 +544,25 @@ impl<B: Backend> LieGroup for SO3<B> {
     }
 
     fn hat(tau: &SO3Tangent<B>) -> Mat3<B> {
-        Mat3(skew::<B>(&tau.0))
+        SO3::hat(tau)
     }
 
     fn vee(m: &Mat3<B>) -> SO3Tangent<B> {
-        SO3Tangent(unskew::<B>(&m.0))
+        SO3::vee(m)
     }
 
     fn to_matrix(&self) -> Mat3<B> {
-        Mat3(self.r.clone())
+        SO3::to_matrix(self)
     }
 
-    /// `Ad(R) = R` (Solà Appendix B).
+    /// [`SO3::adjoint`]: `Ad(R) = R`.
     fn adjoint(&self) -> Mat3<B> {
-        Mat3(self.r.clone())
+        SO3::adjoint(self)
     }
 
-    /// `ad(phi) = [phi]x`.
+    /// [`SO3::small_adjoint`]: `ad(phi) = [phi]x`.
     fn small_adjoint(tau: &SO3Tangent<B>) -> Mat3<B> {
-        Mat3(skew::<B>(&tau.0))
+        SO3::small_adjoint(tau)
     }
 
     /// `J_r(phi) = I - (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3 [phi]x^2`

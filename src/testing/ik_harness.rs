@@ -30,7 +30,7 @@
 
 use crate::backend::Nalgebra;
 use crate::chain::{Chain, Joint};
-use crate::lie::{LieGroup, SE3};
+use crate::lie::SE3;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestError, TestRunner};
 

@@ -8,6 +8,7 @@
 //! (`1e-12` in `f64`).
 
 use super::strategies::{unit_vector, TestableGroup};
+use crate::backend::Field;
 use crate::backend::Real;
 use crate::lie::{LieGroup, SquareMatrix, TangentVector};
 use num_traits::{Float, FloatConst, One, Zero};
@@ -122,7 +123,7 @@ pub fn check_laws<G: TestableGroup>(config: &LawConfig) -> Result<(), LawFailure
 fn failure<G: TestableGroup>(law: &'static str, message: String) -> LawFailure {
     LawFailure {
         group: G::NAME,
-        scalar: <G::Scalar as Real>::NAME,
+        scalar: <G::Scalar as Field>::NAME,
         law,
         message,
     }

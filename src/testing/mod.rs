@@ -23,6 +23,7 @@ pub mod strategies;
 pub use laws::{check_laws, LawConfig, LawFailure, LAWS};
 pub use strategies::TestableGroup;
 
+use crate::backend::Field;
 use crate::backend::Real;
 use num_traits::{Float, FloatConst, Zero};
 

@@ -1,6 +1,7 @@
 //! proptest strategies for rotations, poses, twists and tangents, and the
 //! [`TestableGroup`] trait that the law suite asks of a group.
 
+use crate::backend::Field;
 use crate::backend::{Backend, Real};
 use crate::lie::coefficients::SERIES_THRESHOLD;
 use crate::lie::so3::LOG_SYMMETRIC_BRANCH_COS;

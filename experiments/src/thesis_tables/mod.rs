@@ -26,7 +26,7 @@ use crate::thesis_data::thesis;
 use crate::ExperimentError;
 use screwkin::backend::Nalgebra;
 use screwkin::ik::thesis::{self, FixPointOptions, StopOn};
-use screwkin::lie::{LieGroup, SE3};
+use screwkin::lie::SE3;
 use screwkin::robots::leg;
 use screwkin::robots::robonova_right_leg;
 use serde_json::Value;
