@@ -24,6 +24,23 @@
 //! let rr = r.compose(&r).compose(&r.inverse());
 //! assert_eq!(rr.rows(), r.rows()); // exactly: the re-orthonormalisation changes nothing
 //! ```
+//!
+//! The exponential is transcendental, and an exact scalar is not accepted by it (this does
+//! not compile; the same line with `f64` for `Rational` does):
+//!
+//! ```compile_fail
+//! use screwkin::backend::{exact::Rational, Arrays};
+//! use screwkin::lie::{LieGroup, SO3, SO3Tangent};
+//! let z = Rational::int(0);
+//! let _ = SO3::<Arrays<Rational>>::exp(&SO3Tangent([z, z, z]));
+//! ```
+//!
+//! ```
+//! use screwkin::backend::Arrays;
+//! use screwkin::lie::{LieGroup, SO3, SO3Tangent};
+//! let z = 0.0_f64;
+//! let _ = SO3::<Arrays<f64>>::exp(&SO3Tangent([z, z, z]));
+//! ```
 
 use super::Field;
 use num_rational::Ratio;

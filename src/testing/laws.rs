@@ -1,11 +1,18 @@
 //! The Lie-group laws, each a function generic over the group (and so over the backend and
 //! the scalar), with tolerances scaled to the scalar's epsilon.
 //!
-//! Algebraic laws are checked to `64 eps` times the size of the quantities involved; laws
-//! checked by central differences (step `h = eps^(1/3)`) to `1000 eps^(2/3)`, the accuracy
-//! that a central difference can reach (truncation `O(h^2)` plus rounding `O(eps/h)`), times
-//! the size of the Jacobian; orthonormality after 10,000 compositions to `4504 eps`
-//! (`1e-12` in `f64`).
+//! Algebraic laws are checked to `64 eps` times the size of the quantities involved;
+//! orthonormality after 10,000 compositions to `4504 eps` (`1e-12` in `f64`).
+//!
+//! **Jacobians.** The laws here check the Jacobians' algebra (`J_l(tau) = J_r(-tau)`,
+//! `J J⁻¹ = I`), not that they are the derivatives of exp and log. For screwkin's own groups
+//! that is checked exactly, by forward-mode dual numbers run through the library's own exp
+//! and log (`tests/dual_jacobians.rs`, feature `dual`), in `f64` and `f32` to tolerances of a
+//! few hundred ulps. For a user's group that cannot run on dual numbers, the suite offers
+//! central differences, off by default ([`LawConfig::central_differences`],
+//! [`CENTRAL_DIFFERENCE_LAWS`]): step `h = eps^(1/3)`, tolerance `1000 eps^(2/3)` (the
+//! accuracy a central difference can reach) times the size of the Jacobian. In `f64` that is
+//! `3.7e-8`; in `f32` it is `0.024`, which checks little, so prefer dual numbers there.
 
 use super::strategies::{unit_vector, TestableGroup};
 use crate::backend::Field;
@@ -26,6 +33,10 @@ pub struct LawConfig {
     pub tolerance_factor: f64,
     /// `true`: the same cases every run (fixed seed); `false`: fresh random cases.
     pub deterministic: bool,
+    /// `true`: also run [`CENTRAL_DIFFERENCE_LAWS`], the Jacobians against central
+    /// differences (for a group that cannot be differentiated by dual numbers; see the
+    /// [module documentation](self)). Off by default.
+    pub central_differences: bool,
 }
 
 impl Default for LawConfig {
@@ -34,6 +45,7 @@ impl Default for LawConfig {
             cases: 64,
             tolerance_factor: 1.0,
             deterministic: true,
+            central_differences: false,
         }
     }
 }
@@ -66,7 +78,8 @@ impl std::error::Error for LawFailure {}
 type Check = Result<(), TestCaseError>;
 type LawFn = fn(&LawConfig) -> Result<(), LawFailure>;
 
-/// The names of the laws [`check_laws`] runs, in order.
+/// The names of the laws [`check_laws`] runs, in order (followed by
+/// [`CENTRAL_DIFFERENCE_LAWS`] when [`LawConfig::central_differences`] is set).
 pub const LAWS: &[&str] = &[
     "associativity",
     "identity",
@@ -82,12 +95,16 @@ pub const LAWS: &[&str] = &[
     "small_adjoint_is_bracket",
     "left_jacobian_is_right_jacobian_of_negative",
     "jacobian_times_inverse_is_identity",
-    "right_jacobian_by_central_differences",
-    "left_jacobian_by_central_differences",
     "plus_of_minus",
     "interpolation",
     "continuity_across_thresholds",
     "orthonormality_over_10000_compositions",
+];
+
+/// The optional laws that check the Jacobians against central differences of exp and log.
+pub const CENTRAL_DIFFERENCE_LAWS: &[&str] = &[
+    "right_jacobian_by_central_differences",
+    "left_jacobian_by_central_differences",
 ];
 
 fn laws<G: TestableGroup>() -> Vec<LawFn> {
@@ -106,8 +123,6 @@ fn laws<G: TestableGroup>() -> Vec<LawFn> {
         small_adjoint_is_bracket::<G>,
         left_jacobian_is_right_jacobian_of_negative::<G>,
         jacobian_times_inverse_is_identity::<G>,
-        right_jacobian_by_central_differences::<G>,
-        left_jacobian_by_central_differences::<G>,
         plus_of_minus::<G>,
         interpolation::<G>,
         continuity_across_thresholds::<G>,
@@ -115,9 +130,21 @@ fn laws<G: TestableGroup>() -> Vec<LawFn> {
     ]
 }
 
-/// Runs every law of [`LAWS`] for the group `G`; the first failure is returned.
+fn central_difference_laws<G: TestableGroup>() -> Vec<LawFn> {
+    vec![
+        right_jacobian_by_central_differences::<G>,
+        left_jacobian_by_central_differences::<G>,
+    ]
+}
+
+/// Runs every law of [`LAWS`] (and, when configured, of [`CENTRAL_DIFFERENCE_LAWS`]) for the
+/// group `G`; the first failure is returned.
 pub fn check_laws<G: TestableGroup>(config: &LawConfig) -> Result<(), LawFailure> {
-    laws::<G>().into_iter().try_for_each(|law| law(config))
+    let mut all = laws::<G>();
+    if config.central_differences {
+        all.extend(central_difference_laws::<G>());
+    }
+    all.into_iter().try_for_each(|law| law(config))
 }
 
 fn failure<G: TestableGroup>(law: &'static str, message: String) -> LawFailure {

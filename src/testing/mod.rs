@@ -20,7 +20,7 @@ pub mod ik_harness;
 pub mod laws;
 pub mod strategies;
 
-pub use laws::{check_laws, LawConfig, LawFailure, LAWS};
+pub use laws::{check_laws, LawConfig, LawFailure, CENTRAL_DIFFERENCE_LAWS, LAWS};
 pub use strategies::TestableGroup;
 
 use crate::backend::Field;
