@@ -10,6 +10,11 @@
 #
 # The missed mutants of each file are listed in mutants.out/<file>/missed.txt: each is a
 # missing test (or, if it is equivalent, an exclusion to add with its reason).
+#
+# The mutants are built in place (cargo-mutants --in-place), in this checkout's target
+# directory with the `mutants` profile (Cargo.toml: the test profile without debug
+# information), so that each mutant is an incremental build of the library. Do not edit the
+# sources while it runs; it restores every file when it ends (check `git status`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v cargo-mutants >/dev/null || { echo "cargo-mutants is not installed: cargo install cargo-mutants --locked"; exit 1; }
@@ -17,25 +22,34 @@ command -v cargo-mutants >/dev/null || { echo "cargo-mutants is not installed: c
 # The tests that exercise each file (integration test targets of the screwkin package).
 tests_for() {
   case "$1" in
-    src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test log_near_pi --test nalgebra_conversions --lib" ;;
+    src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test field_laws --test log_near_pi --test nalgebra_conversions --lib" ;;
     src/twist.rs) echo "--test twist --test exact_laws --test chain" ;;
-    src/subproblems.rs) echo "--test subproblems --test exact_laws" ;;
-    src/chain.rs) echo "--test chain --test biped_walk --test dual_jacobians --test exact_laws" ;;
+    src/subproblems.rs) echo "--test subproblems --test exact_laws --test invalid_input" ;;
+    src/chain.rs) echo "--test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
     *) echo "" ;;
   esac
+}
+
+all_filters() {
+  for f in "${files[@]}"; do tests_for "$f"; done | tr ' ' '\n' | grep -v '^--test$' | grep -v '^$' | sort -u
 }
 
 files=("$@")
 if [ ${#files[@]} -eq 0 ]; then
   files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/subproblems.rs src/chain.rs)
 fi
+# Build every test target once with the mutants profile, and check they pass unmutated.
+# shellcheck disable=SC2046
+cargo test --package screwkin --profile mutants -q \
+  $(all_filters | sed 's/^/--test /; s/^--test --lib$/--lib/') >/dev/null
 out=experiments/out/mutants.csv
 [ -f "$out" ] || echo "file,mutants,caught,missed,unviable,timeouts" > "$out"
 for f in "${files[@]}"; do
   dir="mutants.out/$(echo "$f" | tr '/' '_')"
   rm -rf "$dir"; mkdir -p "$dir"
   # shellcheck disable=SC2046
-  cargo mutants --package screwkin --file "$f" --output "$dir" --no-shuffle --timeout 120 \
+  cargo mutants --package screwkin --file "$f" --output "$dir" --no-shuffle --in-place \
+    --profile mutants --cap-lints true --baseline skip --timeout 60 --build-timeout 600 \
     -- $(tests_for "$f") >/dev/null 2>&1 || true
   python3 - "$f" "$dir" "$out" <<'PY'
 import json, sys, pathlib
