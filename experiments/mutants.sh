@@ -19,10 +19,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v cargo-mutants >/dev/null || { echo "cargo-mutants is not installed: cargo install cargo-mutants --locked"; exit 1; }
 
-# The tests that exercise each file (integration test targets of the screwkin package).
+# The tests that exercise each file (integration test targets of the screwkin package). The
+# library's unit tests (`--lib`) are left out: they would compile the library a second time
+# for every mutant, and the integration tests cover what they check.
 tests_for() {
   case "$1" in
-    src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test field_laws --test log_near_pi --test nalgebra_conversions --lib" ;;
+    src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test field_laws --test log_near_pi --test nalgebra_conversions --test law_suite_bites" ;;
     src/twist.rs) echo "--test twist --test exact_laws --test chain" ;;
     src/subproblems.rs) echo "--test subproblems --test exact_laws --test invalid_input" ;;
     src/chain.rs) echo "--test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;

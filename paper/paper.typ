@@ -1,0 +1,375 @@
+// screwkin: the reproduction of a 2013 thesis on the kinematics of a humanoid's leg, written
+// up. Every number and table below is read from experiments/out at build time (Typst reads
+// CSV natively); nothing is retyped. Build: bash paper/build.sh (from the repository root).
+
+#let out = "/experiments/out/"
+#let fig = out + "figures/"
+#let read-csv(name) = csv(out + name, row-type: dictionary)
+
+#let tables = read-csv("thesis_tables.csv")
+#let model = read-csv("thesis_recursion_model.csv")
+#let comparison = read-csv("ik_comparison.csv")
+#let comparison-times = read-csv("ik_comparison_times.csv")
+#let convergence-rows = read-csv("fixpoint_convergence.csv")
+#let timings = read-csv("timings.csv")
+#let peers = read-csv("se3_peer_agreement.csv")
+#let mutants = read-csv("mutants.csv")
+#let proofs = read-csv("proofs.csv")
+#let walk = read-csv("biped_walk.csv")
+
+#let count(rows, f) = rows.filter(f).len()
+#let verdict(v) = count(tables, r => r.verdict == v)
+#let n-rows = tables.len()
+#let n-reproduced = verdict("reproduced")
+#let n-explained = verdict("explained")
+#let n-unexplained = verdict("not explained")
+#let causes = tables.filter(r => r.verdict == "explained").map(r => r.cause).dedup()
+#let adopted = model.filter(r => r.adopted == "true").first()
+#let method(name) = comparison.filter(r => r.method == name).first()
+#let time-of(name) = comparison-times.filter(r => r.method == name).first().median_time_per_solve_us
+#let pct(x) = {
+  // One decimal always (100.0 %, 99.4 %).
+  let v = calc.round(float(x) * 100, digits: 1)
+  let t = str(v)
+  (if t.contains(".") { t } else { t + ".0" }) + " %"
+}
+#let sum(rows, key) = rows.map(r => int(r.at(key))).sum(default: 0)
+#let sci(x) = {
+  // "1.273e-11" -> 1.273 × 10^−11 (the CSVs' own digits, typeset).
+  let s = str(x)
+  if s.contains("e") {
+    let (m, e) = s.split("e")
+    let m = if m.len() > 6 { str(calc.round(float(m), digits: 3)) } else { m }
+    if int(e) == 0 { m } else { $#m times 10^(#str(int(e)))$ }
+  } else { s }
+}
+
+#set document(title: "screwkin: reproducing a screw-theory thesis on a humanoid's leg", author: "The screwkin developers")
+#set page(paper: "a4", margin: (x: 2cm, y: 2.2cm), numbering: "1")
+#set text(font: "New Computer Modern", size: 10pt, lang: "en")
+#set par(justify: true)
+#set heading(numbering: "1.1")
+#show link: set text(fill: rgb("#1a4d8f"))
+#show figure: set block(breakable: true)
+#show table.cell.where(y: 0): strong
+
+#align(center)[
+  #text(17pt, weight: "bold")[screwkin: reproducing a screw-theory thesis on the kinematics of a humanoid's leg]
+  #v(0.4em)
+  The screwkin developers
+  #v(0.2em)
+  #text(9pt)[Every number in this paper is read from `experiments/out` when the paper is built.]
+]
+
+#block(inset: (x: 1.5em))[
+  *Abstract.* A 2013 master's thesis @biosca2013 built a MATLAB simulator of one leg of the
+  Robonova-I humanoid on screw theory: twists, the first Paden-Kahan subproblem and the
+  product of exponentials, with a recursive product of exponentials for two and three joints.
+  We reimplement it in screwkin, a Rust library whose formulas are generic over the scalar, so
+  that the same code runs on floating point, dual numbers and exact numbers. Of the
+  #n-rows numbers the thesis computes and prints, #n-reproduced reproduce to every printed
+  digit, #n-explained are explained by a named hypothesis that computes the printed digits, and
+  #n-unexplained are not explained. Over a grid of #method("fixpoint").targets sagittal targets the
+  thesis's recursive method reaches #pct(method("fixpoint").success_rate_reachable) of the
+  reachable ones, its non-recursive method #pct(method("non-recursive").success_rate_reachable),
+  and the closed form, Newton, damped least squares and a Clarabel QP all
+  #pct(method("closed").success_rate_reachable); success is always judged by forward kinematics of
+  the returned angles. The library is checked by a generic law suite, forward-mode dual
+  numbers, exact rational and prime-field arithmetic, mutation testing and machine proofs, and
+  goes beyond the thesis: all five joints of the leg at once, both legs walking, and robots
+  read from URDF.
+]
+
+= The thesis and what we did
+
+The thesis @biosca2013 models the right leg of the Robonova-I humanoid as five revolute
+joints (hip roll, hip pitch, knee, ankle pitch, ankle roll) in the frame of the waist, in
+centimetres, and solves its inverse kinematics (IK) piecewise: one joint by the first
+Paden-Kahan subproblem (PK1) @paden1985 @kahan1983, two joints by two PK1s inside the product
+of exponentials (POE) @murray1994, first with the initial orientation of the foot as the
+desired one and then recursively, each pass asking for the orientation the previous pass
+reached; three joints with a "virtual" ankle that keeps the sole level; and a walk of eight
+foot positions, each solved from the state left by the previous one. It prints every
+intermediate vector, angle and matrix, typed by hand from MATLAB's output.
+
+screwkin implements the thesis's definitions exactly (its equations are cited by number in
+the code), reproduces each printed number, and gives every number that does not reproduce a
+verdict: a hypothesis that computes the printed digits, or "not explained". It then compares
+the thesis's methods with standard ones on the whole workspace, and goes where the thesis
+stopped. The commands are `cargo run --release -- reproduce` (every table and figure of this
+paper) and `cargo test`.
+
+= Method
+
+== Twists, exponentials and the product of exponentials
+A revolute joint with unit axis $omega$ through the point $r$ has the twist
+$xi = (v, omega)$ with $v = -omega times r$ (thesis eqs. [2], [15]; @murray1994 eq. 2.38). Its
+motion through $theta$ is (eq. [7])
+$ e^(hat(xi) theta) = mat(e^(hat(omega) theta), (I - e^(hat(omega) theta))(omega times v) + omega omega^T v theta; 0, 1), quad
+  e^(hat(omega) theta) = I + hat(omega) sin theta + hat(omega)^2 (1 - cos theta) $
+(Rodrigues, eq. [9]; the thesis prints $omega hat(omega) sin theta$ and $omega hat(omega) v theta$, typographical slips of
+$hat(omega) sin theta$ and $omega omega^T v theta$, which its own numbers follow). Forward kinematics is the product
+$g(theta) = e^(hat(xi)_1 theta_1) dots.c e^(hat(xi)_n theta_n) g(0)$ (eq. [12]). The Lie groups
+SO(3) and SE(3) follow the conventions of Solà et al. @sola2018: right and left Jacobians, their
+inverses, the adjoint, with series branches near the identity written in $theta^2$ so that
+their derivatives are finite there.
+
+== The subproblems
+PK1 (eqs. [10], [11]) finds the angle of a rotation about an axis that takes a point $p$ to
+$k$: with $u = p - r$, $v = k - r$ and their projections $u'$, $v'$ on the plane normal to
+$omega$, $theta = "atan2"(omega dot (u' times v'), u' dot v')$. When $|u'| != |v'|$ or the
+heights along the axis differ, no rotation reaches $k$; the same formula returns the angle
+of the point of the circle of $p$ nearest $k$, which is exactly the thesis's "closest
+reachable point in the direction of $k$" (lemma `pk1`). screwkin's PK1, PK2 (two
+rotations) and PK3 (a rotation to a distance) each return their solutions together with a
+flag saying whether they are exact or least squares, as IK-Geo does @elias2022.
+
+== The recursive product of exponentials, and its lemma
+A two-joint pass with desired orientation $R$ asks the knee point for $k_a = M p_a$,
+$M = (R, t) g(0)^(-1)$, solves the hip by PK1, then the knee by PK1 for the foot. The thesis's
+non-recursive method makes one pass with $R = I$; its recursive method feeds back the
+orientation reached, $R_(i+1) = T(R_i)$. We prove (`proofs/lemmas/fixpoint.md`): the fixed
+points of $T$ at which both PK1s are exact are exactly the exact IK solutions; where $T$ is a
+contraction on an interval of angles, the iteration converges linearly at the rate
+$|T'(phi^*)|$. The rate, computed by dual numbers through the library's own pass, matches the
+observed ratio of successive errors and has the median the comparison measures (@sec-comparison).
+For the non-recursive pass we derive the error as a formula (`proofs/lemmas/nonrecursive.md`):
+with the hip axis point $h$, the home knee and foot points $K_0$, $F_0$, thigh
+$L_1 = |K_0 - h|$ and shank $L_2 = |F_0 - K_0|$, the pass puts the knee at
+$K = h + L_1 (t + K_0 - F_0 - h) \/ |t + K_0 - F_0 - h|$ and misses the target by
+$ e(t) = lr(| |t - K| - L_2 |), $
+which on the thesis's two targets gives its printed 0.022 cm and 2.5132 cm (and 0.3432 %,
+69.7025 % of the distance the foot had to move) to every digit.
+
+= The reproduction
+
+== Every printed number
+The thesis prints #n-rows results in sections 4 and 5. For each, screwkin computes the same
+quantity from the thesis's inputs and compares it as MATLAB's `format short` displays it
+(four decimals). *Reproduced*: ours displays as the printed number
+(#n-reproduced rows). *Explained*: a named hypothesis computes a value that displays as every
+printed digit (#n-explained rows; causes: #causes.join(", ")). *Not explained*: every
+hypothesis tried is listed with the value it predicts (#n-unexplained rows).
+@tab-all lists every row; @tab-mismatch gives the cause, the prediction and the evidence for
+each row that does not reproduce.
+
+#let short(s) = text(size: 6pt, s)
+#figure(
+  text(size: 6.5pt, table(
+    columns: (auto, auto, 1.3fr, 2.2fr, auto, auto, 1fr),
+    inset: 2.5pt,
+    stroke: 0.3pt + gray,
+    align: left,
+    table.header[section][eq.][quantity][printed][$|Delta|$][verdict][cause],
+    ..tables.map(r => (r.section, r.equation, r.quantity, r.thesis, r.delta, r.verdict, r.cause)).flatten()
+  )),
+  caption: [Every number the thesis prints, as printed, with the largest entry-wise difference
+  from ours (`thesis_tables.csv`; ours, with two more decimals than printed, is in the CSV).],
+) <tab-all>
+
+#figure(
+  text(size: 6pt, table(
+    columns: (auto, auto, 1fr, 1.2fr, 1.2fr, 2.6fr),
+    inset: 2.5pt,
+    stroke: 0.3pt + gray,
+    align: left,
+    table.header[section][eq.][quantity][ours][predicted][explanation],
+    ..tables.filter(r => r.verdict != "reproduced").map(r => (r.section, r.equation, r.quantity, r.ours, r.predicted, r.explanation)).flatten()
+  )),
+  caption: [The rows that do not reproduce: the hypothesis, what it predicts, and its evidence;
+  for the rows not explained, every hypothesis tried and its prediction.],
+) <tab-mismatch>
+
+== The unconverged recursion
+The thesis does not print when its recursion stops (its MATLAB caps it with a counter, eq.
+[85]). Several printed rows of 4.2.5, 4.2.6, 4.3 and 5 differ from the converged fix-point in
+the fourth decimal. We model the stopping rule: of #model.len() candidate rules (fixed pass
+counts, tolerances on the orientation change, the angle change, the matrix entries and the
+position error), one is adopted for every experiment and walk step alike, the first of those
+that predict the most printed rows: *#adopted.rule*, which predicts #adopted.rows_predicted
+rows (#adopted.beyond_converged of them beyond what the converged recursion reproduces).
+@tab-model lists the best rules. A row that the adopted rule does not predict stays "not
+explained", even where another rule would predict it.
+
+#let best = model.sorted(key: r => -int(r.rows_predicted)).slice(0, calc.min(10, model.len()))
+#figure(
+  text(size: 8pt, table(
+    columns: 4,
+    inset: 3pt,
+    stroke: 0.3pt + gray,
+    table.header[stopping rule][rows predicted][beyond converged][adopted],
+    ..best.map(r => (r.rule, r.rows_predicted, r.beyond_converged, r.adopted)).flatten()
+  )),
+  caption: [The ten candidate stopping rules that predict the most printed rows (`thesis_recursion_model.csv`).],
+) <tab-model>
+
+== The thesis's figures, redrawn
+The thesis's figures were lost in the text we have; screwkin redraws each experiment from its
+computed state (3-D view with the X-Z and Y-Z projections, initial state in blue, final in red).
+
+#figure(image(fig + "4_2_3.png", width: 100%), caption: [4.2.3: hip pitch and knee, not recursive, forward target.])
+#figure(image(fig + "4_2_4.png", width: 100%), caption: [4.2.4: the backward target, missed by 2.5 cm.])
+#figure(image(fig + "4_2_6.png", width: 100%), caption: [4.2.6: the backward target with the recursion: reached.])
+#figure(image(fig + "4_3.png", width: 100%), caption: [4.3: three joints with the virtual ankle.])
+#figure(image(fig + "step_h3.png", width: 100%), caption: [Section 5: the walk's third position.])
+
+= The IK methods compared <sec-comparison>
+
+Targets: a 1 cm grid and random targets in the sagittal plane of the hip, #method("fixpoint").targets in
+all, #method("fixpoint").reachable reachable by hip pitch and knee (#method("fixpoint").reachable_within_limits
+within the joint limits). A trial succeeds when forward kinematics of the returned angles is
+within $10^(-6)$ cm of the target, whatever the method reports; a method's claim is checked
+against the same forward kinematics (`claimed_but_missed`).
+
+#figure(
+  text(size: 7.5pt, table(
+    columns: 9,
+    inset: 3pt,
+    stroke: 0.3pt + gray,
+    table.header[method][success (reachable)][success (within limits)][median error (cm)][max error, reachable (cm)][median iterations][max iterations][median time (µs)][claimed but missed],
+    ..comparison.map(r => (r.method, pct(r.success_rate_reachable), pct(r.success_rate_within_limits),
+      sci(r.position_error_median_cm), sci(r.position_error_max_reachable_cm), r.iterations_median,
+      r.iterations_max, time-of(r.method), r.claimed_but_missed)).flatten()
+  )),
+  caption: [The methods on the sagittal problem (`ik_comparison.csv`, times from `ik_comparison_times.csv`,
+  measured in the run that built this paper). `qp-limits` solves within the joint limits;
+  the others ignore them.],
+) <tab-comparison>
+
+The closed form (PK3 for the knee, then PK1 for the hip) reaches every reachable target in
+one step. The thesis's recursion reaches #pct(method("fixpoint").success_rate_reachable) of them,
+in a median of #method("fixpoint").iterations_median passes; it is a fix-point iteration with a
+contraction, so its error shrinks by a constant factor per pass, and where the two circles of a
+pass become tangent (the straight leg, the folded knee) that factor tends to 1. The
+non-recursive method almost never reaches the target: its error is the formula of the lemma
+above, zero only on the curve where the home orientation is reachable. Newton's method, damped
+least squares and the Clarabel QP @clarabel reach every reachable target; within the limits the
+QP reaches #pct(method("qp-limits").success_rate_within_limits) of the reachable targets.
+
+#let reachable-conv = convergence-rows.filter(r => r.reachable == "true")
+#grid(
+  columns: 2,
+  gutter: 6pt,
+  figure(image(fig + "workspace_fixpoint_error.png", width: 100%), caption: [Recursive POE: final error over the workspace.]),
+  figure(image(fig + "workspace_fixpoint_iterations.png", width: 100%), caption: [Recursive POE: passes.]),
+  figure(image(fig + "workspace_non-recursive_error.png", width: 100%), caption: [Non-recursive: final error.]),
+  figure(image(fig + "workspace_qp-limits_error.png", width: 100%), caption: [Clarabel QP within the limits: final error.]),
+)
+#figure(image(fig + "convergence.png", width: 70%), caption: [The recursion's error per pass on
+  #reachable-conv.len() reachable grid targets (`fixpoint_convergence.csv`): linear convergence.])
+
+= Timings beside MATLAB's
+
+The thesis prints MATLAB's time for each experiment; they are multiples of $1\/64$ s, the
+resolution of its clock. screwkin's times are criterion medians on the machine that built
+this paper.
+
+#figure(
+  text(size: 8pt, table(
+    columns: 5,
+    inset: 3pt,
+    stroke: 0.3pt + gray,
+    table.header[experiment][what][MATLAB (s)][screwkin (s)][MATLAB / screwkin],
+    ..timings.map(r => (r.experiment, r.what, r.matlab_s, sci(r.screwkin_median_s), sci(r.ratio_matlab_over_screwkin))).flatten()
+  )),
+  caption: [The thesis's MATLAB times and screwkin's (`timings.csv`).],
+)
+
+= Verification
+
+*Laws.* One generic suite of Lie-group laws (associativity, inverse, action, exp and log
+round trips, hat and vee, the adjoint as conjugation and as a homomorphism, the bracket, the
+Jacobians' relations, plus and minus, interpolation, continuity across every series switch,
+orthonormality after $10^4$ products) runs for SO(3) and SE(3) on two backends in `f64` and
+`f32`, with listed edge cases (0, $10^(-300)$, $10^(-12)$, each series threshold $plus.minus 1$ ulp,
+just below $pi$, $pi$), after Sophus @sophus. A test shows the suite fails on wrong formulas.
+
+*Dual numbers.* Every Jacobian of the library (SO(3) and SE(3) right and left Jacobians and
+their inverses, the adjoint, the chains' spatial and body Jacobians) is checked against
+forward-mode derivatives @numdual of the library's own exp, log and forward kinematics, on
+$10^4$ random inputs plus the edge list, and the derivatives of the closed-form and
+fix-point IK with respect to the target against the inverse Jacobian (implicit function
+theorem).
+
+*Exact numbers.* The scalar trait is split: the polynomial code needs only a field, the
+transcendental code a real. The polynomial code (compose, inverse, act, hat, vee, the
+adjoints, joint motions from $(cos, sin)$, forward kinematics, PK1's `atan2` arguments) runs
+on exact rationals with checked arithmetic, compared with `==`, and on the integers modulo
+$2^61 - 1$, where a law holding at random points is a proof with probability
+$1 - d\/p$ (Schwartz-Zippel). Deliberately wrong identities are shown to fail.
+
+*Agreement with peers.* screwkin's SE(3) agrees with Pinocchio @pinocchio, Modern Robotics
+@mrlib and pytransform3d @pytransform3d on committed reference vectors to at most
+#sci(peers.sorted(key: r => float(r.max_abs_diff)).last().max_abs_diff) (@tab-peers).
+
+#figure(
+  text(size: 7.5pt, table(
+    columns: 5,
+    inset: 3pt,
+    stroke: 0.3pt + gray,
+    table.header[quantity][peer][backend][cases][max difference],
+    ..peers.filter(r => r.backend == "nalgebra").map(r => (r.quantity, r.peer, r.backend, r.cases, r.max_abs_diff)).flatten()
+  )),
+  caption: [Agreement with the peers' reference vectors (`se3_peer_agreement.csv`, nalgebra backend; the faer backend agrees alike).],
+) <tab-peers>
+
+*Mutation testing.* cargo-mutants @cargomutants injects bugs into the core and runs the tests
+that cover each file. A missed mutant is a missing test; an exclusion is listed with its reason.
+
+#figure(
+  text(size: 8pt, table(
+    columns: 6,
+    inset: 3pt,
+    stroke: 0.3pt + gray,
+    table.header[file][mutants][caught][missed][unviable][timeouts],
+    ..mutants.map(r => (raw(r.file), r.mutants, r.caught, r.missed, r.unviable, r.timeouts)).flatten(),
+    [*all*], [#sum(mutants, "mutants")], [#sum(mutants, "caught")], [#sum(mutants, "missed")], [#sum(mutants, "unviable")], [#sum(mutants, "timeouts")],
+  )),
+  caption: [Mutation scores (`mutants.csv`).],
+)
+
+*Machine proofs.* Each lemma of `proofs/lemmas/` (Rodrigues and the twist exponential, a
+point on the axis is fixed, PK1 exact or least squares, PK2, the Cayley rotations, the virtual
+joint, the series' rounding, the fix-point, the non-recursive error) names its numerical tests
+and its machine proofs: sympy @sympy reduces each identity to 0 modulo its hypotheses, Z3
+@z3 proves the polynomial lemmas over all reals, and Gappa @gappa bounds the rounding error of
+each series branch from scripts generated from the Rust constants. Each script also checks a
+wrong claim and requires it to fail. A test that CI runs fails when a named test or proof is
+missing.
+
+#figure(
+  text(size: 8pt, table(
+    columns: 4,
+    inset: 3pt,
+    stroke: 0.3pt + gray,
+    table.header[script][tool][checks passed][failed],
+    ..proofs.map(r => (raw(r.script), r.tool, r.passed, r.failed)).flatten()
+  )),
+  caption: [The machine proofs (`proofs.csv`, written by `bash proofs/check.sh`).],
+)
+
+= Beyond the thesis
+
+*All five joints at once.* The thesis never solves the lateral and sagittal motions together.
+screwkin solves the whole leg for a foot pose in closed form (PK1 for the roll pair, PK3 and PK1
+for the sagittal chain), every branch flagged exact or least squares by forward kinematics,
+and within the limits.
+
+*Both legs walking.* With the left leg as the mirror image of the right, the support foot as
+the base and the swing foot as the tool (re-rooted chains), `screwkin walk` plans a walk: the
+swing foot on a cycloid, the waist swaying over the support foot, every frame solved by the
+closed form on the branch nearest the previous frame. The committed walk has #walk.len() frames,
+#count(walk, r => r.on_path == "true") of them on their planned paths (checked by forward kinematics).
+
+#figure(image(fig + "biped_walk.gif", width: 80%), caption: [The walk (first frame of `biped_walk.gif`).])
+
+*Robots from URDF.* Chains between any two links of a URDF file (revolute, continuous,
+prismatic and fixed joints, descending or climbing the tree) are built with every malformed
+element named in its error, and solved by Newton, damped least squares or the QP; a six-joint
+leg is solved in closed form by PK3, PK2, PK2 and PK1.
+
+*What is not done.* The thesis's orientation is never solved for beyond the sole's level;
+mimic joints of URDF are not followed; the walk is kinematic, with no model of the centre of
+mass.
+
+#bibliography("refs.yml", title: "References", style: "ieee")
