@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The modules in the order data flows; a module may use only those before it (and itself).
-const LAYERS: [&str; 23] = [
+const LAYERS: [&str; 24] = [
     "error",
     "backend",
     "validate",
@@ -29,6 +29,7 @@ const LAYERS: [&str; 23] = [
     "ik::closed_form",
     "ik::newton",
     "ik::qp",
+    "ik::batch",
     "gait",
     "testing",
 ];

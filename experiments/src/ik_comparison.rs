@@ -12,6 +12,7 @@ use super::ExperimentError;
 use rand::{Rng, SeedableRng};
 use screwkin::backend::Nalgebra;
 use screwkin::chain::Chain;
+use screwkin::ik::batch::solve_batch;
 use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
 use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
@@ -215,9 +216,11 @@ pub fn solve_all(
 pub fn run(targets: &[(f64, f64)]) -> Result<Vec<Trial>, ExperimentError> {
     let chain = robonova_right_leg::<B>();
     let two = chain.subchain(&[leg::HIP_PITCH, leg::KNEE])?;
+    // Every target on every core (`ik::batch`), in the order of the targets.
+    let per_target = solve_batch(targets, |&t| solve_all(&chain, &two, t));
     let mut out = Vec::new();
-    for &t in targets {
-        out.extend(solve_all(&chain, &two, t)?);
+    for trials in per_target {
+        out.extend(trials?);
     }
     Ok(out)
 }
@@ -325,35 +328,33 @@ pub struct Convergence {
 /// The fix-point's convergence on every target.
 pub fn convergence(targets: &[(f64, f64)]) -> Result<Vec<Convergence>, ExperimentError> {
     let chain = robonova_right_leg::<B>();
-    targets
-        .iter()
-        .map(|&(y, z)| {
-            let t = [2.5, y, z];
-            let reachable = closed_form::sagittal_two_joint(&chain, t)?
-                .iter()
-                .any(|(_, e)| *e);
-            let s =
-                thesis::sagittal_two_joint_fixpoint(&chain, t, FixPointOptions::default(), false)?;
-            let r = &s.residuals;
-            let ratios: Vec<f64> = r
-                .windows(2)
-                .filter(|w| w[0] > 1e-12)
-                .map(|w| w[1] / w[0])
-                .collect();
-            let oscillates = r
-                .windows(2)
-                .any(|w| w[1] > w[0] * (1.0 + 1e-9) && w[0] > 1e-12);
-            Ok(Convergence {
-                target: (y, z),
-                reachable,
-                iterations: s.iterations,
-                rate: median(ratios),
-                oscillates,
-                status: s.status,
-                position_error: s.position_error,
-            })
+    solve_batch(targets, |&(y, z)| {
+        let t = [2.5, y, z];
+        let reachable = closed_form::sagittal_two_joint(&chain, t)?
+            .iter()
+            .any(|(_, e)| *e);
+        let s = thesis::sagittal_two_joint_fixpoint(&chain, t, FixPointOptions::default(), false)?;
+        let r = &s.residuals;
+        let ratios: Vec<f64> = r
+            .windows(2)
+            .filter(|w| w[0] > 1e-12)
+            .map(|w| w[1] / w[0])
+            .collect();
+        let oscillates = r
+            .windows(2)
+            .any(|w| w[1] > w[0] * (1.0 + 1e-9) && w[0] > 1e-12);
+        Ok(Convergence {
+            target: (y, z),
+            reachable,
+            iterations: s.iterations,
+            rate: median(ratios),
+            oscillates,
+            status: s.status,
+            position_error: s.position_error,
         })
-        .collect()
+    })
+    .into_iter()
+    .collect()
 }
 
 /// The convergence study as CSV, one row per target.

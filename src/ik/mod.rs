@@ -2,6 +2,8 @@
 //! the product of exponentials, with virtual joints and the recursive orientation
 //! fix-point), reproduced as they are described.
 
+#[cfg(feature = "parallel")]
+pub mod batch;
 pub mod closed_form;
 pub mod newton;
 #[cfg(feature = "qp")]

@@ -1,0 +1,110 @@
+//! No heap allocation per call on the hot paths: a counting global allocator wraps the
+//! system allocator, and each operation is run (after a warm-up call) with the count read
+//! before and after. One test function, so that no other test thread allocates meanwhile.
+//!
+//! Checked alloc-free: SO(3) and SE(3) exp, log, compose, act, inverse, adjoint and the
+//! Jacobians; a twist's exponential; PK1, PK2 and PK3. (Forward kinematics of a chain, the
+//! closed form and the fix-point return their angles in a `Vec` and are not yet alloc-free.)
+
+use screwkin::lie::{LieGroup, SO3Tangent, SE3, SO3};
+use screwkin::prelude::*;
+use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::hint::black_box;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// The allocations of 100 calls of `f` (after one warm-up call).
+fn allocations<R>(mut f: impl FnMut() -> R) -> usize {
+    black_box(f());
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    for _ in 0..100 {
+        black_box(f());
+    }
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+type B = Nalgebra<f64>;
+
+#[test]
+fn the_hot_paths_do_not_allocate() {
+    let v = |x: f64, y: f64, z: f64| nalgebra::Vector3::new(x, y, z);
+    let phi = SO3Tangent::<B>::new(0.3, -1.1, 0.8);
+    let r = SO3::<B>::exp(&phi);
+    let s = SO3::<B>::exp(&SO3Tangent::new(-0.4, 0.2, 2.9));
+    let xi = Twist::<B>::from_vw_array([2.5, 0.4, -19.0, 0.3, -1.1, 0.8]);
+    let g = SE3::<B>::exp(&xi);
+    let h = SE3::<B>::exp(&Twist::from_vw_array([1.0, 2.0, 3.0, -0.4, 0.2, 2.9]));
+    let p = v(1.0, -2.0, 0.5);
+    let knee = Twist::<B>::revolute([1.0, 0.0, 0.0], [2.5, 2.9, -10.0]).unwrap();
+    let hip_roll = RotationAxis::<B>::new([0.0, 1.0, 0.0], [2.5, 0.0, 0.0]).unwrap();
+    let a1 = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let a2 = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    let cases: Vec<(&str, usize)> = vec![
+        ("SO3::exp", allocations(|| SO3::<B>::exp(black_box(&phi)))),
+        ("SO3::log", allocations(|| black_box(&s).log())),
+        ("SO3::compose", allocations(|| black_box(&r).compose(&s))),
+        ("SO3::act", allocations(|| black_box(&r).act(&p))),
+        (
+            "SO3::right_jacobian",
+            allocations(|| SO3::<B>::right_jacobian(black_box(&phi))),
+        ),
+        (
+            "SO3::right_jacobian_inverse",
+            allocations(|| SO3::<B>::right_jacobian_inverse(black_box(&phi))),
+        ),
+        ("SE3::exp", allocations(|| SE3::<B>::exp(black_box(&xi)))),
+        ("SE3::log", allocations(|| black_box(&h).log())),
+        ("SE3::compose", allocations(|| black_box(&g).compose(&h))),
+        ("SE3::inverse", allocations(|| black_box(&g).inverse())),
+        ("SE3::act", allocations(|| black_box(&g).act(&p))),
+        ("SE3::adjoint", allocations(|| black_box(&g).adjoint())),
+        (
+            "SE3::right_jacobian",
+            allocations(|| SE3::<B>::right_jacobian(black_box(&xi))),
+        ),
+        ("Twist::exp", allocations(|| black_box(&knee).exp(0.7))),
+        (
+            "pk1",
+            allocations(|| {
+                pk1(
+                    &hip_roll,
+                    black_box(&v(2.5, 0.0, -19.0)),
+                    &v(21.5, 0.0, 0.0),
+                )
+                .unwrap()
+            }),
+        ),
+        (
+            "pk2",
+            allocations(|| pk2(&a1, &a2, black_box(&v(1.0, 0.0, 0.0)), &v(0.0, 0.6, 0.8)).unwrap()),
+        ),
+        (
+            "pk3",
+            allocations(|| pk3(&a1, black_box(&v(1.0, 0.0, 0.0)), &v(0.0, 2.0, 0.0), 2.0).unwrap()),
+        ),
+    ];
+    let allocating: Vec<_> = cases.iter().filter(|(_, n)| *n > 0).collect();
+    assert!(allocating.is_empty(), "allocating per call: {allocating:?}");
+    // The counter counts: a call that allocates is seen.
+    assert!(allocations(|| vec![1.0_f64; 5]) >= 100);
+}
