@@ -1,0 +1,122 @@
+//! Scaling with the number of joints: forward kinematics, the spatial Jacobian, and one solve
+//! by Newton (pseudo-inverse), damped least squares and the Clarabel QP (limits off), on
+//! revolute chains of 5, 10, 20, 40 and 80 joints, in one run. Each chain's axes are
+//! deterministic pseudo-random unit vectors through points 1 unit apart; each solve starts
+//! at 0 towards the position that the configuration `0.05 (1, -1, 1, ...)` rad reaches, so
+//! every method converges in a few iterations.
+//!
+//! Run: `cargo bench --bench scaling`; the medians land in `target/criterion/scaling <what>/
+//! n<joints>`, and `python3 benches/scaling.py` fits each exponent (time ~ n^k).
+
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use screwkin::chain::{Chain, Joint};
+use screwkin::ik::newton::{self, IterationOptions, NewtonStep};
+use screwkin::ik::qp::{self, QpOptions};
+use screwkin::ik::task::Task;
+use screwkin::prelude::*;
+use std::hint::black_box;
+use std::time::Duration;
+
+type B = Nalgebra<f64>;
+
+/// The chain of `n` revolute joints described in the module documentation.
+fn chain(n: usize) -> Chain<B> {
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let joints = (0..n)
+        .map(|i| {
+            let a = [next(), next(), next()];
+            let norm = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt().max(1e-3);
+            let axis = a.map(|x| x / norm);
+            let point = [0.0, 0.0, -(i as f64)];
+            Joint::revolute(&format!("j{i}"), axis, point, (-3.0, 3.0)).unwrap()
+        })
+        .collect();
+    let home = SE3::from_translation([0.0, 0.0, -(n as f64)]).unwrap();
+    Chain::new(joints, home).unwrap()
+}
+
+fn scaling(c: &mut Criterion) {
+    for n in [5usize, 10, 20, 40, 80] {
+        let ch = chain(n);
+        let q: Vec<f64> = (0..n)
+            .map(|i| if i % 2 == 0 { 0.05 } else { -0.05 })
+            .collect();
+        let q0 = vec![0.0; n];
+        let t = ch.fk_space(&q).unwrap();
+        let tp = B::to_array3(t.translation());
+        let task = Task::<B>::position(tp);
+        let name = format!("n{n:03}");
+        c.benchmark_group("scaling fk")
+            .bench_function(&name, |b| b.iter(|| ch.fk_space(black_box(&q)).unwrap()));
+        c.benchmark_group("scaling space jacobian")
+            .bench_function(&name, |b| {
+                b.iter(|| ch.space_jacobian(black_box(&q)).unwrap())
+            });
+        let opts = IterationOptions::default();
+        c.benchmark_group("scaling newton")
+            .bench_function(&name, |b| {
+                b.iter(|| {
+                    newton::solve(&ch, &task, black_box(&q0), NewtonStep::PseudoInverse, opts)
+                        .unwrap()
+                })
+            });
+        c.benchmark_group("scaling dls").bench_function(&name, |b| {
+            b.iter(|| {
+                newton::solve(&ch, &task, black_box(&q0), NewtonStep::Damped(1e-3), opts).unwrap()
+            })
+        });
+        let qopts = QpOptions {
+            limits: false,
+            ..QpOptions::default()
+        };
+        let mut g = c.benchmark_group("scaling qp");
+        g.sample_size(10);
+        g.bench_function(&name, |b| {
+            b.iter_batched(
+                || q0.clone(),
+                |q0| qp::solve(&ch, &task, &q0, qopts).unwrap(),
+                BatchSize::SmallInput,
+            )
+        });
+        g.finish();
+        // Every solve reaches the target (checked once here, by forward kinematics).
+        for (what, angles) in [
+            (
+                "newton",
+                newton::solve(&ch, &task, &q0, NewtonStep::PseudoInverse, opts)
+                    .unwrap()
+                    .angles,
+            ),
+            (
+                "dls",
+                newton::solve(&ch, &task, &q0, NewtonStep::Damped(1e-3), opts)
+                    .unwrap()
+                    .angles,
+            ),
+            (
+                "qp",
+                qp::solve(&ch, &task, &q0, qopts).unwrap().solution.angles,
+            ),
+        ] {
+            let reached = B::to_array3(ch.fk_space(&angles).unwrap().translation());
+            let e = (0..3)
+                .map(|i| (reached[i] - tp[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            assert!(e < 1e-6, "{what} on {n} joints misses by {e}");
+        }
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
+    targets = scaling
+}
+criterion_main!(benches);
