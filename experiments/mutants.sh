@@ -42,7 +42,8 @@ if [ ${#files[@]} -eq 0 ]; then
 fi
 # Build every test target once with the mutants profile, and check they pass unmutated.
 # shellcheck disable=SC2046
-cargo test --package screwkin --profile mutants -q \
+# (With the flags cargo-mutants builds with, --cap-lints=warn, so that nothing is rebuilt.)
+CARGO_ENCODED_RUSTFLAGS="--cap-lints=warn" cargo test --package screwkin --profile mutants -q \
   $(all_filters | sed 's/^/--test /; s/^--test --lib$/--lib/') >/dev/null
 out=experiments/out/mutants.csv
 [ -f "$out" ] || echo "file,mutants,caught,missed,unviable,timeouts" > "$out"
@@ -50,9 +51,12 @@ for f in "${files[@]}"; do
   dir="mutants.out/$(echo "$f" | tr '/' '_')"
   rm -rf "$dir"; mkdir -p "$dir"
   # shellcheck disable=SC2046
+  # The filters go to every cargo invocation (-C), so that each mutant builds only the test
+  # targets that run on it.
+  # shellcheck disable=SC2046
   cargo mutants --package screwkin --file "$f" --output "$dir" --no-shuffle --in-place \
     --profile mutants --cap-lints true --baseline skip --timeout 60 --build-timeout 600 \
-    -- $(tests_for "$f") >/dev/null 2>&1 || true
+    $(tests_for "$f" | sed 's/--test /-C=--test -C=/g') >/dev/null 2>&1 || true
   python3 - "$f" "$dir" "$out" <<'PY'
 import json, sys, pathlib
 f, d, out = sys.argv[1:4]

@@ -18,6 +18,31 @@
 #let walk = read-csv("biped_walk.csv")
 
 #let count(rows, f) = rows.filter(f).len()
+#let strip(v) = v.trim("[").trim("]")
+#let row-of(section, equation, quantity) = tables.filter(r => r.section == section and r.equation == equation and r.quantity == quantity).first()
+#let n-printed = count(tables, r => r.source == "printed")
+#let median(xs) = {
+  let v = xs.sorted()
+  let n = v.len()
+  if n == 0 { 0 } else if calc.rem(n, 2) == 1 { v.at(int(n / 2)) } else { (v.at(int(n / 2) - 1) + v.at(int(n / 2))) / 2 }
+}
+#let names = (
+  "fixpoint": "the recursive POE", "non-recursive": "the non-recursive POE",
+  "closed": "the closed form", "newton": "Newton's method", "dls": "damped least squares",
+  "qp": "the Clarabel QP", "qp-limits": "the Clarabel QP within the limits",
+)
+#let name-of(m) = names.at(m, default: m)
+#let full-success = comparison.filter(r => r.success_rate_reachable == "1.0000").map(r => r.method)
+#let grid-targets = convergence-rows.len()
+#let grid-reachable = convergence-rows.filter(r => r.reachable == "true")
+#let grid-median-passes = median(grid-reachable.map(r => int(r.iterations)))
+#let grid-median-rate = median(grid-reachable.filter(r => r.median_rate != "").map(r => float(r.median_rate)))
+#let err-fwd = row-of("4.2.3", "[72]", "position error (cm)")
+#let rel-fwd = row-of("4.2.3", "[72]", "relative error (%)")
+#let err-bwd = row-of("4.2.4", "[83]", "position error (cm)")
+#let rel-bwd = row-of("4.2.4", "[83]", "relative error (%)")
+#let tie = model.filter(r => r.rows_predicted == model.filter(m => m.adopted == "true").first().rows_predicted).len()
+#let by-recursion = tables.filter(r => r.cause == "unconverged recursion")
 #let verdict(v) = count(tables, r => r.verdict == v)
 #let n-rows = tables.len()
 #let n-reproduced = verdict("reproduced")
@@ -35,7 +60,7 @@
 }
 #let sum(rows, key) = rows.map(r => int(r.at(key))).sum(default: 0)
 #let sci(x) = {
-  // "1.273e-11" -> 1.273 × 10^−11 (the CSVs' own digits, typeset).
+  // "1.273e-11" -> 1.273 × 10^−11 (the CSVs' own digits, typeset); plain numbers as they are.
   let s = str(x)
   if s.contains("e") {
     let (m, e) = s.split("e")
@@ -48,13 +73,15 @@
 #set page(paper: "a4", margin: (x: 2cm, y: 2.2cm), numbering: "1")
 #set text(font: "New Computer Modern", size: 10pt, lang: "en")
 #set par(justify: true)
+#show table: set par(justify: false)
+#show table: set text(hyphenate: false)
 #set heading(numbering: "1.1")
 #show link: set text(fill: rgb("#1a4d8f"))
 #show figure: set block(breakable: true)
 #show table.cell.where(y: 0): strong
 
 #align(center)[
-  #text(17pt, weight: "bold")[screwkin: reproducing a screw-theory thesis on the kinematics of a humanoid's leg]
+  #text(17pt, weight: "bold", hyphenate: false)[screwkin: reproducing a screw-theory thesis on the kinematics of a humanoid's leg]
   #v(0.4em)
   The screwkin developers
   #v(0.2em)
@@ -67,14 +94,14 @@
   product of exponentials, with a recursive product of exponentials for two and three joints.
   We reimplement it in screwkin, a Rust library whose formulas are generic over the scalar, so
   that the same code runs on floating point, dual numbers and exact numbers. Of the
-  #n-rows numbers the thesis computes and prints, #n-reproduced reproduce to every printed
-  digit, #n-explained are explained by a named hypothesis that computes the printed digits, and
-  #n-unexplained are not explained. Over a grid of #method("fixpoint").targets sagittal targets the
-  thesis's recursive method reaches #pct(method("fixpoint").success_rate_reachable) of the
-  reachable ones, its non-recursive method #pct(method("non-recursive").success_rate_reachable),
-  and the closed form, Newton, damped least squares and a Clarabel QP all
-  #pct(method("closed").success_rate_reachable); success is always judged by forward kinematics of
-  the returned angles. The library is checked by a generic law suite, forward-mode dual
+  #n-rows numbers the thesis computes and prints (#n-printed printed as numbers, #(n-rows - n-printed) stated in
+  its text), #n-reproduced reproduce to every printed digit, #n-explained are explained by a
+  named hypothesis that computes the printed digits, and #n-unexplained are not explained. On
+  #method("fixpoint").targets sagittal targets (a grid of #grid-targets and
+  #(int(method("fixpoint").targets) - grid-targets) random ones) the thesis's recursive method reaches
+  #pct(method("fixpoint").success_rate_reachable) of the reachable ones, its non-recursive method
+  #pct(method("non-recursive").success_rate_reachable), and #full-success.map(name-of).join(", ", last: " and ")
+  reach #pct("1.0") of them\; success is always judged by forward kinematics of the returned angles. The library is checked by a generic law suite, forward-mode dual
   numbers, exact rational and prime-field arithmetic, mutation testing and machine proofs, and
   goes beyond the thesis: all five joints of the leg at once, both legs walking, and robots
   read from URDF.
@@ -96,18 +123,21 @@ screwkin implements the thesis's definitions exactly (its equations are cited by
 the code), reproduces each printed number, and gives every number that does not reproduce a
 verdict: a hypothesis that computes the printed digits, or "not explained". It then compares
 the thesis's methods with standard ones on the whole workspace, and goes where the thesis
-stopped. The commands are `cargo run --release -- reproduce` (every table and figure of this
-paper) and `cargo test`.
+stopped. The commands are `cargo run --release -- reproduce` (the reproduction, the
+comparison and every figure of this paper), `cargo test`, `cargo bench` (the timings),
+`bash proofs/check.sh` (the machine proofs) and `bash experiments/mutants.sh` (the mutation
+scores); this paper reads what they write.
 
 = Method
 
 == Twists, exponentials and the product of exponentials
 A revolute joint with unit axis $omega$ through the point $r$ has the twist
-$xi = (v, omega)$ with $v = -omega times r$ (thesis eqs. [2], [15]; @murray1994 eq. 2.38). Its
+$xi = (v, omega)$ with $v = -omega times r$ (thesis eqs. [2], [15]; @murray1994 Sec. 2.3;
+@lynch2017 Sec. 3.3). Its
 motion through $theta$ is (eq. [7])
 $ e^(hat(xi) theta) = mat(e^(hat(omega) theta), (I - e^(hat(omega) theta))(omega times v) + omega omega^T v theta; 0, 1), quad
   e^(hat(omega) theta) = I + hat(omega) sin theta + hat(omega)^2 (1 - cos theta) $
-(Rodrigues, eq. [9]; the thesis prints $omega hat(omega) sin theta$ and $omega hat(omega) v theta$, typographical slips of
+(Rodrigues, eq. [9], @lynch2017 eq. 3.51; the thesis prints $omega hat(omega) sin theta$ and $omega hat(omega) v theta$, typographical slips of
 $hat(omega) sin theta$ and $omega omega^T v theta$, which its own numbers follow). Forward kinematics is the product
 $g(theta) = e^(hat(xi)_1 theta_1) dots.c e^(hat(xi)_n theta_n) g(0)$ (eq. [12]). The Lie groups
 SO(3) and SE(3) follow the conventions of Solà et al. @sola2018: right and left Jacobians, their
@@ -120,9 +150,13 @@ $k$: with $u = p - r$, $v = k - r$ and their projections $u'$, $v'$ on the plane
 $omega$, $theta = "atan2"(omega dot (u' times v'), u' dot v')$. When $|u'| != |v'|$ or the
 heights along the axis differ, no rotation reaches $k$; the same formula returns the angle
 of the point of the circle of $p$ nearest $k$, which is exactly the thesis's "closest
-reachable point in the direction of $k$" (lemma `pk1`). screwkin's PK1, PK2 (two
-rotations) and PK3 (a rotation to a distance) each return their solutions together with a
-flag saying whether they are exact or least squares, as IK-Geo does @elias2022.
+reachable point in the direction of $k$" (lemma `pk1`). PK2 rotates $p$ about two
+intersecting axes onto $k$ through the intersection of two circles. PK3 finds the rotation
+of $p$ about an axis that puts it at the distance $delta$ from $k$:
+$theta = theta_0 plus.minus arccos((|u'|^2 + |v'|^2 - delta'^2) \/ (2 |u'| |v'|))$ with $theta_0$
+PK1's angle and $delta'^2 = delta^2 - (omega dot (p - k))^2$; it gives the knee of the closed
+form below. Each of screwkin's subproblems returns its solutions together with a flag saying
+whether they are exact or least squares, as IK-Geo does @elias2022.
 
 == The recursive product of exponentials, and its lemma
 A two-joint pass with desired orientation $R$ asks the knee point for $k_a = M p_a$,
@@ -132,14 +166,19 @@ orientation reached, $R_(i+1) = T(R_i)$. We prove (`proofs/lemmas/fixpoint.md`):
 points of $T$ at which both PK1s are exact are exactly the exact IK solutions; where $T$ is a
 contraction on an interval of angles, the iteration converges linearly at the rate
 $|T'(phi^*)|$. The rate, computed by dual numbers through the library's own pass, matches the
-observed ratio of successive errors and has the median the comparison measures (@sec-comparison).
+observed ratio of successive errors within 2 %, and its median over the reachable grid targets
+is within 0.03 of the median observed rate, #calc.round(grid-median-rate, digits: 3)
+(`fixpoint_convergence.csv`, @sec-comparison).
 For the non-recursive pass we derive the error as a formula (`proofs/lemmas/nonrecursive.md`):
 with the hip axis point $h$, the home knee and foot points $K_0$, $F_0$, thigh
 $L_1 = |K_0 - h|$ and shank $L_2 = |F_0 - K_0|$, the pass puts the knee at
 $K = h + L_1 (t + K_0 - F_0 - h) \/ |t + K_0 - F_0 - h|$ and misses the target by
 $ e(t) = lr(| |t - K| - L_2 |), $
-which on the thesis's two targets gives its printed 0.022 cm and 2.5132 cm (and 0.3432 %,
-69.7025 % of the distance the foot had to move) to every digit.
+which on the thesis's two targets gives #strip(err-fwd.ours) cm and #strip(err-bwd.ours) cm, or
+#strip(rel-fwd.ours) % and #strip(rel-bwd.ours) % of the distance the foot had to move; the thesis
+prints #strip(err-fwd.thesis) cm, #strip(err-bwd.thesis) cm, #strip(rel-fwd.thesis) % and
+#strip(rel-bwd.thesis) % (verdicts: #(err-fwd.verdict), #(err-bwd.verdict), #(rel-fwd.verdict),
+#(rel-bwd.verdict)).
 
 = The reproduction
 
@@ -153,32 +192,35 @@ hypothesis tried is listed with the value it predicts (#n-unexplained rows).
 @tab-all lists every row; @tab-mismatch gives the cause, the prediction and the evidence for
 each row that does not reproduce.
 
-#let short(s) = text(size: 6pt, s)
+#set page(flipped: true)
 #figure(
-  text(size: 6.5pt, table(
-    columns: (auto, auto, 1.3fr, 2.2fr, auto, auto, 1fr),
-    inset: 2.5pt,
+  text(size: 6pt, table(
+    columns: (auto, auto, 1.1fr, 2fr, 2.6fr, auto, auto, 0.9fr),
+    inset: 2.2pt,
     stroke: 0.3pt + gray,
     align: left,
-    table.header[section][eq.][quantity][printed][$|Delta|$][verdict][cause],
-    ..tables.map(r => (r.section, r.equation, r.quantity, r.thesis, r.delta, r.verdict, r.cause)).flatten()
+    table.header[section][eq.][quantity][printed][ours][$|Delta|$][verdict][cause],
+    ..tables.map(r => (r.section, r.equation, r.quantity, r.thesis, r.ours, sci(r.delta), r.verdict, r.cause)).flatten()
   )),
-  caption: [Every number the thesis prints, as printed, with the largest entry-wise difference
-  from ours (`thesis_tables.csv`; ours, with two more decimals than printed, is in the CSV).],
+  caption: [Every number the thesis prints, as printed, and ours with two more decimals than
+  printed, the largest entry-wise difference, the verdict and the cause (`thesis_tables.csv`).
+  Matrices are listed row by row.],
 ) <tab-all>
 
 #figure(
   text(size: 6pt, table(
-    columns: (auto, auto, 1fr, 1.2fr, 1.2fr, 2.6fr),
-    inset: 2.5pt,
+    columns: (auto, auto, 0.9fr, 1.3fr, 1.3fr, 3.2fr),
+    inset: 2.2pt,
     stroke: 0.3pt + gray,
     align: left,
-    table.header[section][eq.][quantity][ours][predicted][explanation],
-    ..tables.filter(r => r.verdict != "reproduced").map(r => (r.section, r.equation, r.quantity, r.ours, r.predicted, r.explanation)).flatten()
+    table.header[section][eq.][quantity][printed][predicted][explanation],
+    ..tables.filter(r => r.verdict != "reproduced").map(r => (r.section, r.equation, r.quantity, r.thesis, r.predicted, r.explanation)).flatten()
   )),
-  caption: [The rows that do not reproduce: the hypothesis, what it predicts, and its evidence;
-  for the rows not explained, every hypothesis tried and its prediction.],
+  caption: [The errata: the rows that do not reproduce, as printed, what the hypothesis
+  predicts (as MATLAB displays it), and the explanation with its evidence; for the rows not
+  explained, every hypothesis tried and its prediction (ours is in @tab-all).],
 ) <tab-mismatch>
+#set page(flipped: false)
 
 == The unconverged recursion
 The thesis does not print when its recursion stops (its MATLAB caps it with a counter, eq.
@@ -187,9 +229,12 @@ the fourth decimal. We model the stopping rule: of #model.len() candidate rules 
 counts, tolerances on the orientation change, the angle change, the matrix entries and the
 position error), one is adopted for every experiment and walk step alike, the first of those
 that predict the most printed rows: *#adopted.rule*, which predicts #adopted.rows_predicted
-rows (#adopted.beyond_converged of them beyond what the converged recursion reproduces).
-@tab-model lists the best rules. A row that the adopted rule does not predict stays "not
-explained", even where another rule would predict it.
+rows (#adopted.beyond_converged of them beyond what the converged recursion reproduces);
+#tie rules tie at that count, and the adopted one is the first of them in the list.
+@tab-model lists the best rules. The rows whose verdict rests on the unconverged recursion
+are #by-recursion.map(r => r.section + " " + r.equation + " " + r.quantity).join(", ", last: " and ")
+(cause "unconverged recursion" in @tab-all); a row that the adopted rule does not predict
+stays "not explained", even where another rule would predict it.
 
 #let best = model.sorted(key: r => -int(r.rows_predicted)).slice(0, calc.min(10, model.len()))
 #figure(
@@ -200,7 +245,8 @@ explained", even where another rule would predict it.
     table.header[stopping rule][rows predicted][beyond converged][adopted],
     ..best.map(r => (r.rule, r.rows_predicted, r.beyond_converged, r.adopted)).flatten()
   )),
-  caption: [The ten candidate stopping rules that predict the most printed rows (`thesis_recursion_model.csv`).],
+  caption: [The ten candidate stopping rules that predict the most printed rows, in the
+  order of `thesis_recursion_model.csv` among equal counts.],
 ) <tab-model>
 
 == The thesis's figures, redrawn
@@ -208,69 +254,73 @@ The thesis's figures were lost in the text we have; screwkin redraws each experi
 computed state (3-D view with the X-Z and Y-Z projections, initial state in blue, final in red).
 
 #figure(image(fig + "4_2_3.png", width: 100%), caption: [4.2.3: hip pitch and knee, not recursive, forward target.])
-#figure(image(fig + "4_2_4.png", width: 100%), caption: [4.2.4: the backward target, missed by 2.5 cm.])
+#figure(image(fig + "4_2_4.png", width: 100%), caption: [4.2.4: the backward target, missed by #strip(err-bwd.ours) cm.])
 #figure(image(fig + "4_2_6.png", width: 100%), caption: [4.2.6: the backward target with the recursion: reached.])
 #figure(image(fig + "4_3.png", width: 100%), caption: [4.3: three joints with the virtual ankle.])
 #figure(image(fig + "step_h3.png", width: 100%), caption: [Section 5: the walk's third position.])
 
 = The IK methods compared <sec-comparison>
 
-Targets: a 1 cm grid and random targets in the sagittal plane of the hip, #method("fixpoint").targets in
-all, #method("fixpoint").reachable reachable by hip pitch and knee (#method("fixpoint").reachable_within_limits
-within the joint limits). A trial succeeds when forward kinematics of the returned angles is
-within $10^(-6)$ cm of the target, whatever the method reports; a method's claim is checked
-against the same forward kinematics (`claimed_but_missed`).
+Targets: the grid of #grid-targets targets of `fixpoint_convergence.csv` in the sagittal plane
+of the hip and #(int(method("fixpoint").targets) - grid-targets) random targets in the same box,
+#method("fixpoint").targets in all. A target is reachable when the closed form has an exact branch
+for it (#method("fixpoint").reachable targets), and reachable within the limits when one of its
+exact branches lies within the joint limits (#method("fixpoint").reachable_within_limits). A trial
+succeeds when forward kinematics of the returned angles is within $10^(-6)$ cm of the target
+(the comparison's setting), whatever the method reports; each method's own claim is checked
+against the same forward kinematics (`claimed but missed`).
 
 #figure(
-  text(size: 7.5pt, table(
-    columns: 9,
-    inset: 3pt,
+  text(size: 7pt, table(
+    columns: 10,
+    inset: 2.5pt,
     stroke: 0.3pt + gray,
-    table.header[method][success (reachable)][success (within limits)][median error (cm)][max error, reachable (cm)][median iterations][max iterations][median time (µs)][claimed but missed],
+    table.header[method][success, reachable][success, reachable within limits][limit violations][median error (cm)][max error, reachable (cm)][median iterations][max iterations][median time (µs)][claimed but missed],
     ..comparison.map(r => (r.method, pct(r.success_rate_reachable), pct(r.success_rate_within_limits),
-      sci(r.position_error_median_cm), sci(r.position_error_max_reachable_cm), r.iterations_median,
-      r.iterations_max, time-of(r.method), r.claimed_but_missed)).flatten()
+      r.limit_violations, sci(r.position_error_median_cm), sci(r.position_error_max_reachable_cm),
+      r.iterations_median, r.iterations_max, time-of(r.method), r.claimed_but_missed)).flatten()
   )),
-  caption: [The methods on the sagittal problem (`ik_comparison.csv`, times from `ik_comparison_times.csv`,
-  measured in the run that built this paper). `qp-limits` solves within the joint limits;
-  the others ignore them.],
+  caption: [The methods on the sagittal problem (`ik_comparison.csv`; times per solve from
+  `ik_comparison_times.csv`, which the `reproduce` run that wrote it measured). Only
+  `qp-limits` solves within the joint limits; `limit violations` counts the trials whose
+  angles break them. Iterations are over all targets, unreachable ones included.],
 ) <tab-comparison>
 
-The closed form (PK3 for the knee, then PK1 for the hip) reaches every reachable target in
-one step. The thesis's recursion reaches #pct(method("fixpoint").success_rate_reachable) of them,
-in a median of #method("fixpoint").iterations_median passes; it is a fix-point iteration with a
-contraction, so its error shrinks by a constant factor per pass, and where the two circles of a
-pass become tangent (the straight leg, the folded knee) that factor tends to 1. The
-non-recursive method almost never reaches the target: its error is the formula of the lemma
-above, zero only on the curve where the home orientation is reachable. Newton's method, damped
-least squares and the Clarabel QP @clarabel reach every reachable target; within the limits the
-QP reaches #pct(method("qp-limits").success_rate_within_limits) of the reachable targets.
+The closed form (PK3 for the knee, then PK1 for the hip) is also the reachability check, so
+its success on the reachable targets holds by construction; what the table adds for it is
+that forward kinematics confirms every branch it calls exact. #name-of("fixpoint") reaches
+#pct(method("fixpoint").success_rate_reachable) of the reachable targets; on the reachable grid
+targets it needs a median of #grid-median-passes passes, at a median linear rate of
+#calc.round(grid-median-rate, digits: 3). It is a fix-point iteration with a contraction, so its
+error shrinks by a constant factor per pass, and where the two circles of a pass become
+tangent (the straight leg, the folded knee) that factor tends to 1. #name-of("non-recursive")
+almost never reaches the target: its error is the formula of the lemma above, zero only on the
+curve where the home orientation is reachable. #full-success.map(name-of).join(", ", last: " and ")
+reach every reachable target; within the limits #name-of("qp-limits") reaches
+#pct(method("qp-limits").success_rate_within_limits) of the targets reachable within the limits,
+with #method("qp-limits").limit_violations limit violations.
 
-#let reachable-conv = convergence-rows.filter(r => r.reachable == "true")
-#grid(
-  columns: 2,
-  gutter: 6pt,
-  figure(image(fig + "workspace_fixpoint_error.png", width: 100%), caption: [Recursive POE: final error over the workspace.]),
-  figure(image(fig + "workspace_fixpoint_iterations.png", width: 100%), caption: [Recursive POE: passes.]),
-  figure(image(fig + "workspace_non-recursive_error.png", width: 100%), caption: [Non-recursive: final error.]),
-  figure(image(fig + "workspace_qp-limits_error.png", width: 100%), caption: [Clarabel QP within the limits: final error.]),
-)
-#figure(image(fig + "convergence.png", width: 70%), caption: [The recursion's error per pass on
-  #reachable-conv.len() reachable grid targets (`fixpoint_convergence.csv`): linear convergence.])
+#figure(image(fig + "workspace_fixpoint_error.png", width: 78%), caption: [#name-of("fixpoint"): the final error over the workspace (log10 cm).])
+#figure(image(fig + "workspace_fixpoint_iterations.png", width: 78%), caption: [#name-of("fixpoint"): the passes over the workspace.])
+#figure(image(fig + "workspace_non-recursive_error.png", width: 78%), caption: [#name-of("non-recursive"): the final error.])
+#figure(image(fig + "workspace_qp-limits_error.png", width: 78%), caption: [#name-of("qp-limits"): the final error.])
+#figure(image(fig + "convergence.png", width: 70%), caption: [The recursion's position error per
+  pass on the thesis's three recursive experiments (4.2.5, 4.2.6 and 4.3): linear convergence.
+  The grid's per-target rates and passes are in `fixpoint_convergence.csv`.])
 
 = Timings beside MATLAB's
 
-The thesis prints MATLAB's time for each experiment; they are multiples of $1\/64$ s, the
-resolution of its clock. screwkin's times are criterion medians on the machine that built
-this paper.
+The thesis prints MATLAB's time for each experiment; each is a whole number of ticks of
+$1\/64$ s (column "ticks"), the resolution of its clock. screwkin's times are criterion medians
+from `cargo bench -p screwkin-experiments --bench thesis_timings`, committed in `timings.csv`.
 
 #figure(
   text(size: 8pt, table(
-    columns: 5,
+    columns: 6,
     inset: 3pt,
     stroke: 0.3pt + gray,
-    table.header[experiment][what][MATLAB (s)][screwkin (s)][MATLAB / screwkin],
-    ..timings.map(r => (r.experiment, r.what, r.matlab_s, sci(r.screwkin_median_s), sci(r.ratio_matlab_over_screwkin))).flatten()
+    table.header[experiment][what][MATLAB (s)][ticks of 1/64 s][screwkin (s)][MATLAB / screwkin],
+    ..timings.map(r => (r.experiment, r.what, r.matlab_s, r.matlab_ticks_of_1_64_s, sci(r.screwkin_median_s), sci(r.ratio_matlab_over_screwkin))).flatten()
   )),
   caption: [The thesis's MATLAB times and screwkin's (`timings.csv`).],
 )
@@ -295,11 +345,14 @@ theorem).
 transcendental code a real. The polynomial code (compose, inverse, act, hat, vee, the
 adjoints, joint motions from $(cos, sin)$, forward kinematics, PK1's `atan2` arguments) runs
 on exact rationals with checked arithmetic, compared with `==`, and on the integers modulo
-$2^61 - 1$, where a law holding at random points is a proof with probability
-$1 - d\/p$ (Schwartz-Zippel). Deliberately wrong identities are shown to fail.
+$2^61 - 1$, where a false identity of degree $d$ passes at a random point with probability at
+most $d\/p$ (Schwartz-Zippel). Deliberately wrong identities are shown to fail.
 
-*Agreement with peers.* screwkin's SE(3) agrees with Pinocchio @pinocchio, Modern Robotics
-@mrlib and pytransform3d @pytransform3d on committed reference vectors to at most
+*Agreement with peers.* The `peers/` member tests the subproblems against IK-Geo's Rust
+implementation @ikgeo and forward kinematics against the `k` crate @kcrate on random cases,
+and benchmarks them side by side; the backends are nalgebra @nalgebra and faer @faer. screwkin's
+SE(3) agrees with Pinocchio @pinocchio, Modern Robotics @mrlib and pytransform3d @pytransform3d
+on committed reference vectors to at most
 #sci(peers.sorted(key: r => float(r.max_abs_diff)).last().max_abs_diff) (@tab-peers).
 
 #figure(
@@ -308,7 +361,7 @@ $1 - d\/p$ (Schwartz-Zippel). Deliberately wrong identities are shown to fail.
     inset: 3pt,
     stroke: 0.3pt + gray,
     table.header[quantity][peer][backend][cases][max difference],
-    ..peers.filter(r => r.backend == "nalgebra").map(r => (r.quantity, r.peer, r.backend, r.cases, r.max_abs_diff)).flatten()
+    ..peers.filter(r => r.backend == "nalgebra").map(r => (r.quantity, r.peer, r.backend, r.cases, sci(r.max_abs_diff))).flatten()
   )),
   caption: [Agreement with the peers' reference vectors (`se3_peer_agreement.csv`, nalgebra backend; the faer backend agrees alike).],
 ) <tab-peers>
@@ -334,8 +387,9 @@ joint, the series' rounding, the fix-point, the non-recursive error) names its n
 and its machine proofs: sympy @sympy reduces each identity to 0 modulo its hypotheses, Z3
 @z3 proves the polynomial lemmas over all reals, and Gappa @gappa bounds the rounding error of
 each series branch from scripts generated from the Rust constants. Each script also checks a
-wrong claim and requires it to fail. A test that CI runs fails when a named test or proof is
-missing.
+wrong claim and requires it to fail where the tool can state one (the sympy and Z3 scripts,
+and a wrong series coefficient in the Gappa and series checks of the lemma series_rounding).
+A test that CI runs fails when a named test or proof is missing.
 
 #figure(
   text(size: 8pt, table(
@@ -351,9 +405,12 @@ missing.
 = Beyond the thesis
 
 *All five joints at once.* The thesis never solves the lateral and sagittal motions together.
-screwkin solves the whole leg for a foot pose in closed form (PK1 for the roll pair, PK3 and PK1
-for the sagittal chain), every branch flagged exact or least squares by forward kinematics,
-and within the limits.
+screwkin solves the whole leg for a foot position and sole orientation in closed form: the hip
+roll from an equation $A cos phi + B sin phi = C$ (both roots) that brings the foot's plane
+into reach, the sole's remaining orientation split by two PK1s on directions into the pitch
+sum and the ankle roll, then PK3 and PK1 for hip pitch and knee, and the ankle pitch from the
+pitch sum. Every branch (up to four) is flagged exact or least squares by forward kinematics;
+the branch chosen is the one within the joint limits nearest the target.
 
 *Both legs walking.* With the left leg as the mirror image of the right, the support foot as
 the base and the swing foot as the tool (re-rooted chains), `screwkin walk` plans a walk: the
@@ -361,7 +418,7 @@ swing foot on a cycloid, the waist swaying over the support foot, every frame so
 closed form on the branch nearest the previous frame. The committed walk has #walk.len() frames,
 #count(walk, r => r.on_path == "true") of them on their planned paths (checked by forward kinematics).
 
-#figure(image(fig + "biped_walk.gif", width: 80%), caption: [The walk (first frame of `biped_walk.gif`).])
+The animation of the walk, front and side views of both legs, is `figures/biped_walk.gif`.
 
 *Robots from URDF.* Chains between any two links of a URDF file (revolute, continuous,
 prismatic and fixed joints, descending or climbing the tree) are built with every malformed

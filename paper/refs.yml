@@ -3,50 +3,62 @@ biosca2013:
   title: Desarrollo de un simulador de la cinemática de la pierna de un robot humanoide
   author: Biosca Molina, Adolfo
   date: 2013
-  organization: Universidad de Almería, Máster en Informática Industrial
-  note: Trabajo fin de máster, directed by F. Rodríguez Díaz and R. González Sánchez
+  genre: Trabajo fin de máster (master's thesis), directed by F. Rodríguez Díaz and R. González Sánchez
+  publisher: Universidad de Almería
 murray1994:
   type: book
   title: A Mathematical Introduction to Robotic Manipulation
-  author: [Murray, Richard M., Li, Zexiang, Sastry, S. Shankar]
+  author:
+    - "Murray, Richard M."
+    - "Li, Zexiang"
+    - "Sastry, S. Shankar"
   date: 1994
   publisher: CRC Press
 lynch2017:
   type: book
   title: "Modern Robotics: Mechanics, Planning, and Control"
-  author: [Lynch, Kevin M., Park, Frank C.]
+  author:
+    - "Lynch, Kevin M."
+    - "Park, Frank C."
   date: 2017
   publisher: Cambridge University Press
 sola2018:
   type: article
   title: A micro Lie theory for state estimation in robotics
-  author: [Solà, Joan, Deray, Jeremie, Atchuthan, Dinesh]
+  author:
+    - "Solà, Joan"
+    - "Deray, Jeremie"
+    - "Atchuthan, Dinesh"
   date: 2018
-  serial-number:
-    arxiv: "1812.01537"
+  url: https://arxiv.org/abs/1812.01537
 paden1985:
   type: thesis
   title: Kinematics and Control of Robot Manipulators
   author: Paden, Bradley E.
   date: 1985
-  organization: University of California, Berkeley
+  genre: PhD thesis
+  publisher: University of California, Berkeley
 kahan1983:
   type: misc
   title: Lectures on computational aspects of geometry
   author: Kahan, William
   date: 1983
-  note: Unpublished lecture notes, University of California, Berkeley
+  genre: Unpublished lecture notes
+  publisher: University of California, Berkeley
 elias2022:
   type: article
   title: "IK-Geo: Unified robot inverse kinematics using subproblem decomposition"
-  author: [Elias, Alexander J., Wen, John T.]
+  author:
+    - "Elias, Alexander J."
+    - "Wen, John T."
   date: 2022
-  serial-number:
-    arxiv: "2211.05737"
+  url: https://arxiv.org/abs/2211.05737
 barfoot2014:
   type: article
   title: Associating uncertainty with three-dimensional poses for use in estimation problems
-  author: [Barfoot, Timothy D., Furgale, Paul T.]
+  author:
+    - "Barfoot, Timothy D."
+    - "Furgale, Paul T."
   date: 2014
   parent:
     type: periodical
@@ -65,7 +77,10 @@ shoemake1992:
 pinocchio:
   type: web
   title: "Pinocchio: a C++ library for rigid multi-body dynamics"
-  author: [Carpentier, Justin, Mansard, Nicolas, et al.]
+  author:
+    - "Carpentier, Justin"
+    - "Mansard, Nicolas"
+    - "others"
   url: https://github.com/stack-of-tasks/pinocchio
 sophus:
   type: web
@@ -75,12 +90,16 @@ sophus:
 manif:
   type: web
   title: "manif: a small header-only library for Lie theory"
-  author: [Deray, Jeremie, Solà, Joan]
+  author:
+    - "Deray, Jeremie"
+    - "Solà, Joan"
   url: https://github.com/artivis/manif
 mrlib:
   type: web
   title: Modern Robotics code library (Python)
-  author: [Lynch, Kevin M., Park, Frank C.]
+  author:
+    - "Lynch, Kevin M."
+    - "Park, Frank C."
   url: https://github.com/NxRLab/ModernRobotics
 pytransform3d:
   type: web
@@ -90,7 +109,9 @@ pytransform3d:
 ikgeo:
   type: web
   title: "ik-geo: inverse kinematics by subproblem decomposition (Rust)"
-  author: [Elias, Alexander J., Wen, John T.]
+  author:
+    - "Elias, Alexander J."
+    - "Wen, John T."
   url: https://github.com/rpiRobotics/ik-geo
 kcrate:
   type: web
@@ -100,10 +121,11 @@ kcrate:
 clarabel:
   type: article
   title: "Clarabel: An interior-point solver for conic programs with quadratic objectives"
-  author: [Goulart, Paul J., Chen, Yuwen]
+  author:
+    - "Goulart, Paul J."
+    - "Chen, Yuwen"
   date: 2024
-  serial-number:
-    arxiv: "2405.12762"
+  url: https://arxiv.org/abs/2405.12762
 nalgebra:
   type: web
   title: "nalgebra: linear algebra library for Rust"
@@ -112,7 +134,9 @@ nalgebra:
 numdual:
   type: web
   title: "num-dual: generalized (hyper) dual numbers for automatic differentiation"
-  author: [Rehner, Philipp, Bauer, Gernot]
+  author:
+    - "Rehner, Philipp"
+    - "Bauer, Gernot"
   url: https://github.com/itt-ustutt/num-dual
 cargomutants:
   type: web
@@ -122,7 +146,9 @@ cargomutants:
 z3:
   type: article
   title: "Z3: An efficient SMT solver"
-  author: [de Moura, Leonardo, Bjørner, Nikolaj]
+  author:
+    - "de Moura, Leonardo"
+    - "Bjørner, Nikolaj"
   date: 2008
   parent:
     type: proceedings
@@ -130,7 +156,10 @@ z3:
 gappa:
   type: article
   title: Assisted verification of elementary functions using Gappa
-  author: [de Dinechin, Florent, Lauter, Christoph, Melquiond, Guillaume]
+  author:
+    - "de Dinechin, Florent"
+    - "Lauter, Christoph"
+    - "Melquiond, Guillaume"
   date: 2006
   parent:
     type: proceedings
@@ -138,9 +167,16 @@ gappa:
 sympy:
   type: article
   title: "SymPy: symbolic computing in Python"
-  author: [Meurer, Aaron, et al.]
+  author:
+    - "Meurer, Aaron"
+    - "others"
   date: 2017
   parent:
     type: periodical
     title: PeerJ Computer Science
     volume: 3
+faer:
+  type: web
+  title: "faer: linear algebra for Rust"
+  author: El Kazdadi, Sarah
+  url: https://faer.veganb.tw

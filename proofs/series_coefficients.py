@@ -51,6 +51,12 @@ series = sp.Poly(sp.series(jinv, t, 0, 20).removeO(), t)
 coeffs = [series.coeff_monomial(t ** (2 * k)) for k in range(10)]
 check("INVERSE_JACOBIAN_SERIES has 10 entries", len(fractions) == 10)
 check("INVERSE_JACOBIAN_SERIES equals the Taylor series", fractions == coeffs)
+# Control: the table with one coefficient changed (1/700 for the second) is not the series.
+wrong = list(fractions)
+wrong[1] = sp.Rational(1, 700)
+check("control: a table with a wrong coefficient is not the Taylor series", wrong != coeffs)
+check("control: sin(t)/t's series is not 1 - t^2/3! + t^4/4!",
+      sp.simplify(sp.series(closed[1], t, 0, 6).removeO() - (1 - t**2 / 6 + t**4 / 24)) != 0)
 
 cot_form = 1 / t**2 - sp.cot(t / 2) / (2 * t)
 check("(1 + cos)/(2 t sin) = cot(t/2)/(2t)", sp.simplify((jinv - cot_form).rewrite(sp.tan)) == 0)

@@ -50,12 +50,17 @@ def bernoulli(n):
     return a[0]
 
 
-def run(name, text, remainder):
+def proves(name, text):
+    """Whether gappa proves the script's claim."""
     OUT.mkdir(exist_ok=True)
     path = OUT / f"{name}.g"
     path.write_text(text)
     r = subprocess.run(["gappa", str(path)], capture_output=True, text=True)
-    ok = r.returncode == 0 and "Warning" not in r.stderr and "Error" not in r.stderr
+    return r.returncode == 0 and "Warning" not in r.stderr and "Error" not in r.stderr, r
+
+
+def run(name, text, remainder):
+    ok, r = proves(name, text)
     print(("ok   " if ok else "FAIL ") + f"{name}: |computed - exact truncated| <= 2^{BOUND_EXP}"
           f" for theta^2 in [0, {float(t2max)}]; truncation remainder <= {remainder:.1e}")
     if not ok:
@@ -112,6 +117,19 @@ nxt = abs((-1) ** len(table) * bernoulli(2 * len(table) + 2) / math.factorial(2 
 ratio = float(t2max) / (2 * math.pi) ** 2
 run("inverse_jacobian_series", "\n".join(lines) + "\n",
     float(nxt) * float(t2max) ** len(table) / (1 - ratio))
+
+# Controls: a wrong claim must not be proved. A coefficient off by one part in 10^6 (a wrong
+# series), and a bound of 2^-80, far below the rounding of the first term, both fail.
+text, _ = factorial_series(1)
+wrong = text.replace("X0 = 1 / 1;", "X0 = 1.000001;")
+ok, _ = proves("control_wrong_coefficient", wrong)
+print(("ok   " if not ok else "FAIL ") + "control: a series with a wrong coefficient is not proved")
+if ok:
+    failures.append("control_wrong_coefficient")
+ok, _ = proves("control_too_tight", factorial_series(2)[0].replace(f"1b{BOUND_EXP}", "1b-80"))
+print(("ok   " if not ok else "FAIL ") + "control: a bound of 2^-80 is not proved")
+if ok:
+    failures.append("control_too_tight")
 
 if failures:
     print(f"{len(failures)} failed: {failures}")
