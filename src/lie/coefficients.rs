@@ -44,10 +44,17 @@ fn factorial_series<T: Real>(theta_sq: T, n: u32) -> T {
     terms.iter().rev().fold(T::zero(), |acc, &x| acc + x)
 }
 
-/// Whether `theta^2` is in the series branch: `theta^2 < SERIES_THRESHOLD^2`, which for a
-/// given `theta` is the same test as `|theta| < SERIES_THRESHOLD` (the square of the largest
-/// value below the threshold rounds below its square).
-fn in_series_branch<T: Real>(theta_sq: T) -> bool {
+/// Whether the coefficients of this module take their series branch at this `theta^2`:
+/// `theta^2 < SERIES_THRESHOLD^2`, which for a given `theta` is the same test as
+/// `|theta| < SERIES_THRESHOLD` (the square of the largest value below the threshold rounds
+/// below its square). For edge-case tests that want each side of the switch.
+///
+/// ```
+/// use screwkin::lie::coefficients::{in_series_branch, SERIES_THRESHOLD};
+/// assert!(in_series_branch(SERIES_THRESHOLD.next_down().powi(2)));
+/// assert!(!in_series_branch(SERIES_THRESHOLD * SERIES_THRESHOLD));
+/// ```
+pub fn in_series_branch<T: Real>(theta_sq: T) -> bool {
     theta_sq < T::lit(SERIES_THRESHOLD * SERIES_THRESHOLD)
 }
 
@@ -206,84 +213,5 @@ fn inverse_jacobian_coefficient_impl<T: Real>(theta_sq: T, theta: impl FnOnce() 
         let theta = theta();
         let half = theta / T::lit(2.0);
         T::one() / (theta * theta) - half.cos() / (T::lit(2.0) * theta * half.sin())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Reference values from a 50-digit mpmath evaluation of the closed forms at
-    /// theta = 0.3 (series branch) and 1.7 (closed-form branch), printed to 17 digits.
-    #[test]
-    #[allow(clippy::excessive_precision, clippy::type_complexity)]
-    fn both_branches_match_50_digit_values() {
-        let cases: [(fn(f64) -> f64, f64, f64); 12] = [
-            (sin_over_theta, 0.3, 0.98506735553779858),
-            (sin_over_theta, 1.7, 0.5833322414426286),
-            (one_minus_cos_over_theta_sq, 0.3, 0.49626123193771089),
-            (one_minus_cos_over_theta_sq, 1.7, 0.39060363124412619),
-            (theta_minus_sin_over_theta_cubed, 0.3, 0.16591827180223796),
-            (theta_minus_sin_over_theta_cubed, 1.7, 0.14417569500255066),
-            (se3_q_coefficient_4, 0.3, -0.041541867358767857),
-            (se3_q_coefficient_4, 1.7, -0.037853414794420004),
-            (se3_q_coefficient_5, 0.3, -0.0083154984936523067),
-            (se3_q_coefficient_5, 1.7, -0.0077823431363723212),
-            (inverse_jacobian_coefficient, 0.3, 0.083458601794527613),
-            (inverse_jacobian_coefficient, 1.7, 0.087644942259788925),
-        ];
-        for (f, theta, expected) in cases {
-            let got = f(theta);
-            let rel = ((got - expected) / expected).abs();
-            assert!(
-                rel <= 8.0 * f64::EPSILON,
-                "theta {theta}: got {got}, expected {expected}"
-            );
-            let got32 = f(theta as f32 as f64) as f32;
-            assert!(((got32 as f64 - expected) / expected).abs() < 1e-6);
-        }
-    }
-
-    /// A coefficient with `theta^k` in its denominator multiplies, in every formula that
-    /// uses it, a matrix of size `theta^(k-2)` times the input; so the jump across the
-    /// threshold, weighted by `theta^(k-2)`, is the jump of the formula's value. It must be a
-    /// few ulp. (`sin/theta` and `(1 - cos)/theta^2` have no cancellation and are checked
-    /// relative to their value.)
-    #[test]
-    #[allow(clippy::type_complexity)]
-    fn every_coefficient_is_continuous_across_the_series_threshold() {
-        let weighted: [(fn(f64) -> f64, i32); 4] = [
-            (theta_minus_sin_over_theta_cubed, 3),
-            (se3_q_coefficient_4, 4),
-            (se3_q_coefficient_5, 5),
-            (inverse_jacobian_coefficient, 2),
-        ];
-        let t = SERIES_THRESHOLD;
-        for (f, k) in weighted {
-            let w = t.powi(k - 2);
-            for side in [t.next_down_ulp(), t.next_up_ulp()] {
-                let jump = (f(side) - f(t)).abs() * w;
-                assert!(jump < 8.0 * f64::EPSILON, "k = {k}: jump {jump:e}");
-            }
-        }
-        for f in [sin_over_theta, one_minus_cos_over_theta_sq] {
-            let (below, at) = (f(t.next_down_ulp()), f(t));
-            assert!(((below - at) / at).abs() < 4.0 * f64::EPSILON);
-        }
-        let t = SERIES_THRESHOLD as f32;
-        for (f, k) in [
-            (se3_q_coefficient_5::<f32> as fn(f32) -> f32, 5),
-            (inverse_jacobian_coefficient::<f32>, 2),
-        ] {
-            let jump = (f(t.next_down_ulp()) - f(t)).abs() * t.powi(k - 2);
-            assert!(jump < 8.0 * f32::EPSILON, "f32 k = {k}: jump {jump:e}");
-        }
-    }
-
-    #[test]
-    fn inverse_jacobian_coefficient_is_finite_at_pi() {
-        let pi = std::f64::consts::PI;
-        // 1/pi^2 - cot(pi/2)/(2 pi) = 1/pi^2.
-        assert!((inverse_jacobian_coefficient(pi) - 1.0 / (pi * pi)).abs() < 1e-16);
     }
 }

@@ -1,0 +1,132 @@
+//! The scalar coefficients of the SO(3)/SE(3) formulas (`lie::coefficients`): both branches
+//! against 50-digit values, continuity across the series switch, the value at pi, the
+//! branch switch itself, and the `theta` and `theta^2` forms agreeing.
+
+use screwkin::backend::Real;
+use screwkin::lie::coefficients::*;
+
+/// Reference values from a 50-digit mpmath evaluation of the closed forms at
+/// theta = 0.3 (series branch) and 1.7 (closed-form branch), printed to 17 digits.
+#[test]
+#[allow(clippy::excessive_precision, clippy::type_complexity)]
+fn both_branches_match_50_digit_values() {
+    let cases: [(fn(f64) -> f64, f64, f64); 12] = [
+        (sin_over_theta, 0.3, 0.98506735553779858),
+        (sin_over_theta, 1.7, 0.5833322414426286),
+        (one_minus_cos_over_theta_sq, 0.3, 0.49626123193771089),
+        (one_minus_cos_over_theta_sq, 1.7, 0.39060363124412619),
+        (theta_minus_sin_over_theta_cubed, 0.3, 0.16591827180223796),
+        (theta_minus_sin_over_theta_cubed, 1.7, 0.14417569500255066),
+        (se3_q_coefficient_4, 0.3, -0.041541867358767857),
+        (se3_q_coefficient_4, 1.7, -0.037853414794420004),
+        (se3_q_coefficient_5, 0.3, -0.0083154984936523067),
+        (se3_q_coefficient_5, 1.7, -0.0077823431363723212),
+        (inverse_jacobian_coefficient, 0.3, 0.083458601794527613),
+        (inverse_jacobian_coefficient, 1.7, 0.087644942259788925),
+    ];
+    for (f, theta, expected) in cases {
+        let got = f(theta);
+        let rel = ((got - expected) / expected).abs();
+        assert!(
+            rel <= 8.0 * f64::EPSILON,
+            "theta {theta}: got {got}, expected {expected}"
+        );
+        let got32 = f(theta as f32 as f64) as f32;
+        assert!(((got32 as f64 - expected) / expected).abs() < 1e-6);
+    }
+}
+
+/// A coefficient with `theta^k` in its denominator multiplies, in every formula that
+/// uses it, a matrix of size `theta^(k-2)` times the input; so the jump across the
+/// threshold, weighted by `theta^(k-2)`, is the jump of the formula's value. It must be a
+/// few ulp. (`sin/theta` and `(1 - cos)/theta^2` have no cancellation and are checked
+/// relative to their value.)
+#[test]
+#[allow(clippy::type_complexity)]
+fn every_coefficient_is_continuous_across_the_series_threshold() {
+    let weighted: [(fn(f64) -> f64, i32); 4] = [
+        (theta_minus_sin_over_theta_cubed, 3),
+        (se3_q_coefficient_4, 4),
+        (se3_q_coefficient_5, 5),
+        (inverse_jacobian_coefficient, 2),
+    ];
+    let t = SERIES_THRESHOLD;
+    for (f, k) in weighted {
+        let w = t.powi(k - 2);
+        for side in [t.next_down_ulp(), t.next_up_ulp()] {
+            let jump = (f(side) - f(t)).abs() * w;
+            assert!(jump < 8.0 * f64::EPSILON, "k = {k}: jump {jump:e}");
+        }
+    }
+    for f in [sin_over_theta, one_minus_cos_over_theta_sq] {
+        let (below, at) = (f(t.next_down_ulp()), f(t));
+        assert!(((below - at) / at).abs() < 4.0 * f64::EPSILON);
+    }
+    let t = SERIES_THRESHOLD as f32;
+    for (f, k) in [
+        (se3_q_coefficient_5::<f32> as fn(f32) -> f32, 5),
+        (inverse_jacobian_coefficient::<f32>, 2),
+    ] {
+        let jump = (f(t.next_down_ulp()) - f(t)).abs() * t.powi(k - 2);
+        assert!(jump < 8.0 * f32::EPSILON, "f32 k = {k}: jump {jump:e}");
+    }
+}
+
+#[test]
+fn inverse_jacobian_coefficient_is_finite_at_pi() {
+    let pi = std::f64::consts::PI;
+    // 1/pi^2 - cot(pi/2)/(2 pi) = 1/pi^2.
+    assert!((inverse_jacobian_coefficient(pi) - 1.0 / (pi * pi)).abs() < 1e-16);
+}
+
+/// The switch is at `theta^2 = SERIES_THRESHOLD^2` exactly: below it the series, at and above
+/// it the closed form.
+#[test]
+fn the_series_branch_ends_at_the_threshold() {
+    let t2 = SERIES_THRESHOLD * SERIES_THRESHOLD;
+    assert!(in_series_branch(t2.next_down()));
+    assert!(in_series_branch(0.0_f64));
+    assert!(!in_series_branch(t2));
+    assert!(!in_series_branch(0.3_f64));
+    assert!(!in_series_branch(0.9_f64));
+    assert!(in_series_branch(
+        (SERIES_THRESHOLD as f32).next_down().powi(2)
+    ));
+    assert!(!in_series_branch(0.26_f32));
+}
+
+/// Each coefficient of `theta` equals its form of `theta^2` (the two share one branch test),
+/// on both sides of the switch.
+#[test]
+#[allow(clippy::type_complexity)]
+fn the_theta_and_theta_squared_forms_agree() {
+    let pairs: [(fn(f64) -> f64, fn(f64) -> f64); 6] = [
+        (sin_over_theta, sin_over_theta_from_sq),
+        (
+            one_minus_cos_over_theta_sq,
+            one_minus_cos_over_theta_sq_from_sq,
+        ),
+        (
+            theta_minus_sin_over_theta_cubed,
+            theta_minus_sin_over_theta_cubed_from_sq,
+        ),
+        (se3_q_coefficient_4, se3_q_coefficient_4_from_sq),
+        (se3_q_coefficient_5, se3_q_coefficient_5_from_sq),
+        (
+            inverse_jacobian_coefficient,
+            inverse_jacobian_coefficient_from_sq,
+        ),
+    ];
+    for (f, g) in pairs {
+        for theta in [0.0, 1e-8, 0.1, 0.3, 0.49, 0.5, 0.7, 1.7, 3.0] {
+            let (a, b) = (f(theta), g(theta * theta));
+            assert!(
+                (a - b).abs() <= 4.0 * f64::EPSILON * a.abs().max(1e-300),
+                "{theta}: {a} vs {b}"
+            );
+        }
+    }
+    assert_eq!(sin_over_theta(0.0_f64), 1.0);
+    assert_eq!(one_minus_cos_over_theta_sq(0.0_f64), 0.5);
+    assert!((one_minus_cos(1e-8_f64) - 5e-17).abs() < 1e-30);
+}
