@@ -334,3 +334,96 @@ fn the_checked_constructor_accepts_the_built_in_legs() {
     let leg = robonova_right_leg::<Nalgebra<f32>>();
     assert!(Chain::new(leg.joints().to_vec(), leg.home().clone()).is_ok());
 }
+
+/// A value exactly at a limit is within it; one ulp beyond is a violation (both ends).
+#[test]
+fn a_value_at_a_limit_is_within_it() {
+    let leg = robonova_right_leg::<B>();
+    let (lo, hi) = (leg.joints()[2].lower, leg.joints()[2].upper);
+    let at = |x: f64| {
+        let mut q = vec![0.0; 5];
+        q[2] = x;
+        leg.limit_violations(&q).unwrap()
+    };
+    assert!(at(lo).is_empty() && at(hi).is_empty());
+    assert_eq!(at(lo.next_down()), vec![2]);
+    assert_eq!(at(hi.next_up()), vec![2]);
+}
+
+/// The re-based chain's limits are the old ones shifted by `-q0`, and its joint values are
+/// increments from `q0`.
+#[test]
+fn the_rebased_chain_shifts_the_limits_by_the_configuration() {
+    let leg = robonova_right_leg::<B>();
+    let q0 = [0.1, -0.3, -0.5, 0.4, 0.05];
+    let r = leg.rebased(&q0).unwrap();
+    for ((a, b), x) in leg.joints().iter().zip(r.joints()).zip(q0) {
+        assert_eq!(b.lower, a.lower - x);
+        assert_eq!(b.upper, a.upper - x);
+    }
+    let d = [0.02, 0.1, -0.2, 0.05, -0.1];
+    let q: Vec<f64> = q0.iter().zip(d).map(|(a, b)| a + b).collect();
+    let (g1, g2) = (r.fk_space(&d).unwrap(), leg.fk_space(&q).unwrap());
+    assert!(g1.max_abs_diff(&g2) < 1e-12);
+}
+
+/// Out-of-range joint indices are errors that say how many joints the chain has and which
+/// one was asked for.
+#[test]
+fn out_of_range_joints_name_the_count() {
+    let leg = robonova_right_leg::<B>();
+    let wrong = |e: Error| match e {
+        Error::WrongCount { expected, got, .. } => (expected, got),
+        other => panic!("{other}"),
+    };
+    assert_eq!(wrong(leg.joint(7).unwrap_err()), (8, 5));
+    assert_eq!(wrong(leg.subchain(&[1, 9]).unwrap_err()), (10, 5));
+    assert_eq!(leg.subchain(&[1, 2]).unwrap().dof(), 2);
+}
+
+/// Moving the base and reversing the chain move the axis points with it: each new point is
+/// on its new axis (not moved by its own joint) and is the old point carried by the base
+/// motion (or by `g(0)⁻¹`).
+#[test]
+fn based_and_reversed_chains_carry_their_axis_points() {
+    let leg = robonova_right_leg::<B>();
+    let base = SE3::<B>::from_axis_angle([0.0, 0.6, 0.8], 0.7, [1.0, -2.0, 3.0]).unwrap();
+    let based = leg.based_at(&base).unwrap();
+    for (a, b) in leg.joints().iter().zip(based.joints()) {
+        assert!((b.point - base.act(&a.point)).norm() < 1e-12);
+        assert!((b.twist.exp(0.9).act(&b.point) - b.point).norm() < 1e-12);
+    }
+    let reversed = leg.reversed().unwrap();
+    let g0_inv = leg.home().inverse();
+    for (a, b) in leg.joints().iter().rev().zip(reversed.joints()) {
+        assert!((b.point - g0_inv.act(&a.point)).norm() < 1e-12);
+        assert!((b.twist.exp(0.9).act(&b.point) - b.point).norm() < 1e-12);
+    }
+}
+
+/// The mirror image of a chain whose home rotation is not the identity: every pose is
+/// `M g(q) M` with `M = diag(-1, 1, 1)`, rotation included.
+#[test]
+fn the_mirror_conjugates_a_rotated_home_pose() {
+    let leg = robonova_right_leg::<B>();
+    let tilt =
+        SE3::<B>::from_axis_angle([0.3, 0.4, 0.866_025_403_784_438_6], 0.8, [0.5, 0.2, -1.0])
+            .unwrap();
+    let chain = Chain::new(leg.joints().to_vec(), leg.home().compose(&tilt)).unwrap();
+    let mirrored = chain.mirrored_x();
+    let m = |i: usize| if i == 0 { -1.0 } else { 1.0 };
+    for q in [[0.0; 5], [0.3, -0.4, -0.8, 0.5, 0.1]] {
+        let (g, h) = (
+            chain.fk_space(&q).unwrap().rows(),
+            mirrored.fk_space(&q).unwrap().rows(),
+        );
+        for i in 0..4 {
+            for j in 0..4 {
+                assert!(
+                    (h[i][j] - m(i) * g[i][j] * m(j)).abs() < 1e-12,
+                    "({i}, {j})"
+                );
+            }
+        }
+    }
+}
