@@ -260,3 +260,26 @@ proptest! {
         prop_assert!(s.solutions.as_slice().iter().any(|&t| angle_diff(t, t3) < 1e-9), "{t3} not in {s:?}");
     }
 }
+
+/// The solution counts: two for PK2 and PK3 where two circles cross, one where they touch or
+/// miss; never none, and the slice has the count's length.
+#[test]
+fn solution_counts_are_reported() {
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let x = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    // p = e_y turned by 0.5 about x, then by 0.3 about z.
+    let (a, b) = (0.5_f64, 0.3_f64);
+    let k = Vector3::new(-b.sin() * a.cos(), b.cos() * a.cos(), a.sin());
+    let two = pk2(&z, &x, &Vector3::new(0.0, 1.0, 0.0), &k).unwrap();
+    assert_eq!(two.solutions.len(), 2);
+    assert_eq!(two.solutions.as_slice().len(), 2);
+    assert!(!two.solutions.is_empty());
+    let p = Vector3::new(1.0, 0.0, 0.0);
+    let crossing = pk3(&z, &p, &Vector3::new(0.0, 2.0, 0.0), 2.0).unwrap();
+    assert_eq!(crossing.solutions.len(), 2);
+    let missing = pk3(&z, &p, &Vector3::new(0.0, 2.0, 0.0), 9.0).unwrap();
+    assert_eq!(missing.solutions.len(), 1);
+    assert_eq!(missing.solutions.as_slice().len(), 1);
+    assert!(!missing.solutions.is_empty());
+    assert!(missing.is_least_squares);
+}
