@@ -283,3 +283,25 @@ fn solution_counts_are_reported() {
     assert!(!missing.solutions.is_empty());
     assert!(missing.is_least_squares);
 }
+
+/// PK1's exactness tolerance is `TOLERANCE_EPS eps (1 + |u| + |v|)`: a radius gap of half of
+/// it is exact and of twice it least squares, for large points (where the `|u| + |v|` term
+/// dominates) and for tiny ones (where the `1` does).
+#[test]
+fn pk1_decides_exactness_at_its_documented_tolerance() {
+    use screwkin::subproblems::TOLERANCE_EPS;
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    for r in [1000.0_f64, 1e-3] {
+        let tol = TOLERANCE_EPS * f64::EPSILON * (1.0 + 2.0 * r);
+        for (gap, least_squares) in [(0.5 * tol, false), (2.0 * tol, true)] {
+            let s = pk1(
+                &z,
+                &Vector3::new(r, 0.0, 0.0),
+                &Vector3::new(0.0, r + gap, 0.0),
+            )
+            .unwrap();
+            assert_eq!(s.is_least_squares, least_squares, "r = {r}, gap = {gap:e}");
+            assert!((s.theta - PI / 2.0).abs() < 1e-12);
+        }
+    }
+}
