@@ -305,3 +305,37 @@ fn pk1_decides_exactness_at_its_documented_tolerance() {
         }
     }
 }
+
+/// At the tolerance itself the answer is exact (`gap <= tol`), one ulp beyond it least
+/// squares: for the radius gap and for the axial gap, at points chosen so that the gap and
+/// the documented tolerance `TOLERANCE_EPS eps (1 + |u| + |v|)` are equal in f64.
+#[test]
+fn pk1_exactness_includes_the_tolerance_itself() {
+    use screwkin::subproblems::TOLERANCE_EPS;
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    // Radius: |u| = 3.5 + h and |v| = 3.5 - h with 2h = TOLERANCE_EPS eps 8, so that
+    // 1 + |u| + |v| = 8 and the gap 2h equal the tolerance exactly in f64.
+    let h = TOLERANCE_EPS * f64::EPSILON * 4.0;
+    let (pr, kr) = (
+        Vector3::new(3.5 + h, 0.0, 0.0),
+        Vector3::new(0.0, 3.5 - h, 0.0),
+    );
+    let tol_r = TOLERANCE_EPS * f64::EPSILON * (1.0 + (pr.norm() + kr.norm()));
+    assert_eq!(pr.norm() - kr.norm(), tol_r);
+    assert!(!pk1(&z, &pr, &kr).unwrap().is_least_squares);
+    let beyond = Vector3::new(0.0, (3.5 - h).next_down(), 0.0);
+    assert!(pk1(&z, &pr, &beyond).unwrap().is_least_squares);
+    // Axial: p = (1, 0, 0), k = (0, 1, h) with h equal to the tolerance (|k| = 1 to the
+    // last bit).
+    let p = Vector3::new(1.0, 0.0, 0.0);
+    let tol = |k: &V| TOLERANCE_EPS * f64::EPSILON * (1.0 + (p.norm() + k.norm()));
+    let h = TOLERANCE_EPS * f64::EPSILON * 3.0;
+    let axial = Vector3::new(0.0, 1.0, h);
+    assert_eq!(tol(&axial), h);
+    assert!(!pk1(&z, &p, &axial).unwrap().is_least_squares);
+    assert!(
+        pk1(&z, &p, &Vector3::new(0.0, 1.0, h.next_up()))
+            .unwrap()
+            .is_least_squares
+    );
+}
