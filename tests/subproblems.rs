@@ -339,3 +339,43 @@ fn pk1_exactness_includes_the_tolerance_itself() {
             .is_least_squares
     );
 }
+
+/// The intersection of two axes: the common point, whatever points on the axes describe them
+/// and at any angle between them; axes farther apart than `TOLERANCE_EPS eps (1 + |r_a| +
+/// |r_b|)` do not intersect (at the tolerance itself they do), parallel axes are an error.
+#[test]
+fn axes_intersect_at_their_common_point_within_the_tolerance() {
+    use screwkin::subproblems::{intersection, TOLERANCE_EPS};
+    let c = Vector3::new(1.0, -2.0, 0.5);
+    let (w1, w2) = (Vector3::new(0.0, 0.6, 0.8), Vector3::new(0.0, 0.0, 1.0)); // sin = 0.6
+    let axis = |w: V, r: V| RotationAxis::<B>::new([w.x, w.y, w.z], [r.x, r.y, r.z]).unwrap();
+    let (a, b) = (axis(w1, c + w1 * 3.0), axis(w2, c - w2 * 7.0));
+    assert!((intersection(&a, &b).unwrap() - c).norm() < 1e-13);
+    // Far from the origin, offset along the common normal by half and by twice the
+    // tolerance (whose size term dominates there).
+    let far = Vector3::new(600.0, -500.0, 400.0);
+    let n = w1.cross(&w2).normalize();
+    let (ra, rb) = (far + w1 * 300.0, far - w2 * 200.0);
+    let tol = TOLERANCE_EPS * f64::EPSILON * (1.0 + ra.norm() + rb.norm());
+    assert!(intersection(&axis(w1, ra), &axis(w2, rb + n * (0.5 * tol))).is_ok());
+    assert!(matches!(
+        intersection(&axis(w1, ra), &axis(w2, rb + n * (2.0 * tol))),
+        Err(Error::AxesDoNotIntersect { .. })
+    ));
+    // At the tolerance itself: x and y axes 1000 eps (1 + d) apart, a fixed point of f64.
+    let mut d = TOLERANCE_EPS * f64::EPSILON;
+    for _ in 0..4 {
+        d = TOLERANCE_EPS * f64::EPSILON * (1.0 + d);
+    }
+    let x_axis = axis(Vector3::x(), Vector3::zeros());
+    assert!(intersection(&x_axis, &axis(Vector3::y(), Vector3::new(0.0, 0.0, d))).is_ok());
+    assert!(intersection(
+        &x_axis,
+        &axis(Vector3::y(), Vector3::new(0.0, 0.0, d.next_up()))
+    )
+    .is_err());
+    assert!(matches!(
+        intersection(&x_axis, &axis(Vector3::x(), Vector3::new(0.0, 1.0, 0.0))),
+        Err(Error::ParallelAxes { .. })
+    ));
+}
