@@ -379,3 +379,35 @@ fn axes_intersect_at_their_common_point_within_the_tolerance() {
         Err(Error::ParallelAxes { .. })
     ));
 }
+
+/// PK2's exactness tolerance, `TOLERANCE_EPS eps (1 + |u| + |v|)` with `u`, `v` measured from
+/// the axes' intersection: far from it a radius mismatch of half the tolerance is exact and of
+/// twice it least squares; with `p` at the intersection, `k` within the tolerance of it (the
+/// tolerance itself included) is exact and beyond it least squares.
+#[test]
+fn pk2_decides_exactness_at_its_documented_tolerance() {
+    use screwkin::subproblems::TOLERANCE_EPS;
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let x = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    let (a, b) = (0.5_f64, 0.3_f64);
+    let dir = Vector3::new(-b.sin() * a.cos(), b.cos() * a.cos(), a.sin());
+    let r = 1000.0;
+    let p = Vector3::new(0.0, r, 0.0);
+    let tol = TOLERANCE_EPS * f64::EPSILON * (1.0 + 2.0 * r);
+    for (gap, least_squares) in [(0.5 * tol, false), (2.0 * tol, true)] {
+        let s = pk2(&z, &x, &p, &(dir * (r + gap))).unwrap();
+        assert_eq!(s.solutions.len(), 2);
+        assert_eq!(s.is_least_squares, least_squares, "gap {gap:e}");
+    }
+    let origin = Vector3::zeros();
+    let mut d = TOLERANCE_EPS * f64::EPSILON;
+    for _ in 0..4 {
+        d = TOLERANCE_EPS * f64::EPSILON * (1.0 + d);
+    }
+    let at = |k: V| pk2(&z, &x, &origin, &k).unwrap();
+    assert_eq!(at(origin).case, Pk2Case::PointAtIntersection);
+    assert!(!at(origin).is_least_squares);
+    assert!(!at(Vector3::new(0.0, 0.0, d)).is_least_squares);
+    assert!(at(Vector3::new(0.0, 0.0, d.next_up() * 4.0)).is_least_squares);
+    assert!(at(Vector3::new(0.0, 3.0, 4.0)).is_least_squares);
+}
