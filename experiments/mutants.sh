@@ -7,6 +7,8 @@
 #
 #   bash experiments/mutants.sh                  # every file of the core
 #   bash experiments/mutants.sh src/twist.rs     # one file
+#   bash experiments/mutants.sh --recheck src/chain.rs   # only the mutants the last full run
+#                                                # of the file missed (after adding tests)
 #
 # The missed mutants of each file are listed in mutants.out/<file>/missed.txt: each is a
 # missing test (or, if it is equivalent, an exclusion to add with its reason).
@@ -36,6 +38,8 @@ all_filters() {
   for f in "${files[@]}"; do tests_for "$f"; done | tr ' ' '\n' | grep -v '^--test$' | grep -v '^$' | sort -u
 }
 
+recheck=false
+if [ "${1:-}" = "--recheck" ]; then recheck=true; shift; fi
 files=("$@")
 if [ ${#files[@]} -eq 0 ]; then
   files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/subproblems.rs src/chain.rs)
@@ -46,35 +50,63 @@ fi
 CARGO_ENCODED_RUSTFLAGS="--cap-lints=warn" cargo test --package screwkin --profile mutants -q \
   $(all_filters | sed 's/^/--test /; s/^--test --lib$/--lib/') >/dev/null
 out=experiments/out/mutants.csv
-[ -f "$out" ] || echo "file,mutants,caught,missed,unviable,timeouts" > "$out"
+header="file,mutants,caught,missed,unviable,timeouts,excluded"
+[ -f "$out" ] && [ "$(head -1 "$out")" = "$header" ] || echo "$header" > "$out"
 for f in "${files[@]}"; do
   dir="mutants.out/$(echo "$f" | tr '/' '_')"
-  rm -rf "$dir"; mkdir -p "$dir"
-  # shellcheck disable=SC2046
+  run="$dir/mutants.out"
+  select=()
+  if $recheck; then
+    [ -f "$dir/missed.txt" ] || { echo "$f: no full run to recheck (mutants.out/ is missing)"; exit 1; }
+    [ -s "$dir/missed.txt" ] || { echo "$f: nothing missed"; continue; }
+    rm -rf "$dir/recheck"; mkdir -p "$dir/recheck"; run="$dir/recheck/mutants.out"
+    # One --re per missed mutant: its description without the line and column.
+    while IFS= read -r name; do
+      select+=("--re=$(python3 -c 'import re, sys; print(re.escape(sys.argv[1].split(": ", 1)[1]))' "$name")")
+    done < "$dir/missed.txt"
+    out_dir="$dir/recheck"
+  else
+    rm -rf "$dir"; mkdir -p "$dir"; out_dir="$dir"
+  fi
   # The filters go to every cargo invocation (-C), so that each mutant builds only the test
   # targets that run on it.
   # shellcheck disable=SC2046
-  cargo mutants --package screwkin --file "$f" --output "$dir" --no-shuffle --in-place \
+  cargo mutants --package screwkin --file "$f" --output "$out_dir" --no-shuffle --in-place \
     --profile mutants --cap-lints true --baseline skip --timeout 60 --build-timeout 600 \
-    $(tests_for "$f" | sed 's/--test /-C=--test -C=/g') >/dev/null 2>&1 || true
-  python3 - "$f" "$dir" "$out" <<'PY'
+    "${select[@]}" $(tests_for "$f" | sed 's/--test /-C=--test -C=/g') >/dev/null 2>&1 || true
+  excluded=$(( $(cargo mutants --list --no-config --file "$f" 2>/dev/null | wc -l) - $(cargo mutants --list --file "$f" 2>/dev/null | wc -l) ))
+  python3 - "$f" "$dir" "$out" "$recheck" "$excluded" <<'PY'
 import json, sys, pathlib
-f, d, out = sys.argv[1:4]
-data = json.loads((pathlib.Path(d) / "mutants.out" / "outcomes.json").read_text())
+f, d, out, recheck, excluded = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4] == "true", int(sys.argv[5])
+
+def outcomes(run):
+    data = json.loads((run / "outcomes.json").read_text())
+    for o in data["outcomes"]:
+        if isinstance(o.get("scenario"), dict) and "Mutant" in o["scenario"]:
+            yield o["scenario"]["Mutant"]["name"], o["summary"]
+
+full = list(outcomes(d / "mutants.out"))
 counts = {"CaughtMutant": 0, "MissedMutant": 0, "Unviable": 0, "Timeout": 0}
-missed = []
-for o in data["outcomes"]:
-    if not isinstance(o.get("scenario"), dict) or "Mutant" not in o["scenario"]:
-        continue
-    s = o["summary"]
+for _, s in full:
     counts[s] = counts.get(s, 0) + 1
-    if s == "MissedMutant":
-        missed.append(o["scenario"]["Mutant"]["name"])
-total = sum(counts.values())
-(pathlib.Path(d) / "missed.txt").write_text("\n".join(missed) + ("\n" if missed else ""))
+missed = [n for n, s in full if s == "MissedMutant"]
+if recheck:
+    # The full run's missed mutants, tested again: caught now, still missed, or excluded
+    # (not generated any more, listed in .cargo/mutants.toml).
+    again = {n.split(": ", 1)[1]: s for n, s in outcomes(d / "recheck" / "mutants.out")}
+    counts["MissedMutant"] = 0
+    still = []
+    for n in missed:
+        s = again.get(n.split(": ", 1)[1], "Excluded")
+        counts[s] = counts.get(s, 0) + 1
+        if s == "MissedMutant":
+            still.append(n)
+    missed = still
+total = sum(v for k, v in counts.items() if k != "Excluded")
+(d / ("recheck/missed.txt" if recheck else "missed.txt")).write_text("\n".join(missed) + ("\n" if missed else ""))
 rows = [l for l in pathlib.Path(out).read_text().splitlines() if not l.startswith(f + ",")]
-rows.append(f'{f},{total},{counts["CaughtMutant"]},{counts["MissedMutant"]},{counts["Unviable"]},{counts["Timeout"]}')
+rows.append(f'{f},{total},{counts["CaughtMutant"]},{counts["MissedMutant"]},{counts["Unviable"]},{counts["Timeout"]},{excluded}')
 pathlib.Path(out).write_text("\n".join([rows[0]] + sorted(rows[1:])) + "\n")
-print(f'{f}: {total} mutants, {counts["CaughtMutant"]} caught, {counts["MissedMutant"]} missed, {counts["Unviable"]} unviable, {counts["Timeout"]} timeouts')
+print(f'{f}: {total} mutants, {counts["CaughtMutant"]} caught, {counts["MissedMutant"]} missed, {counts["Unviable"]} unviable, {counts["Timeout"]} timeouts, {excluded} excluded')
 PY
 done
