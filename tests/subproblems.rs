@@ -98,6 +98,7 @@ proptest! {
         prop_assert!(!s.is_least_squares, "{s:?}");
         for &t in s.solutions.as_slice() {
             prop_assert!(((rot(&axis, t, &p) - k).norm() - delta).abs() < 1e-9);
+            prop_assert!(t > -PI && t <= PI, "{t} outside (-pi, pi]");
         }
         let radius = (p - axis.r - axis.w * axis.w.dot(&(p - axis.r))).norm();
         let kr = (k - axis.r - axis.w * axis.w.dot(&(k - axis.r))).norm();
@@ -121,10 +122,12 @@ proptest! {
         let s = pk3(&axis, &p, &k, delta).unwrap();
         prop_assert!(s.is_least_squares || lo < 1e-6, "{s:?} lo {lo} hi {hi} delta {delta}");
         let t = s.solutions.first();
+        prop_assert!(t > -PI && t <= PI, "{t} outside (-pi, pi]");
         let err = |t: f64| (dist(t) - delta).abs();
-        for step in [1e-6, -1e-6] {
-            prop_assert!(err(t + step) >= err(t) - 1e-11);
-        }
+        // The best over the whole circle, not only locally (the nearest and the farthest
+        // approach are both stationary).
+        let best = (0..720).map(|i| err(-PI + f64::from(i) * PI / 360.0)).fold(f64::INFINITY, f64::min);
+        prop_assert!(err(t) <= best + 1e-9, "{s:?}: error {} against {best}", err(t));
     }
 }
 
@@ -410,4 +413,51 @@ fn pk2_decides_exactness_at_its_documented_tolerance() {
     assert!(!at(Vector3::new(0.0, 0.0, d)).is_least_squares);
     assert!(at(Vector3::new(0.0, 0.0, d.next_up() * 4.0)).is_least_squares);
     assert!(at(Vector3::new(0.0, 3.0, 4.0)).is_least_squares);
+}
+
+/// PK3 where the circle of `p` touches the sphere of radius `delta` about `k` (one exact
+/// solution), just misses it (least squares) or crosses it (two); with `p` or `k` on the
+/// axis (every angle gives the same distance); and far from the origin, where the size term
+/// of the tolerance dominates.
+#[test]
+fn pk3_tangent_missing_crossing_and_on_the_axis() {
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    for scale in [1.0, 1000.0] {
+        let p = Vector3::new(scale, 0.0, 0.0);
+        let k = Vector3::new(0.0, 3.0 * scale, 0.5 * scale);
+        let (nearest, farthest) = (
+            (4.0 + 0.25_f64).sqrt() * scale,
+            (16.0 + 0.25_f64).sqrt() * scale,
+        );
+        let tangent = pk3(&z, &p, &k, nearest).unwrap();
+        assert!(!tangent.is_least_squares, "{scale}: {tangent:?}");
+        assert_eq!(tangent.solutions.len(), 1);
+        assert!((tangent.solutions.first() - PI / 2.0).abs() < 1e-6);
+        let far = pk3(&z, &p, &k, farthest).unwrap();
+        assert!(!far.is_least_squares && far.solutions.len() == 1);
+        assert!((far.solutions.first() + PI / 2.0).abs() < 1e-6);
+        for (delta, theta) in [
+            (nearest * (1.0 - 1e-6), PI / 2.0),
+            (farthest * (1.0 + 1e-6), -PI / 2.0),
+        ] {
+            let miss = pk3(&z, &p, &k, delta).unwrap();
+            assert!(miss.is_least_squares, "{scale}, {delta}: {miss:?}");
+            assert!((miss.solutions.first() - theta).abs() < 1e-9);
+        }
+        let crossing = pk3(&z, &p, &k, 0.5 * (nearest + farthest)).unwrap();
+        assert!(!crossing.is_least_squares && crossing.solutions.len() == 2);
+    }
+    // p on the axis: the distance to k is the same at every angle.
+    let on = Vector3::new(0.0, 0.0, 2.0);
+    let k = Vector3::new(3.0, 0.0, 6.0);
+    let d = (on - k).norm();
+    let exact = pk3(&z, &on, &k, d).unwrap();
+    assert_eq!(exact.case, RotationCase::PointOnAxis);
+    assert!(!exact.is_least_squares);
+    assert!(pk3(&z, &on, &k, d + 1e-6).unwrap().is_least_squares);
+    // k on the axis.
+    let target = pk3(&z, &k, &on, d).unwrap();
+    assert_eq!(target.case, RotationCase::TargetOnAxis);
+    assert!(!target.is_least_squares);
+    assert!(pk3(&z, &k, &on, d - 1e-6).unwrap().is_least_squares);
 }
