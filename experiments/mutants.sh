@@ -26,7 +26,7 @@ command -v cargo-mutants >/dev/null || { echo "cargo-mutants is not installed: c
 # for every mutant, and the integration tests cover what they check.
 tests_for() {
   case "$1" in
-    src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test field_laws --test log_near_pi --test nalgebra_conversions --test law_suite_bites --test coefficients --test matrix_defaults" ;;
+    src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test field_laws --test log_near_pi --test nalgebra_conversions --test law_suite_bites --test coefficients --test matrix_defaults --test so3_constructors --test invalid_input" ;;
     src/twist.rs) echo "--test twist --test exact_laws --test chain" ;;
     src/subproblems.rs) echo "--test subproblems --test exact_laws --test invalid_input" ;;
     src/chain.rs) echo "--test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;

@@ -45,9 +45,10 @@ pub enum Error {
         /// The allowed deviation.
         tolerance: f64,
     },
-    /// An orthonormal matrix with determinant -1: a reflection, not a rotation.
+    /// A matrix with determinant at most 0: a reflection (determinant -1), or a singular
+    /// matrix that a loose orthonormality tolerance let through; not a rotation.
     #[error(
-        "the matrix is a reflection (determinant {}); a rotation has determinant +1", Readable(*.determinant)
+        "the matrix is not a rotation (determinant {}, a reflection or singular); a rotation has determinant +1", Readable(*.determinant)
     )]
     Reflection {
         /// Its determinant.

@@ -261,8 +261,10 @@ impl<B: Backend> SO3<B> {
                 tolerance: tolerance.to_f64_lossless(),
             });
         }
+        // A rotation has determinant +1; a determinant at most 0 (a reflection, or a singular
+        // matrix that only a very loose tolerance let through) has no rotation to project to.
         let det = B::determinant3(&r);
-        if det < B::Scalar::zero() {
+        if det.is_nan() || det <= B::Scalar::zero() {
             return Err(Error::Reflection {
                 determinant: det.to_f64_lossless(),
             });

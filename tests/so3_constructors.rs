@@ -1,0 +1,90 @@
+//! The checked constructors of SO(3) at their boundaries: the orthonormality tolerance (met
+//! exactly, NaN anywhere), reflections, the re-orthonormalisation of a matrix within the
+//! tolerance, and the quaternion's unit tolerance (met exactly, and just exceeded).
+
+use screwkin::lie::SO3;
+use screwkin::prelude::*;
+
+type R = SO3<Nalgebra<f64>>;
+const I: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+#[test]
+fn the_orthonormality_tolerance_is_inclusive_and_nan_is_refused() {
+    // The identity deviates by exactly 0: accepted at tolerance 0.
+    assert!(R::from_matrix_with_tolerance(I, 0.0).is_ok());
+    assert!(matches!(
+        R::from_matrix_with_tolerance(I, f64::NAN),
+        Err(Error::NotOrthonormal { .. })
+    ));
+    let mut off = I;
+    off[0][1] = 1e-3;
+    assert!(matches!(
+        R::from_matrix_with_tolerance(off, 1e-6),
+        Err(Error::NotOrthonormal { .. })
+    ));
+    assert!(R::from_matrix_with_tolerance(off, 1e-2).is_ok());
+    // A reflection is orthonormal, and refused for its determinant.
+    let mut mirror = I;
+    mirror[2][2] = -1.0;
+    assert!(matches!(
+        R::from_matrix(mirror),
+        Err(Error::Reflection { .. })
+    ));
+}
+
+#[test]
+fn a_matrix_within_the_tolerance_is_projected_onto_so3() {
+    let mut m = R::from_axis_angle([0.0, 0.6, 0.8], 0.7).unwrap().rows();
+    m[0][0] += 3e-9;
+    m[1][2] -= 2e-9;
+    let r = R::from_matrix(m).unwrap();
+    assert!(
+        r.orthonormality_error() <= 4.0 * f64::EPSILON,
+        "{}",
+        r.orthonormality_error()
+    );
+    let rows = r.rows();
+    let moved = (0..3)
+        .flat_map(|i| (0..3).map(move |j| (i, j)))
+        .map(|(i, j)| (rows[i][j] - m[i][j]).abs())
+        .fold(0.0, f64::max);
+    assert!(moved < 1e-8 && moved > 0.0, "{moved}");
+}
+
+#[test]
+fn the_quaternion_unit_tolerance_is_inclusive() {
+    // The default tolerance is sqrt(eps) = 2^-26 exactly, and 1 + 2^-26 is a float.
+    let tol = f64::EPSILON.sqrt();
+    assert_eq!(tol, 2f64.powi(-26));
+    assert!(R::from_quaternion_wxyz([1.0 + tol, 0.0, 0.0, 0.0]).is_ok());
+    assert!(matches!(
+        R::from_quaternion_wxyz([1.0 + 2.0 * tol, 0.0, 0.0, 0.0]),
+        Err(Error::NonUnitAxis { .. })
+    ));
+    assert!(matches!(
+        R::from_quaternion_wxyz([0.0; 4]),
+        Err(Error::ZeroAxis { .. })
+    ));
+    assert!(matches!(
+        R::from_quaternion_wxyz([f64::EPSILON, 0.0, 0.0, 0.0]),
+        Err(Error::ZeroAxis { .. })
+    ));
+    // A unit quaternion gives its rotation: (cos 0.35, sin 0.35 e_z) is 0.7 about z.
+    let q = R::from_quaternion_wxyz([0.35f64.cos(), 0.0, 0.0, 0.35f64.sin()]).unwrap();
+    assert!(q.max_abs_diff(&R::from_axis_angle([0.0, 0.0, 1.0], 0.7).unwrap()) < 1e-15);
+}
+
+/// A singular matrix is not a rotation, however loose the tolerance that lets it past the
+/// orthonormality check.
+#[test]
+fn a_singular_matrix_is_refused_at_any_tolerance() {
+    assert!(matches!(
+        R::from_matrix_with_tolerance([[0.0; 3]; 3], 10.0),
+        Err(Error::Reflection { .. })
+    ));
+    let flat = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]];
+    assert!(matches!(
+        R::from_matrix_with_tolerance(flat, 2.0),
+        Err(Error::Reflection { .. })
+    ));
+}
