@@ -73,3 +73,16 @@ fn square_matrix_defaults() {
     assert_eq!(a.max_abs_diff(&b), 3.0);
     assert_eq!(a.to_rows()[1], vec![0.0, -1.0, 3.0]);
 }
+
+/// screwkin's 6x6 matrices answer an index out of range with NaN, never a panic, in either
+/// index.
+#[test]
+fn mat6_entries_out_of_range_are_nan() {
+    use screwkin::lie::SE3;
+    use screwkin::prelude::Nalgebra;
+    let ad = SE3::<Nalgebra<f64>>::identity().adjoint();
+    assert_eq!(ad.entry(5, 5), 1.0);
+    assert!(ad.entry(6, 0).is_nan());
+    assert!(ad.entry(0, 6).is_nan());
+    assert!(ad.entry(9, 9).is_nan());
+}

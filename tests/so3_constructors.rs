@@ -88,3 +88,28 @@ fn a_singular_matrix_is_refused_at_any_tolerance() {
         Err(Error::Reflection { .. })
     ));
 }
+
+/// SE(3) from a homogeneous matrix: the bottom row must be `[0, 0, 0, 1]`, in the checked
+/// and in the exact constructor alike.
+#[test]
+fn se3_needs_the_homogeneous_bottom_row() {
+    use screwkin::backend::Arrays;
+    let good = [
+        [1.0, 0.0, 0.0, 2.5],
+        [0.0, 0.6, -0.8, 0.0],
+        [0.0, 0.8, 0.6, -19.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    let mut bad = good;
+    bad[3] = [0.0, 0.0, 0.1, 1.0];
+    assert!(SE3::<Nalgebra<f64>>::from_matrix(good).is_ok());
+    assert!(matches!(
+        SE3::<Nalgebra<f64>>::from_matrix(bad),
+        Err(Error::NotHomogeneous { .. })
+    ));
+    assert!(SE3::<Arrays<f64>>::from_matrix_exact(good).is_ok());
+    assert!(matches!(
+        SE3::<Arrays<f64>>::from_matrix_exact(bad),
+        Err(Error::NotHomogeneous { .. })
+    ));
+}
