@@ -58,7 +58,6 @@ for f in "${files[@]}"; do
   select=()
   if $recheck; then
     [ -f "$dir/missed.txt" ] || { echo "$f: no full run to recheck (mutants.out/ is missing)"; exit 1; }
-    [ -s "$dir/missed.txt" ] || { echo "$f: nothing missed"; continue; }
     rm -rf "$dir/recheck"; mkdir -p "$dir/recheck"; run="$dir/recheck/mutants.out"
     # One --re per missed mutant: its description without the line and column.
     while IFS= read -r name; do
@@ -69,9 +68,9 @@ for f in "${files[@]}"; do
     rm -rf "$dir"; mkdir -p "$dir"; out_dir="$dir"
   fi
   # The filters go to every cargo invocation (-C), so that each mutant builds only the test
-  # targets that run on it.
+  # targets that run on it. (A recheck with nothing missed only rewrites the file's row.)
   # shellcheck disable=SC2046
-  cargo mutants --package screwkin --file "$f" --output "$out_dir" --no-shuffle --in-place \
+  [ "$recheck" = true ] && [ ! -s "$dir/missed.txt" ] || cargo mutants --package screwkin --file "$f" --output "$out_dir" --no-shuffle --in-place \
     --profile mutants --cap-lints true --baseline skip --timeout 60 --build-timeout 600 \
     "${select[@]}" $(tests_for "$f" | sed 's/--test /-C=--test -C=/g') >/dev/null 2>&1 || true
   excluded=$(( $(cargo mutants --list --no-config --file "$f" 2>/dev/null | wc -l) - $(cargo mutants --list --file "$f" 2>/dev/null | wc -l) ))
@@ -93,7 +92,8 @@ missed = [n for n, s in full if s == "MissedMutant"]
 if recheck:
     # The full run's missed mutants, tested again: caught now, still missed, or excluded
     # (not generated any more, listed in .cargo/mutants.toml).
-    again = {n.split(": ", 1)[1]: s for n, s in outcomes(d / "recheck" / "mutants.out")}
+    rerun = d / "recheck" / "mutants.out"
+    again = {n.split(": ", 1)[1]: s for n, s in outcomes(rerun)} if rerun.exists() else {}
     counts["MissedMutant"] = 0
     still = []
     for n in missed:
