@@ -113,3 +113,28 @@ fn se3_needs_the_homogeneous_bottom_row() {
         Err(Error::NotHomogeneous { .. })
     ));
 }
+
+/// `SE3::random` puts the translation uniformly in the cube `[-1, 1]^3`, as documented.
+#[test]
+fn random_translations_fill_the_documented_cube() {
+    use rand::SeedableRng;
+    use screwkin::lie::LieGroup;
+    let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+    let ps: Vec<[f64; 3]> = (0..3000)
+        .map(|_| {
+            let g = SE3::<Nalgebra<f64>>::random(&mut rng);
+            let t = g.translation();
+            [t.x, t.y, t.z]
+        })
+        .collect();
+    for i in 0..3 {
+        let c: Vec<f64> = ps.iter().map(|p| p[i]).collect();
+        let (lo, hi) = c
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        let mean = c.iter().sum::<f64>() / c.len() as f64;
+        assert!(lo >= -1.0 && hi <= 1.0, "[{lo}, {hi}]");
+        assert!(lo < -0.99 && hi > 0.99, "[{lo}, {hi}]");
+        assert!(mean.abs() < 0.05, "{mean}");
+    }
+}
