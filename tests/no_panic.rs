@@ -388,3 +388,29 @@ proptest! {
         }
     }
 }
+
+/// The three-joint closed form needs a virtual ankle that turns about the hip pitch's axis
+/// direction: with a prismatic ankle, or an ankle axis not parallel to the hip pitch's, it is
+/// an error (it used to report `Exact` for angles that missed the target).
+#[test]
+fn the_three_joint_closed_form_refuses_a_chain_without_a_parallel_ankle() {
+    use screwkin::ik::closed_form::sagittal_three_joint_ik;
+    let leg = screwkin::robots::robonova_right_leg::<B>();
+    let target = [2.5, 3.0, -16.0];
+    let ok = sagittal_three_joint_ik(&leg, target, false).unwrap();
+    assert!(ok.solution.reached);
+    let with = |ankle: Joint<B>| {
+        let mut joints = leg.joints().to_vec();
+        joints[3] = ankle;
+        Chain::new(joints, leg.home().clone()).unwrap()
+    };
+    let prismatic =
+        with(Joint::prismatic("ankle", [1.0, 0.0, 0.0], [2.5, 0.0, -15.0], (-2.0, 2.0)).unwrap());
+    assert!(sagittal_three_joint_ik(&prismatic, target, false).is_err());
+    let skew =
+        with(Joint::revolute("ankle", [0.0, 1.0, 0.0], [2.5, 0.0, -15.0], (-2.0, 2.0)).unwrap());
+    assert!(matches!(
+        sagittal_three_joint_ik(&skew, target, false),
+        Err(Error::OutOfRange { .. })
+    ));
+}

@@ -91,12 +91,24 @@ pub fn sagittal_two_joint<B: Backend>(
 }
 
 /// Three joints (hip pitch, knee, ankle pitch) placing the foot at `target` with the sole
-/// at its home orientation: every branch.
+/// at its home orientation: every branch. Errors unless the ankle pitch is a revolute joint
+/// whose axis is parallel to the hip pitch's (the virtual ankle, thesis eq. \[92\]).
 pub fn sagittal_three_joint<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
 ) -> Result<Vec<(Vec<f64>, bool)>> {
     check_lengths("the target", &target)?;
+    // The virtual ankle keeps the sole level only if it turns about the hip pitch's axis
+    // direction: a revolute joint with a parallel axis.
+    let (hip, ankle_axis) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::ANKLE_PITCH)?);
+    let sine = B::norm(&B::cross(&hip.w, &ankle_axis.w));
+    if sine > crate::validate::default_tolerance::<f64>() {
+        return Err(Error::OutOfRange {
+            what: "the sine of the angle between the ankle pitch and hip pitch axes",
+            value: sine,
+            valid: "0 (parallel axes, as the virtual ankle needs)",
+        });
+    }
     let (ankle, t) = ankle_target(chain, &B::vec3(target[0], target[1], target[2]))?;
     let mut out = two_joint_point(chain, &ankle, &t)?;
     for (q, _) in out.iter_mut() {
