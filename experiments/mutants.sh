@@ -79,6 +79,8 @@ import json, sys, pathlib
 f, d, out, recheck, excluded = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4] == "true", int(sys.argv[5])
 
 def outcomes(run):
+    if not (run / "outcomes.json").exists():
+        return  # a file with no mutants at all (cargo-mutants writes no outcomes)
     data = json.loads((run / "outcomes.json").read_text())
     for o in data["outcomes"]:
         if isinstance(o.get("scenario"), dict) and "Mutant" in o["scenario"]:
