@@ -508,16 +508,18 @@ impl<B: FieldBackend> Chain<B> {
                 }
             })
             .collect();
-        // M R M flips the signs of the entries (0, j) and (i, 0) for i, j != 0: exact.
+        // M R M flips the sign of the entries (0, j) and (i, 0) for i, j != 0, exactly: those
+        // with exactly one index 0.
         let r = self.home.rotation().rows();
-        let sign = |i: usize| {
-            if i == 0 {
-                -B::Scalar::one()
-            } else {
-                B::Scalar::one()
-            }
-        };
-        let conj = std::array::from_fn(|i| std::array::from_fn(|j| sign(i) * r[i][j] * sign(j)));
+        let conj = std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                if (i == 0) != (j == 0) {
+                    -r[i][j]
+                } else {
+                    r[i][j]
+                }
+            })
+        });
         let rotation = SO3::from_matrix_unchecked(B::mat3_from_rows(conj));
         let home = SE3::from_parts(rotation, m(self.home.translation()));
         Chain { joints, home }
