@@ -87,6 +87,11 @@ proptest! {
         for (e1, e2) in [(1e-6, 0.0), (-1e-6, 0.0), (0.0, 1e-6), (0.0, -1e-6), (1e-6, 1e-6), (-1e-6, 1e-6), (1e-6, -1e-6), (-1e-6, -1e-6)] {
             prop_assert!(d(x1 + e1, x2 + e2) >= best - 1e-11, "{s:?}: {} < {best}", d(x1 + e1, x2 + e2));
         }
+        // And over the whole torus of angle pairs, not only locally.
+        let grid = (0..36).flat_map(|i| (0..36).map(move |j| (i, j)));
+        let step = 2.0 * PI / 36.0;
+        let global = grid.map(|(i, j)| d(-PI + step * f64::from(i), -PI + step * f64::from(j))).fold(f64::INFINITY, f64::min);
+        prop_assert!(best <= global + 1e-9, "{s:?}: {best} > {global}");
     }
 
     #[test]
@@ -460,4 +465,44 @@ fn pk3_tangent_missing_crossing_and_on_the_axis() {
     assert_eq!(target.case, RotationCase::TargetOnAxis);
     assert!(!target.is_least_squares);
     assert!(pk3(&z, &k, &on, d - 1e-6).unwrap().is_least_squares);
+}
+
+/// PK2 where the circles touch (one exact solution): `p = e_y` about `x` reaches `k = e_z`
+/// only through `c = e_z`, which the first axis `z` leaves in place.
+#[test]
+fn pk2_tangent_circles_give_one_exact_solution() {
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let x = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    let (p, k) = (Vector3::new(0.0, 1.0, 0.0), Vector3::new(0.0, 0.0, 1.0));
+    let s = pk2(&z, &x, &p, &k).unwrap();
+    assert_eq!(s.case, Pk2Case::OneSolution);
+    assert!(!s.is_least_squares, "{s:?}");
+    let (t1, t2) = s.solutions.first();
+    assert!((rot(&z, t1, &rot(&x, t2, &p)) - k).norm() < 1e-12);
+}
+
+/// PK3 with `delta = 0` (k on the circle of p): exact; for k opposite p the angle is pi,
+/// returned as pi (the range is (-pi, pi]), not -pi or beyond.
+#[test]
+fn pk3_with_zero_distance_and_the_angle_pi() {
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let s = pk3(
+        &z,
+        &Vector3::new(1.0, 0.0, 0.0),
+        &Vector3::new(0.0, 1.0, 0.0),
+        0.0,
+    )
+    .unwrap();
+    assert!(!s.is_least_squares);
+    assert!((s.solutions.first() - PI / 2.0).abs() < 1e-6);
+    let opposite = pk3(
+        &z,
+        &Vector3::new(1.0, 0.0, 0.0),
+        &Vector3::new(-1.0, 0.0, 0.0),
+        0.0,
+    )
+    .unwrap();
+    assert!(!opposite.is_least_squares);
+    assert_eq!(opposite.solutions.len(), 1);
+    assert_eq!(opposite.solutions.first(), PI);
 }
