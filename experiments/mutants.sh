@@ -9,6 +9,8 @@
 #   bash experiments/mutants.sh src/twist.rs     # one file
 #   bash experiments/mutants.sh --recheck src/chain.rs   # only the mutants the last full run
 #                                                # of the file missed (after adding tests)
+#   MUTANTS_SUMMARY_ONLY=1 bash experiments/mutants.sh --recheck FILES   # rewrite the rows
+#                                                # from the outcomes already on disk
 #
 # The missed mutants of each file are listed in mutants.out/<file>/missed.txt: each is a
 # missing test (or, if it is equivalent, an exclusion to add with its reason).
@@ -58,7 +60,8 @@ for f in "${files[@]}"; do
   select=()
   if $recheck; then
     [ -f "$dir/missed.txt" ] || { echo "$f: no full run to recheck (mutants.out/ is missing)"; exit 1; }
-    rm -rf "$dir/recheck"; mkdir -p "$dir/recheck"; run="$dir/recheck/mutants.out"
+    [ -n "${MUTANTS_SUMMARY_ONLY:-}" ] || { rm -rf "$dir/recheck"; mkdir -p "$dir/recheck"; }
+    run="$dir/recheck/mutants.out"
     # One --re per missed mutant: its description without the line and column.
     while IFS= read -r name; do
       select+=("--re=$(python3 -c 'import re, sys; print(re.escape(sys.argv[1].split(": ", 1)[1]))' "$name")")
@@ -70,7 +73,7 @@ for f in "${files[@]}"; do
   # The filters go to every cargo invocation (-C), so that each mutant builds only the test
   # targets that run on it. (A recheck with nothing missed only rewrites the file's row.)
   # shellcheck disable=SC2046
-  [ "$recheck" = true ] && [ ! -s "$dir/missed.txt" ] || cargo mutants --package screwkin --file "$f" --output "$out_dir" --no-shuffle --in-place \
+  [ "$recheck" = true ] && { [ ! -s "$dir/missed.txt" ] || [ -n "${MUTANTS_SUMMARY_ONLY:-}" ]; } || cargo mutants --package screwkin --file "$f" --output "$out_dir" --no-shuffle --in-place \
     --profile mutants --cap-lints true --baseline skip --timeout 60 --build-timeout 600 \
     "${select[@]}" $(tests_for "$f" | sed 's/--test /-C=--test -C=/g') >/dev/null 2>&1 || true
   excluded=$(( $(cargo mutants --list --no-config --file "$f" 2>/dev/null | wc -l) - $(cargo mutants --list --file "$f" 2>/dev/null | wc -l) ))
@@ -95,11 +98,27 @@ if recheck:
     # The full run's missed mutants, tested again: caught now, still missed, or excluded
     # (not generated any more, listed in .cargo/mutants.toml).
     rerun = d / "recheck" / "mutants.out"
-    again = {n.split(": ", 1)[1]: s for n, s in outcomes(rerun)} if rerun.exists() else {}
+    again = list(outcomes(rerun)) if rerun.exists() else []
+    by_name = dict(again)
+    by_description = {}
+    for n, st in again:
+        by_description.setdefault(n.split(": ", 1)[1], []).append(st)
+
+    def status(n):
+        # The same mutant by name (file:line:col: description); else by its description,
+        # when the lines moved: unambiguous only if every mutant with that description has
+        # the same outcome (else it counts as missed); not generated any more: excluded.
+        if n in by_name:
+            return by_name[n]
+        same = by_description.get(n.split(": ", 1)[1])
+        if not same:
+            return "Excluded"
+        return same[0] if len(set(same)) == 1 else "MissedMutant"
+
     counts["MissedMutant"] = 0
     still = []
     for n in missed:
-        s = again.get(n.split(": ", 1)[1], "Excluded")
+        s = status(n)
         counts[s] = counts.get(s, 0) + 1
         if s == "MissedMutant":
             still.append(n)

@@ -138,3 +138,37 @@ fn random_translations_fill_the_documented_cube() {
         assert!(mean.abs() < 0.05, "{mean}");
     }
 }
+
+/// A quaternion within the unit tolerance is normalised before it is used (the rotation is
+/// orthonormal to rounding, not to the quaternion's 1e-9); uniform samples outside [0, 1] are
+/// refused; the angle and the orthonormality error report what they should.
+#[test]
+fn quaternions_are_normalised_and_samples_checked() {
+    let n = 1.0 + 1e-9;
+    let (c, s) = (0.35f64.cos() * n, 0.35f64.sin() * n);
+    let r = R::from_quaternion_wxyz([c, 0.0, 0.0, s]).unwrap();
+    assert!(
+        r.orthonormality_error() < 1e-14,
+        "{}",
+        r.orthonormality_error()
+    );
+    assert!((r.angle() - 0.7).abs() < 1e-14);
+    assert!(R::from_uniform_samples(0.2, 0.5, 0.9).is_ok());
+    for bad in [[1.5, 0.5, 0.5], [0.5, -0.1, 0.5], [0.5, 0.5, f64::NAN]] {
+        assert!(
+            matches!(
+                R::from_uniform_samples(bad[0], bad[1], bad[2]),
+                Err(Error::OutOfRange { .. })
+            ),
+            "{bad:?}"
+        );
+    }
+    // The exact constructor accepts a matrix off by less than its tolerance; the error
+    // reports how far off it is.
+    use screwkin::backend::Arrays;
+    let mut m = I;
+    m[0][1] = 1e-10;
+    let off = SO3::<Arrays<f64>>::from_matrix_exact(m).unwrap();
+    let e = off.orthonormality_error();
+    assert!(e > 5e-11 && e < 1e-9, "{e}");
+}

@@ -506,3 +506,36 @@ fn pk3_with_zero_distance_and_the_angle_pi() {
     assert_eq!(opposite.solutions.len(), 1);
     assert_eq!(opposite.solutions.first(), PI);
 }
+
+/// PK2's radius mismatch at the tolerance itself is exact, one ulp beyond it least squares:
+/// `|u| = 3.5 + h`, `|v| = 3.5 - h` with `2h = TOLERANCE_EPS eps 8`, the tolerance at
+/// `1 + |u| + |v| = 8`, all exact in f64.
+#[test]
+fn pk2_radius_mismatch_at_the_tolerance() {
+    use screwkin::subproblems::TOLERANCE_EPS;
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let x = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    let h = TOLERANCE_EPS * f64::EPSILON * 4.0;
+    let p = Vector3::new(0.0, 3.5 + h, 0.0);
+    assert!(
+        !pk2(&z, &x, &p, &Vector3::new(0.0, 0.0, 3.5 - h))
+            .unwrap()
+            .is_least_squares
+    );
+    let beyond = Vector3::new(0.0, 0.0, (3.5 - h).next_down());
+    assert!(pk2(&z, &x, &p, &beyond).unwrap().is_least_squares);
+}
+
+/// PK3 with `p` on the axis decides exactness with `TOLERANCE_EPS eps (1 + |u| + |v| +
+/// delta)`: half of it is exact, twice it least squares, when `|v|` dominates the size.
+#[test]
+fn pk3_on_the_axis_decides_at_its_documented_tolerance() {
+    use screwkin::subproblems::TOLERANCE_EPS;
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let p = Vector3::new(0.0, 0.0, 10.0);
+    let k = Vector3::new(600.0, 0.0, 10.0 + 800.0);
+    let d = (k - p).norm();
+    let tol = TOLERANCE_EPS * f64::EPSILON * (1.0 + p.norm() + k.norm() + d);
+    assert!(!pk3(&z, &p, &k, d + 0.5 * tol).unwrap().is_least_squares);
+    assert!(pk3(&z, &p, &k, d + 2.0 * tol).unwrap().is_least_squares);
+}
