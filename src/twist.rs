@@ -50,16 +50,27 @@ impl<B: FieldBackend> Twist<B> {
     /// it) from the cosine `c` and sine `s` of its angle: eq. \[7\] without its `w w^T v
     /// theta` term (zero for such a twist), a polynomial in `(c, s)`. On exact scalars (a
     /// rational `(c, s)` from a Pythagorean triple, `backend::exact`) it is exact. Errors
-    /// unless `|w| = 1`, `w . v = 0` and `c^2 + s^2 = 1` (within
-    /// [`validate::default_tolerance`], exactly for exact scalars: [`Field::is_negligible`]).
+    /// unless every input is a number, `|w| = 1`, `w . v = 0` (relative to `1 + |v|^2`) and
+    /// `c^2 + s^2 = 1`, to rounding ([`Field::is_negligible`]: within `64 eps` for a float,
+    /// exactly for an exact scalar).
     pub fn exp_from_cos_sin(&self, c: B::Scalar, s: B::Scalar) -> Result<SE3<B>> {
         let one = B::Scalar::one();
+        let inputs = [B::to_array3(&self.v), B::to_array3(&self.w), [c, s, one]];
+        if let Some(x) = inputs.as_flattened().iter().find(|x| !x.is_number()) {
+            return Err(Error::NonFinite {
+                what: "the revolute twist or its (cos, sin)",
+                value: x.to_f64_approx(),
+            });
+        }
         let checks = [
             (
                 "|w|^2 - 1 of the revolute twist",
                 B::dot(&self.w, &self.w) - one,
             ),
-            ("w . v of the revolute twist", B::dot(&self.w, &self.v)),
+            (
+                "w . v / (1 + |v|^2) of the revolute twist",
+                B::dot(&self.w, &self.v) / (one + B::dot(&self.v, &self.v)),
+            ),
             ("c^2 + s^2 - 1 of the angle", c * c + s * s - one),
         ];
         for (what, x) in checks {
@@ -67,7 +78,7 @@ impl<B: FieldBackend> Twist<B> {
                 return Err(Error::OutOfRange {
                     what,
                     value: x.to_f64_approx(),
-                    valid: "0 (within the default tolerance)",
+                    valid: "0 (to rounding)",
                 });
             }
         }

@@ -4,8 +4,11 @@ use screwkin::prelude::*;
 use screwkin::testing::{check_laws, LawConfig, TestableGroup};
 
 fn assert_laws<G: TestableGroup>(cases: u32) {
+    // The Jacobians are checked by dual numbers (tests/dual_jacobians.rs), exactly; central
+    // differences would add nothing.
     let config = LawConfig {
         cases,
+        central_differences: false,
         ..LawConfig::default()
     };
     if let Err(failure) = check_laws::<G>(&config) {

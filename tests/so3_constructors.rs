@@ -163,12 +163,46 @@ fn quaternions_are_normalised_and_samples_checked() {
             "{bad:?}"
         );
     }
-    // The exact constructor accepts a matrix off by less than its tolerance; the error
-    // reports how far off it is.
+    // The exact constructor accepts a matrix orthonormal to rounding (and keeps it: the
+    // error reports how far off it is), and refuses one off by more, or not a number.
     use screwkin::backend::Arrays;
     let mut m = I;
-    m[0][1] = 1e-10;
+    m[0][1] = 2.0 * f64::EPSILON;
     let off = SO3::<Arrays<f64>>::from_matrix_exact(m).unwrap();
     let e = off.orthonormality_error();
-    assert!(e > 5e-11 && e < 1e-9, "{e}");
+    assert!(e > f64::EPSILON && e < 8.0 * f64::EPSILON, "{e}");
+    m[0][1] = 1e-10;
+    assert!(SO3::<Arrays<f64>>::from_matrix_exact(m).is_err());
+    m[0][1] = f64::NAN;
+    assert!(matches!(
+        SO3::<Arrays<f64>>::from_matrix_exact(m),
+        Err(Error::NonFinite { .. })
+    ));
+    let mut g = [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, f64::INFINITY],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    assert!(matches!(
+        screwkin::lie::SE3::<Arrays<f64>>::from_matrix_exact(g),
+        Err(Error::NonFinite { .. })
+    ));
+    g[2][3] = 4.0;
+    assert!(screwkin::lie::SE3::<Arrays<f64>>::from_matrix_exact(g).is_ok());
+}
+
+/// `Twist::exp_from_cos_sin` on floats accepts `(cos, sin)` computed in f64 (on the unit
+/// circle to rounding) and refuses a pair off it by 1e-10, or not a number.
+#[test]
+fn exp_from_cos_sin_needs_the_unit_circle_to_rounding() {
+    let knee = Twist::<Nalgebra<f64>>::revolute([1.0, 0.0, 0.0], [2.5, 2.9, -10.0]).unwrap();
+    let (c, s) = (0.7f64.cos(), 0.7f64.sin());
+    let g = knee.exp_from_cos_sin(c, s).unwrap();
+    assert!(g.max_abs_diff(&knee.exp(0.7)) < 1e-14);
+    assert!(knee.exp_from_cos_sin(c + 1e-10, s).is_err());
+    assert!(matches!(
+        knee.exp_from_cos_sin(f64::NAN, s),
+        Err(Error::NonFinite { .. })
+    ));
 }

@@ -217,6 +217,9 @@ macro_rules! impl_dual {
             fn is_negligible(self) -> bool {
                 self.0.re.is_negligible()
             }
+            fn is_number(self) -> bool {
+                self.0.re.is_finite() && self.0.eps.is_finite()
+            }
             fn to_f64_approx(self) -> f64 {
                 self.0.re as f64
             }

@@ -231,6 +231,9 @@ impl Field for Rational {
     fn is_negligible(self) -> bool {
         self.is_zero()
     }
+    fn is_number(self) -> bool {
+        !self.is_nan()
+    }
     fn to_f64_approx(self) -> f64 {
         self.to_f64()
     }
@@ -404,6 +407,9 @@ impl Field for Modular {
     /// Exactly zero: exact arithmetic, zero tolerance.
     fn is_negligible(self) -> bool {
         self.is_zero()
+    }
+    fn is_number(self) -> bool {
+        !self.is_nan()
     }
     /// The representative in `[0, p)` as an `f64` (a field element has no real value).
     fn to_f64_approx(self) -> f64 {

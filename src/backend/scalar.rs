@@ -53,10 +53,15 @@ pub trait Field:
     /// coordinate index out of range).
     fn invalid() -> Self;
 
-    /// Whether the value is zero to this scalar's working precision: `|x| <=
-    /// sqrt(EPSILON)` (the library's default tolerance, `crate::validate::default_tolerance`)
-    /// for a float, `x == 0` for an exact type; never for "not a number".
+    /// Whether the value is zero to this scalar's rounding, for a quantity of size about 1
+    /// (the departure of a unit norm, of `c^2 + s^2`, of an entry of `R^T R`, from its exact
+    /// value): `|x| <= 64 EPSILON` for a float, `x == 0` for an exact type; never for "not
+    /// a number".
     fn is_negligible(self) -> bool;
+
+    /// Whether the value is a number: finite for a float, not "not a number" for an exact
+    /// type.
+    fn is_number(self) -> bool;
 
     /// The value as the nearest `f64`, for error reports (a prime-field element reports its
     /// representative in `[0, p)`; "not a number" reports NaN).
@@ -114,7 +119,12 @@ macro_rules! impl_real {
 
             #[inline]
             fn is_negligible(self) -> bool {
-                self.abs() <= <$t>::EPSILON.sqrt()
+                self.abs() <= 64.0 * <$t>::EPSILON
+            }
+
+            #[inline]
+            fn is_number(self) -> bool {
+                self.is_finite()
             }
 
             #[inline]

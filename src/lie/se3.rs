@@ -74,6 +74,12 @@ impl<B: FieldBackend> SE3<B> {
     /// The motion of a homogeneous matrix, checked exactly with no tolerance: bottom row
     /// `[0, 0, 0, 1]` and the rotation block as [`SO3::from_matrix_exact`] checks it.
     pub fn from_matrix_exact(rows: [[B::Scalar; 4]; 4]) -> Result<Self> {
+        if let Some(x) = rows.as_flattened().iter().find(|x| !x.is_number()) {
+            return Err(Error::NonFinite {
+                what: "the homogeneous matrix",
+                value: x.to_f64_approx(),
+            });
+        }
         let (z, o) = (B::Scalar::zero(), B::Scalar::one());
         if rows[3] != [z, z, z, o] {
             return Err(Error::NotHomogeneous {

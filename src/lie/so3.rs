@@ -135,21 +135,27 @@ impl<B: FieldBackend> SO3<B> {
         SO3 { r }
     }
 
-    /// The rotation with this matrix (rows), checked exactly, with no tolerance and no
-    /// projection: `R^T R = I` and `det R = 1` to the scalar's working precision
-    /// ([`Field::is_negligible`]: exactly, for an exact scalar). For a floating-point matrix
-    /// use [`SO3::from_matrix`], which allows rounding and re-orthonormalises.
+    /// The rotation with this matrix (rows), checked with no projection: every entry a
+    /// number, `R^T R = I` and `det R = 1` to the scalar's rounding
+    /// ([`Field::is_negligible`]: exactly, for an exact scalar; within `64 eps` for a float).
+    /// For a floating-point matrix that carries more than rounding, use [`SO3::from_matrix`],
+    /// which allows a tolerance and re-orthonormalises.
     ///
     /// ```
     /// use screwkin::backend::Arrays;
     /// use screwkin::lie::SO3;
-    /// // A Pythagorean rotation about x: exact in f64 too, since 3/5 and 4/5 round the same
-    /// // way in every product that the check forms.
+    /// // A Pythagorean rotation about x: orthonormal to rounding in f64.
     /// let r = SO3::<Arrays<f64>>::from_matrix_exact([[1.0, 0.0, 0.0], [0.0, 0.6, -0.8], [0.0, 0.8, 0.6]]);
     /// assert!(r.is_ok());
     /// assert!(SO3::<Arrays<f64>>::from_matrix_exact([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]).is_err());
     /// ```
     pub fn from_matrix_exact(rows: [[B::Scalar; 3]; 3]) -> Result<Self> {
+        if let Some(x) = rows.as_flattened().iter().find(|x| !x.is_number()) {
+            return Err(Error::NonFinite {
+                what: "the rotation matrix",
+                value: x.to_f64_approx(),
+            });
+        }
         let r = B::mat3_from_rows(rows);
         let rtr = B::mat3_to_rows(&B::mat3_mul(&B::mat3_transpose(&r), &r));
         let one = B::Scalar::one();
@@ -412,7 +418,8 @@ fn quadratic_in_skew<B: FieldBackend>(k: &B::Mat3, a: B::Scalar, b: B::Scalar) -
 /// Below this `tan^2(theta)`, [`theta_over_sin_from_sq`] sums the series of `atan(u) / u`.
 pub const LOG_SERIES_TAN_SQ: f64 = 0.01;
 
-/// `theta / sin(theta)` from `s^2 = sin^2(theta)` and `c = cos(theta)` (for `c > -1/2`), the
+/// `theta / sin(theta)` from `s^2 = sin^2(theta)` and `c = cos(theta)` (a point of the unit
+/// circle, `s^2 + c^2 = 1`, with `c > -1/2`), the
 /// factor that turns the skew part `sin(theta) w` of a rotation into its rotation vector.
 /// For small angles (`c > 0`, `u^2 = s^2 / c^2 < 0.01`) it is `atan(u) / (u c)` with
 /// `atan(u) / u = sum_k (-1)^k u^(2k) / (2k + 1)` (12 terms: the first omitted is below

@@ -9,7 +9,7 @@
 //! that is checked exactly, by forward-mode dual numbers run through the library's own exp
 //! and log (`tests/dual_jacobians.rs`, feature `dual`), in `f64` and `f32` to tolerances of a
 //! few hundred ulps. For a user's group that cannot run on dual numbers, the suite offers
-//! central differences, off by default ([`LawConfig::central_differences`],
+//! central differences, on by default ([`LawConfig::central_differences`],
 //! [`CENTRAL_DIFFERENCE_LAWS`]): step `h = eps^(1/3)`, tolerance `1000 eps^(2/3)` (the
 //! accuracy a central difference can reach) times the size of the Jacobian. In `f64` that is
 //! `3.7e-8`; in `f32` it is `0.024`, which checks little, so prefer dual numbers there.
@@ -35,7 +35,8 @@ pub struct LawConfig {
     pub deterministic: bool,
     /// `true`: also run [`CENTRAL_DIFFERENCE_LAWS`], the Jacobians against central
     /// differences (for a group that cannot be differentiated by dual numbers; see the
-    /// [module documentation](self)). Off by default.
+    /// [module documentation](self)). On by default; screwkin's own law tests turn it off,
+    /// since dual numbers check its Jacobians exactly.
     pub central_differences: bool,
 }
 
@@ -45,7 +46,7 @@ impl Default for LawConfig {
             cases: 64,
             tolerance_factor: 1.0,
             deterministic: true,
-            central_differences: false,
+            central_differences: true,
         }
     }
 }
