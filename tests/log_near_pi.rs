@@ -80,3 +80,33 @@ fn angle_is_continuous_through_the_symmetric_branch_switch() {
         }
     }
 }
+
+/// At exactly pi the returned axis is the canonical one: its component of largest magnitude
+/// positive, the first such component on a tie (`SO3::log`'s documentation), whatever sign
+/// the matrix's rounding would suggest.
+#[test]
+fn the_axis_at_exactly_pi_is_canonical() {
+    type R = SO3<B>;
+    let pi = PI;
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    // R = 2 w w^T - I, exact in f64 for these axes.
+    for (rows, axis) in [
+        (
+            [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]],
+            [0.0, 0.0, 1.0],
+        ),
+        (
+            [[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]],
+            [h, -h, 0.0],
+        ),
+        (
+            [[-1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, -1.0, 0.0]],
+            [0.0, h, -h],
+        ),
+    ] {
+        let phi = R::from_matrix(rows).unwrap().log().to_array();
+        for i in 0..3 {
+            assert!((phi[i] - pi * axis[i]).abs() < 1e-12, "{rows:?}: {phi:?}");
+        }
+    }
+}
