@@ -76,10 +76,14 @@ for f in "${files[@]}"; do
   [ "$recheck" = true ] && { [ ! -s "$dir/missed.txt" ] || [ -n "${MUTANTS_SUMMARY_ONLY:-}" ]; } || cargo mutants --package screwkin --file "$f" --output "$out_dir" --no-shuffle --in-place \
     --profile mutants --cap-lints true --baseline skip --timeout 60 --build-timeout 600 \
     "${select[@]}" $(tests_for "$f" | sed 's/--test /-C=--test -C=/g') >/dev/null 2>&1 || true
-  excluded=$(( $(cargo mutants --list --no-config --file "$f" 2>/dev/null | wc -l) - $(cargo mutants --list --file "$f" 2>/dev/null | wc -l) ))
-  python3 - "$f" "$dir" "$out" "$recheck" "$excluded" <<'PY'
-import json, sys, pathlib
-f, d, out, recheck, excluded = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4] == "true", int(sys.argv[5])
+  # The mutants .cargo/mutants.toml excludes: listed without the configuration, not with it.
+  comm -23 <(cargo mutants --list --no-config --file "$f" 2>/dev/null | sort) \
+    <(cargo mutants --list --file "$f" 2>/dev/null | sort) > "$dir/excluded.txt"
+  python3 - "$f" "$dir" "$out" "$recheck" <<'PY'
+import json, re, sys, pathlib
+f, d, out, recheck = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4] == "true"
+excluded_names = [l for l in (d / "excluded.txt").read_text().splitlines() if l]
+excluded = len(excluded_names)
 
 def outcomes(run):
     if not (run / "outcomes.json").exists():
@@ -99,21 +103,20 @@ if recheck:
     # (not generated any more, listed in .cargo/mutants.toml).
     rerun = d / "recheck" / "mutants.out"
     again = list(outcomes(rerun)) if rerun.exists() else []
+    again += [(n, "Excluded") for n in excluded_names]
     by_name = dict(again)
-    by_description = {}
-    for n, st in again:
-        by_description.setdefault(n.split(": ", 1)[1], []).append(st)
+
+    def line(n):
+        return int(re.match(r"[^:]+:(\d+):", n).group(1))
 
     def status(n):
-        # The same mutant by name (file:line:col: description); else by its description,
-        # when the lines moved: unambiguous only if every mutant with that description has
-        # the same outcome (else it counts as missed); not generated any more: excluded.
+        # The same mutant by name (file:line:col: description); when the code moved, the
+        # mutant with the same description nearest the old line (its outcome, or excluded).
         if n in by_name:
             return by_name[n]
-        same = by_description.get(n.split(": ", 1)[1])
-        if not same:
-            return "Excluded"
-        return same[0] if len(set(same)) == 1 else "MissedMutant"
+        desc = n.split(": ", 1)[1]
+        same = [(abs(line(m) - line(n)), st) for m, st in again if m.split(": ", 1)[1] == desc]
+        return min(same)[1] if same else "MissedMutant"
 
     counts["MissedMutant"] = 0
     still = []
