@@ -539,3 +539,28 @@ fn pk3_on_the_axis_decides_at_its_documented_tolerance() {
     assert!(!pk3(&z, &p, &k, d + 0.5 * tol).unwrap().is_least_squares);
     assert!(pk3(&z, &p, &k, d + 2.0 * tol).unwrap().is_least_squares);
 }
+
+/// PK3's tolerance on the cosine, `tol (1 + size) / (|u'| |v'|)`, at two scales: a
+/// near-tangent miss whose cosine exceeds 1 by 1e-10 at radius 1000 is least squares (the
+/// tolerance there is about 4e-12), and one exceeding 1 by 1e-8 at radius 1e-3 is within it
+/// (about 2e-7 there), exact with one solution.
+#[test]
+fn pk3_cosine_tolerance_at_two_scales() {
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    // cos_phi - 1 = (a^2 - delta^2) / (2 r^2) with p = (r, 0, 0), k = (r, 0, a).
+    let case = |r: f64, a: f64, excess: f64| {
+        let delta = (a * a - excess * 2.0 * r * r).sqrt();
+        pk3(
+            &z,
+            &Vector3::new(r, 0.0, 0.0),
+            &Vector3::new(r, 0.0, a),
+            delta,
+        )
+        .unwrap()
+    };
+    let far = case(1000.0, 1.0, 1e-10);
+    assert!(far.is_least_squares, "{far:?}");
+    let small = case(1e-3, 1e-3, 1e-8);
+    assert!(!small.is_least_squares, "{small:?}");
+    assert_eq!(small.solutions.len(), 1);
+}

@@ -541,14 +541,12 @@ impl<B: Backend> LieGroup for SO3<B> {
             .unwrap_or(0);
         let col = B::vec3(sym(0, k), sym(1, k), sym(2, k));
         let mut w = B::scale3(&col, one / B::norm(&col));
-        let mut s = B::dot(&w, &skew_part);
+        let s = B::dot(&w, &skew_part);
         // Within rounding of pi the sign of s is noise: keep the canonical axis.
         if s < -B::Scalar::lit(LOG_PI_SIN_TOLERANCE_EPS) * B::Scalar::EPSILON {
             w = B::scale3(&w, -one);
-            s = -s;
         }
-        let s = s.abs();
-        let theta = s.atan2(c);
+        let theta = s.abs().atan2(c);
         SO3Tangent(B::scale3(&w, theta))
     }
 
