@@ -46,6 +46,21 @@ files=("$@")
 if [ ${#files[@]} -eq 0 ]; then
   files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/subproblems.rs src/chain.rs)
 fi
+# A mutant that fails a proptest makes proptest save its seed beside the test
+# (tests/*.proptest-regressions): those are the mutants' failures, not the code's, so the
+# ones this run creates or changes are put back when it ends (the ones there before stay).
+regressions_before=$(git status --porcelain -- 'tests/*.proptest-regressions')
+restore_regressions() {
+  git status --porcelain -- 'tests/*.proptest-regressions' | while IFS= read -r entry; do
+    grep -qxF "$entry" <<<"$regressions_before" && continue
+    name="${entry:3}"
+    case "$entry" in
+      '??'*) rm -f "$name" ;;
+      *) git checkout -q -- "$name" ;;
+    esac
+  done
+}
+trap restore_regressions EXIT
 # Build every test target once with the mutants profile, and check they pass unmutated.
 # shellcheck disable=SC2046
 # (With the flags cargo-mutants builds with, --cap-lints=warn, so that nothing is rebuilt.)

@@ -187,3 +187,20 @@ fn exp_from_cos_sin_refuses_what_is_not_a_revolute_motion() {
     let long = Twist::<B>::new([0.0, 0.0, 0.0], [0.0, 0.0, 2.0]).unwrap();
     assert!(long.exp_from_cos_sin(0.6, 0.8).is_err());
 }
+
+/// `exp_from_cos_sin` on a revolute axis through the origin, where `v = 0`: its check of
+/// `w . v = 0` is relative to `1 + |v|^2` (not to `|v|^2`, which would divide 0 by 0 there),
+/// so the twist is accepted, and the motion equals `exp(theta)`.
+#[test]
+fn exp_from_cos_sin_on_an_axis_through_the_origin() {
+    let xi = Twist::<B>::revolute([0.0, 0.6, 0.8], [0.0, 0.0, 0.0]).unwrap();
+    let theta: f64 = 0.7;
+    let g = xi.exp_from_cos_sin(theta.cos(), theta.sin()).unwrap();
+    let h = xi.exp(theta);
+    let (a, b) = (g.to_matrix().rows(), h.to_matrix().rows());
+    for i in 0..4 {
+        for j in 0..4 {
+            assert!((a[i][j] - b[i][j]).abs() < 1e-15, "{a:?} {b:?}");
+        }
+    }
+}
