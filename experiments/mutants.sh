@@ -75,7 +75,8 @@ for f in "${files[@]}"; do
   select=()
   if $recheck; then
     [ -f "$dir/missed.txt" ] || { echo "$f: no full run to recheck (mutants.out/ is missing)"; exit 1; }
-    [ -n "${MUTANTS_SUMMARY_ONLY:-}" ] || { rm -rf "$dir/recheck"; mkdir -p "$dir/recheck"; }
+    [ -n "${MUTANTS_SUMMARY_ONLY:-}" ] || rm -rf "$dir/recheck"
+    mkdir -p "$dir/recheck"
     run="$dir/recheck/mutants.out"
     # One --re per missed mutant: its description without the line and column.
     while IFS= read -r name; do

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Checks that paper/paper.pdf holds the numbers of experiments/out as they stand, and that
-they are read, not retyped. Needs pdftotext (Debian poppler-utils) and typst. Run by CI after
+they are read, not retyped. Needs pdftotext (Debian poppler-utils) and typst (the command line or PyPI's). Run by CI after
 `bash paper/build.sh`.
 
 1. The PDF's text holds the reproduction's counts (rows, reproduced, explained, not
@@ -20,6 +20,16 @@ import sys
 import tempfile
 
 root = pathlib.Path(__file__).resolve().parents[1]
+
+
+def compile_typst(root_dir, source, pdf):
+    """Typst's command line when it is installed, else the same compiler from PyPI (as
+    build.sh chooses)."""
+    if shutil.which("typst"):
+        subprocess.run(["typst", "compile", "--root", str(root_dir), str(source), str(pdf)], check=True)
+    else:
+        import typst
+        typst.compile(str(source), output=str(pdf), root=str(root_dir))
 
 
 def text_of(pdf):
@@ -95,7 +105,7 @@ with tempfile.TemporaryDirectory() as tmp:
     w.writerows(comp)
     (out / "ik_comparison.csv").write_text(buf.getvalue())
     pdf = tmp / "paper/paper.pdf"
-    subprocess.run(["typst", "compile", "--root", str(tmp), str(tmp / "paper/paper.typ"), str(pdf)], check=True)
+    compile_typst(tmp, tmp / "paper/paper.typ", pdf)
     perturbed, f2 = check(pdf, out, "perturbed")
     failures += f2
     old, _ = expected(root / "experiments/out")

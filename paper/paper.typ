@@ -367,16 +367,18 @@ on committed reference vectors to at most
 ) <tab-peers>
 
 *Mutation testing.* cargo-mutants @cargomutants injects bugs into the core and runs the tests
-that cover each file. A missed mutant is a missing test; an exclusion is listed with its reason.
+that cover each file. A missed mutant is a missing test; a mutant that cannot change what the
+code computes (equivalent), or that changes it only when a computed value equals its tolerance
+to the last bit, is excluded in `.cargo/mutants.toml` with its reason, and counted apart.
 
 #figure(
   text(size: 8pt, table(
-    columns: 6,
+    columns: 7,
     inset: 3pt,
     stroke: 0.3pt + gray,
-    table.header[file][mutants][caught][missed][unviable][timeouts],
-    ..mutants.map(r => (raw(r.file), r.mutants, r.caught, r.missed, r.unviable, r.timeouts)).flatten(),
-    [*all*], [#sum(mutants, "mutants")], [#sum(mutants, "caught")], [#sum(mutants, "missed")], [#sum(mutants, "unviable")], [#sum(mutants, "timeouts")],
+    table.header[file][mutants][caught][missed][unviable][timeouts][excluded],
+    ..mutants.map(r => (raw(r.file), r.mutants, r.caught, r.missed, r.unviable, r.timeouts, r.excluded)).flatten(),
+    [*all*], [#sum(mutants, "mutants")], [#sum(mutants, "caught")], [#sum(mutants, "missed")], [#sum(mutants, "unviable")], [#sum(mutants, "timeouts")], [#sum(mutants, "excluded")],
   )),
   caption: [Mutation scores (`mutants.csv`).],
 )
