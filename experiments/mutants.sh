@@ -2,7 +2,7 @@
 # Mutation testing of the library's core with cargo-mutants (install: cargo install
 # cargo-mutants --locked). For each file, the mutants are run against the tests that cover it
 # (test filters keep the run well under an hour here), and experiments/out/mutants.csv gets a
-# row: file, mutants, caught, missed, unviable, timeouts. Mutants listed in
+# row: file, mutants, caught, missed, unviable, timeouts, excluded. Mutants listed in
 # .cargo/mutants.toml (exclude_re, each with its one-line reason) are not generated.
 #
 #   bash experiments/mutants.sh                  # every file of the core

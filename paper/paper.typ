@@ -367,9 +367,10 @@ on committed reference vectors to at most
 ) <tab-peers>
 
 *Mutation testing.* cargo-mutants @cargomutants injects bugs into the core and runs the tests
-that cover each file. A missed mutant is a missing test; a mutant that cannot change what the
-code computes (equivalent), or that changes it only when a computed value equals its tolerance
-to the last bit, is excluded in `.cargo/mutants.toml` with its reason, and counted apart.
+that cover each file. A missed mutant is a missing test. A mutant that changes what the code
+computes only by rounding, or only where the answer is arbitrary (an angle about an axis
+through the point), is equivalent: it is excluded in `.cargo/mutants.toml` with its reason,
+and counted apart. The tolerance decisions are tested at the tolerance itself, to the last bit.
 
 #figure(
   text(size: 8pt, table(

@@ -110,3 +110,26 @@ fn the_axis_at_exactly_pi_is_canonical() {
         }
     }
 }
+
+/// "At pi" includes its bound: a rotation about x whose sine is exactly
+/// `-LOG_PI_SIN_TOLERANCE_EPS` ulp (the matrix is orthonormal to the last bit, so nothing is
+/// projected) still gets the canonical axis +x, with angle pi - 4 eps; at twice the bound the
+/// sign of the skew part decides, and the axis is -x.
+#[test]
+fn the_pi_tolerance_includes_its_bound() {
+    use screwkin::lie::so3::LOG_PI_SIN_TOLERANCE_EPS;
+    let log_of = |s: f64| {
+        SO3::<B>::from_matrix([[1.0, 0.0, 0.0], [0.0, -1.0, s], [0.0, -s, -1.0]])
+            .unwrap()
+            .log()
+            .to_array()
+    };
+    let bound = LOG_PI_SIN_TOLERANCE_EPS * f64::EPSILON;
+    let at = log_of(bound);
+    assert!(
+        (at[0] - (PI - bound)).abs() < 1e-15 && at[1] == 0.0 && at[2] == 0.0,
+        "{at:?}"
+    );
+    let beyond = log_of(2.0 * bound);
+    assert!((beyond[0] + (PI - 2.0 * bound)).abs() < 1e-15, "{beyond:?}");
+}

@@ -542,7 +542,7 @@ fn pk3_on_the_axis_decides_at_its_documented_tolerance() {
 
 /// PK3's tolerance on the cosine, `tol (1 + size) / (|u'| |v'|)`, at two scales: a
 /// near-tangent miss whose cosine exceeds 1 by 1e-10 at radius 1000 is least squares (the
-/// tolerance there is about 4e-12), and one exceeding 1 by 1e-8 at radius 1e-3 is within it
+/// tolerance there is about 9e-13), and one exceeding 1 by 1e-8 at radius 1e-3 is within it
 /// (about 2e-7 there), exact with one solution.
 #[test]
 fn pk3_cosine_tolerance_at_two_scales() {
@@ -563,4 +563,73 @@ fn pk3_cosine_tolerance_at_two_scales() {
     let small = case(1e-3, 1e-3, 1e-8);
     assert!(!small.is_least_squares, "{small:?}");
     assert_eq!(small.solutions.len(), 1);
+}
+
+/// Each tolerance decision of PK2 and PK3 at the tolerance itself, to the last bit: "within
+/// the tolerance" includes it. The inputs are chosen so that the decided quantity equals its
+/// tolerance exactly in f64 (each found by solving the code's documented formula for the
+/// input and checking the rounding by hand), and a few ulp of the input beyond it flip the
+/// decision, so each case pins the comparison itself (`>` against `>=`).
+#[test]
+fn pk2_and_pk3_at_the_tolerance_itself() {
+    use screwkin::subproblems::TOLERANCE_EPS;
+    let eps = f64::EPSILON;
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let x = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    // PK2, axes z and x, p = (0, 1, 0), k = (0, sqrt(2000 eps), 1) normalised: gamma^2 equals
+    // the unit tolerance 2 * 1000 eps exactly, so the circles touch (one solution).
+    let p = Vector3::new(0.0, 1.0, 0.0);
+    let g = (2.0 * TOLERANCE_EPS * eps).sqrt();
+    let touch = pk2(&z, &x, &p, &Vector3::new(0.0, g, 1.0)).unwrap();
+    assert_eq!(touch.case, Pk2Case::OneSolution, "{touch:?}");
+    let cross = pk2(&z, &x, &p, &Vector3::new(0.0, 2.0 * g, 1.0)).unwrap();
+    assert_eq!(cross.case, Pk2Case::TwoSolutions, "{cross:?}");
+    // PK3 with p = k at the origin, on the axis: |d - delta| = delta; the tolerance is
+    // 1000 eps (1 + delta), whose fixed point delta = 1000 eps (1 + delta) is exact.
+    let origin = Vector3::zeros();
+    let mut t = TOLERANCE_EPS * eps;
+    for _ in 0..4 {
+        t = TOLERANCE_EPS * eps * (1.0 + t);
+    }
+    assert!(!pk3(&z, &origin, &origin, t).unwrap().is_least_squares);
+    assert!(
+        pk3(&z, &origin, &origin, t.next_up())
+            .unwrap()
+            .is_least_squares
+    );
+    // PK3, p = (1, 0, 0), k = (2, 0, 0): the nearest distance is 1, and at this delta the
+    // cosine is 1 + cos_tol exactly (exact, one solution: theta0 = 0).
+    let (p, k) = (Vector3::new(1.0, 0.0, 0.0), Vector3::new(2.0, 0.0, 0.0));
+    let near: f64 = 0.9999999999944491;
+    let s = pk3(&z, &p, &k, near).unwrap();
+    assert!(!s.is_least_squares, "{s:?}");
+    assert_eq!(s.solutions.len(), 1);
+    assert!(pk3(&z, &p, &k, near - 1e-15).unwrap().is_least_squares);
+    // PK3, p = k = (1, 0, 0): the farthest distance is 2, and at this delta the cosine is
+    // -1 - cos_tol exactly (exact, one solution: theta0 + pi).
+    let far: f64 = 2.0000000000027756;
+    let s = pk3(&z, &p, &p, far).unwrap();
+    assert!(!s.is_least_squares, "{s:?}");
+    assert!((s.solutions.first().abs() - PI).abs() < 1e-5, "{s:?}");
+    assert!(pk3(&z, &p, &p, far + 1e-15).unwrap().is_least_squares);
+}
+
+/// PK3's merged double root is the first root of the two-solution branch, `theta0 + phi`:
+/// as the two roots merge (phi below sqrt(cos_tol)), the one answer is the continuation of
+/// `solutions.first()`, not its mirror `theta0 - phi`. Here theta0 = 0 (p and k in the same
+/// half-plane), so the merged root is positive.
+#[test]
+fn pk3_merged_root_continues_the_first_root() {
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let (r, a) = (1e-3, 1e-3);
+    let (p, k) = (Vector3::new(r, 0.0, 0.0), Vector3::new(r, 0.0, a));
+    // |exp(z theta) p - k|^2 = a^2 + 2 r^2 (1 - cos theta): phi = 1.4e-4 merges (cos_tol is
+    // about 2e-7 here, sqrt 4.5e-4), phi = 1e-2 does not.
+    for (phi, merged) in [(1.4e-4_f64, true), (1e-2, false)] {
+        let delta = (a * a + 2.0 * r * r * (1.0 - phi.cos())).sqrt();
+        let s = pk3(&z, &p, &k, delta).unwrap();
+        assert!(!s.is_least_squares, "{s:?}");
+        assert_eq!(s.solutions.len() == 1, merged, "{s:?}");
+        assert!((s.solutions.first() - phi).abs() < 1e-6, "{phi}: {s:?}");
+    }
 }
