@@ -149,10 +149,16 @@ fn project<B: FieldBackend>(w: &B::Vec3, x: &B::Vec3) -> B::Vec3 {
 }
 
 /// The signed angle about the unit `w` from `a` to `b`, both normal to `w`:
-/// `atan2(w . (a x b), a . b)` (thesis eq. \[11\]).
+/// `atan2(w . (a x b), a . b)` (thesis eq. \[11\]), in `(-pi, pi]`: atan2 gives `-pi` for a
+/// negative (or `-0`) sine that rounds to nothing beside `c < 0`, the same angle as `pi`.
 fn signed_angle<B: Backend>(w: &B::Vec3, a: &B::Vec3, b: &B::Vec3) -> B::Scalar {
     let (s, c) = atan2_arguments::<B>(w, a, b);
-    s.atan2(c)
+    let theta = s.atan2(c);
+    if theta == -B::Scalar::PI() {
+        B::Scalar::PI()
+    } else {
+        theta
+    }
 }
 
 fn atan2_arguments<B: FieldBackend>(

@@ -633,3 +633,29 @@ fn pk3_merged_root_continues_the_first_root() {
         assert!((s.solutions.first() - phi).abs() < 1e-6, "{phi}: {s:?}");
     }
 }
+
+/// The angles are in `(-pi, pi]`: where atan2 would give `-pi` (a sine of `-0`, or one so
+/// small that `atan2(s, -1)` rounds to `-pi`), PK1 returns `pi`, the same rotation.
+#[test]
+fn pk1_half_turn_is_pi_not_minus_pi() {
+    let cases = [
+        ([-1.0, 0.0, 0.0], [0.0, 1.0, -0.0], [0.0, -1.0, 0.0]),
+        ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [-1.0, -1e-300, 0.0]),
+        ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [-1.0, -1e-17, 0.0]),
+    ];
+    for (w, p, k) in cases {
+        let axis = RotationAxis::<B>::new(w, [0.0, 0.0, 0.0]).unwrap();
+        let s = pk1(&axis, &Vector3::from(p), &Vector3::from(k)).unwrap();
+        assert_eq!(s.theta, PI, "{w:?} {p:?} {k:?}: {s:?}");
+        assert!(!s.is_least_squares);
+    }
+    // Just above -pi stays where it is.
+    let axis = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let s = pk1(
+        &axis,
+        &Vector3::new(1.0, 0.0, 0.0),
+        &Vector3::new(-1.0, -1e-9, 0.0),
+    )
+    .unwrap();
+    assert!((s.theta + PI - 1e-9).abs() < 1e-15, "{s:?}");
+}
