@@ -20,6 +20,17 @@ fn rot(axis: &RotationAxis<B>, theta: f64, p: &V) -> V {
     xi.exp(theta).act(p)
 }
 
+/// The length `d` equal to the subproblems' tolerance at size `d`, `d = 1000 eps (1 + d)`: the
+/// fixed point, reached exactly in f64 after a few iterations.
+fn tolerance_at_its_own_size() -> f64 {
+    use screwkin::subproblems::TOLERANCE_EPS;
+    let mut d = TOLERANCE_EPS * f64::EPSILON;
+    for _ in 0..4 {
+        d = TOLERANCE_EPS * f64::EPSILON * (1.0 + d);
+    }
+    d
+}
+
 fn angle_diff(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(2.0 * PI);
     d.min(2.0 * PI - d)
@@ -371,10 +382,7 @@ fn axes_intersect_at_their_common_point_within_the_tolerance() {
         Err(Error::AxesDoNotIntersect { .. })
     ));
     // At the tolerance itself: x and y axes 1000 eps (1 + d) apart, a fixed point of f64.
-    let mut d = TOLERANCE_EPS * f64::EPSILON;
-    for _ in 0..4 {
-        d = TOLERANCE_EPS * f64::EPSILON * (1.0 + d);
-    }
+    let d = tolerance_at_its_own_size();
     let x_axis = axis(Vector3::x(), Vector3::zeros());
     assert!(intersection(&x_axis, &axis(Vector3::y(), Vector3::new(0.0, 0.0, d))).is_ok());
     assert!(intersection(
@@ -408,10 +416,7 @@ fn pk2_decides_exactness_at_its_documented_tolerance() {
         assert_eq!(s.is_least_squares, least_squares, "gap {gap:e}");
     }
     let origin = Vector3::zeros();
-    let mut d = TOLERANCE_EPS * f64::EPSILON;
-    for _ in 0..4 {
-        d = TOLERANCE_EPS * f64::EPSILON * (1.0 + d);
-    }
+    let d = tolerance_at_its_own_size();
     let at = |k: V| pk2(&z, &x, &origin, &k).unwrap();
     assert_eq!(at(origin).case, Pk2Case::PointAtIntersection);
     assert!(!at(origin).is_least_squares);
@@ -587,10 +592,7 @@ fn pk2_and_pk3_at_the_tolerance_itself() {
     // PK3 with p = k at the origin, on the axis: |d - delta| = delta; the tolerance is
     // 1000 eps (1 + delta), whose fixed point delta = 1000 eps (1 + delta) is exact.
     let origin = Vector3::zeros();
-    let mut t = TOLERANCE_EPS * eps;
-    for _ in 0..4 {
-        t = TOLERANCE_EPS * eps * (1.0 + t);
-    }
+    let t = tolerance_at_its_own_size();
     assert!(!pk3(&z, &origin, &origin, t).unwrap().is_least_squares);
     assert!(
         pk3(&z, &origin, &origin, t.next_up())
