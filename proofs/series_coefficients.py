@@ -5,7 +5,8 @@
    sum_k (-1)^k theta^(2k) / (2k+n)! for sin(t)/t (n=1), (1-cos t)/t^2 (n=2),
    (t - sin t)/t^3 (n=3), and minus it for (1 - t^2/2 - cos t)/t^4 (n=4) and
    (t - sin t - t^3/6)/t^5 (n=5); and the table INVERSE_JACOBIAN_SERIES, read from the Rust
-   source, against the series of 1/t^2 - (1 + cos t)/(2 t sin t).
+   source, against the series of 1/t^2 - (1 + cos t)/(2 t sin t); and the table
+   ASIN_OVER_X_SERIES of src/lie/so3.rs against the series of asin(s)/s.
 2. 1/t^2 - (1 + cos t)/(2 t sin t) == 1/t^2 - cot(t/2)/(2t) (the form evaluated at pi).
 3. The last coefficient of Q in Solà (eq. 180), -(c4 - 3 c5)/2, equals Barfoot & Furgale's
    (2t - 3 sin t + t cos t)/(2 t^5).
@@ -57,6 +58,19 @@ wrong[1] = sp.Rational(1, 700)
 check("control: a table with a wrong coefficient is not the Taylor series", wrong != coeffs)
 check("control: sin(t)/t's series is not 1 - t^2/3! + t^4/4!",
       sp.simplify(sp.series(closed[1], t, 0, 6).removeO() - (1 - t**2 / 6 + t**4 / 24)) != 0)
+
+so3_source = (ROOT / "src/lie/so3.rs").read_text()
+table = re.search(r"ASIN_OVER_X_SERIES: \[f64; 9\] = \[(.*?)\];", so3_source, re.S).group(1)
+asin_table = [sp.Rational(a) / sp.Rational(b) for a, b in re.findall(r"([\d.]+)\s*/\s*([\d.]+)", table)]
+x = sp.symbols("x", positive=True)
+asin_series = sp.Poly(sp.series(sp.asin(x) / x, x, 0, 18).removeO(), x)
+asin_coeffs = [asin_series.coeff_monomial(x ** (2 * k)) for k in range(9)]
+check("ASIN_OVER_X_SERIES has 9 entries", len(asin_table) == 9)
+check("ASIN_OVER_X_SERIES equals the Taylor series of asin(s)/s", asin_table == asin_coeffs)
+# The first omitted term at the series' bound s^2 = 0.01 is below 1e-20.
+first_omitted = sp.Poly(sp.series(sp.asin(x) / x, x, 0, 20).removeO(), x).coeff_monomial(x**18)
+check("asin(s)/s: the first omitted term at s^2 = 0.01 is below 1e-20",
+      first_omitted * sp.Rational(1, 100) ** 9 < sp.Rational(1, 10**20))
 
 cot_form = 1 / t**2 - sp.cot(t / 2) / (2 * t)
 check("(1 + cos)/(2 t sin) = cot(t/2)/(2t)", sp.simplify((jinv - cot_form).rewrite(sp.tan)) == 0)

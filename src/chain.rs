@@ -228,11 +228,15 @@ impl<B: Backend> Chain<B> {
     /// eq. \[12\]; Murray, Li & Sastry 1994, eq. 3.3; Lynch & Park 2017, eq. 4.14).
     pub fn fk_space(&self, q: &[B::Scalar]) -> Result<SE3<B>> {
         self.check_configuration(q)?;
-        let product = self
-            .exponentials(q)
-            .into_iter()
-            .fold(SE3::identity(), |acc, e| acc.compose(&e));
-        Ok(product.compose(&self.home))
+        // Folded joint by joint from the first exponential (no product with the identity),
+        // with no intermediate vector, so no heap allocation.
+        let mut exponentials = self.joints.iter().zip(q).map(|(j, &x)| j.twist.exp(x));
+        Ok(match exponentials.next() {
+            Some(first) => exponentials
+                .fold(first, |acc, e| acc.compose(&e))
+                .compose(&self.home),
+            None => self.home.clone(),
+        })
     }
 
     /// The body twists `B_i = Ad(g(0)⁻¹) xi_i` (Lynch & Park 2017, eq. 4.16).

@@ -10,7 +10,7 @@
 use crate::backend::{Backend, Field, FieldBackend};
 use crate::error::{Error, Result};
 use crate::lie::coefficients;
-use crate::lie::so3::{skew, SO3};
+use crate::lie::so3::{self, SO3};
 use crate::lie::{LieGroup, TangentVector, SE3};
 use crate::validate;
 use num_traits::{Float, One, Zero};
@@ -27,15 +27,14 @@ fn unit_motion<B: FieldBackend>(
     one_minus_cos: B::Scalar,
     theta: B::Scalar,
 ) -> SE3<B> {
-    let k = skew::<B>(w);
-    let i_minus_r = B::mat3_scale(
-        &B::mat3_add(
-            &B::mat3_scale(&k, sin),
-            &B::mat3_scale(&B::mat3_mul(&k, &k), one_minus_cos),
-        ),
-        -B::Scalar::one(),
-    );
-    let rotation = SO3::from_matrix_unchecked(B::mat3_sub(&B::mat3_identity(), &i_minus_r));
+    let zero = B::Scalar::zero();
+    let i_minus_r = so3::skew_quadratic::<B>(w, zero, -sin, -one_minus_cos);
+    let rotation = SO3::from_matrix_unchecked(so3::skew_quadratic::<B>(
+        w,
+        B::Scalar::one(),
+        sin,
+        one_minus_cos,
+    ));
     let p = B::add3(
         &B::mat3_mul_vec(&i_minus_r, &B::cross(w, v)),
         &B::scale3(w, B::dot(w, v) * theta),

@@ -13,7 +13,7 @@ use screwkin::backend::Field;
 use screwkin::backend::{Arrays, Nalgebra, Real};
 use screwkin::chain::{Chain, Joint};
 use screwkin::lie::coefficients::SERIES_THRESHOLD;
-use screwkin::lie::so3::LOG_SERIES_TAN_SQ;
+use screwkin::lie::so3::{LOG_ASIN_COS, LOG_SERIES_SIN_SQ};
 use screwkin::lie::{LieGroup, SO3Tangent, SquareMatrix, TangentVector, Twist, SE3, SO3};
 use screwkin::robots::robonova_right_leg;
 
@@ -46,7 +46,8 @@ impl Prec for f64 {
     fn edges() -> Vec<f64> {
         let t = SERIES_THRESHOLD;
         let pi = std::f64::consts::PI;
-        let tan_edge = LOG_SERIES_TAN_SQ.sqrt().atan();
+        let sin_edge = LOG_SERIES_SIN_SQ.sqrt().asin();
+        let cos_edge = LOG_ASIN_COS.acos();
         vec![
             0.0,
             1e-300,
@@ -54,9 +55,12 @@ impl Prec for f64 {
             t.next_down(),
             t,
             t.next_up(),
-            tan_edge.next_down(),
-            tan_edge,
-            tan_edge.next_up(),
+            sin_edge.next_down(),
+            sin_edge,
+            sin_edge.next_up(),
+            cos_edge.next_down(),
+            cos_edge,
+            cos_edge.next_up(),
             2.0 * pi / 3.0,
             pi - 1e-9,
             pi,
@@ -80,7 +84,8 @@ impl Prec for f32 {
     fn edges() -> Vec<f64> {
         let t = SERIES_THRESHOLD as f32;
         let pi = std::f32::consts::PI;
-        let tan_edge = (LOG_SERIES_TAN_SQ as f32).sqrt().atan();
+        let sin_edge = (LOG_SERIES_SIN_SQ as f32).sqrt().asin();
+        let cos_edge = (LOG_ASIN_COS as f32).acos();
         [
             0.0,
             1e-30,
@@ -88,9 +93,12 @@ impl Prec for f32 {
             t.next_down(),
             t,
             t.next_up(),
-            tan_edge.next_down(),
-            tan_edge,
-            tan_edge.next_up(),
+            sin_edge.next_down(),
+            sin_edge,
+            sin_edge.next_up(),
+            cos_edge.next_down(),
+            cos_edge,
+            cos_edge.next_up(),
             2.0 * pi / 3.0,
             pi - 1e-3,
             pi,

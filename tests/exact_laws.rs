@@ -160,14 +160,23 @@ fn overflow_is_not_a_number_never_a_wrap() {
     let mut overflowed = false;
     for _ in 0..200 {
         p = p.compose(&r);
-        let rows = p.rows();
-        if rows.iter().flatten().any(|x| x.is_nan()) {
-            overflowed = true;
-            assert!(SO3::<A>::from_matrix_exact(rows).is_err(), "refused");
-            break;
+        match SO3::<A>::from_matrix_exact(p.rows()) {
+            // Until then every product is exactly orthonormal.
+            Ok(_) => {}
+            // The first refusal is an overflow (of the product's entries, or of the check's
+            // own products R^T R), never a wrapped value that is a number but not a rotation,
+            // whose departure from orthonormality would be a finite number.
+            Err(e) => {
+                let overflow = match e {
+                    screwkin::Error::NonFinite { .. } => true,
+                    screwkin::Error::NotOrthonormal { deviation, .. } => deviation.is_nan(),
+                    _ => false,
+                };
+                assert!(overflow, "refused for another reason: {e}");
+                overflowed = true;
+                break;
+            }
         }
-        // Until then every product is exactly orthonormal.
-        assert!(SO3::<A>::from_matrix_exact(rows).is_ok());
     }
     assert!(
         overflowed,

@@ -128,6 +128,41 @@ fn theta_minus_sin_over_theta_cubed_impl<T: Real>(theta_sq: T, theta: impl FnOnc
     }
 }
 
+/// The three coefficients of the SO(3) and SE(3) exponentials, `[sin(theta)/theta,
+/// (1 - cos(theta))/theta^2, (theta - sin(theta))/theta^3]` (Solà et al. 2018, eqs. 132 and
+/// 174), from `theta^2`, with one square root and two sines: bit for bit
+/// [`sin_over_theta_from_sq`], [`one_minus_cos_over_theta_sq_from_sq`] and
+/// [`theta_minus_sin_over_theta_cubed_from_sq`], which evaluated one by one take three square
+/// roots and three sines.
+///
+/// ```
+/// use screwkin::lie::coefficients::*;
+/// for t2 in [0.0, 0.01, 0.25, 0.3, 2.0, 9.0] {
+///     let [a, b, c] = exp_coefficients_from_sq(t2);
+///     assert_eq!(a, sin_over_theta_from_sq(t2));
+///     assert_eq!(b, one_minus_cos_over_theta_sq_from_sq(t2));
+///     assert_eq!(c, theta_minus_sin_over_theta_cubed_from_sq(t2));
+/// }
+/// ```
+pub fn exp_coefficients_from_sq<T: Real>(theta_sq: T) -> [T; 3] {
+    if in_series_branch(theta_sq) {
+        [
+            factorial_series(theta_sq, 1),
+            factorial_series(theta_sq, 2),
+            factorial_series(theta_sq, 3),
+        ]
+    } else {
+        let theta = theta_sq.sqrt();
+        let sin = theta.sin();
+        let theta_sq = theta * theta;
+        [
+            sin / theta,
+            one_minus_cos(theta) / theta_sq,
+            (theta - sin) / (theta_sq * theta),
+        ]
+    }
+}
+
 /// `(1 - theta^2/2 - cos(theta)) / theta^4` (-1/24 at `theta = 0`), a coefficient of the
 /// SE(3) Jacobian block `Q` (Solà et al. 2018, eq. 180).
 pub fn se3_q_coefficient_4<T: Real>(theta: T) -> T {
@@ -201,6 +236,27 @@ pub fn inverse_jacobian_coefficient<T: Real>(theta: T) -> T {
 /// at 0).
 pub fn inverse_jacobian_coefficient_from_sq<T: Real>(theta_sq: T) -> T {
     inverse_jacobian_coefficient_impl(theta_sq, || theta_sq.sqrt())
+}
+
+/// The same function from `theta^2`, `cos(theta)` and `theta sin(theta)`, as the SO(3)
+/// logarithm knows them for `theta <= 2 pi / 3`: `1/theta^2 - (1 + cos) / (2 theta sin)`
+/// (Solà et al. 2018, eq. 146) with no trigonometric function; the series of
+/// [`inverse_jacobian_coefficient_from_sq`] below [`SERIES_THRESHOLD`].
+///
+/// ```
+/// use screwkin::lie::coefficients::*;
+/// for t in [0.3f64, 0.7, 1.5, 2.0] {
+///     let direct = inverse_jacobian_coefficient(t);
+///     let fused = inverse_jacobian_coefficient_from_cos(t * t, t.cos(), t * t.sin());
+///     assert!((direct - fused).abs() < 1e-15);
+/// }
+/// ```
+pub fn inverse_jacobian_coefficient_from_cos<T: Real>(theta_sq: T, cos: T, theta_sin: T) -> T {
+    if in_series_branch(theta_sq) {
+        inverse_jacobian_coefficient_impl(theta_sq, || theta_sq.sqrt())
+    } else {
+        T::one() / theta_sq - (T::one() + cos) / (T::lit(2.0) * theta_sin)
+    }
 }
 
 fn inverse_jacobian_coefficient_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {

@@ -13,7 +13,8 @@ use super::LieGroup;
 use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::error::{Error, Result};
 use crate::lie::coefficients::{
-    se3_q_coefficient_4_from_sq, se3_q_coefficient_5_from_sq,
+    exp_coefficients_from_sq, inverse_jacobian_coefficient_from_cos,
+    inverse_jacobian_coefficient_from_sq, se3_q_coefficient_4_from_sq, se3_q_coefficient_5_from_sq,
     theta_minus_sin_over_theta_cubed_from_sq,
 };
 use crate::validate;
@@ -269,16 +270,27 @@ impl<B: Backend> LieGroup for SE3<B> {
     /// `exp((v, w)) = (exp(w), J_l(w) v)`, where the SO(3) left Jacobian is the `V(theta)` of
     /// Solà eqs. 172 and 174 (Lynch & Park 2017, eq. 3.88, in the order `(w, v)`).
     fn exp(tau: &Twist<B>) -> Self {
+        // The coefficients once for both: R = I + a w^ + b w^2, V = I + b w^ + c w^2.
+        let [a, b, c] = exp_coefficients_from_sq(B::dot(&tau.w, &tau.w));
+        let v = so3::quadratic_in_skew::<B>(&tau.w, b, c);
         Self::from_parts(
-            SO3::exp(&SO3Tangent(tau.w.clone())),
-            B::mat3_mul_vec(&so3::left_jacobian::<B>(&tau.w), &tau.v),
+            SO3::from_matrix_unchecked(so3::quadratic_in_skew::<B>(&tau.w, a, b)),
+            B::mat3_mul_vec(&v, &tau.v),
         )
     }
 
     /// `log(R, p) = (J_l⁻¹(phi) p, phi)` with `phi = log(R)` in `[0, pi]` (Solà Appendix D; Lynch & Park 2017, Sec. 3.3.3.2).
     fn log(&self) -> Twist<B> {
-        let phi = self.rotation.log().0;
-        let v = B::mat3_mul_vec(&so3::left_jacobian_inverse::<B>(&phi), &self.translation);
+        let (phi, cos) = self.rotation.log_with_cos();
+        let phi = phi.0;
+        let theta_sq = B::dot(&phi, &phi);
+        // Below 2 pi / 3 the logarithm has cos(theta) and theta sin(theta) already.
+        let coefficient = match cos {
+            Some((c, theta_sin)) => inverse_jacobian_coefficient_from_cos(theta_sq, c, theta_sin),
+            None => inverse_jacobian_coefficient_from_sq(theta_sq),
+        };
+        let ji = so3::quadratic_in_skew::<B>(&phi, -B::Scalar::lit(0.5), coefficient);
+        let v = B::mat3_mul_vec(&ji, &self.translation);
         Twist { v, w: phi }
     }
 

@@ -2,8 +2,7 @@
 //! (the rotation vector `phi = theta w`, `w` a unit axis).
 
 use super::coefficients::{
-    inverse_jacobian_coefficient_from_sq, one_minus_cos, one_minus_cos_over_theta_sq_from_sq,
-    sin_over_theta_from_sq, theta_minus_sin_over_theta_cubed_from_sq,
+    exp_coefficients_from_sq, inverse_jacobian_coefficient_from_sq, one_minus_cos,
 };
 use super::matrix::{Mat3, SquareMatrix, TangentVector};
 use super::LieGroup;
@@ -103,6 +102,12 @@ impl<B: FieldBackend> TangentVector for SO3Tangent<B> {
 
 /// A rotation of 3-space, stored as its orthonormal matrix.
 ///
+/// A rotation also carries the number of matrix products it has accumulated since its matrix
+/// was last re-orthonormalised (0 for one made by `exp`, from a matrix or by
+/// re-orthonormalisation); [`SO3::compose`] uses it to correct the rounding drift of long
+/// products every [`REORTHONORMALIZE_AFTER_PRODUCTS`] products instead of after every one.
+/// Equality compares the matrices only.
+///
 /// ```
 /// use screwkin::backend::Nalgebra;
 /// use screwkin::lie::{LieGroup, SO3, SO3Tangent, TangentVector};
@@ -112,10 +117,25 @@ impl<B: FieldBackend> TangentVector for SO3Tangent<B> {
 /// assert!((p - nalgebra::Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-15);
 /// assert!((quarter.log().angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct SO3<B: FieldBackend> {
     r: B::Mat3,
+    products: u32,
 }
+
+impl<B: FieldBackend> PartialEq for SO3<B> {
+    fn eq(&self, other: &Self) -> bool {
+        self.r == other.r
+    }
+}
+
+/// [`SO3::compose`] re-orthonormalises a product (see [`reorthonormalize`]) when it holds
+/// this many matrix products since the last re-orthonormalisation of its factors. Each
+/// product of two rotations adds a few ulp to the departure `max |R^T R - I|` of its factors,
+/// so a rotation's departure stays below about this many times a few ulp however long the
+/// chain of products (measured: below `4e-15` over `10^6` products; without the correction it
+/// grows to `8e-12`), while the cost of the correction is shared by this many products.
+pub const REORTHONORMALIZE_AFTER_PRODUCTS: u32 = 32;
 
 /// [`SO3::log`] treats a rotation as a rotation by exactly pi when its `sin(theta)` is at
 /// most this many machine epsilons (`8.9e-16` in `f64`).
@@ -132,7 +152,7 @@ impl<B: FieldBackend> SO3<B> {
     /// Wraps a matrix known to be a rotation (not checked: for matrices produced by this
     /// library's own operations).
     pub(crate) fn from_matrix_unchecked(r: B::Mat3) -> Self {
-        SO3 { r }
+        SO3 { r, products: 0 }
     }
 
     /// The rotation with this matrix (rows), checked with no projection: every entry a
@@ -176,7 +196,7 @@ impl<B: FieldBackend> SO3<B> {
                 determinant: det.to_f64_approx(),
             });
         }
-        Ok(SO3 { r })
+        Ok(SO3 { r, products: 0 })
     }
 
     /// The rotation matrix.
@@ -193,23 +213,56 @@ impl<B: FieldBackend> SO3<B> {
     pub fn identity() -> Self {
         SO3 {
             r: B::mat3_identity(),
+            products: 0,
         }
     }
 
-    /// The matrix product, re-orthonormalised (see [`reorthonormalize`]) so that a long
-    /// chain of compositions stays on SO(3) to working precision instead of drifting by
-    /// about one ulp per product. On exact rotations the re-orthonormalisation is the
-    /// identity.
+    /// The matrix product, re-orthonormalised (see [`reorthonormalize`]) once it holds
+    /// [`REORTHONORMALIZE_AFTER_PRODUCTS`] products, so that a long chain of compositions
+    /// stays on SO(3) to working precision instead of drifting by about one ulp per product.
+    /// On exact rotations the re-orthonormalisation is the identity.
+    #[inline]
     pub fn compose(&self, other: &Self) -> Self {
-        SO3 {
-            r: reorthonormalize::<B>(&B::mat3_mul(&self.r, &other.r)),
+        let r = B::mat3_mul(&self.r, &other.r);
+        let products = self
+            .products
+            .saturating_add(other.products)
+            .saturating_add(1);
+        if products >= REORTHONORMALIZE_AFTER_PRODUCTS {
+            Self::reorthonormalized_from(&r)
+        } else {
+            SO3 { r, products }
         }
+    }
+
+    /// The rare branch of [`SO3::compose`], kept out of line so that the common one (one
+    /// matrix product) inlines into its caller.
+    #[cold]
+    #[inline(never)]
+    fn reorthonormalized_from(r: &B::Mat3) -> Self {
+        SO3 {
+            r: reorthonormalize::<B>(r),
+            products: 0,
+        }
+    }
+
+    /// This rotation with its matrix re-orthonormalised now (see [`reorthonormalize`]),
+    /// whatever the number of products it holds.
+    pub fn reorthonormalized(&self) -> Self {
+        Self::reorthonormalized_from(&self.r)
+    }
+
+    /// The number of matrix products this rotation holds since its matrix was last
+    /// re-orthonormalised (see [`REORTHONORMALIZE_AFTER_PRODUCTS`]).
+    pub fn products_since_reorthonormalization(&self) -> u32 {
+        self.products
     }
 
     /// The inverse, `R^T`.
     pub fn inverse(&self) -> Self {
         SO3 {
             r: B::mat3_transpose(&self.r),
+            products: self.products,
         }
     }
 
@@ -286,7 +339,7 @@ impl<B: Backend> SO3<B> {
                 B::Scalar::lit(0.5),
             );
         }
-        Ok(SO3 { r })
+        Ok(SO3 { r, products: 0 })
     }
 
     /// The rotation by `angle` radians about the unit `axis` (checked: finite, unit within
@@ -296,6 +349,7 @@ impl<B: Backend> SO3<B> {
         check_angles("the rotation angle", &[angle])?;
         Ok(SO3 {
             r: rodrigues::<B>(&w, angle),
+            products: 0,
         })
     }
 
@@ -342,6 +396,7 @@ impl<B: Backend> SO3<B> {
                     one - two * (x * x + y * y),
                 ],
             ]),
+            products: 0,
         })
     }
 
@@ -406,58 +461,145 @@ fn orthonormality_error<B: Backend>(r: &B::Mat3) -> B::Scalar {
     rtr.max_abs_diff(&Mat3::identity())
 }
 
-/// `I + a [phi]x + b [phi]x^2`.
-fn quadratic_in_skew<B: FieldBackend>(k: &B::Mat3, a: B::Scalar, b: B::Scalar) -> B::Mat3 {
-    let k2 = B::mat3_mul(k, k);
-    B::mat3_add(
-        &B::mat3_identity(),
-        &B::mat3_add(&B::mat3_scale(k, a), &B::mat3_scale(&k2, b)),
-    )
+/// `I + a [phi]x + b [phi]x^2`, entry by entry (see [`skew_quadratic`]).
+pub(crate) fn quadratic_in_skew<B: FieldBackend>(
+    phi: &B::Vec3,
+    a: B::Scalar,
+    b: B::Scalar,
+) -> B::Mat3 {
+    skew_quadratic::<B>(phi, B::Scalar::one(), a, b)
 }
 
-/// Below this `tan^2(theta)`, [`theta_over_sin_from_sq`] sums the series of `atan(u) / u`.
-pub const LOG_SERIES_TAN_SQ: f64 = 0.01;
+/// `d I + a [phi]x + b [phi]x^2`, entry by entry, with `[phi]x^2 = phi phi^T - |phi|^2 I`
+/// (Murray, Li & Sastry 1994, eq. 2.12's identity `[w]x^2 = w w^T - I` for a unit `w`,
+/// scaled): 15 multiplications instead of a matrix product and two scalings.
+pub(crate) fn skew_quadratic<B: FieldBackend>(
+    phi: &B::Vec3,
+    d: B::Scalar,
+    a: B::Scalar,
+    b: B::Scalar,
+) -> B::Mat3 {
+    let [x, y, z] = B::to_array3(phi);
+    let (bx, by, bz) = (b * x, b * y, b * z);
+    let (ax, ay, az) = (a * x, a * y, a * z);
+    let (bxy, bxz, byz) = (bx * y, bx * z, by * z);
+    B::mat3_from_rows([
+        [d - by * y - bz * z, bxy - az, bxz + ay],
+        [bxy + az, d - bx * x - bz * z, byz - ax],
+        [bxz - ay, byz + ax, d - bx * x - by * y],
+    ])
+}
+
+/// Below this `sin^2(theta)` (`theta` below about 0.1), [`theta_over_sin_from_sq`] sums the
+/// series of `asin(s) / s` ([`ASIN_OVER_X_SERIES`]).
+pub const LOG_SERIES_SIN_SQ: f64 = 0.01;
+
+/// Above this cosine (`theta < pi / 4`) [`theta_over_sin_from_sq`] takes the angle from the
+/// sine, `asin(s)`, and below it from the cosine, `acos(c)`: each where its derivative,
+/// `1 / cos(theta)` or `1 / sin(theta)`, is at most `sqrt(2)`, so that the rounding of `s`
+/// and `c` is not amplified.
+pub const LOG_ASIN_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
+
+/// Taylor coefficients of `asin(s) / s` in powers of `s^2`:
+/// `C(2k, k) / (4^k (2k + 1))` (exact fractions; `proofs/series_coefficients.py` re-derives
+/// them with sympy). Nine terms: below [`LOG_SERIES_SIN_SQ`] the first omitted one is below
+/// `1e-20`.
+#[allow(clippy::eq_op)] // 1.0 / 1.0: every entry as the fraction that the sympy check reads
+pub const ASIN_OVER_X_SERIES: [f64; 9] = [
+    1.0 / 1.0,
+    1.0 / 6.0,
+    3.0 / 40.0,
+    5.0 / 112.0,
+    35.0 / 1152.0,
+    63.0 / 2816.0,
+    231.0 / 13312.0,
+    143.0 / 10240.0,
+    6435.0 / 557056.0,
+];
 
 /// `theta / sin(theta)` from `s^2 = sin^2(theta)` and `c = cos(theta)` (a point of the unit
-/// circle, `s^2 + c^2 = 1`, with `c > -1/2`), the
-/// factor that turns the skew part `sin(theta) w` of a rotation into its rotation vector.
-/// For small angles (`c > 0`, `u^2 = s^2 / c^2 < 0.01`) it is `atan(u) / (u c)` with
-/// `atan(u) / u = sum_k (-1)^k u^(2k) / (2k + 1)` (12 terms: the first omitted is below
-/// `1e-24`), a smooth function of `s^2` whose derivative is finite at the identity; else
-/// `atan2(s, c) / s`. 1 at `s = 0`.
+/// circle, `s^2 + c^2 = 1`, with `c >= -1/2`): the factor that turns the skew part
+/// `sin(theta) w` of a rotation into its rotation vector. Below [`LOG_SERIES_SIN_SQ`] it is
+/// the series of `asin(s) / s` in `s^2` (a smooth function whose derivative is finite at the
+/// identity); else `asin(s) / s` for `c >` [`LOG_ASIN_COS`] and `acos(c) / s` below it
+/// (one inverse trigonometric function, cheaper than `atan2`). 1 at `s = 0`.
 pub fn theta_over_sin_from_sq<T: Real>(s_sq: T, c: T) -> T {
-    if c > T::zero() && s_sq < T::lit(LOG_SERIES_TAN_SQ) * c * c {
-        let u_sq = s_sq / (c * c);
-        let series = (0..12).rev().fold(T::zero(), |acc, k| {
-            let sign = if k % 2 == 0 { T::one() } else { -T::one() };
-            acc * u_sq + sign / T::lit(f64::from(2 * k + 1))
-        });
-        series / c
+    if s_sq < T::lit(LOG_SERIES_SIN_SQ) {
+        ASIN_OVER_X_SERIES
+            .iter()
+            .rev()
+            .fold(T::zero(), |acc, &a| acc * s_sq + T::lit(a))
     } else {
         let s = s_sq.sqrt();
-        s.atan2(c) / s
+        let theta = if c > T::lit(LOG_ASIN_COS) {
+            s.asin()
+        } else {
+            c.acos()
+        };
+        theta / s
     }
 }
 
 /// The SO(3) left Jacobian `J_l(phi) = I + (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3
 /// [phi]x^2` (Solà eq. 145); it is also the `V` of the SE(3) exponential (Solà eq. 174).
 pub fn left_jacobian<B: Backend>(phi: &B::Vec3) -> B::Mat3 {
-    let theta_sq = B::dot(phi, phi);
-    quadratic_in_skew::<B>(
-        &skew::<B>(phi),
-        one_minus_cos_over_theta_sq_from_sq(theta_sq),
-        theta_minus_sin_over_theta_cubed_from_sq(theta_sq),
-    )
+    let [_, b, c] = exp_coefficients_from_sq(B::dot(phi, phi));
+    quadratic_in_skew::<B>(phi, b, c)
 }
 
 /// The inverse SO(3) left Jacobian `J_l⁻¹(phi) = I - [phi]x / 2 + (1/theta^2 - (1 + cos) /
 /// (2 theta sin)) [phi]x^2` (Solà eq. 146).
 pub fn left_jacobian_inverse<B: Backend>(phi: &B::Vec3) -> B::Mat3 {
     quadratic_in_skew::<B>(
-        &skew::<B>(phi),
+        phi,
         -B::Scalar::lit(0.5),
         inverse_jacobian_coefficient_from_sq(B::dot(phi, phi)),
     )
+}
+
+/// `(cos(theta), theta sin(theta))`, as [`SO3::log_with_cos`] returns them.
+type CosAndThetaSin<B> = (<B as FieldBackend>::Scalar, <B as FieldBackend>::Scalar);
+
+// The logarithm with what it learnt on the way, for the SE(3) logarithm.
+impl<B: Backend> SO3<B> {
+    /// [`LieGroup::log`], and for an angle below `2 pi / 3` (where the axis comes from the
+    /// skew part) also `cos(theta)` and `theta sin(theta)`, from which the inverse Jacobian's
+    /// coefficient needs no trigonometric function.
+    pub(crate) fn log_with_cos(&self) -> (SO3Tangent<B>, Option<CosAndThetaSin<B>>) {
+        let r = B::mat3_to_rows(&self.r);
+        let (one, half) = (B::Scalar::one(), B::Scalar::lit(0.5));
+        let c = ((r[0][0] + r[1][1] + r[2][2] - one) * half)
+            .max(-one)
+            .min(one);
+        let skew_part = B::scale3(
+            &B::vec3(r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]),
+            half,
+        );
+        if c >= B::Scalar::lit(LOG_SYMMETRIC_BRANCH_COS) {
+            // skew_part = sin(theta) w, so phi = skew_part * theta / sin(theta); theta / s is
+            // accurate for every angle of this branch (theta <= 2 pi / 3).
+            let s_sq = B::dot(&skew_part, &skew_part);
+            let theta_over_sin = theta_over_sin_from_sq(s_sq, c);
+            let phi = SO3Tangent(B::scale3(&skew_part, theta_over_sin));
+            return (phi, Some((c, theta_over_sin * s_sq)));
+        }
+        let sym = |i: usize, j: usize| {
+            let d = if i == j { c } else { B::Scalar::zero() };
+            (r[i][j] + r[j][i]) * half - d
+        };
+        let k = (0..3)
+            .reduce(|best, i| if sym(i, i) > sym(best, best) { i } else { best })
+            .unwrap_or(0);
+        let col = B::vec3(sym(0, k), sym(1, k), sym(2, k));
+        let mut w = B::scale3(&col, one / B::norm(&col));
+        let s = B::dot(&w, &skew_part);
+        // Within rounding of pi the sign of s is noise: keep the canonical axis.
+        if s < -B::Scalar::lit(LOG_PI_SIN_TOLERANCE_EPS) * B::Scalar::EPSILON {
+            w = B::scale3(&w, -one);
+        }
+        let theta = s.abs().atan2(c);
+        (SO3Tangent(B::scale3(&w, theta)), None)
+    }
 }
 
 impl<B: Backend> LieGroup for SO3<B> {
@@ -490,64 +632,30 @@ impl<B: Backend> LieGroup for SO3<B> {
     fn exp(tau: &SO3Tangent<B>) -> Self {
         // The coefficients as functions of theta^2, so that the exponential is smooth (and
         // differentiable by dual numbers) at phi = 0.
-        let theta_sq = B::dot(&tau.0, &tau.0);
+        let [a, b, _] = exp_coefficients_from_sq(B::dot(&tau.0, &tau.0));
         SO3 {
-            r: quadratic_in_skew::<B>(
-                &skew::<B>(&tau.0),
-                sin_over_theta_from_sq(theta_sq),
-                one_minus_cos_over_theta_sq_from_sq(theta_sq),
-            ),
+            r: quadratic_in_skew::<B>(&tau.0, a, b),
+            products: 0,
         }
     }
 
     /// The rotation vector `theta w` with `theta` in `[0, pi]` (Solà Appendix B; Lynch & Park
     /// 2017, Sec. 3.2.3.3).
     ///
-    /// The angle is `atan2(sin, cos)` with `cos = (tr R - 1)/2`, accurate at every angle.
-    /// For `cos >= -1/2` the axis is the skew part `(R - R^T)^∨ / 2 = sin(theta) w`, scaled
-    /// by `theta / sin(theta)`. Above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`])
+    /// With `cos = (tr R - 1)/2`: for `cos >= -1/2` the rotation vector is the skew part
+    /// `(R - R^T)^∨ / 2 = sin(theta) w`, scaled by `theta / sin(theta)`
+    /// ([`theta_over_sin_from_sq`]: the angle from `asin` below `pi / 4` and from `acos`
+    /// above, each where it is accurate). Above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`])
     /// it is read from the symmetric part `(R + R^T)/2 - cos I = (1 - cos) w w^T`, whose
     /// column of largest diagonal is accurate up to `theta = pi`; the skew part then only
-    /// gives the sign. **At `theta = pi`**, where `w` and `-w` are the same rotation, the
+    /// gives the sign, and the angle is `atan2(|sin|, cos)`. **At `theta = pi`**, where `w` and `-w` are the same rotation, the
     /// returned axis is the one whose component of largest magnitude is positive (the first
     /// such component on a tie). "At pi" means to working precision: `sin(theta)` at most
     /// [`LOG_PI_SIN_TOLERANCE_EPS`] ulp of 1, where the sign of the skew part is decided by
     /// the rounding of the matrix entries rather than by the rotation (for example a matrix
     /// built from the `f64` constant `PI`, whose sine is `1.2e-16`).
     fn log(&self) -> SO3Tangent<B> {
-        let r = B::mat3_to_rows(&self.r);
-        let (one, half) = (B::Scalar::one(), B::Scalar::lit(0.5));
-        let c = ((r[0][0] + r[1][1] + r[2][2] - one) * half)
-            .max(-one)
-            .min(one);
-        let skew_part = B::scale3(
-            &B::vec3(r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]),
-            half,
-        );
-        if c >= B::Scalar::lit(LOG_SYMMETRIC_BRANCH_COS) {
-            // skew_part = sin(theta) w, so phi = skew_part * theta / sin(theta); theta / s is
-            // accurate for every angle of this branch (theta <= 2 pi / 3).
-            return SO3Tangent(B::scale3(
-                &skew_part,
-                theta_over_sin_from_sq(B::dot(&skew_part, &skew_part), c),
-            ));
-        }
-        let sym = |i: usize, j: usize| {
-            let d = if i == j { c } else { B::Scalar::zero() };
-            (r[i][j] + r[j][i]) * half - d
-        };
-        let k = (0..3)
-            .reduce(|best, i| if sym(i, i) > sym(best, best) { i } else { best })
-            .unwrap_or(0);
-        let col = B::vec3(sym(0, k), sym(1, k), sym(2, k));
-        let mut w = B::scale3(&col, one / B::norm(&col));
-        let s = B::dot(&w, &skew_part);
-        // Within rounding of pi the sign of s is noise: keep the canonical axis.
-        if s < -B::Scalar::lit(LOG_PI_SIN_TOLERANCE_EPS) * B::Scalar::EPSILON {
-            w = B::scale3(&w, -one);
-        }
-        let theta = s.abs().atan2(c);
-        SO3Tangent(B::scale3(&w, theta))
+        self.log_with_cos().0
     }
 
     fn hat(tau: &SO3Tangent<B>) -> Mat3<B> {
@@ -575,19 +683,15 @@ impl<B: Backend> LieGroup for SO3<B> {
     /// `J_r(phi) = I - (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3 [phi]x^2`
     /// (Solà eq. 143).
     fn right_jacobian(tau: &SO3Tangent<B>) -> Mat3<B> {
-        let theta_sq = B::dot(&tau.0, &tau.0);
-        Mat3(quadratic_in_skew::<B>(
-            &skew::<B>(&tau.0),
-            -one_minus_cos_over_theta_sq_from_sq(theta_sq),
-            theta_minus_sin_over_theta_cubed_from_sq(theta_sq),
-        ))
+        let [_, b, c] = exp_coefficients_from_sq(B::dot(&tau.0, &tau.0));
+        Mat3(quadratic_in_skew::<B>(&tau.0, -b, c))
     }
 
     /// `J_r⁻¹(phi) = I + [phi]x / 2 + (1/theta^2 - (1 + cos)/(2 theta sin)) [phi]x^2`
     /// (Solà eq. 144).
     fn right_jacobian_inverse(tau: &SO3Tangent<B>) -> Mat3<B> {
         Mat3(quadratic_in_skew::<B>(
-            &skew::<B>(&tau.0),
+            &tau.0,
             B::Scalar::lit(0.5),
             inverse_jacobian_coefficient_from_sq(B::dot(&tau.0, &tau.0)),
         ))
