@@ -206,3 +206,37 @@ fn exp_from_cos_sin_needs_the_unit_circle_to_rounding() {
         Err(Error::NonFinite { .. })
     ));
 }
+
+/// `compose` re-orthonormalises a product once it holds `REORTHONORMALIZE_AFTER_PRODUCTS`
+/// products: the counter grows by one per product (plus the factors' own counts), is
+/// reset by the correction, and over a long chain the departure from orthonormality stays
+/// at a few ulp, where the bare matrix products of the same factors drift by orders of
+/// magnitude more.
+#[test]
+fn long_products_stay_orthonormal_and_the_counter_resets() {
+    use screwkin::lie::so3::REORTHONORMALIZE_AFTER_PRODUCTS;
+    let limit = REORTHONORMALIZE_AFTER_PRODUCTS;
+    let f = |u: f64| R::from_uniform_samples(u, (u * 7.3).fract(), (u * 3.1).fract()).unwrap();
+    let factors: Vec<R> = (1..=97).map(|i| f(f64::from(i) / 98.0)).collect();
+    assert_eq!(factors[0].products_since_reorthonormalization(), 0);
+    let two = factors[0].compose(&factors[1]);
+    assert_eq!(two.products_since_reorthonormalization(), 1);
+    // A product of two products counts both factors' products and its own.
+    assert_eq!(two.compose(&two).products_since_reorthonormalization(), 3);
+    assert_eq!(two.inverse().products_since_reorthonormalization(), 1);
+    let mut r = R::identity();
+    let mut bare = nalgebra::Matrix3::<f64>::identity();
+    for i in 0..100_000 {
+        let g = &factors[i % factors.len()];
+        r = r.compose(g);
+        bare *= g.matrix();
+        assert!(r.products_since_reorthonormalization() < limit);
+    }
+    let bare_error = (bare.transpose() * bare - nalgebra::Matrix3::identity()).abs().max();
+    assert!(r.orthonormality_error() <= 8.0 * f64::EPSILON, "{}", r.orthonormality_error());
+    assert!(bare_error > 1000.0 * f64::EPSILON, "{bare_error}");
+    // The correction on request resets the count and keeps the rotation.
+    let fixed = two.reorthonormalized();
+    assert_eq!(fixed.products_since_reorthonormalization(), 0);
+    assert!((fixed.matrix() - two.matrix()).abs().max() <= 4.0 * f64::EPSILON);
+}

@@ -133,8 +133,10 @@ impl<B: FieldBackend> PartialEq for SO3<B> {
 /// this many matrix products since the last re-orthonormalisation of its factors. Each
 /// product of two rotations adds a few ulp to the departure `max |R^T R - I|` of its factors,
 /// so a rotation's departure stays below about this many times a few ulp however long the
-/// chain of products (measured: below `4e-15` over `10^6` products; without the correction it
-/// grows to `8e-12`), while the cost of the correction is shared by this many products.
+/// chain of products, while the cost of the correction is shared by this many products.
+/// Measured by `benches/performance.sh` (experiments/out/performance.md): after `10^6`
+/// products of uniformly random rotations the departure is `1.4e-16`; with no correction it
+/// is `1.8e-10`.
 pub const REORTHONORMALIZE_AFTER_PRODUCTS: u32 = 32;
 
 /// [`SO3::log`] treats a rotation as a rotation by exactly pi when its `sin(theta)` is at
