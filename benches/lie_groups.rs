@@ -5,23 +5,26 @@
 //! `Isometry3::new(translation, scaled_axis)` (an exponential of the rotation only) and
 //! reading back `(translation, scaled_axis)`; they are listed as such.
 //!
-//! Every routine takes its inputs by value from `iter_batched` (setup not timed), so that
-//! no implementation can have its work hoisted out of the timing loop.
+//! Every routine reads its input through `black_box(&input)` on every iteration, so that no
+//! implementation can have its work hoisted out of the timing loop, and nothing else is
+//! timed: no copy of the input and no stored output (an earlier version moved fresh inputs
+//! in by value with `iter_batched`, and a profile showed that storing its outputs, page
+//! faults included, took more time than the operations themselves, more for larger types).
 //!
 //! Run: `cargo bench --bench lie_groups`, then `python3 benches/ratios.py nalgebra-`.
 
-use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{Isometry3, Point3, Rotation3, UnitQuaternion, Vector3};
 use screwkin::prelude::*;
+use std::hint::black_box;
 use std::time::Duration;
 
 /// Times `op` on a fresh clone of `input`, as `name` in the group `group` (one group per
 /// operation, so that screwkin and nalgebra land side by side in
 /// `target/criterion/<group>/<name>`).
-fn bench<I: Clone, O>(c: &mut Criterion, group: &str, name: &str, input: I, op: impl Fn(I) -> O) {
-    c.benchmark_group(group).bench_function(name, |b| {
-        b.iter_batched(|| input.clone(), &op, BatchSize::SmallInput)
-    });
+fn bench<I, O>(c: &mut Criterion, group: &str, name: &str, input: I, op: impl Fn(&I) -> O) {
+    c.benchmark_group(group)
+        .bench_function(name, |b| b.iter(|| op(black_box(&input))));
 }
 
 const PHI: [f64; 3] = [0.3, -1.1, 0.8];
@@ -36,12 +39,12 @@ fn so3_benches<B: Backend<Scalar = f64>>(c: &mut Criterion) {
     let g = SO3::<B>::exp(&tau);
     let h = SO3::<B>::exp(&SO3Tangent::new(PHI2[0], PHI2[1], PHI2[2]));
     let p = B::vec3(POINT[0], POINT[1], POINT[2]);
-    bench(c, "SO3 exp", &name, tau, |t| SO3::<B>::exp(&t));
+    bench(c, "SO3 exp", &name, tau, SO3::<B>::exp);
     bench(c, "SO3 log", &name, g.clone(), |g| g.log());
     bench(c, "SO3 compose", &name, (g.clone(), h), |(g, h)| {
-        g.compose(&h)
+        g.compose(h)
     });
-    bench(c, "SO3 act", &name, (g, p), |(g, p)| g.act(&p));
+    bench(c, "SO3 act", &name, (g, p), |(g, p)| g.act(p));
 }
 
 fn se3_benches<B: Backend<Scalar = f64>>(c: &mut Criterion) {
@@ -52,12 +55,12 @@ fn se3_benches<B: Backend<Scalar = f64>>(c: &mut Criterion) {
         RHO2[0], RHO2[1], RHO2[2], PHI2[0], PHI2[1], PHI2[2],
     ]));
     let p = B::vec3(POINT[0], POINT[1], POINT[2]);
-    bench(c, "SE3 exp", &name, xi, |x| SE3::<B>::exp(&x));
+    bench(c, "SE3 exp", &name, xi, SE3::<B>::exp);
     bench(c, "SE3 log", &name, g.clone(), |g| g.log());
     bench(c, "SE3 compose", &name, (g.clone(), h), |(g, h)| {
-        g.compose(&h)
+        g.compose(h)
     });
-    bench(c, "SE3 act", &name, (g, p), |(g, p)| g.act(&p));
+    bench(c, "SE3 act", &name, (g, p), |(g, p)| g.act(p));
 }
 
 fn nalgebra_benches(c: &mut Criterion) {
@@ -67,20 +70,12 @@ fn nalgebra_benches(c: &mut Criterion) {
     let r = Rotation3::from_scaled_axis(phi);
     let r2 = Rotation3::from_scaled_axis(phi2);
     let p = Point3::from(POINT);
-    bench(
-        c,
-        "SO3 exp",
-        "nalgebra-UnitQuaternion",
-        phi,
-        UnitQuaternion::from_scaled_axis,
-    );
-    bench(
-        c,
-        "SO3 exp",
-        "nalgebra-Rotation3",
-        phi,
-        Rotation3::from_scaled_axis,
-    );
+    bench(c, "SO3 exp", "nalgebra-UnitQuaternion", phi, |v| {
+        UnitQuaternion::from_scaled_axis(*v)
+    });
+    bench(c, "SO3 exp", "nalgebra-Rotation3", phi, |v| {
+        Rotation3::from_scaled_axis(*v)
+    });
     bench(c, "SO3 log", "nalgebra-UnitQuaternion", q, |q| {
         q.scaled_axis()
     });
@@ -108,7 +103,7 @@ fn nalgebra_benches(c: &mut Criterion) {
         "SE3 exp",
         "nalgebra-Isometry3-new",
         (t, phi),
-        |(t, w)| Isometry3::new(t, w),
+        |(t, w)| Isometry3::new(*t, *w),
     );
     bench(c, "SE3 log", "nalgebra-Isometry3-parts", iso, |i| {
         (i.translation.vector, i.rotation.scaled_axis())

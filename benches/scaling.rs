@@ -5,10 +5,16 @@
 //! at 0 towards the position that the configuration `0.05 (1, -1, 1, ...)` rad reaches, so
 //! every method converges in a few iterations.
 //!
+//! Also the dense solves inside Newton and DLS on each chain's 6 x n spatial Jacobian (at the
+//! configuration above, right-hand side `(1, ..., 1)`), on nalgebra's `DMatrix` and on faer,
+//! side by side: groups `scaling pinv nalgebra` / `scaling pinv faer` (SVD pseudo-inverse)
+//! and `scaling dls nalgebra` / `scaling dls faer` (Cholesky of `J J^T + lambda^2 I`).
+//!
 //! Run: `cargo bench --bench scaling`; the medians land in `target/criterion/scaling <what>/
 //! n<joints>`, and `python3 benches/scaling.py` fits each exponent (time ~ n^k).
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use screwkin::backend::dense::{self, faer_dense};
 use screwkin::chain::{Chain, Joint};
 use screwkin::ik::newton::{self, IterationOptions, NewtonStep};
 use screwkin::ik::qp::{self, QpOptions};
@@ -58,6 +64,45 @@ fn scaling(c: &mut Criterion) {
             .bench_function(&name, |b| {
                 b.iter(|| ch.space_jacobian(black_box(&q)).unwrap())
             });
+        // The dense solves on the 6 x n spatial Jacobian, nalgebra beside faer.
+        let columns: Vec<[f64; 6]> = ch
+            .space_jacobian(&q)
+            .unwrap()
+            .iter()
+            .map(|t| t.to_vw_array())
+            .collect();
+        let jac: Vec<Vec<f64>> = (0..6)
+            .map(|r| columns.iter().map(|col| col[r]).collect())
+            .collect();
+        let rhs = [1.0; 6];
+        type Solve = fn(&[Vec<f64>], &[f64], f64) -> Option<Vec<f64>>;
+        let solves: [(&str, Solve, f64); 4] = [
+            ("scaling pinv nalgebra", dense::pseudo_inverse_solve, 1e-12),
+            ("scaling pinv faer", faer_dense::pseudo_inverse_solve, 1e-12),
+            ("scaling dls nalgebra", dense::damped_least_squares, 1e-3),
+            ("scaling dls faer", faer_dense::damped_least_squares, 1e-3),
+        ];
+        // The two libraries agree on every chain (checked once here).
+        for pair in solves.chunks(2) {
+            let (a, b) = (&pair[0], &pair[1]);
+            let (xa, xb) = (a.1(&jac, &rhs, a.2).unwrap(), b.1(&jac, &rhs, b.2).unwrap());
+            let scale = xa.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            let gap = xa
+                .iter()
+                .zip(&xb)
+                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+            assert!(
+                gap <= 1e-9 * scale,
+                "{} and {} differ by {gap} on {n} joints",
+                a.0,
+                b.0
+            );
+        }
+        for (group, solve, parameter) in solves {
+            c.benchmark_group(group).bench_function(&name, |b| {
+                b.iter(|| solve(black_box(&jac), &rhs, parameter).unwrap())
+            });
+        }
         let opts = IterationOptions::default();
         c.benchmark_group("scaling newton")
             .bench_function(&name, |b| {

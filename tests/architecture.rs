@@ -35,7 +35,8 @@ const LAYERS: [&str; 24] = [
 ];
 
 /// The experiments crate's modules, in the order data flows.
-const EXPERIMENT_LAYERS: [&str; 12] = [
+const EXPERIMENT_LAYERS: [&str; 13] = [
+    "flops",
     "thesis_data",
     "thesis_tables::printed",
     "thesis_tables::explainers",

@@ -1,5 +1,6 @@
 //! Small dense matrices of any size, for the IK methods' Jacobians (row-major `Vec`s in,
-//! `Vec`s out), on nalgebra's SVD and Cholesky.
+//! `Vec`s out), on nalgebra's SVD and Cholesky; and (feature `faer`) the same two solves on
+//! faer's, in [`faer_dense`], so that the two libraries can be compared on the same chains.
 
 use nalgebra::DMatrix;
 
@@ -46,6 +47,61 @@ pub fn damped_least_squares(a: &[Vec<f64>], b: &[f64], lambda: f64) -> Option<Ve
     out.iter().all(|v| v.is_finite()).then_some(out)
 }
 
+/// The solves of the module on faer's thin SVD and Cholesky (LLT) factorisations, with the
+/// same contracts as [`pseudo_inverse_solve`] and [`damped_least_squares`].
+#[cfg(feature = "faer")]
+pub mod faer_dense {
+    use faer::linalg::solvers::Solve;
+    use faer::{Col, Mat, Side};
+
+    fn to_matrix(rows: &[Vec<f64>]) -> Option<Mat<f64>> {
+        let r = rows.len();
+        let c = rows.first().map_or(0, Vec::len);
+        if r == 0 || c == 0 || rows.iter().any(|row| row.len() != c) {
+            return None;
+        }
+        Some(Mat::from_fn(r, c, |i, j| rows[i][j]))
+    }
+
+    fn finite(x: Vec<f64>) -> Option<Vec<f64>> {
+        x.iter().all(|v| v.is_finite()).then_some(x)
+    }
+
+    /// [`super::pseudo_inverse_solve`] on faer: `x = V S⁺ U^T b` from the thin SVD, with
+    /// singular values below `rcond` times the largest treated as zero.
+    pub fn pseudo_inverse_solve(a: &[Vec<f64>], b: &[f64], rcond: f64) -> Option<Vec<f64>> {
+        let m = to_matrix(a)?;
+        if b.len() != m.nrows() {
+            return None;
+        }
+        let svd = m.thin_svd().ok()?;
+        let s = svd.S().column_vector();
+        let max = s.iter().copied().fold(0.0, f64::max);
+        let cut = rcond * max;
+        let (u, v) = (svd.U(), svd.V());
+        let b = Col::from_fn(b.len(), |i| b[i]);
+        // y = S⁺ U^T b, then x = V y.
+        let utb = u.transpose() * &b;
+        let y = Col::from_fn(s.nrows(), |k| if s[k] > cut { utb[k] / s[k] } else { 0.0 });
+        let x = v * &y;
+        finite((0..x.nrows()).map(|i| x[i]).collect())
+    }
+
+    /// [`super::damped_least_squares`] on faer: `x = A^T (A A^T + lambda^2 I)⁻¹ b` by a
+    /// Cholesky factorisation.
+    pub fn damped_least_squares(a: &[Vec<f64>], b: &[f64], lambda: f64) -> Option<Vec<f64>> {
+        let m = to_matrix(a)?;
+        if b.len() != m.nrows() {
+            return None;
+        }
+        let n = m.nrows();
+        let g = &m * m.transpose() + Mat::<f64>::identity(n, n) * faer::Scale(lambda * lambda);
+        let y = g.llt(Side::Lower).ok()?.solve(Col::from_fn(n, |i| b[i]));
+        let x = m.transpose() * &y;
+        finite((0..x.nrows()).map(|i| x[i]).collect())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -66,5 +122,52 @@ mod tests {
         let damped = damped_least_squares(&a, &[1.0, 1.0], 0.1).unwrap();
         assert!(undamped[1] > 1e5 && damped[1].abs() < 1e-3);
         assert!((damped[0] - 1.0 / 1.01).abs() < 1e-12);
+    }
+
+    /// faer's solves agree with nalgebra's on wide, tall and rank-deficient matrices, and
+    /// refuse the same bad input.
+    #[cfg(feature = "faer")]
+    #[test]
+    fn faer_and_nalgebra_solves_agree() {
+        let cases: Vec<(Vec<Vec<f64>>, Vec<f64>)> = vec![
+            (vec![vec![1.0, 1.0]], vec![2.0]),
+            (
+                vec![vec![1.0, 2.0, 3.0], vec![0.5, -1.0, 4.0]],
+                vec![1.0, -2.0],
+            ),
+            (
+                vec![vec![2.0, 0.0], vec![0.0, 3.0], vec![1.0, 1.0]],
+                vec![1.0, 2.0, 3.0],
+            ),
+            // Rank 1: the second row is twice the first.
+            (vec![vec![1.0, 2.0], vec![2.0, 4.0]], vec![1.0, 2.0]),
+        ];
+        for (a, b) in &cases {
+            let (x, y) = (
+                pseudo_inverse_solve(a, b, 1e-12).unwrap(),
+                faer_dense::pseudo_inverse_solve(a, b, 1e-12).unwrap(),
+            );
+            assert!(
+                x.iter().zip(&y).all(|(p, q)| (p - q).abs() < 1e-12),
+                "{x:?} {y:?}"
+            );
+            let (x, y) = (
+                damped_least_squares(a, b, 0.1).unwrap(),
+                faer_dense::damped_least_squares(a, b, 0.1).unwrap(),
+            );
+            assert!(
+                x.iter().zip(&y).all(|(p, q)| (p - q).abs() < 1e-12),
+                "{x:?} {y:?}"
+            );
+        }
+        // The minimum-norm solution of x1 + x1 = 2 is (1, 1).
+        let x = faer_dense::pseudo_inverse_solve(&[vec![1.0, 1.0]], &[2.0], 1e-12).unwrap();
+        assert!((x[0] - 1.0).abs() < 1e-12 && (x[1] - 1.0).abs() < 1e-12);
+        assert!(
+            faer_dense::pseudo_inverse_solve(&[vec![1.0], vec![1.0, 2.0]], &[1.0, 2.0], 1e-12)
+                .is_none()
+        );
+        assert!(faer_dense::damped_least_squares(&[vec![1.0, 1.0]], &[1.0, 2.0], 0.1).is_none());
+        assert!(faer_dense::pseudo_inverse_solve(&[vec![f64::NAN, 1.0]], &[1.0], 1e-12).is_none());
     }
 }

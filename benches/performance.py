@@ -1,0 +1,216 @@
+#!/usr/bin/env python3
+"""The performance report of issue 12, from one run of the benches (benches/performance.sh
+runs them first): reads the criterion medians under target/criterion and the non-timing
+facts that `cargo run --release -p screwkin-experiments --example performance_facts` wrote
+(target/performance/facts.csv), and writes
+
+- experiments/out/performance.csv: goal, what, figure, unit, peer, peer figure, ratio,
+  goal (as text), met (yes / no / "reported" for figures without a goal);
+- experiments/out/performance.md: the same as a Markdown table, with the machine's clock and
+  the date of the run.
+
+Every ratio is screwkin's median over the peer's median in the same run. A figure that is
+missing (a bench not run) is reported as "not measured" and its goal as not met.
+
+Usage: python3 benches/performance.py   (after benches/performance.sh's benches)"""
+
+import csv
+import datetime
+import json
+import pathlib
+import platform
+import re
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+CRITERION = ROOT / "target" / "criterion"
+FACTS = ROOT / "target" / "performance" / "facts.csv"
+OUT = ROOT / "experiments" / "out"
+MATLAB_WALK_S = 0.8906  # the thesis's printed time of the walk (THESIS-NOTES, chapter 5)
+
+
+def median_ns(group, name):
+    path = CRITERION / group / name / "new" / "estimates.json"
+    if not path.exists():
+        return None
+    return json.loads(path.read_text())["median"]["point_estimate"]
+
+
+def facts():
+    if not FACTS.exists():
+        return {}
+    with FACTS.open() as f:
+        return {r["fact"]: r for r in csv.DictReader(f)}
+
+
+def clock_ghz():
+    """The clock this machine reports (first 'cpu MHz' of /proc/cpuinfo), in GHz."""
+    try:
+        text = pathlib.Path("/proc/cpuinfo").read_text()
+        m = re.search(r"cpu MHz\s*:\s*([\d.]+)", text)
+        return float(m.group(1)) / 1000 if m else None
+    except OSError:
+        return None
+
+
+rows = []
+
+
+def add(goal, what, figure, unit, peer, peer_figure, ratio, goal_text, met):
+    rows.append(
+        {
+            "goal": goal,
+            "what": what,
+            "figure": "not measured" if figure is None else figure,
+            "unit": unit,
+            "peer": peer,
+            "peer_figure": "" if peer_figure is None else peer_figure,
+            "ratio": "" if ratio is None else f"{ratio:.3g}",
+            "goal_text": goal_text,
+            "met": met,
+        }
+    )
+
+
+def fmt(ns):
+    return None if ns is None else f"{ns:.4g}"
+
+
+def ratio_row(goal, what, ours, peer_name, peer, bound, direction="at most"):
+    """A timing goal stated as a ratio screwkin / peer (at most `bound`), or as a speed-up
+    peer / screwkin (at least `bound`, direction "speed-up")."""
+    if ours is None or peer is None:
+        add(goal, what, fmt(ours), "ns", peer_name, fmt(peer), None, f"{direction} {bound}", "no")
+        return
+    if direction == "speed-up":
+        r = peer / ours
+        add(goal, what, fmt(ours), "ns", peer_name, fmt(peer), r, f"speed-up at least {bound}x",
+            "yes" if r >= bound else "no")
+    else:
+        r = ours / peer
+        add(goal, what, fmt(ours), "ns", peer_name, fmt(peer), r, f"ratio at most {bound}",
+            "yes" if r <= bound else "no")
+
+
+# 1. Lie groups on the nalgebra backend against nalgebra's nearest types.
+for group, peer in [("SO3", "nalgebra-Rotation3"), ("SE3", "nalgebra-Isometry3")]:
+    for op in ["exp", "log", "compose", "act"]:
+        g = f"{group} {op}"
+        peer_name = peer
+        if group == "SE3" and op == "exp":
+            peer_name = "nalgebra-Isometry3-new"
+        if group == "SE3" and op == "log":
+            peer_name = "nalgebra-Isometry3-parts"
+        ratio_row("lie", f"{g} (nalgebra backend)", median_ns(g, "screwkin-nalgebra"), peer_name,
+                  median_ns(g, peer_name), 1.0)
+
+# 2. The faer backend against the nalgebra backend.
+for group in ["SO3", "SE3"]:
+    for op in ["exp", "log", "compose", "act"]:
+        g = f"{group} {op}"
+        ratio_row("faer", f"{g} (faer backend)", median_ns(g, "screwkin-faer"),
+                  "screwkin-nalgebra", median_ns(g, "screwkin-nalgebra"), 3.0)
+add("faer dense", "Newton/DLS solves with faer's dense solvers on long chains", None, "ns",
+    "nalgebra DMatrix", None, None, "faer faster than DMatrix on many joints", "no")
+
+# 3. The subproblems against ik-geo, the leg's FK against the k crate.
+for pk in ["PK1", "PK2", "PK3"]:
+    ratio_row("subproblems", pk, median_ns(pk, "screwkin-nalgebra"), "ik-geo",
+              median_ns(pk, "ik-geo"), 1.0)
+ratio_row("fk", "leg FK (5 joints)", median_ns("leg FK", "screwkin-nalgebra"), "k-SerialChain",
+          median_ns("leg FK", "k-SerialChain"), 0.25)
+
+# 4. The walk against MATLAB's printed time; the closed form against the fix-point.
+walk = median_ns("thesis 5", "screwkin")
+ratio_row("walk", "the thesis's walk (8 positions)", walk, "MATLAB (thesis, printed)",
+          MATLAB_WALK_S * 1e9, 1e-5)
+ratio_row("closed form", "closed form vs fix-point (target of 4.2.3)",
+          median_ns("IK solve", "closed"), "fix-point", median_ns("IK solve", "fixpoint"), 0.1)
+
+# 5. The Clarabel QP against DLS.
+dls = median_ns("IK solve", "dls")
+ratio_row("qp", "Clarabel QP, no limits", median_ns("IK solve", "qp"), "DLS", dls, 5.0)
+ratio_row("qp", "Clarabel QP, joint limits", median_ns("IK solve", "qp-limits"), "DLS", dls, 5.0)
+
+# 6. Heap allocations per call.
+f = facts()
+for what in ["SO3 exp", "SO3 log", "SO3 compose", "SE3 exp", "SE3 log", "PK1", "PK2", "PK3",
+             "leg FK", "closed form", "fix-point"]:
+    r = f.get(f"{what} allocations")
+    n = None if r is None else float(r["value"])
+    add("no allocation", f"{what}: heap allocations per call", None if r is None else f"{n:g}",
+        "allocations", "", None, None, "0", "yes" if n == 0 else "no")
+
+# 7. Batch throughput on all cores.
+for g in ["batch closed form", "batch fix-point"]:
+    ratio_row("batch", f"{g}, parallel vs serial", median_ns(g, "parallel"), "serial (1 thread)",
+              median_ns(g, "serial"), 1.8, "speed-up")
+
+# 8. Scaling exponents (benches/scaling.py writes scaling.csv).
+scaling = OUT / "scaling.csv"
+if scaling.exists():
+    seen = set()
+    with scaling.open() as s:
+        for r in csv.DictReader(s):
+            if r["operation"] not in seen:
+                seen.add(r["operation"])
+                add("scaling", f"{r['operation']}: fitted exponent k of time ~ n^k (5 to 80 joints)",
+                    r["fitted_exponent"], "exponent", "", None, None, "reported", "reported")
+else:
+    add("scaling", "scaling exponents", None, "", "", None, None, "reported", "no")
+
+# 9. The limit: operations at one per cycle.
+ghz = clock_ghz()
+for what, group, name in [("PK1", "PK1", "screwkin-nalgebra"), ("leg FK", "leg FK", "screwkin-nalgebra")]:
+    r = f.get(f"{what} flops")
+    t = median_ns(group, name)
+    if r is None or ghz is None:
+        add("limit", f"{what}: floating-point operations", None, "", "", None, None, "reported", "no")
+        continue
+    ops = int(r["value"])
+    elementary = int(f[f"{what} elementary"]["value"])
+    limit_ns = ops / ghz
+    add("limit", f"{what}: + - * / sqrt counted ({elementary} elementary-function calls besides)",
+        str(ops), "operations", f"one operation per cycle at {ghz:.2f} GHz", f"{limit_ns:.4g}",
+        None if t is None else t / limit_ns, "reported (ratio = measured / limit)", "reported")
+
+# 10. Drift of long products.
+for key, what in [("drift compose", "SO3::compose (re-orthonormalised every 32 products)"),
+                  ("drift plain", "bare matrix products"),
+                  ("drift every", "re-orthonormalised after every product")]:
+    r = f.get(key)
+    add("drift", f"max |R^T R - I| after 10^6 products: {what}", None if r is None else r["value"],
+        "", "", None, None, "reported", "reported" if r else "no")
+
+OUT.mkdir(parents=True, exist_ok=True)
+fields = ["goal", "what", "figure", "unit", "peer", "peer_figure", "ratio", "goal_text", "met"]
+with (OUT / "performance.csv").open("w", newline="") as out:
+    w = csv.DictWriter(out, fieldnames=fields, lineterminator="\n")
+    w.writeheader()
+    w.writerows(rows)
+
+timed = [r for r in rows if r["met"] in ("yes", "no")]
+met = sum(r["met"] == "yes" for r in timed)
+lines = [
+    "# Performance (issue 12)",
+    "",
+    f"Run {datetime.date.today().isoformat()} on {platform.machine()}, "
+    f"{'%.2f GHz' % ghz if ghz else 'clock unknown'} as reported by /proc/cpuinfo; "
+    "criterion medians of one run each, ratio = screwkin / peer in the same run "
+    "(for the batch rows, the speed-up serial / parallel). Regenerate: `bash benches/performance.sh`.",
+    "",
+    f"Goals met: {met} of {len(timed)}.",
+    "",
+    "| what | figure | unit | peer | peer figure | ratio | goal | met |",
+    "|---|---:|---|---|---:|---:|---|---|",
+]
+for r in rows:
+    lines.append(
+        f"| {r['what']} | {r['figure']} | {r['unit']} | {r['peer']} | {r['peer_figure']} | "
+        f"{r['ratio']} | {r['goal_text']} | {r['met']} |"
+    )
+(OUT / "performance.md").write_text("\n".join(lines) + "\n")
+print("\n".join(lines))
+missing = [r["what"] for r in rows if r["figure"] == "not measured" and r["goal"] != "faer dense"]
+if missing:
+    print(f"\nnot measured (run the benches first): {', '.join(missing)}", file=sys.stderr)

@@ -1,0 +1,253 @@
+//! The facts of the performance report that are not timings (`benches/performance.sh` runs
+//! this and `benches/performance.py` reads its output): the rounding drift of long products
+//! of rotations under three policies, the floating-point operations of PK1 and of the leg's
+//! forward kinematics (counted by running the library's code on a counting scalar,
+//! `screwkin_experiments::flops`), and the heap allocations per call of the hot paths
+//! (counted by a counting global allocator).
+//!
+//! Output: CSV on standard output, `fact,value,unit,note`.
+//! Run: `cargo run --release -p screwkin-experiments --example performance_facts`.
+
+use screwkin::backend::Arrays;
+use screwkin::ik::closed_form;
+use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::lie::so3::reorthonormalize;
+use screwkin::lie::{LieGroup, SO3Tangent, SE3, SO3};
+use screwkin::prelude::*;
+use screwkin::robots::robonova_right_leg;
+use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
+use screwkin_experiments::flops::{count, Counted, Tally};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::hint::black_box;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Heap allocations per call of `f` (the mean over 100 calls after one warm-up call).
+fn allocations_per_call<R>(mut f: impl FnMut() -> R) -> f64 {
+    black_box(f());
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    for _ in 0..100 {
+        black_box(f());
+    }
+    (ALLOCATIONS.load(Ordering::SeqCst) - before) as f64 / 100.0
+}
+
+type B = Nalgebra<f64>;
+type C = Arrays<Counted>;
+
+/// The same problems as the benches (`peers/benches/subproblems_and_fk.rs`).
+const PK1_AXIS: [f64; 3] = [0.0, 0.6, 0.8];
+const PK1_P: [f64; 3] = [1.0, -2.0, 0.5];
+const PK1_ANGLE: f64 = 0.7;
+const LEG_ANGLES: [f64; 5] = [-0.3, 0.4, -0.8, 0.5, 0.2];
+
+fn row(fact: &str, value: impl std::fmt::Display, unit: &str, note: &str) {
+    println!("{fact},{value},{unit},{note}");
+}
+
+fn tally_rows(what: &str, t: Tally) {
+    row(
+        &format!("{what} flops"),
+        t.basic(),
+        "operations",
+        "+ - * / and sqrt",
+    );
+    row(
+        &format!("{what} add"),
+        t.add,
+        "operations",
+        "additions and subtractions",
+    );
+    row(
+        &format!("{what} mul"),
+        t.mul,
+        "operations",
+        "multiplications",
+    );
+    row(&format!("{what} div"), t.div, "operations", "divisions");
+    row(
+        &format!("{what} sqrt"),
+        t.sqrt,
+        "operations",
+        "square roots",
+    );
+    row(
+        &format!("{what} elementary"),
+        t.elementary,
+        "calls",
+        "sin cos atan2 asin acos",
+    );
+    row(
+        &format!("{what} compare"),
+        t.compare,
+        "operations",
+        "comparisons and tests",
+    );
+}
+
+/// The same 1000 random rotations (Shoemake's uniform samples, a fixed seed).
+fn factors() -> Vec<SO3<B>> {
+    let mut seed = 0x5eed_u64;
+    let mut uniform = move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..1000)
+        .map(|_| SO3::from_uniform_samples(uniform(), uniform(), uniform()).unwrap())
+        .collect()
+}
+
+/// `max |M^T M - I|`.
+fn departure(m: &nalgebra::Matrix3<f64>) -> f64 {
+    (m.transpose() * m - nalgebra::Matrix3::identity())
+        .abs()
+        .max()
+}
+
+/// `max |R^T R - I|` after `n` products of [`factors`], each step `m <- step(m, factor)`.
+fn drift(
+    n: usize,
+    step: impl Fn(&nalgebra::Matrix3<f64>, &SO3<B>) -> nalgebra::Matrix3<f64>,
+) -> f64 {
+    let fs = factors();
+    let mut m = nalgebra::Matrix3::identity();
+    for i in 0..n {
+        m = step(&m, &fs[i % fs.len()]);
+    }
+    departure(&m)
+}
+
+fn main() {
+    println!("fact,value,unit,note");
+    let n = 1_000_000;
+    let fs = factors();
+    let mut r = SO3::<B>::identity();
+    for i in 0..n {
+        r = r.compose(&fs[i % fs.len()]);
+    }
+    row(
+        "drift compose",
+        format!("{:.3e}", r.orthonormality_error()),
+        "max |R^T R - I|",
+        "10^6 products by SO3::compose (re-orthonormalised every 32 products)",
+    );
+    // The bare matrix product, never corrected (as nalgebra's Rotation3 does).
+    row(
+        "drift plain",
+        format!("{:.3e}", drift(n, |m, f| m * f.matrix())),
+        "max |R^T R - I|",
+        "10^6 bare matrix products",
+    );
+    row(
+        "drift every",
+        format!(
+            "{:.3e}",
+            drift(n, |m, f| reorthonormalize::<B>(&(m * f.matrix())))
+        ),
+        "max |R^T R - I|",
+        "10^6 products each re-orthonormalised",
+    );
+
+    // Operation counts of the library's own code.
+    let c = |x: [f64; 3]| C::vec3(x[0].into(), x[1].into(), x[2].into());
+    let axis = RotationAxis::<C>::new(PK1_AXIS.map(Counted::new), [Counted::new(0.0); 3]).unwrap();
+    let x = Twist::<B>::revolute(PK1_AXIS, [0.0; 3]).unwrap();
+    let k: [f64; 3] = x.exp(PK1_ANGLE).act(&nalgebra::Vector3::from(PK1_P)).into();
+    let (solution, t) = count(|| pk1(&axis, &c(PK1_P), &c(k)).unwrap());
+    assert!((solution.theta.value() - PK1_ANGLE).abs() < 1e-12);
+    tally_rows("PK1", t);
+    let leg = robonova_right_leg::<C>();
+    let q = LEG_ANGLES.map(Counted::new);
+    let (foot, t) = count(|| leg.fk_space(&q).unwrap());
+    let expected = robonova_right_leg::<B>().fk_space(&LEG_ANGLES).unwrap();
+    assert!((foot.translation()[0].value() - expected.translation()[0]).abs() < 1e-12);
+    tally_rows("leg FK", t);
+
+    // Heap allocations per call.
+    let v = |x: f64, y: f64, z: f64| nalgebra::Vector3::new(x, y, z);
+    let phi = SO3Tangent::<B>::new(0.3, -1.1, 0.8);
+    let r = SO3::<B>::exp(&phi);
+    let s = SO3::<B>::exp(&SO3Tangent::new(-0.4, 0.2, 2.9));
+    let xi = Twist::<B>::from_vw_array([2.5, 0.4, -19.0, 0.3, -1.1, 0.8]);
+    let g = SE3::<B>::exp(&xi);
+    let a1 = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0; 3]).unwrap();
+    let a2 = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0; 3]).unwrap();
+    let leg = robonova_right_leg::<B>();
+    let target = [2.5, 6.0, -17.0];
+    let cases: [(&str, f64); 11] = [
+        (
+            "SO3 exp",
+            allocations_per_call(|| SO3::<B>::exp(black_box(&phi))),
+        ),
+        ("SO3 log", allocations_per_call(|| black_box(&s).log())),
+        (
+            "SO3 compose",
+            allocations_per_call(|| black_box(&r).compose(&s)),
+        ),
+        (
+            "SE3 exp",
+            allocations_per_call(|| SE3::<B>::exp(black_box(&xi))),
+        ),
+        ("SE3 log", allocations_per_call(|| black_box(&g).log())),
+        (
+            "PK1",
+            allocations_per_call(|| pk1(&a1, black_box(&v(1.0, 0.0, 0.0)), &v(0.0, 1.0, 0.0))),
+        ),
+        (
+            "PK2",
+            allocations_per_call(|| pk2(&a1, &a2, black_box(&v(1.0, 0.0, 0.0)), &v(0.0, 0.6, 0.8))),
+        ),
+        (
+            "PK3",
+            allocations_per_call(|| pk3(&a1, black_box(&v(1.0, 0.0, 0.0)), &v(0.0, 2.0, 0.0), 2.0)),
+        ),
+        (
+            "leg FK",
+            allocations_per_call(|| leg.fk_space(black_box(&LEG_ANGLES))),
+        ),
+        (
+            "closed form",
+            allocations_per_call(|| closed_form::sagittal_two_joint(&leg, black_box(target))),
+        ),
+        (
+            "fix-point",
+            allocations_per_call(|| {
+                thesis::sagittal_two_joint_fixpoint(
+                    &leg,
+                    black_box(target),
+                    FixPointOptions::default(),
+                    false,
+                )
+            }),
+        ),
+    ];
+    for (what, n) in cases {
+        row(
+            &format!("{what} allocations"),
+            n,
+            "per call",
+            "counting global allocator",
+        );
+    }
+}

@@ -1,0 +1,435 @@
+//! Floating-point operation counts of the library's own code, by running it on a counting
+//! scalar: [`Counted`] is an `f64` that records every `+ - * /`, square root and elementary
+//! function applied to it (in a per-thread tally), so that the counts are those of the code
+//! as written, not of a hand count. Negation, comparisons and copies are not counted (a
+//! negation is a sign flip; comparisons are listed apart).
+//!
+//! The counts are of the generic code on the [`screwkin::backend::Arrays`] backend (plain
+//! `[T; 3]` arrays): the same formulas as the nalgebra backend, which the compiler then
+//! vectorises.
+//!
+//! ```
+//! use screwkin_experiments::flops::{count, Counted};
+//! let (value, tally) = count(|| Counted::new(2.0) * Counted::new(3.0) + Counted::new(1.0));
+//! assert_eq!(value.value(), 7.0);
+//! assert_eq!((tally.mul, tally.add), (1, 1));
+//! ```
+
+use num_traits::{Float, FloatConst, Num, NumCast, One, ToPrimitive, Zero};
+use screwkin::backend::{Field, Real};
+use std::cell::Cell;
+use std::cmp::Ordering;
+use std::fmt;
+use std::iter::Sum;
+use std::num::FpCategory;
+use std::ops::{
+    Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign,
+};
+
+/// How many operations of each kind a computation performed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Tally {
+    /// Additions and subtractions.
+    pub add: u64,
+    /// Multiplications.
+    pub mul: u64,
+    /// Divisions (and reciprocals).
+    pub div: u64,
+    /// Square roots.
+    pub sqrt: u64,
+    /// Calls to an elementary function (sin, cos, atan2, asin, acos, ...).
+    pub elementary: u64,
+    /// Comparisons (`<`, `>`, `==`, min, max, abs, finiteness tests): not floating-point
+    /// arithmetic, listed apart.
+    pub compare: u64,
+}
+
+impl Tally {
+    /// `+ - * /` and square roots: the basic operations, one instruction each on this
+    /// machine's floating-point unit.
+    pub fn basic(&self) -> u64 {
+        self.add + self.mul + self.div + self.sqrt
+    }
+}
+
+thread_local! {
+    static TALLY: Cell<Tally> = const { Cell::new(Tally { add: 0, mul: 0, div: 0, sqrt: 0, elementary: 0, compare: 0 }) };
+}
+
+fn record(f: impl FnOnce(&mut Tally)) {
+    TALLY.with(|t| {
+        let mut x = t.get();
+        f(&mut x);
+        t.set(x);
+    });
+}
+
+/// Runs `f` and returns its result with the operations it performed on [`Counted`] numbers
+/// (on this thread).
+pub fn count<R>(f: impl FnOnce() -> R) -> (R, Tally) {
+    let before = TALLY.with(|t| t.replace(Tally::default()));
+    let r = f();
+    let tally = TALLY.with(|t| t.replace(before));
+    (r, tally)
+}
+
+/// An `f64` whose operations are counted (see the [module documentation](self)).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Counted(f64);
+
+impl Counted {
+    /// The number `x`.
+    pub const fn new(x: f64) -> Self {
+        Counted(x)
+    }
+    /// The value.
+    pub fn value(self) -> f64 {
+        self.0
+    }
+}
+
+impl From<f64> for Counted {
+    fn from(x: f64) -> Self {
+        Counted(x)
+    }
+}
+
+macro_rules! binary {
+    ($tr:ident, $m:ident, $tra:ident, $ma:ident, $o:tt, $field:ident) => {
+        impl $tr for Counted {
+            type Output = Self;
+            #[allow(clippy::suspicious_arithmetic_impl)] // the tally's `+= 1`
+            fn $m(self, o: Self) -> Self {
+                record(|t| t.$field += 1);
+                Counted(self.0 $o o.0)
+            }
+        }
+        impl $tra for Counted {
+            fn $ma(&mut self, o: Self) {
+                *self = *self $o o;
+            }
+        }
+    };
+}
+binary!(Add, add, AddAssign, add_assign, +, add);
+binary!(Sub, sub, SubAssign, sub_assign, -, add);
+binary!(Mul, mul, MulAssign, mul_assign, *, mul);
+binary!(Div, div, DivAssign, div_assign, /, div);
+
+impl Rem for Counted {
+    type Output = Self;
+    #[allow(clippy::suspicious_arithmetic_impl)] // the tally's `+= 1`
+    fn rem(self, o: Self) -> Self {
+        record(|t| t.div += 1);
+        Counted(self.0 % o.0)
+    }
+}
+impl RemAssign for Counted {
+    fn rem_assign(&mut self, o: Self) {
+        *self = *self % o;
+    }
+}
+impl Neg for Counted {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Counted(-self.0)
+    }
+}
+impl PartialEq for Counted {
+    fn eq(&self, o: &Self) -> bool {
+        record(|t| t.compare += 1);
+        self.0 == o.0
+    }
+}
+impl PartialOrd for Counted {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        record(|t| t.compare += 1);
+        self.0.partial_cmp(&o.0)
+    }
+}
+impl fmt::Display for Counted {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(&self.0, f)
+    }
+}
+impl fmt::LowerExp for Counted {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::LowerExp::fmt(&self.0, f)
+    }
+}
+impl Sum for Counted {
+    fn sum<I: Iterator<Item = Self>>(it: I) -> Self {
+        it.fold(Self::zero(), |a, b| a + b)
+    }
+}
+impl Zero for Counted {
+    fn zero() -> Self {
+        Counted(0.0)
+    }
+    fn is_zero(&self) -> bool {
+        record(|t| t.compare += 1);
+        self.0 == 0.0
+    }
+}
+impl One for Counted {
+    fn one() -> Self {
+        Counted(1.0)
+    }
+}
+impl Num for Counted {
+    type FromStrRadixErr = <f64 as Num>::FromStrRadixErr;
+    fn from_str_radix(s: &str, radix: u32) -> Result<Self, Self::FromStrRadixErr> {
+        f64::from_str_radix(s, radix).map(Counted)
+    }
+}
+impl ToPrimitive for Counted {
+    fn to_i64(&self) -> Option<i64> {
+        self.0.to_i64()
+    }
+    fn to_u64(&self) -> Option<u64> {
+        self.0.to_u64()
+    }
+    fn to_f64(&self) -> Option<f64> {
+        Some(self.0)
+    }
+}
+impl NumCast for Counted {
+    fn from<N: ToPrimitive>(n: N) -> Option<Self> {
+        n.to_f64().map(Counted)
+    }
+}
+
+macro_rules! consts {
+    ($($c:ident),*) => {
+        $(fn $c() -> Self { Counted(<f64 as FloatConst>::$c()) })*
+    };
+}
+impl FloatConst for Counted {
+    consts!(
+        E,
+        FRAC_1_PI,
+        FRAC_1_SQRT_2,
+        FRAC_2_PI,
+        FRAC_2_SQRT_PI,
+        FRAC_PI_2,
+        FRAC_PI_3,
+        FRAC_PI_4,
+        FRAC_PI_6,
+        FRAC_PI_8,
+        LN_10,
+        LN_2,
+        LOG10_E,
+        LOG2_E,
+        PI,
+        SQRT_2
+    );
+}
+
+/// An elementary function of one argument, counted as one call.
+macro_rules! elementary {
+    ($($m:ident),*) => {
+        $(fn $m(self) -> Self {
+            record(|t| t.elementary += 1);
+            Counted(self.0.$m())
+        })*
+    };
+}
+/// A test or piecewise function, counted as a comparison.
+macro_rules! piecewise {
+    ($($m:ident),*) => {
+        $(fn $m(self) -> Self {
+            record(|t| t.compare += 1);
+            Counted(self.0.$m())
+        })*
+    };
+}
+/// A classification, counted as a comparison.
+macro_rules! test {
+    ($($m:ident),*) => {
+        $(fn $m(self) -> bool {
+            record(|t| t.compare += 1);
+            self.0.$m()
+        })*
+    };
+}
+
+impl Float for Counted {
+    fn nan() -> Self {
+        Counted(f64::NAN)
+    }
+    fn infinity() -> Self {
+        Counted(f64::INFINITY)
+    }
+    fn neg_infinity() -> Self {
+        Counted(f64::NEG_INFINITY)
+    }
+    fn neg_zero() -> Self {
+        Counted(-0.0)
+    }
+    fn min_value() -> Self {
+        Counted(f64::MIN)
+    }
+    fn min_positive_value() -> Self {
+        Counted(f64::MIN_POSITIVE)
+    }
+    fn max_value() -> Self {
+        Counted(f64::MAX)
+    }
+    test!(
+        is_nan,
+        is_infinite,
+        is_finite,
+        is_normal,
+        is_sign_positive,
+        is_sign_negative
+    );
+    fn classify(self) -> FpCategory {
+        record(|t| t.compare += 1);
+        self.0.classify()
+    }
+    piecewise!(floor, ceil, round, trunc, fract, abs, signum);
+    elementary!(
+        exp, exp2, ln, log2, log10, cbrt, sin, cos, tan, asin, acos, atan, exp_m1, ln_1p, sinh,
+        cosh, tanh, asinh, acosh, atanh
+    );
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
+    fn recip(self) -> Self {
+        Self::one() / self
+    }
+    fn powi(self, n: i32) -> Self {
+        record(|t| t.elementary += 1);
+        Counted(self.0.powi(n))
+    }
+    fn powf(self, n: Self) -> Self {
+        record(|t| t.elementary += 1);
+        Counted(self.0.powf(n.0))
+    }
+    fn sqrt(self) -> Self {
+        record(|t| t.sqrt += 1);
+        Counted(self.0.sqrt())
+    }
+    fn log(self, base: Self) -> Self {
+        record(|t| t.elementary += 1);
+        Counted(self.0.log(base.0))
+    }
+    fn max(self, o: Self) -> Self {
+        record(|t| t.compare += 1);
+        Counted(self.0.max(o.0))
+    }
+    fn min(self, o: Self) -> Self {
+        record(|t| t.compare += 1);
+        Counted(self.0.min(o.0))
+    }
+    #[allow(deprecated)]
+    fn abs_sub(self, o: Self) -> Self {
+        record(|t| t.add += 1);
+        Counted((self.0 - o.0).max(0.0))
+    }
+    fn hypot(self, o: Self) -> Self {
+        record(|t| t.elementary += 1);
+        Counted(self.0.hypot(o.0))
+    }
+    fn atan2(self, o: Self) -> Self {
+        record(|t| t.elementary += 1);
+        Counted(self.0.atan2(o.0))
+    }
+    fn sin_cos(self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
+    fn integer_decode(self) -> (u64, i16, i8) {
+        Float::integer_decode(self.0)
+    }
+}
+
+impl Field for Counted {
+    const NAME: &'static str = "counted f64";
+    fn lit(x: f64) -> Self {
+        Counted(x)
+    }
+    fn invalid() -> Self {
+        Counted(f64::NAN)
+    }
+    fn is_negligible(self) -> bool {
+        record(|t| t.compare += 1);
+        self.0.is_negligible()
+    }
+    fn is_number(self) -> bool {
+        record(|t| t.compare += 1);
+        self.0.is_finite()
+    }
+    fn to_f64_approx(self) -> f64 {
+        self.0
+    }
+}
+
+impl Real for Counted {
+    const EPSILON: Self = Counted(f64::EPSILON);
+    fn to_f64_lossless(self) -> f64 {
+        self.0
+    }
+    fn next_up_ulp(self) -> Self {
+        Counted(self.0.next_up())
+    }
+    fn next_down_ulp(self) -> Self {
+        Counted(self.0.next_down())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use screwkin::backend::{Arrays, FieldBackend};
+    use screwkin::lie::{LieGroup, SO3Tangent, SO3};
+
+    type C = Arrays<Counted>;
+
+    #[test]
+    fn a_dot_product_is_three_multiplications_and_two_additions() {
+        let (a, b) = (
+            C::vec3(1.0.into(), 2.0.into(), 3.0.into()),
+            C::vec3(4.0.into(), 5.0.into(), 6.0.into()),
+        );
+        let (d, t) = count(|| C::dot(&a, &b));
+        assert_eq!(d.value(), 32.0);
+        assert_eq!(
+            t,
+            Tally {
+                add: 2,
+                mul: 3,
+                ..Tally::default()
+            }
+        );
+    }
+
+    #[test]
+    fn counts_are_per_call_and_nest() {
+        let x = Counted::new(2.0);
+        let (_, outer) = count(|| {
+            let _ = x * x;
+            let (_, inner) = count(|| x.sqrt() + x);
+            assert_eq!((inner.sqrt, inner.add, inner.mul), (1, 1, 0));
+            x / x
+        });
+        // The inner count is the inner computation's only.
+        assert_eq!((outer.mul, outer.div, outer.sqrt, outer.add), (1, 1, 0, 0));
+    }
+
+    #[test]
+    fn the_counted_exponential_is_the_f64_one() {
+        let phi = [0.3, -1.1, 0.8];
+        let (r, t) = count(|| {
+            SO3::<C>::exp(&SO3Tangent::new(
+                phi[0].into(),
+                phi[1].into(),
+                phi[2].into(),
+            ))
+        });
+        let expected = SO3::<Arrays<f64>>::exp(&SO3Tangent::new(phi[0], phi[1], phi[2]));
+        let rows = r.rows().map(|row| row.map(Counted::value));
+        assert_eq!(rows, expected.rows());
+        // Above the series threshold: one square root, and sin(theta), sin(theta / 2).
+        assert_eq!((t.sqrt, t.elementary), (1, 2));
+    }
+}
