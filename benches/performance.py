@@ -110,8 +110,12 @@ for group in ["SO3", "SE3"]:
         g = f"{group} {op}"
         ratio_row("faer", f"{g} (faer backend)", median_ns(g, "screwkin-faer"),
                   "screwkin-nalgebra", median_ns(g, "screwkin-nalgebra"), 3.0)
-add("faer dense", "Newton/DLS solves with faer's dense solvers on long chains", None, "ns",
-    "nalgebra DMatrix", None, None, "faer faster than DMatrix on many joints", "no")
+# faer's dense solves against nalgebra's DMatrix on the scaling bench's chains (the solves
+# inside Newton and DLS, on the 6 x n spatial Jacobian).
+for what, label in [("pinv", "SVD pseudo-inverse solve"), ("dls", "damped least-squares solve")]:
+    for n in [5, 10, 20, 40, 80]:
+        ratio_row("faer dense", f"{label}, 6 x {n} Jacobian, faer", median_ns(f"scaling {what} faer", f"n{n:03}"),
+                  "nalgebra DMatrix", median_ns(f"scaling {what} nalgebra", f"n{n:03}"), 1.0)
 
 # 3. The subproblems against ik-geo, the leg's FK against the k crate.
 for pk in ["PK1", "PK2", "PK3"]:
@@ -205,12 +209,13 @@ lines = [
     "|---|---:|---|---|---:|---:|---|---|",
 ]
 for r in rows:
+    cell = {k: str(v).replace("|", "\\|") for k, v in r.items()}
     lines.append(
-        f"| {r['what']} | {r['figure']} | {r['unit']} | {r['peer']} | {r['peer_figure']} | "
-        f"{r['ratio']} | {r['goal_text']} | {r['met']} |"
+        f"| {cell['what']} | {cell['figure']} | {cell['unit']} | {cell['peer']} | {cell['peer_figure']} | "
+        f"{cell['ratio']} | {cell['goal_text']} | {cell['met']} |"
     )
 (OUT / "performance.md").write_text("\n".join(lines) + "\n")
 print("\n".join(lines))
-missing = [r["what"] for r in rows if r["figure"] == "not measured" and r["goal"] != "faer dense"]
+missing = [r["what"] for r in rows if r["figure"] == "not measured"]
 if missing:
     print(f"\nnot measured (run the benches first): {', '.join(missing)}", file=sys.stderr)

@@ -142,3 +142,46 @@ fn bad_input_is_an_error() {
         Err(Error::NonFinite { .. })
     ));
 }
+
+/// Between branches that both reach the target, the closed form's choice is the first in
+/// the given order, whatever the last bits of their forward kinematics: reversing the list
+/// reverses the choice (a rule that compared the errors to the last bit would pick the same
+/// branch both ways, the one that rounding favours). A branch that misses loses to one that
+/// reaches.
+#[test]
+fn branches_that_both_reach_are_chosen_in_order() {
+    let leg = robonova_right_leg::<B>();
+    let mut seen = 0;
+    // Knee angles above its upper limit (30 deg): both branches are outside the limits, so
+    // the rule applies to all of them.
+    for (t2, t3) in [(0.3f64, 0.7f64), (-0.2, 0.6), (0.1, 0.9), (-0.5, 0.8)] {
+        let target = sagittal_target(t2, t3);
+        let branches = closed_form::sagittal_two_joint(&leg, target).unwrap();
+        let exact: Vec<_> = branches
+            .iter()
+            .filter(|(q, exact)| *exact && !within_limits(&leg, q))
+            .cloned()
+            .collect();
+        if exact.len() < 2 || (exact[0].0[1] - exact[1].0[1]).abs() < 1e-6 {
+            continue;
+        }
+        seen += 1;
+        let forward = closed_form::choose_branch(&leg, target, &exact).unwrap();
+        let reversed: Vec<_> = exact.iter().rev().cloned().collect();
+        let backward = closed_form::choose_branch(&leg, target, &reversed).unwrap();
+        assert_eq!(forward, &exact[0]);
+        assert_eq!(backward, &reversed[0]);
+        // A missing branch placed first loses to a reaching one.
+        let mut off = exact[0].clone();
+        off.0[1] += 0.1;
+        let with_miss = vec![off, exact[1].clone()];
+        assert_eq!(
+            closed_form::choose_branch(&leg, target, &with_miss).unwrap(),
+            &exact[1]
+        );
+    }
+    assert!(
+        seen >= 2,
+        "only {seen} targets with two distinct reaching branches"
+    );
+}

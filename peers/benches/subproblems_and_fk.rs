@@ -3,20 +3,22 @@
 //! same problems. Run: `cargo bench -p screwkin-peers`, then
 //! `python3 benches/ratios.py ik-geo` and `python3 benches/ratios.py k-` from the root.
 
-use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use criterion::{criterion_group, criterion_main, Criterion};
 use screwkin::prelude::*;
 use screwkin::robots::robonova_right_leg;
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
 use screwkin_peers::{ik_vec, k_foot_rows, k_right_leg};
+use std::hint::black_box;
 use std::time::Duration;
 
 type B = Nalgebra<f64>;
 type V = nalgebra::Vector3<f64>;
 
-fn bench<I: Clone, O>(c: &mut Criterion, group: &str, name: &str, input: I, op: impl Fn(I) -> O) {
-    c.benchmark_group(group).bench_function(name, |b| {
-        b.iter_batched(|| input.clone(), &op, BatchSize::SmallInput)
-    });
+/// Times `op` on `black_box(&input)` (as `benches/lie_groups.rs` does: no copy of the input
+/// and no stored output is timed).
+fn bench<I, O>(c: &mut Criterion, group: &str, name: &str, input: I, op: impl Fn(&I) -> O) {
+    c.benchmark_group(group)
+        .bench_function(name, |b| b.iter(|| op(black_box(&input))));
 }
 
 fn all(c: &mut Criterion) {
@@ -31,14 +33,14 @@ fn all(c: &mut Criterion) {
         "PK1",
         "screwkin-nalgebra",
         (axis.clone(), V::from(p), V::from(k1)),
-        |(a, p, k)| pk1(&a, &p, &k),
+        |(a, p, k)| pk1(a, p, k),
     );
     bench(
         c,
         "PK1",
         "ik-geo",
         (ik_vec(p), ik_vec(k1), ik_vec(w)),
-        |(p, k, w)| ik_geo::subproblems::subproblem1(&p, &k, &w),
+        |(p, k, w)| ik_geo::subproblems::subproblem1(p, k, w),
     );
 
     // PK2: two rotations about intersecting axes through the origin.
@@ -57,14 +59,14 @@ fn all(c: &mut Criterion) {
         "PK2",
         "screwkin-nalgebra",
         (a1, a2, V::from(p), V::from(k2)),
-        |(a1, a2, p, k)| pk2(&a1, &a2, &p, &k),
+        |(a1, a2, p, k)| pk2(a1, a2, p, k),
     );
     bench(
         c,
         "PK2",
         "ik-geo",
         (ik_vec(k2), ik_vec(p), ik_vec(w1), ik_vec(w2)),
-        |(p1, p2, k1, k2)| ik_geo::subproblems::subproblem2(&p1, &p2, &k1, &k2),
+        |(p1, p2, k1, k2)| ik_geo::subproblems::subproblem2(p1, p2, k1, k2),
     );
 
     // PK3: a rotation bringing p to a distance d from k.
@@ -75,14 +77,14 @@ fn all(c: &mut Criterion) {
         "PK3",
         "screwkin-nalgebra",
         (axis, V::from(p), V::from(q), d),
-        |(a, p, k, d)| pk3(&a, &p, &k, d),
+        |(a, p, k, d)| pk3(a, p, k, *d),
     );
     bench(
         c,
         "PK3",
         "ik-geo",
         (ik_vec(p), ik_vec(q), ik_vec(w), d),
-        |(p, k, w, d)| ik_geo::subproblems::subproblem3(&p, &k, &w, d),
+        |(p, k, w, d)| ik_geo::subproblems::subproblem3(p, k, w, *d),
     );
 
     // The five-joint leg's forward kinematics.
@@ -90,14 +92,14 @@ fn all(c: &mut Criterion) {
     let leg = robonova_right_leg::<B>();
     let leg_faer = robonova_right_leg::<Faer<f64>>();
     bench(c, "leg FK", "screwkin-nalgebra", angles.clone(), |q| {
-        leg.fk_space(&q)
+        leg.fk_space(q)
     });
     bench(c, "leg FK", "screwkin-faer", angles.clone(), |q| {
-        leg_faer.fk_space(&q)
+        leg_faer.fk_space(q)
     });
     let k_leg = k_right_leg();
     bench(c, "leg FK", "k-SerialChain", angles, |q| {
-        k_foot_rows(&k_leg, &q)
+        k_foot_rows(&k_leg, q)
     });
 }
 

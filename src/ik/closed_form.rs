@@ -26,9 +26,11 @@ fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
 /// The branch a closed form answers with: among the branches whose angles are inside the
 /// chain's limits, an exact one if there is one (its forward kinematics reaches the whole
 /// target, orientation included), and among those the one whose forward kinematics lands
-/// nearest `target`; when none is inside, the same rule over all. `None` only when there is
-/// no branch. This is the one rule for picking a branch, used by the command line and the
-/// comparison alike.
+/// nearest `target`; when none is inside, the same rule over all. Position errors within
+/// the reach tolerance ([`super::reach_tolerance`] of the target's size) are equal, so that
+/// between branches that both reach, the first in the given order is chosen, not the one
+/// that rounding happens to favour. `None` only when there is no branch. This is the one rule
+/// for picking a branch, used by the command line and the comparison alike.
 pub fn choose_branch<'a, B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
@@ -41,9 +43,18 @@ pub fn choose_branch<'a, B: Backend<Scalar = f64>>(
             .map(|g| super::position_error(&g, &t))
             .unwrap_or(f64::MAX)
     };
+    let tolerance = super::reach_tolerance(B::norm(&t));
+    let compare = |a: f64, b: f64| {
+        if a <= tolerance && b <= tolerance {
+            std::cmp::Ordering::Equal
+        } else {
+            a.total_cmp(&b)
+        }
+    };
     let inside = |q: &Vec<f64>| chain.limit_violations(q).is_ok_and(|v| v.is_empty());
+    // `min_by` keeps the first of equal elements.
     let nearest = |it: &mut dyn Iterator<Item = &'a (Vec<f64>, bool)>| {
-        it.min_by(|a, b| (!a.1).cmp(&!b.1).then(error(&a.0).total_cmp(&error(&b.0))))
+        it.min_by(|a, b| (!a.1).cmp(&!b.1).then(compare(error(&a.0), error(&b.0))))
     };
     nearest(&mut branches.iter().filter(|(q, _)| inside(q)))
         .or_else(|| nearest(&mut branches.iter()))
