@@ -232,8 +232,14 @@ fn long_products_stay_orthonormal_and_the_counter_resets() {
         bare *= g.matrix();
         assert!(r.products_since_reorthonormalization() < limit);
     }
-    let bare_error = (bare.transpose() * bare - nalgebra::Matrix3::identity()).abs().max();
-    assert!(r.orthonormality_error() <= 8.0 * f64::EPSILON, "{}", r.orthonormality_error());
+    let bare_error = (bare.transpose() * bare - nalgebra::Matrix3::identity())
+        .abs()
+        .max();
+    assert!(
+        r.orthonormality_error() <= 8.0 * f64::EPSILON,
+        "{}",
+        r.orthonormality_error()
+    );
     assert!(bare_error > 1000.0 * f64::EPSILON, "{bare_error}");
     // The correction on request resets the count and keeps the rotation.
     let fixed = two.reorthonormalized();
