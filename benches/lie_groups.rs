@@ -19,7 +19,7 @@ use screwkin::prelude::*;
 use std::hint::black_box;
 use std::time::Duration;
 
-/// Times `op` on a fresh clone of `input`, as `name` in the group `group` (one group per
+/// Times `op` on `black_box(&input)`, as `name` in the group `group` (one group per
 /// operation, so that screwkin and nalgebra land side by side in
 /// `target/criterion/<group>/<name>`).
 fn bench<I, O>(c: &mut Criterion, group: &str, name: &str, input: I, op: impl Fn(&I) -> O) {
@@ -41,9 +41,19 @@ fn so3_benches<B: Backend<Scalar = f64>>(c: &mut Criterion) {
     let p = B::vec3(POINT[0], POINT[1], POINT[2]);
     bench(c, "SO3 exp", &name, tau, SO3::<B>::exp);
     bench(c, "SO3 log", &name, g.clone(), |g| g.log());
-    bench(c, "SO3 compose", &name, (g.clone(), h), |(g, h)| {
+    bench(c, "SO3 compose", &name, (g.clone(), h.clone()), |(g, h)| {
         g.compose(h)
     });
+    // 32 successive products from the identity: one of them re-orthonormalises, so the
+    // correction's cost is in the figure (a single product from two fresh rotations never
+    // takes that branch).
+    bench(
+        c,
+        "SO3 compose x32",
+        &name,
+        (g.clone(), h.clone()),
+        |(g, h)| (0..16).fold(SO3::<B>::identity(), |r, _| r.compose(g).compose(h)),
+    );
     bench(c, "SO3 act", &name, (g, p), |(g, p)| g.act(p));
 }
 
@@ -57,9 +67,16 @@ fn se3_benches<B: Backend<Scalar = f64>>(c: &mut Criterion) {
     let p = B::vec3(POINT[0], POINT[1], POINT[2]);
     bench(c, "SE3 exp", &name, xi, SE3::<B>::exp);
     bench(c, "SE3 log", &name, g.clone(), |g| g.log());
-    bench(c, "SE3 compose", &name, (g.clone(), h), |(g, h)| {
+    bench(c, "SE3 compose", &name, (g.clone(), h.clone()), |(g, h)| {
         g.compose(h)
     });
+    bench(
+        c,
+        "SE3 compose x32",
+        &name,
+        (g.clone(), h.clone()),
+        |(g, h)| (0..16).fold(SE3::<B>::identity(), |r, _| r.compose(g).compose(h)),
+    );
     bench(c, "SE3 act", &name, (g, p), |(g, p)| g.act(p));
 }
 
@@ -90,6 +107,13 @@ fn nalgebra_benches(c: &mut Criterion) {
     bench(c, "SO3 compose", "nalgebra-Rotation3", (r, r2), |(a, b)| {
         a * b
     });
+    bench(
+        c,
+        "SO3 compose x32",
+        "nalgebra-Rotation3",
+        (r, r2),
+        |(a, b)| (0..16).fold(Rotation3::identity(), |x, _| x * a * b),
+    );
     bench(c, "SO3 act", "nalgebra-UnitQuaternion", (q, p), |(a, p)| {
         a * p
     });
@@ -114,6 +138,13 @@ fn nalgebra_benches(c: &mut Criterion) {
         "nalgebra-Isometry3",
         (iso, iso2),
         |(a, b)| a * b,
+    );
+    bench(
+        c,
+        "SE3 compose x32",
+        "nalgebra-Isometry3",
+        (iso, iso2),
+        |(a, b)| (0..16).fold(Isometry3::identity(), |x, _| x * a * b),
     );
     bench(c, "SE3 act", "nalgebra-Isometry3", (iso, p), |(a, p)| a * p);
 }

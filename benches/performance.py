@@ -80,7 +80,8 @@ def ratio_row(goal, what, ours, peer_name, peer, bound, direction="at most"):
     """A timing goal stated as a ratio screwkin / peer (at most `bound`), or as a speed-up
     peer / screwkin (at least `bound`, direction "speed-up")."""
     if ours is None or peer is None:
-        add(goal, what, fmt(ours), "ns", peer_name, fmt(peer), None, f"{direction} {bound}", "no")
+        text = f"speed-up at least {bound}x" if direction == "speed-up" else f"ratio at most {bound}"
+        add(goal, what, fmt(ours), "ns", peer_name, fmt(peer), None, text, "no")
         return
     if direction == "speed-up":
         r = peer / ours
@@ -103,6 +104,10 @@ for group, peer in [("SO3", "nalgebra-Rotation3"), ("SE3", "nalgebra-Isometry3")
             peer_name = "nalgebra-Isometry3-parts"
         ratio_row("lie", f"{g} (nalgebra backend)", median_ns(g, "screwkin-nalgebra"), peer_name,
                   median_ns(g, peer_name), 1.0)
+    # compose amortised: 32 successive products, one of which re-orthonormalises.
+    g = f"{group} compose x32"
+    ratio_row("lie", f"{g}: 32 successive products (nalgebra backend)", median_ns(g, "screwkin-nalgebra"),
+              peer, median_ns(g, peer), 1.0)
 
 # 2. The faer backend against the nalgebra backend.
 for group in ["SO3", "SE3"]:
@@ -139,10 +144,12 @@ ratio_row("qp", "Clarabel QP, joint limits", median_ns("IK solve", "qp-limits"),
 # 6. Heap allocations per call.
 f = facts()
 for what in ["SO3 exp", "SO3 log", "SO3 compose", "SE3 exp", "SE3 log", "PK1", "PK2", "PK3",
-             "leg FK", "closed form", "fix-point"]:
+             "leg FK", "closed form", "fix-point", "SO3 exp (faer backend)",
+             "SO3 log (faer backend)", "SO3 compose (faer backend)", "leg FK (faer backend)"]:
     r = f.get(f"{what} allocations")
     n = None if r is None else float(r["value"])
-    add("no allocation", f"{what}: heap allocations per call", None if r is None else f"{n:g}",
+    label = what if "faer" in what else f"{what} (nalgebra backend)"
+    add("no allocation", f"{label}: heap allocations per call", None if r is None else f"{n:g}",
         "allocations", "", None, None, "0", "yes" if n == 0 else "no")
 
 # 7. Batch throughput on all cores.
@@ -174,12 +181,21 @@ for what, group, name in [("PK1", "PK1", "screwkin-nalgebra"), ("leg FK", "leg F
     ops = int(r["value"])
     elementary = int(f[f"{what} elementary"]["value"])
     limit_ns = ops / ghz
-    add("limit", f"{what}: + - * / sqrt counted ({elementary} elementary-function calls besides)",
-        str(ops), "operations", f"one operation per cycle at {ghz:.2f} GHz", f"{limit_ns:.4g}",
-        None if t is None else t / limit_ns, "reported (ratio = measured / limit)", "reported")
+    add("limit", f"{what}: + - * / sqrt counted by the counting scalar ({elementary} "
+        "libm calls besides, not counted)",
+        str(ops), "operations", f"time of one operation per cycle at {ghz:.2f} GHz (clock as "
+        "/proc/cpuinfo reports it)", f"{limit_ns:.4g}",
+        None if t is None else t / limit_ns,
+        "reported: ratio = measured time / that time (below 1: more than one operation a cycle, "
+        "by SIMD and two floating-point units)", "reported")
+
+walk = f.get("walk passes")
+if walk:
+    add("walk", f"the walk's fix-point passes ({walk['note']})", walk["value"], "passes", "", None,
+        None, "reported", "reported")
 
 # 10. Drift of long products.
-for key, what in [("drift compose", "SO3::compose (re-orthonormalised every 32 products)"),
+for key, what in [("drift compose", "SO3::compose (re-orthonormalised every 32 products), the largest along the chain"),
                   ("drift plain", "bare matrix products"),
                   ("drift every", "re-orthonormalised after every product")]:
     r = f.get(key)

@@ -229,7 +229,8 @@ impl<B: Backend> Chain<B> {
     pub fn fk_space(&self, q: &[B::Scalar]) -> Result<SE3<B>> {
         self.check_configuration(q)?;
         // Folded joint by joint from the first exponential (no product with the identity),
-        // with no intermediate vector, so no heap allocation.
+        // with no intermediate vector: no heap allocation on a backend whose vectors and
+        // matrices are on the stack (all of this crate's).
         let mut exponentials = self.joints.iter().zip(q).map(|(j, &x)| j.twist.exp(x));
         Ok(match exponentials.next() {
             Some(first) => exponentials

@@ -170,6 +170,7 @@ fn overflow_is_not_a_number_never_a_wrap() {
                 let overflow = match e {
                     screwkin::Error::NonFinite { .. } => true,
                     screwkin::Error::NotOrthonormal { deviation, .. } => deviation.is_nan(),
+                    screwkin::Error::Reflection { determinant } => determinant.is_nan(),
                     _ => false,
                 };
                 assert!(overflow, "refused for another reason: {e}");

@@ -226,20 +226,23 @@ fn long_products_stay_orthonormal_and_the_counter_resets() {
     assert_eq!(two.inverse().products_since_reorthonormalization(), 1);
     let mut r = R::identity();
     let mut bare = nalgebra::Matrix3::<f64>::identity();
+    // The largest departure along the chain, not only at its end (where a correction may
+    // just have happened).
+    let mut worst = 0.0f64;
     for i in 0..100_000 {
         let g = &factors[i % factors.len()];
         r = r.compose(g);
         bare *= g.matrix();
+        worst = worst.max(r.orthonormality_error());
         assert!(r.products_since_reorthonormalization() < limit);
     }
     let bare_error = (bare.transpose() * bare - nalgebra::Matrix3::identity())
         .abs()
         .max();
-    assert!(
-        r.orthonormality_error() <= 8.0 * f64::EPSILON,
-        "{}",
-        r.orthonormality_error()
-    );
+    // At most 31 products since the last correction (the documented 32), each adding a few
+    // ulp (4 allowed); fixed, so that a longer period fails here.
+    let bound = 4.0 * 32.0 * f64::EPSILON;
+    assert!(worst <= bound, "{worst} > {bound}");
     assert!(bare_error > 1000.0 * f64::EPSILON, "{bare_error}");
     // The correction on request resets the count and keeps the rotation.
     let fixed = two.reorthonormalized();

@@ -38,8 +38,14 @@ fn all(c: &mut Criterion) {
     g.bench_function("non-recursive", |b| {
         b.iter(|| thesis::sagittal_two_joint(&leg, black_box(t), false).unwrap())
     });
+    // The closed form as a method: its branches, the branch it answers with, and the
+    // forward kinematics of the answer (as the fix-point's solution carries its own).
     g.bench_function("closed", |b| {
-        b.iter(|| closed_form::sagittal_two_joint(&leg, black_box(t)).unwrap())
+        b.iter(|| {
+            let branches = closed_form::sagittal_two_joint(&leg, black_box(t)).unwrap();
+            let (q, _) = closed_form::choose_branch(&leg, t, &branches).unwrap();
+            leg.fk_space(q).unwrap()
+        })
     });
     g.bench_function("newton", |b| {
         b.iter(|| {

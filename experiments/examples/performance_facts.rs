@@ -8,7 +8,7 @@
 //! Output: CSV on standard output, `fact,value,unit,note`.
 //! Run: `cargo run --release -p screwkin-experiments --example performance_facts`.
 
-use screwkin::backend::Arrays;
+use screwkin::backend::{Arrays, Faer};
 use screwkin::ik::closed_form;
 use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::lie::so3::reorthonormalize;
@@ -125,17 +125,20 @@ fn departure(m: &nalgebra::Matrix3<f64>) -> f64 {
         .max()
 }
 
-/// `max |R^T R - I|` after `n` products of [`factors`], each step `m <- step(m, factor)`.
+/// The largest `max |R^T R - I|` over `n` products of [`factors`], each step
+/// `m <- step(m, factor)` (the largest along the chain, not only at its end).
 fn drift(
     n: usize,
     step: impl Fn(&nalgebra::Matrix3<f64>, &SO3<B>) -> nalgebra::Matrix3<f64>,
 ) -> f64 {
     let fs = factors();
     let mut m = nalgebra::Matrix3::identity();
+    let mut worst = 0.0f64;
     for i in 0..n {
         m = step(&m, &fs[i % fs.len()]);
+        worst = worst.max(departure(&m));
     }
-    departure(&m)
+    worst
 }
 
 fn main() {
@@ -143,21 +146,23 @@ fn main() {
     let n = 1_000_000;
     let fs = factors();
     let mut r = SO3::<B>::identity();
+    let mut worst = 0.0f64;
     for i in 0..n {
         r = r.compose(&fs[i % fs.len()]);
+        worst = worst.max(r.orthonormality_error());
     }
     row(
         "drift compose",
-        format!("{:.3e}", r.orthonormality_error()),
+        format!("{worst:.3e}"),
         "max |R^T R - I|",
-        "10^6 products by SO3::compose (re-orthonormalised every 32 products)",
+        "largest over 10^6 products by SO3::compose (re-orthonormalised every 32 products)",
     );
     // The bare matrix product, never corrected (as nalgebra's Rotation3 does).
     row(
         "drift plain",
         format!("{:.3e}", drift(n, |m, f| m * f.matrix())),
         "max |R^T R - I|",
-        "10^6 bare matrix products",
+        "largest over 10^6 bare matrix products",
     );
     row(
         "drift every",
@@ -166,7 +171,7 @@ fn main() {
             drift(n, |m, f| reorthonormalize::<B>(&(m * f.matrix())))
         ),
         "max |R^T R - I|",
-        "10^6 products each re-orthonormalised",
+        "largest over 10^6 products each re-orthonormalised",
     );
 
     // Operation counts of the library's own code.
@@ -177,12 +182,51 @@ fn main() {
     let (solution, t) = count(|| pk1(&axis, &c(PK1_P), &c(k)).unwrap());
     assert!((solution.theta.value() - PK1_ANGLE).abs() < 1e-12);
     tally_rows("PK1", t);
+    // PK2 on two axes through the origin (the bench's problem).
+    let (w1, w2) = ([1.0, 0.0, 0.0], [0.0, 0.6, 0.8]);
+    let (x1, x2) = (
+        Twist::<B>::revolute(w1, [0.0; 3]).unwrap(),
+        Twist::<B>::revolute(w2, [0.0; 3]).unwrap(),
+    );
+    let k2: [f64; 3] = x1
+        .exp(0.4)
+        .act(&x2.exp(-1.1).act(&nalgebra::Vector3::from(PK1_P)))
+        .into();
+    let a1 = RotationAxis::<C>::new(w1.map(Counted::new), [Counted::new(0.0); 3]).unwrap();
+    let a2 = RotationAxis::<C>::new(w2.map(Counted::new), [Counted::new(0.0); 3]).unwrap();
+    let (_, t) = count(|| pk2(&a1, &a2, &c(PK1_P), &c(k2)).unwrap());
+    tally_rows("PK2", t);
     let leg = robonova_right_leg::<C>();
     let q = LEG_ANGLES.map(Counted::new);
     let (foot, t) = count(|| leg.fk_space(&q).unwrap());
     let expected = robonova_right_leg::<B>().fk_space(&LEG_ANGLES).unwrap();
     assert!((foot.translation()[0].value() - expected.translation()[0]).abs() < 1e-12);
     tally_rows("leg FK", t);
+
+    // The passes of the thesis's walk (the fix-point per position).
+    let data = screwkin_experiments::thesis_data::thesis().unwrap();
+    let walk = thesis::step_sequence(
+        &robonova_right_leg::<B>(),
+        &data.walk,
+        FixPointOptions::default(),
+        false,
+    )
+    .unwrap();
+    let passes: Vec<usize> = walk.iter().map(|s| s.solution.iterations).collect();
+    row(
+        "walk passes",
+        passes.iter().sum::<usize>(),
+        "passes",
+        &format!(
+            "fix-point passes over the {} positions: {}",
+            passes.len(),
+            passes
+                .iter()
+                .map(|p| p.to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
+        ),
+    );
 
     // Heap allocations per call.
     let v = |x: f64, y: f64, z: f64| nalgebra::Vector3::new(x, y, z);
@@ -195,12 +239,33 @@ fn main() {
     let a2 = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0; 3]).unwrap();
     let leg = robonova_right_leg::<B>();
     let target = [2.5, 6.0, -17.0];
-    let cases: [(&str, f64); 11] = [
+    type F = Faer<f64>;
+    let phi_f = SO3Tangent::<F>::new(0.3, -1.1, 0.8);
+    let r_f = SO3::<F>::exp(&phi_f);
+    let s_f = SO3::<F>::exp(&SO3Tangent::new(-0.4, 0.2, 2.9));
+    let leg_f = robonova_right_leg::<F>();
+    let cases: [(&str, f64); 15] = [
         (
             "SO3 exp",
             allocations_per_call(|| SO3::<B>::exp(black_box(&phi))),
         ),
         ("SO3 log", allocations_per_call(|| black_box(&s).log())),
+        (
+            "SO3 exp (faer backend)",
+            allocations_per_call(|| SO3::<F>::exp(black_box(&phi_f))),
+        ),
+        (
+            "SO3 log (faer backend)",
+            allocations_per_call(|| black_box(&s_f).log()),
+        ),
+        (
+            "SO3 compose (faer backend)",
+            allocations_per_call(|| black_box(&r_f).compose(&s_f)),
+        ),
+        (
+            "leg FK (faer backend)",
+            allocations_per_call(|| leg_f.fk_space(black_box(&LEG_ANGLES))),
+        ),
         (
             "SO3 compose",
             allocations_per_call(|| black_box(&r).compose(&s)),

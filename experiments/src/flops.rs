@@ -65,7 +65,7 @@ fn record(f: impl FnOnce(&mut Tally)) {
 }
 
 /// Runs `f` and returns its result with the operations it performed on [`Counted`] numbers
-/// (on this thread).
+/// (on this thread), except those inside a nested `count`, which that count reports.
 pub fn count<R>(f: impl FnOnce() -> R) -> (R, Tally) {
     let before = TALLY.with(|t| t.replace(Tally::default()));
     let r = f();

@@ -68,10 +68,14 @@ pub mod faer_dense {
     }
 
     /// [`super::pseudo_inverse_solve`] on faer: `x = V S⁺ U^T b` from the thin SVD, with
-    /// singular values below `rcond` times the largest treated as zero.
+    /// singular values below `rcond` times the largest treated as zero. `None` also for a
+    /// negative or non-finite `rcond`.
     pub fn pseudo_inverse_solve(a: &[Vec<f64>], b: &[f64], rcond: f64) -> Option<Vec<f64>> {
         let m = to_matrix(a)?;
         if b.len() != m.nrows() {
+            return None;
+        }
+        if !(rcond >= 0.0 && rcond.is_finite()) {
             return None;
         }
         let svd = m.thin_svd().ok()?;

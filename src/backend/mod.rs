@@ -5,7 +5,7 @@
 //! against [`Backend`]. Two implementations ship:
 //!
 //! - [`Nalgebra`]: fixed-size, stack-allocated `nalgebra` types (the default).
-//! - `Faer` (feature `faer`): heap-allocated `faer` columns and matrices.
+//! - `Faer` (feature `faer`): stack-stored vectors and matrices, operated on by `faer` through views.
 //! - [`Arrays`]: plain arrays over any [`Field`] scalar (for dual numbers, exact numbers and
 //!   other scalars no linear-algebra crate knows).
 //!

@@ -106,7 +106,10 @@ impl<B: FieldBackend> TangentVector for SO3Tangent<B> {
 /// was last re-orthonormalised (0 for one made by `exp`, from a matrix or by
 /// re-orthonormalisation); [`SO3::compose`] uses it to correct the rounding drift of long
 /// products every [`REORTHONORMALIZE_AFTER_PRODUCTS`] products instead of after every one.
-/// Equality compares the matrices only.
+/// Equality compares the matrices only (the count is bookkeeping, not part of the rotation),
+/// so two equal rotations may hold different counts: their products with a third then
+/// differ in the last bits when only one of them is corrected, and `Debug` prints the
+/// counts. A rotation rebuilt from its rows ([`SO3::from_matrix_exact`]) holds 0.
 ///
 /// ```
 /// use screwkin::backend::Nalgebra;
@@ -134,9 +137,10 @@ impl<B: FieldBackend> PartialEq for SO3<B> {
 /// product of two rotations adds a few ulp to the departure `max |R^T R - I|` of its factors,
 /// so a rotation's departure stays below about this many times a few ulp however long the
 /// chain of products, while the cost of the correction is shared by this many products.
-/// Measured by `benches/performance.sh` (experiments/out/performance.md): after `10^6`
-/// products of uniformly random rotations the departure is `1.4e-16`; with no correction it
-/// is `1.8e-10`.
+/// Measured by `benches/performance.sh` (experiments/out/performance.md), the largest
+/// departure over `10^6` products of uniformly random rotations: `1.2e-14` (53 ulp, just
+/// before a correction); correcting after every product, `5.6e-16`; never correcting,
+/// `1.8e-10`.
 pub const REORTHONORMALIZE_AFTER_PRODUCTS: u32 = 32;
 
 /// [`SO3::log`] treats a rotation as a rotation by exactly pi when its `sin(theta)` is at
@@ -526,7 +530,9 @@ pub const ASIN_OVER_X_SERIES: [f64; 9] = [
 /// identity); else `asin(s) / s` for `c >` [`LOG_ASIN_COS`] and `acos(c) / s` below it
 /// (one inverse trigonometric function, cheaper than `atan2`). 1 at `s = 0`.
 pub fn theta_over_sin_from_sq<T: Real>(s_sq: T, c: T) -> T {
-    if s_sq < T::lit(LOG_SERIES_SIN_SQ) {
+    // The series is that of a small angle: c > 0 (a small sine with c < 0 is an angle near pi,
+    // for which acos(c) / s below is right).
+    if c > T::zero() && s_sq < T::lit(LOG_SERIES_SIN_SQ) {
         ASIN_OVER_X_SERIES
             .iter()
             .rev()

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Profiles of the benches behind the performance goals that are not met (issue 12): for each
+# criterion id below, `perf record` on the already-built bench binary (`--profile-time`,
+# criterion's profiling mode: the routine in a loop, no analysis), then the 25 hottest
+# symbols (self time) into experiments/out/profiles/<id>.txt. Run after
+# benches/performance.sh (which builds the binaries); needs Debian's `perf` (linux-perf).
+#
+# Usage: bash benches/profile.sh   (about 2 minutes)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+command -v perf >/dev/null || { echo "benches/profile.sh: perf is needed (apt-get install linux-perf)" >&2; exit 1; }
+out=experiments/out/profiles
+mkdir -p "$out"
+# The newest build of a bench binary.
+binary() { ls -t target/release/deps/"$1"-* | grep -v '\.d$' | head -1; }
+profile() { # bench-binary criterion-id file-name
+    local bin data
+    bin="$(binary "$1")"
+    data="$(mktemp)"
+    perf record -q -o "$data" "$bin" --bench "^$2\$" --profile-time 3 >/dev/null 2>&1
+    {
+        echo "# perf profile of criterion bench '$2' ($1), $(date -u +%Y-%m-%d): self time by symbol"
+        perf report -i "$data" --no-children --stdio --percent-limit 0.5 2>/dev/null |
+            grep -E '^ +[0-9]+\.[0-9]+%' | head -25 | sed -E 's/ +\[\.\] / /; s/  +/ /g' || true
+    } >"$out/$3.txt"
+    rm -f "$data"
+    echo "wrote $out/$3.txt"
+}
+profile lie_groups "SO3 log/screwkin-nalgebra" so3_log
+profile lie_groups "SO3 compose/screwkin-nalgebra" so3_compose
+profile lie_groups "SE3 exp/screwkin-nalgebra" se3_exp
+profile lie_groups "SE3 compose/screwkin-nalgebra" se3_compose
+profile lie_groups "SO3 compose/screwkin-faer" so3_compose_faer
+profile subproblems_and_fk "PK1/screwkin-nalgebra" pk1
+profile subproblems_and_fk "PK2/screwkin-nalgebra" pk2
+profile subproblems_and_fk "leg FK/screwkin-nalgebra" leg_fk
+profile ik_methods "IK solve/qp-limits" qp_limits
+profile thesis_timings "thesis 5/screwkin" walk
+profile scaling "scaling pinv faer/n080" pinv_faer_80
