@@ -2,7 +2,7 @@
 //! exactly, NaN anywhere), reflections, the re-orthonormalisation of a matrix within the
 //! tolerance, and the quaternion's unit tolerance (met exactly, and just exceeded).
 
-use screwkin::lie::SO3;
+use screwkin::lie::{LieGroup, SO3Tangent, SO3};
 use screwkin::prelude::*;
 
 type R = SO3<Nalgebra<f64>>;
@@ -248,4 +248,41 @@ fn long_products_stay_orthonormal_and_the_counter_resets() {
     let fixed = two.reorthonormalized();
     assert_eq!(fixed.products_since_reorthonormalization(), 0);
     assert!((fixed.matrix() - two.matrix()).abs().max() <= 4.0 * f64::EPSILON);
+}
+
+/// Equality compares the rotation matrices, not the bookkeeping of products: a rotation
+/// times the identity (an exact product in floating point) equals it although it holds one
+/// more product, and a different rotation is unequal.
+#[test]
+fn equality_compares_the_matrices_not_the_product_count() {
+    let a = R::from_axis_angle([0.0, 0.0, 1.0], 0.3).unwrap();
+    let same = a.compose(&R::identity());
+    assert_eq!(same.products_since_reorthonormalization(), 1);
+    assert_eq!(a.products_since_reorthonormalization(), 0);
+    assert_eq!(same, a);
+    assert_eq!(R::from_axis_angle([0.0, 0.0, 1.0], 0.3).unwrap(), a);
+    assert_ne!(R::from_axis_angle([0.0, 0.0, 1.0], 0.3 + 1e-9).unwrap(), a);
+    assert_ne!(a.inverse(), a);
+}
+
+/// The logarithm at the identity is exactly zero and, near it, the series branch of
+/// `theta / sin(theta)` keeps every digit (the direct `asin(s) / s` would be 0 / 0 at the
+/// identity itself).
+#[test]
+fn log_at_and_near_the_identity() {
+    use screwkin::lie::so3::theta_over_sin_from_sq;
+    assert_eq!(R::identity().log().to_array(), [0.0; 3]);
+    assert_eq!(theta_over_sin_from_sq(0.0f64, 1.0), 1.0);
+    for t in [1e-300, 1e-150, 1e-12, 1e-6, 0.05, 0.0999] {
+        let phi = [t, -t / 2.0, t / 3.0];
+        let back = R::exp(&SO3Tangent::new(phi[0], phi[1], phi[2]))
+            .log()
+            .to_array();
+        for (x, y) in back.iter().zip(phi) {
+            assert!(
+                (x - y).abs() <= 4.0 * f64::EPSILON * y.abs(),
+                "{back:?} vs {phi:?}"
+            );
+        }
+    }
 }
