@@ -202,6 +202,9 @@ for key, what in [("drift compose", "SO3::compose (re-orthonormalised every 32 p
     add("drift", f"max |R^T R - I| after 10^6 products: {what}", None if r is None else r["value"],
         "", "", None, None, "reported", "reported" if r else "no")
 
+if not any(r["figure"] != "not measured" and r["unit"] == "ns" for r in rows):
+    # Nothing timed (no target/criterion): do not overwrite the committed report with blanks.
+    sys.exit("benches/performance.py: no criterion results in target/criterion; run `bash benches/performance.sh`")
 OUT.mkdir(parents=True, exist_ok=True)
 fields = ["goal", "what", "figure", "unit", "peer", "peer_figure", "ratio", "goal_text", "met"]
 with (OUT / "performance.csv").open("w", newline="") as out:
