@@ -3,44 +3,23 @@
 //! before and after. One test function, so that no other test thread allocates meanwhile.
 //!
 //! Checked alloc-free: SO(3) and SE(3) exp, log, compose, act, inverse, adjoint and the
-//! Jacobians; a twist's exponential; PK1, PK2 and PK3. (Forward kinematics of a chain, the
-//! closed form and the fix-point return their angles in a `Vec` and are not yet alloc-free.)
+//! Jacobians; a twist's exponential; PK1, PK2 and PK3. (The closed form and the fix-point
+//! return their angles in a `Vec` and are not alloc-free; forward kinematics of a chain is,
+//! as `experiments/examples/performance_facts.rs` measures.) The counting allocator is
+//! `screwkin::testing::allocations`.
 
 use screwkin::lie::{LieGroup, SO3Tangent, SE3, SO3};
 use screwkin::prelude::*;
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
-use std::alloc::{GlobalAlloc, Layout, System};
+use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};
 use std::hint::black_box;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 /// The allocations of 100 calls of `f` (after one warm-up call).
-fn allocations<R>(mut f: impl FnMut() -> R) -> usize {
-    black_box(f());
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    for _ in 0..100 {
-        black_box(f());
-    }
-    ALLOCATIONS.load(Ordering::SeqCst) - before
+fn allocations<R>(f: impl FnMut() -> R) -> usize {
+    (allocations_per_call(f) * 100.0).round() as usize
 }
 
 type B = Nalgebra<f64>;

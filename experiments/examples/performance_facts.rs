@@ -16,40 +16,12 @@ use screwkin::lie::{LieGroup, SO3Tangent, SE3, SO3};
 use screwkin::prelude::*;
 use screwkin::robots::robonova_right_leg;
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
+use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};
 use screwkin_experiments::flops::{count, Counted, Tally};
-use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
-
-/// Heap allocations per call of `f` (the mean over 100 calls after one warm-up call).
-fn allocations_per_call<R>(mut f: impl FnMut() -> R) -> f64 {
-    black_box(f());
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    for _ in 0..100 {
-        black_box(f());
-    }
-    (ALLOCATIONS.load(Ordering::SeqCst) - before) as f64 / 100.0
-}
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 type B = Nalgebra<f64>;
 type C = Arrays<Counted>;

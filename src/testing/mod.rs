@@ -16,6 +16,7 @@
 //! before the random cases: `theta = 0`, `1e-12`, each branch threshold and one ulp either
 //! side of it, just below pi (`pi - 1e-9`, four ulps of pi in f32) and `pi`.
 
+pub mod allocations;
 pub mod ik_harness;
 pub mod laws;
 pub mod strategies;
