@@ -135,6 +135,9 @@ ratio_row("walk", "the thesis's walk (8 positions)", walk, "MATLAB (thesis, prin
           MATLAB_WALK_S * 1e9, 1e-5)
 ratio_row("closed form", "closed form vs fix-point (target of 4.2.3)",
           median_ns("IK solve", "closed"), "fix-point", median_ns("IK solve", "fixpoint"), 0.1)
+ratio_row("closed form", "closed form vs fix-point, stack-held entry points (*_no_heap)",
+          median_ns("IK solve", "closed-no-heap"), "fix-point (no heap)",
+          median_ns("IK solve", "fixpoint-no-heap"), 0.1)
 
 # 5. The Clarabel QP against DLS.
 dls = median_ns("IK solve", "dls")
@@ -143,14 +146,21 @@ ratio_row("qp", "Clarabel QP, joint limits", median_ns("IK solve", "qp-limits"),
 
 # 6. Heap allocations per call.
 f = facts()
+# The closed form and the fix-point meet the goal by their stack-held entry points
+# (`*_no_heap`); the Vec-returning ones (every branch, every pass) are reported beside them.
 for what in ["SO3 exp", "SO3 log", "SO3 compose", "SE3 exp", "SE3 log", "PK1", "PK2", "PK3",
-             "leg FK", "closed form", "fix-point", "SO3 exp (faer backend)",
-             "SO3 log (faer backend)", "SO3 compose (faer backend)", "leg FK (faer backend)"]:
+             "leg FK", "closed form (no heap)", "fix-point (no heap)", "closed form",
+             "fix-point", "SO3 exp (faer backend)", "SO3 log (faer backend)",
+             "SO3 compose (faer backend)", "leg FK (faer backend)"]:
     r = f.get(f"{what} allocations")
     n = None if r is None else float(r["value"])
     label = what if "faer" in what else f"{what} (nalgebra backend)"
+    reported = what in ("closed form", "fix-point")
+    if reported:
+        label = f"{what}, every branch or pass in a Vec (nalgebra backend)"
+    met = "reported" if reported else ("no" if n is None or n != 0 else "yes")
     add("no allocation", f"{label}: heap allocations per call", None if r is None else f"{n:g}",
-        "allocations", "", None, None, "0", "yes" if n == 0 else "no")
+        "allocations", "", None, None, "reported" if reported else "0", met)
 
 # 7. Batch throughput on all cores.
 for g in ["batch closed form", "batch fix-point"]:

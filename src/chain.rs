@@ -183,6 +183,17 @@ impl<B: Backend> Chain<B> {
             .collect())
     }
 
+    /// Whether every value lies within its joint's limits: [`Chain::limit_violations`] is
+    /// empty, answered without allocating.
+    pub fn within_limits(&self, q: &[B::Scalar]) -> Result<bool> {
+        self.check_configuration(q)?;
+        Ok(self
+            .joints
+            .iter()
+            .zip(q)
+            .all(|(j, &x)| !(x < j.lower || x > j.upper)))
+    }
+
     /// `Ok` when every value is within its joint's limits; otherwise the first joint outside
     /// them, named, with its limits (in degrees for a revolute joint).
     pub fn check_limits(&self, q: &[B::Scalar]) -> Result<()> {

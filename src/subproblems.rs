@@ -76,13 +76,13 @@ pub struct Solutions<S> {
 }
 
 impl<S: Copy> Solutions<S> {
-    fn one(a: S) -> Self {
+    pub(crate) fn one(a: S) -> Self {
         Solutions {
             items: [a, a],
             len: 1,
         }
     }
-    fn two(a: S, b: S) -> Self {
+    pub(crate) fn two(a: S, b: S) -> Self {
         Solutions {
             items: [a, b],
             len: 2,

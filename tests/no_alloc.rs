@@ -3,13 +3,18 @@
 //! before and after. One test function, so that no other test thread allocates meanwhile.
 //!
 //! Checked alloc-free: SO(3) and SE(3) exp, log, compose, act, inverse, adjoint and the
-//! Jacobians; a twist's exponential; PK1, PK2 and PK3. (The closed form and the fix-point
-//! return their angles in a `Vec` and are not alloc-free; forward kinematics of a chain is,
-//! as `experiments/examples/performance_facts.rs` measures.) The counting allocator is
+//! Jacobians; a twist's exponential; PK1, PK2 and PK3; forward kinematics of the leg; the
+//! closed form and the thesis's fix-point through their stack-held entry points
+//! (`sagittal_two_joint_no_heap`, `sagittal_two_joint_fixpoint_no_heap`, which
+//! `tests/no_heap_ik.rs` checks against the `Vec`-returning ones), on a target in reach, one
+//! out of reach and one whose other branch is outside the limits. The counting allocator is
 //! `screwkin::testing::allocations`.
 
+use screwkin::ik::closed_form::sagittal_two_joint_no_heap;
+use screwkin::ik::thesis::{sagittal_two_joint_fixpoint_no_heap, FixPointOptions};
 use screwkin::lie::{LieGroup, SO3Tangent, SE3, SO3};
 use screwkin::prelude::*;
+use screwkin::robots::robonova_right_leg;
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
 use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};
 use std::hint::black_box;
@@ -38,7 +43,51 @@ fn the_hot_paths_do_not_allocate() {
     let hip_roll = RotationAxis::<B>::new([0.0, 1.0, 0.0], [2.5, 0.0, 0.0]).unwrap();
     let a1 = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
     let a2 = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    let leg = robonova_right_leg::<B>();
+    let q = [0.1, -0.4, 0.9, -0.5, 0.2];
+    let in_reach = [2.5, 6.0, -17.0];
+    let out_of_reach = [2.5, 30.0, -25.0];
+    let one_branch_outside_limits = [2.5, 3.0, -16.0];
+    // The targets are what they are named.
+    assert!(sagittal_two_joint_no_heap(&leg, in_reach).unwrap().reached);
+    assert!(
+        !sagittal_two_joint_no_heap(&leg, out_of_reach)
+            .unwrap()
+            .reached
+    );
+    let both =
+        screwkin::ik::closed_form::sagittal_two_joint(&leg, one_branch_outside_limits).unwrap();
+    assert_eq!(
+        both.iter()
+            .filter(|(q, _)| leg.within_limits(q).unwrap())
+            .count(),
+        1
+    );
+    let fixpoint = |t: [f64; 3]| {
+        allocations(|| {
+            sagittal_two_joint_fixpoint_no_heap(&leg, black_box(t), FixPointOptions::default())
+                .unwrap()
+        })
+    };
+    let closed =
+        |t: [f64; 3]| allocations(|| sagittal_two_joint_no_heap(&leg, black_box(t)).unwrap());
     let cases: Vec<(&str, usize)> = vec![
+        (
+            "leg fk_space",
+            allocations(|| leg.fk_space(black_box(&q)).unwrap()),
+        ),
+        ("closed form, in reach", closed(in_reach)),
+        ("closed form, out of reach", closed(out_of_reach)),
+        (
+            "closed form, a branch outside the limits",
+            closed(one_branch_outside_limits),
+        ),
+        ("fix-point, in reach", fixpoint(in_reach)),
+        ("fix-point, out of reach", fixpoint(out_of_reach)),
+        (
+            "fix-point, a branch outside the limits",
+            fixpoint(one_branch_outside_limits),
+        ),
         ("SO3::exp", allocations(|| SO3::<B>::exp(black_box(&phi)))),
         ("SO3::log", allocations(|| black_box(&s).log())),
         ("SO3::compose", allocations(|| black_box(&r).compose(&s))),

@@ -47,6 +47,20 @@ fn all(c: &mut Criterion) {
             leg.fk_space(q).unwrap()
         })
     });
+    // The same two through their stack-held entry points (no heap).
+    g.bench_function("fixpoint-no-heap", |b| {
+        b.iter(|| {
+            thesis::sagittal_two_joint_fixpoint_no_heap(
+                &leg,
+                black_box(t),
+                FixPointOptions::default(),
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("closed-no-heap", |b| {
+        b.iter(|| closed_form::sagittal_two_joint_no_heap(&leg, black_box(t)).unwrap())
+    });
     g.bench_function("newton", |b| {
         b.iter(|| {
             newton::solve(

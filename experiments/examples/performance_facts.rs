@@ -216,7 +216,7 @@ fn main() {
     let r_f = SO3::<F>::exp(&phi_f);
     let s_f = SO3::<F>::exp(&SO3Tangent::new(-0.4, 0.2, 2.9));
     let leg_f = robonova_right_leg::<F>();
-    let cases: [(&str, f64); 15] = [
+    let cases: [(&str, f64); 17] = [
         (
             "SO3 exp",
             allocations_per_call(|| SO3::<B>::exp(black_box(&phi))),
@@ -266,6 +266,22 @@ fn main() {
         (
             "closed form",
             allocations_per_call(|| closed_form::sagittal_two_joint(&leg, black_box(target))),
+        ),
+        (
+            "closed form (no heap)",
+            allocations_per_call(|| {
+                closed_form::sagittal_two_joint_no_heap(&leg, black_box(target))
+            }),
+        ),
+        (
+            "fix-point (no heap)",
+            allocations_per_call(|| {
+                thesis::sagittal_two_joint_fixpoint_no_heap(
+                    &leg,
+                    black_box(target),
+                    FixPointOptions::default(),
+                )
+            }),
         ),
         (
             "fix-point",

@@ -5,13 +5,13 @@
 //! theta_3)` keeping the sole level (thesis eq. \[92\]).
 
 use super::thesis::ankle_target;
-use super::{finish, Ending, IkSolution, IkStatus};
+use super::{finish, Ending, IkSolution, IkStatus, JointValues, StackSolution};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
-use crate::lie::LieGroup;
+use crate::lie::{LieGroup, SE3};
 use crate::robots::leg;
-use crate::subproblems::{pk1, pk3, RotationAxis};
+use crate::subproblems::{pk1, pk3, RotationAxis, Solutions};
 use crate::validate::check_lengths;
 
 fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
@@ -30,34 +30,112 @@ fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
 /// the reach tolerance ([`super::reach_tolerance`] of the target's size) are equal, so that
 /// between branches that both reach, the first in the given order is chosen, not the one
 /// that rounding happens to favour. `None` only when there is no branch. This is the one rule
-/// for picking a branch, used by the command line and the comparison alike.
-pub fn choose_branch<'a, B: Backend<Scalar = f64>>(
+/// for picking a branch, used by the command line, the comparison and
+/// [`sagittal_two_joint_no_heap`] alike; a branch's angles are a `Vec` or [`JointValues`].
+pub fn choose_branch<'a, B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
     chain: &Chain<B>,
     target: [f64; 3],
-    branches: &'a [(Vec<f64>, bool)],
-) -> Option<&'a (Vec<f64>, bool)> {
+    branches: &'a [(Q, bool)],
+) -> Option<&'a (Q, bool)> {
+    choose_branch_with_pose(chain, target, branches).map(|c| c.branch)
+}
+
+/// A branch being considered by [`choose_branch_with_pose`], with its position error and
+/// pose once they are needed (the pose `None` when forward kinematics refuses its angles).
+struct Candidate<'a, Q, B: Backend> {
+    /// The branch.
+    branch: &'a (Q, bool),
+    /// Its error and pose, computed the first time a comparison needs them.
+    judged: Option<(f64, Option<SE3<B>>)>,
+}
+
+impl<Q: AsRef<[f64]>, B: Backend<Scalar = f64>> Candidate<'_, Q, B> {
+    fn error(&mut self, chain: &Chain<B>, t: &B::Vec3) -> f64 {
+        let q = self.branch.0.as_ref();
+        self.judged
+            .get_or_insert_with(|| {
+                let pose = chain.fk_space(q).ok();
+                let error = pose
+                    .as_ref()
+                    .map_or(f64::MAX, |g| super::position_error(g, t));
+                (error, pose)
+            })
+            .0
+    }
+}
+
+/// [`choose_branch`] with the chosen branch's forward kinematics when the choice computed it:
+/// a branch's forward kinematics is computed only when it is compared with another of the
+/// same exactness, and at most once; without the heap.
+fn choose_branch_with_pose<'a, B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
+    chain: &Chain<B>,
+    target: [f64; 3],
+    branches: &'a [(Q, bool)],
+) -> Option<Candidate<'a, Q, B>> {
     let t = B::vec3(target[0], target[1], target[2]);
-    let error = |q: &Vec<f64>| {
-        chain
-            .fk_space(q)
-            .map(|g| super::position_error(&g, &t))
-            .unwrap_or(f64::MAX)
-    };
     let tolerance = super::reach_tolerance(B::norm(&t));
-    let compare = |a: f64, b: f64| {
-        if a <= tolerance && b <= tolerance {
-            std::cmp::Ordering::Equal
-        } else {
-            a.total_cmp(&b)
+    // Exact first, then the smaller error, errors within the tolerance being equal (a total
+    // preorder); the best so far is replaced only by a strictly better branch, so that the
+    // first of equals is kept (as `Iterator::min_by` does).
+    let nearest = |candidates: &mut dyn Iterator<Item = &'a (Q, bool)>| {
+        let mut best: Option<Candidate<'a, Q, B>> = None;
+        for branch in candidates {
+            let mut new = Candidate {
+                branch,
+                judged: None,
+            };
+            let replace = match best.as_mut() {
+                None => true,
+                Some(old) if old.branch.1 != branch.1 => branch.1,
+                Some(old) => {
+                    let (a, b) = (new.error(chain, &t), old.error(chain, &t));
+                    !(a <= tolerance && b <= tolerance) && a.total_cmp(&b).is_lt()
+                }
+            };
+            if replace {
+                best = Some(new);
+            }
         }
+        best
     };
-    let inside = |q: &Vec<f64>| chain.limit_violations(q).is_ok_and(|v| v.is_empty());
-    // `min_by` keeps the first of equal elements.
-    let nearest = |it: &mut dyn Iterator<Item = &'a (Vec<f64>, bool)>| {
-        it.min_by(|a, b| (!a.1).cmp(&!b.1).then(compare(error(&a.0), error(&b.0))))
+    let inside = |(q, _): &&(Q, bool)| chain.within_limits(q.as_ref()).unwrap_or(false);
+    nearest(&mut branches.iter().filter(inside)).or_else(|| nearest(&mut branches.iter()))
+}
+
+/// A two-joint branch: hip pitch, knee (radians) and whether it is exact.
+type AnglePair<T> = (T, T, bool);
+
+/// Hip pitch and knee placing the point `tool` (home position) at `target`, every branch
+/// (knee forward and backward) as `(hip pitch, knee, exact)`: PK3 for the knee, then PK1 for
+/// the hip pitch. The one computation behind [`two_joint_point`] and the stack-held
+/// branches of [`sagittal_two_joint_no_heap`].
+fn two_joint_angles<B: Backend>(
+    chain: &Chain<B>,
+    tool: &B::Vec3,
+    target: &B::Vec3,
+) -> Result<Solutions<AnglePair<B::Scalar>>> {
+    crate::validate::check_lengths_within(
+        "the point's target",
+        &B::to_array3(target),
+        crate::validate::SUBPROBLEM_MAX_LENGTH,
+    )?;
+    let (hip, knee) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::KNEE)?);
+    let r_hip = &chain.joints()[leg::HIP_PITCH].point;
+    let delta = B::norm(&B::sub3(target, r_hip));
+    let knee_solutions = pk3(&knee, tool, r_hip, delta)?;
+    let branch = |t3: B::Scalar| -> Result<AnglePair<B::Scalar>> {
+        let moved = chain.joints()[leg::KNEE].twist.exp(t3).act(tool);
+        let s = pk1(&hip, &moved, target)?;
+        Ok((
+            s.theta,
+            t3,
+            !(knee_solutions.is_least_squares || s.is_least_squares),
+        ))
     };
-    nearest(&mut branches.iter().filter(|(q, _)| inside(q)))
-        .or_else(|| nearest(&mut branches.iter()))
+    Ok(match knee_solutions.solutions.as_slice() {
+        [a, b] => Solutions::two(branch(*a)?, branch(*b)?),
+        _ => Solutions::one(branch(knee_solutions.solutions.first())?),
+    })
 }
 
 /// Hip pitch and knee placing the point `tool` (home position) at `target`: every branch
@@ -69,25 +147,17 @@ pub fn two_joint_point<B: Backend>(
     tool: &B::Vec3,
     target: &B::Vec3,
 ) -> Result<Vec<(Vec<B::Scalar>, bool)>> {
-    crate::validate::check_lengths_within(
-        "the point's target",
-        &B::to_array3(target),
-        crate::validate::SUBPROBLEM_MAX_LENGTH,
-    )?;
-    let (hip, knee) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::KNEE)?);
-    let r_hip = chain.joints()[leg::HIP_PITCH].point.clone();
-    let delta = B::norm(&B::sub3(target, &r_hip));
-    let knee_solutions = pk3(&knee, tool, &r_hip, delta)?;
-    let mut out = Vec::new();
-    for &t3 in knee_solutions.solutions.as_slice() {
-        let moved = chain.joints()[leg::KNEE].twist.exp(t3).act(tool);
-        let s = pk1(&hip, &moved, target)?;
-        let mut q = vec![num_traits::Zero::zero(); chain.dof()];
-        q[leg::HIP_PITCH] = s.theta;
-        q[leg::KNEE] = t3;
-        out.push((q, !(knee_solutions.is_least_squares || s.is_least_squares)));
-    }
-    Ok(out)
+    let branches = two_joint_angles(chain, tool, target)?;
+    Ok(branches
+        .as_slice()
+        .iter()
+        .map(|&(hip, knee, exact)| {
+            let mut q = vec![num_traits::Zero::zero(); chain.dof()];
+            q[leg::HIP_PITCH] = hip;
+            q[leg::KNEE] = knee;
+            (q, exact)
+        })
+        .collect())
 }
 
 /// Two joints (hip pitch, knee) placing the foot at `target`: every branch. Generic over the
@@ -99,6 +169,64 @@ pub fn sagittal_two_joint<B: Backend>(
     check_lengths("the target", &target)?;
     let t = B::vec3(target[0], target[1], target[2]);
     two_joint_point(chain, chain.home().translation(), &t)
+}
+
+/// [`sagittal_two_joint`] and [`choose_branch`] without the heap: the branch the rule
+/// picks, judged by forward kinematics (status `Exact`, or `LeastSquares` when the target
+/// is out of reach), with the angles on the stack. Equal, field for field, to the chosen
+/// branch's [`IkSolution`](super::IkSolution) (`tests/no_heap_ik.rs`); no limits are applied
+/// (clamp with [`super::clamp_solution`] on an [`IkSolution`](super::IkSolution) for that).
+/// Errors as [`sagittal_two_joint`] does, and for a chain of more than
+/// [`super::MAX_STACK_JOINTS`] joints.
+///
+/// ```
+/// use screwkin::ik::closed_form::sagittal_two_joint_no_heap;
+/// use screwkin::prelude::*;
+/// use screwkin::robots::robonova_right_leg;
+/// let leg = robonova_right_leg::<Nalgebra<f64>>();
+/// let s = sagittal_two_joint_no_heap(&leg, [2.5, 6.0, -17.0]).unwrap();
+/// assert!(s.reached && s.position_error < 1e-12);
+/// assert_eq!(s.angles.len(), 5);
+/// let far = sagittal_two_joint_no_heap(&leg, [2.5, 60.0, -17.0]).unwrap();
+/// assert!(!far.reached && far.status == screwkin::ik::IkStatus::LeastSquares);
+/// ```
+pub fn sagittal_two_joint_no_heap<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    target: [f64; 3],
+) -> Result<StackSolution<B>> {
+    check_lengths("the target", &target)?;
+    let t = B::vec3(target[0], target[1], target[2]);
+    let angles = two_joint_angles(chain, chain.home().translation(), &t)?;
+    let zeros = JointValues::zeros(chain.dof())?;
+    let as_values = |&(hip, knee, exact): &(f64, f64, bool)| {
+        let mut q = zeros;
+        q[leg::HIP_PITCH] = hip;
+        q[leg::KNEE] = knee;
+        (q, exact)
+    };
+    let branches = match angles.as_slice() {
+        [a, b] => [as_values(a), as_values(b)],
+        _ => [as_values(&angles.first()); 2],
+    };
+    let chosen = choose_branch_with_pose(chain, target, &branches[..angles.len()]).ok_or(
+        Error::WrongCount {
+            what: "closed-form branches",
+            expected: 1,
+            got: 0,
+        },
+    )?;
+    let (q, exact) = *chosen.branch;
+    let status = if exact {
+        IkStatus::Exact
+    } else {
+        IkStatus::LeastSquares
+    };
+    // The chosen branch's forward kinematics, if the choice computed it.
+    let end_effector = match chosen.judged {
+        Some((_, Some(g))) => g,
+        _ => chain.fk_space(&q)?,
+    };
+    Ok(StackSolution::judged_pose(q, end_effector, &t, status, 1))
 }
 
 /// Three joints (hip pitch, knee, ankle pitch) placing the foot at `target` with the sole

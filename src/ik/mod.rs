@@ -217,6 +217,149 @@ pub fn clamp_to_limits<B: Backend>(
     (out, clamped)
 }
 
+/// The status a method reports once forward kinematics has judged its answer. A subproblem's
+/// least-squares flag is set when its point misses its circle by more than its own tolerance
+/// (1000 eps); a result that reaches the target within `reach_tolerance` all the same is
+/// exact (one pass) or converged (an iteration). Every other status is kept.
+fn final_status(status: IkStatus, reached: bool, iterations: usize) -> IkStatus {
+    match status {
+        IkStatus::LeastSquares if reached && iterations > 1 => IkStatus::Converged,
+        IkStatus::LeastSquares if reached => IkStatus::Exact,
+        other => other,
+    }
+}
+
+/// The most joints that [`JointValues`] holds: the IK entry points that do not touch the
+/// heap (`*_no_heap`) take chains of at most this many joints (the Robonova leg has 5).
+pub const MAX_STACK_JOINTS: usize = 8;
+
+/// One value per joint of a chain (radians for a revolute joint), on the stack: at most
+/// [`MAX_STACK_JOINTS`] of them. It dereferences to the slice of its values, so that
+/// [`Chain::fk_space`] and the other slice-taking functions take it as it is.
+///
+/// ```
+/// use screwkin::ik::JointValues;
+/// let mut q = JointValues::<f64>::zeros(5).unwrap();
+/// q[2] = 0.5;
+/// assert_eq!(q.as_slice(), &[0.0, 0.0, 0.5, 0.0, 0.0]);
+/// assert!(JointValues::<f64>::zeros(9).is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointValues<T> {
+    values: [T; MAX_STACK_JOINTS],
+    len: usize,
+}
+
+impl<T: Field> JointValues<T> {
+    /// `len` zeros; an error when `len` exceeds [`MAX_STACK_JOINTS`].
+    pub fn zeros(len: usize) -> Result<Self> {
+        if len > MAX_STACK_JOINTS {
+            return Err(crate::error::Error::OutOfRange {
+                what: "the number of joints of a stack-held configuration",
+                value: len as f64,
+                valid: "at most MAX_STACK_JOINTS (8)",
+            });
+        }
+        Ok(JointValues {
+            values: [T::zero(); MAX_STACK_JOINTS],
+            len,
+        })
+    }
+
+    /// The values, one per joint.
+    pub fn as_slice(&self) -> &[T] {
+        &self.values[..self.len]
+    }
+
+    /// The values, one per joint, to change in place.
+    pub fn as_mut_slice(&mut self) -> &mut [T] {
+        &mut self.values[..self.len]
+    }
+}
+
+impl<T> std::ops::Deref for JointValues<T> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        &self.values[..self.len]
+    }
+}
+
+impl<T> std::ops::DerefMut for JointValues<T> {
+    fn deref_mut(&mut self) -> &mut [T] {
+        &mut self.values[..self.len]
+    }
+}
+
+impl<T> AsRef<[T]> for JointValues<T> {
+    fn as_ref(&self) -> &[T] {
+        &self.values[..self.len]
+    }
+}
+
+/// An IK result that does not touch the heap: the fields of [`IkSolution`] that a single
+/// solve needs, with the angles in [`JointValues`]. As there, every field is computed from
+/// forward kinematics of the returned `angles`, never from the method's own belief. Returned
+/// by the `*_no_heap` entry points ([`closed_form::sagittal_two_joint_no_heap`],
+/// [`thesis::sagittal_two_joint_fixpoint_no_heap`]), which do not clamp to the limits; their
+/// results equal the corresponding [`IkSolution`]'s fields (tests/no_heap_ik.rs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StackSolution<B: Backend> {
+    /// One value per joint (radians), 0 for the joints the method leaves alone.
+    pub angles: JointValues<B::Scalar>,
+    /// The end effector's pose reached with these angles, by forward kinematics.
+    pub end_effector: SE3<B>,
+    /// The distance from the reached position to the target (model units).
+    pub position_error: B::Scalar,
+    /// Whether the target was reached: `position_error` within [`reach_tolerance`].
+    pub reached: bool,
+    /// How the method ended.
+    pub status: IkStatus,
+    /// Iterations used (1 for the non-iterative methods).
+    pub iterations: usize,
+}
+
+impl<B: Backend> StackSolution<B> {
+    /// Judges the `angles` a position-only method returned: forward kinematics, the position
+    /// error, whether `target` is reached and the final status (as [`finish`] does, without
+    /// clamping).
+    pub(crate) fn judged(
+        chain: &Chain<B>,
+        angles: JointValues<B::Scalar>,
+        target: &B::Vec3,
+        status: IkStatus,
+        iterations: usize,
+    ) -> Result<Self> {
+        let end_effector = chain.fk_space(&angles)?;
+        Ok(Self::judged_pose(
+            angles,
+            end_effector,
+            target,
+            status,
+            iterations,
+        ))
+    }
+
+    /// [`StackSolution::judged`] with `end_effector` the forward kinematics of `angles`,
+    /// already computed.
+    pub(crate) fn judged_pose(
+        angles: JointValues<B::Scalar>,
+        end_effector: SE3<B>,
+        target: &B::Vec3,
+        status: IkStatus,
+        iterations: usize,
+    ) -> Self {
+        let (position_error, _, reached) = reaches(&end_effector, target, None);
+        StackSolution {
+            angles,
+            end_effector,
+            position_error,
+            reached,
+            status: final_status(status, reached, iterations),
+            iterations: iterations.max(1),
+        }
+    }
+}
+
 /// How a method ended, for [`finish`].
 pub(crate) struct Ending<B: Backend> {
     /// Iterations used.
@@ -245,14 +388,7 @@ pub(crate) fn finish<B: Backend>(
     if residuals.is_empty() {
         residuals.push(position_error);
     }
-    // A subproblem's least-squares flag is set when its point misses its circle by more than
-    // its own tolerance (1000 eps); a result that reaches the target within
-    // `reach_tolerance` all the same is exact (one pass) or converged (an iteration).
-    let status = match ending.status {
-        IkStatus::LeastSquares if reached && ending.iterations > 1 => IkStatus::Converged,
-        IkStatus::LeastSquares if reached => IkStatus::Exact,
-        other => other,
-    };
+    let status = final_status(ending.status, reached, ending.iterations);
     let solution = IkSolution {
         angles,
         end_effector,

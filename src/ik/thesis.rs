@@ -18,7 +18,7 @@
 //! configuration, re-base the chain there ([`Chain::rebased`]) and read the angles as
 //! increments, as [`step_sequence`] does.
 
-use super::{finish, Ending, IkSolution, IkStatus, STALL_WINDOW};
+use super::{finish, Ending, IkSolution, IkStatus, JointValues, StackSolution, STALL_WINDOW};
 use crate::backend::{Backend, Real};
 use crate::chain::{Chain, ChainState};
 use crate::error::{Error, Result};
@@ -322,6 +322,20 @@ pub fn sagittal_pass<B: Backend>(
     )
 }
 
+/// How [`two_joint_fixpoint_visit`] ended: the last pass's angles, the passes run, and the
+/// status.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FixPointEnd<T> {
+    /// `theta_a` of the last pass (radians).
+    pub theta_a: T,
+    /// `theta_b` of the last pass (radians).
+    pub theta_b: T,
+    /// The passes run (at least 1).
+    pub passes: usize,
+    /// Converged, least squares, stalled or at the pass cap (see [`two_joint_fixpoint`]).
+    pub status: IkStatus,
+}
+
 /// The recursive orientation fix-point (thesis 4.2.5 / 4.2.6, MATLAB `POE2Recursivo`,
 /// eqs. \[84\], \[85\]): pass `i` takes as desired pose the target position with the
 /// orientation reached by pass `i - 1` (`g(theta)_i = [R_{i-1}, T]`), the first pass the
@@ -338,6 +352,27 @@ pub fn two_joint_fixpoint<B: Backend>(
     target: &B::Vec3,
     options: FixPointOptions<B::Scalar>,
 ) -> Result<(Vec<TwoJointPass<B>>, IkStatus)> {
+    let mut passes = Vec::new();
+    let end = two_joint_fixpoint_visit(chain, a, b, tool_home, p_b, target, options, |pass| {
+        passes.push(pass)
+    })?;
+    Ok((passes, end.status))
+}
+
+/// [`two_joint_fixpoint`] with each pass handed to `visit` as it is made, in order, rather
+/// than collected: the iteration itself does not touch the heap. The one implementation of
+/// the fix-point; returns the last pass's angles, the number of passes and the status.
+#[allow(clippy::too_many_arguments)]
+pub fn two_joint_fixpoint_visit<B: Backend>(
+    chain: &Chain<B>,
+    a: usize,
+    b: usize,
+    tool_home: &SE3<B>,
+    p_b: &B::Vec3,
+    target: &B::Vec3,
+    options: FixPointOptions<B::Scalar>,
+    mut visit: impl FnMut(TwoJointPass<B>),
+) -> Result<FixPointEnd<B::Scalar>> {
     crate::validate::check_lengths_within(
         "the fix-point's target",
         &B::to_array3(target),
@@ -351,33 +386,37 @@ pub fn two_joint_fixpoint<B: Backend>(
         });
     }
     let mut rotation = tool_home.rotation().clone();
-    let mut passes: Vec<TwoJointPass<B>> = Vec::new();
+    let mut last: Option<(B::Scalar, B::Scalar)> = None;
+    let mut passes = 0usize;
     let tolerance = super::reach_tolerance(B::norm(target));
     let (mut best, mut since_best) = (B::Scalar::infinity(), 0usize);
+    let mut status = IkStatus::MaxIterations;
     for _ in 0..options.max_iterations.max(1) {
         let desired = SE3::from_parts(rotation.clone(), target.clone());
         let pass = two_joint_pass(chain, a, b, tool_home, p_b, &desired)?;
         let reached = pass.reached.rotation().clone();
         let error = super::position_error(&pass.reached, target);
-        let change = match (options.stop_on, passes.last()) {
+        let change = match (options.stop_on, last) {
             (StopOn::OrientationChange, _) => reached.minus(&rotation).norm(),
-            (StopOn::AngleChange, Some(last)) => (pass.theta_a - last.theta_a)
+            (StopOn::AngleChange, Some((theta_a, theta_b))) => (pass.theta_a - theta_a)
                 .abs()
-                .max((pass.theta_b - last.theta_b).abs()),
+                .max((pass.theta_b - theta_b).abs()),
             (StopOn::AngleChange, None) => B::Scalar::infinity(),
             (StopOn::MatrixChange, _) => reached.max_abs_diff(&rotation),
             (StopOn::PositionError, _) => error,
         };
         rotation = reached;
         let least_squares = pass.is_least_squares;
-        passes.push(pass);
+        last = Some((pass.theta_a, pass.theta_b));
+        passes += 1;
+        visit(pass);
         if change <= options.tolerance {
-            let status = if least_squares {
+            status = if least_squares {
                 IkStatus::LeastSquares
             } else {
                 IkStatus::Converged
             };
-            return Ok((passes, status));
+            break;
         }
         // A stall: the error, still above the reach tolerance, has not improved on its best
         // for STALL_WINDOW passes.
@@ -386,11 +425,23 @@ pub fn two_joint_fixpoint<B: Backend>(
         } else {
             since_best += 1;
             if since_best >= STALL_WINDOW && error > tolerance {
-                return Ok((passes, IkStatus::Stalled));
+                status = IkStatus::Stalled;
+                break;
             }
         }
     }
-    Ok((passes, IkStatus::MaxIterations))
+    // At least one pass ran (`max(1)` above), so `last` is set.
+    let (theta_a, theta_b) = last.ok_or(Error::WrongCount {
+        what: "passes",
+        expected: 1,
+        got: 0,
+    })?;
+    Ok(FixPointEnd {
+        theta_a,
+        theta_b,
+        passes,
+        status,
+    })
 }
 
 fn residuals<B: Backend>(passes: &[TwoJointPass<B>], target: &B::Vec3) -> Vec<B::Scalar> {
@@ -441,6 +492,45 @@ pub fn sagittal_two_joint_fixpoint<B: Backend>(
             orientation: None,
         },
     )
+}
+
+/// [`sagittal_two_joint_fixpoint`] without the heap: the same iteration
+/// ([`two_joint_fixpoint_visit`]) with the passes not kept, judged by forward kinematics of
+/// the last pass's angles, which are held on the stack. Equal, field for field, to the
+/// [`IkSolution`] of [`sagittal_two_joint_fixpoint`] without limits (`tests/no_heap_ik.rs`),
+/// less its per-pass residuals. Errors as it does, and for a chain of more than
+/// [`super::MAX_STACK_JOINTS`] joints.
+///
+/// ```
+/// use screwkin::ik::thesis::{sagittal_two_joint_fixpoint_no_heap, FixPointOptions};
+/// use screwkin::prelude::*;
+/// use screwkin::robots::robonova_right_leg;
+/// let leg = robonova_right_leg::<Nalgebra<f64>>();
+/// let s = sagittal_two_joint_fixpoint_no_heap(&leg, [2.5, 6.0, -17.0], FixPointOptions::default())
+///     .unwrap();
+/// assert!(s.reached && s.iterations > 1);
+/// ```
+pub fn sagittal_two_joint_fixpoint_no_heap<B: Backend>(
+    chain: &Chain<B>,
+    target: [B::Scalar; 3],
+    options: FixPointOptions<B::Scalar>,
+) -> Result<StackSolution<B>> {
+    let t = vec3::<B>(target, "the target")?;
+    let mut q = JointValues::zeros(chain.dof())?;
+    let foot = chain.home().translation().clone();
+    let end = two_joint_fixpoint_visit(
+        chain,
+        leg::HIP_PITCH,
+        leg::KNEE,
+        chain.home(),
+        &foot,
+        &t,
+        options,
+        |_| {},
+    )?;
+    q[leg::HIP_PITCH] = end.theta_a;
+    q[leg::KNEE] = end.theta_b;
+    StackSolution::judged(chain, q, &t, end.status, end.passes)
 }
 
 /// The virtual ankle pitch's target (thesis 4.3, eqs. \[92\]-\[94\]): with the sole kept at
