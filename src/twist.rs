@@ -19,7 +19,8 @@ pub use crate::lie::Twist;
 
 /// `exp(xi^ theta)` for a unit `w` from `sin(theta)`, `1 - cos(theta)` and `theta` (eq.
 /// \[7\]): rotation `I + s [w]x + (1 - c) [w]x^2`, translation `(I - R)(w x v) + w w^T v
-/// theta`, with `I - R` formed directly (no subtraction from `I`).
+/// theta`, with `I - R` formed directly and `R = I - (I - R)` from it (9 subtractions, not
+/// a second set of 15 products).
 fn unit_motion<B: FieldBackend>(
     w: &B::Vec3,
     v: &B::Vec3,
@@ -29,12 +30,7 @@ fn unit_motion<B: FieldBackend>(
 ) -> SE3<B> {
     let zero = B::Scalar::zero();
     let i_minus_r = so3::skew_quadratic::<B>(w, zero, -sin, -one_minus_cos);
-    let rotation = SO3::from_matrix_unchecked(so3::skew_quadratic::<B>(
-        w,
-        B::Scalar::one(),
-        sin,
-        one_minus_cos,
-    ));
+    let rotation = SO3::from_matrix_unchecked(B::mat3_sub(&B::mat3_identity(), &i_minus_r));
     let p = B::add3(
         &B::mat3_mul_vec(&i_minus_r, &B::cross(w, v)),
         &B::scale3(w, B::dot(w, v) * theta),
