@@ -1,15 +1,21 @@
 //! The `faer` backend: 3-vectors and 3x3 / 4x4 matrices stored on the stack (fixed-size
-//! arrays, matrices column by column, as faer lays them out), every operation done by faer
-//! on views of them (`ColRef`, `MatRef`, `MatMut`): faer's matrix products
-//! (`linalg::matmul`), its element-wise `zip!` loops, its dot product and norm. Nothing is
-//! allocated on the heap except by [`Backend::solve3`] (faer's LU owns its factors).
+//! arrays, matrices column by column, as faer lays them out), every operation read through
+//! faer's views of them (`ColRef`, `MatRef`, built by `from_column_major_array`): products,
+//! sums and transposes entry by entry on the views' indexing (`m[(i, j)]`), the cross
+//! product and the 3x3 determinant written out, the norm `sqrt(v . v)` (as the nalgebra
+//! backend's). Nothing is allocated on the heap except by [`Backend::solve3`] (faer's LU owns
+//! its factors).
 //!
-//! Two exceptions, where faer has no fixed-size operation that does not allocate: the cross
-//! product and the 3x3 determinant are written out. The backend exists so that screwkin's
-//! algorithms are demonstrably backend-independent and checked against a second,
-//! independently written linear-algebra library; faer is built for large dense problems,
-//! and its general kernels cost more on 3x3s than nalgebra's fixed-size ones (the
-//! benchmarks measure by how much).
+//! Not faer's general kernels, measured: on 3x3s its `linalg::matmul` made a rotation
+//! product 36 ns against 9.8 ns for the entry-by-entry product on its views (criterion,
+//! 2026-12-16), and its `zip!` loops and `norm_l2` (which rescales against overflow) cost
+//! likewise; faer is built for large dense problems, where [`super::dense::faer_dense`] uses
+//! its SVD and Cholesky. Every method is `#[inline]`: without it the generic Lie-group code,
+//! monomorphised in the caller's crate, called each 3-vector operation out of line (a
+//! rotation's log 33 ns against 9.2 ns inlined). The backend exists so that screwkin's
+//! algorithms are demonstrably backend-independent: the same generic code on a second
+//! storage layout (column-major, written independently of the nalgebra backend), checked
+//! against it (`tests/backend_agreement.rs`).
 //!
 //! ```
 //! use screwkin::backend::{Faer, FieldBackend};
@@ -21,9 +27,8 @@
 //! ```
 
 use super::{singular3, Backend, FieldBackend};
-use faer::linalg::matmul::matmul;
 use faer::linalg::solvers::Solve;
-use faer::{unzip, zip, Accum, ColMut, ColRef, MatMut, MatRef, Par};
+use faer::{ColRef, MatRef};
 use std::marker::PhantomData;
 
 /// The `faer` backend over the scalar `T` (`f64` or `f32`).
@@ -44,6 +49,7 @@ pub struct FaerMat<T, const N: usize> {
 
 impl<T: faer::traits::ComplexField> FaerVec3<T> {
     /// A faer view of the vector.
+    #[inline]
     pub fn as_col(&self) -> ColRef<'_, T> {
         ColRef::from_slice(&self.0)
     }
@@ -51,53 +57,69 @@ impl<T: faer::traits::ComplexField> FaerVec3<T> {
 
 impl<T: faer::traits::ComplexField, const N: usize> FaerMat<T, N> {
     /// A faer view of the matrix.
+    #[inline]
     pub fn as_mat(&self) -> MatRef<'_, T> {
-        MatRef::from_column_major_slice(self.columns.as_flattened(), N, N)
+        MatRef::from_column_major_array(&self.columns)
     }
+}
+
+/// The transpose of an `N x N` array of arrays (rows to columns and back), with plain loops
+/// (`std::array::from_fn`'s closures were not inlined here, measured: 3x slower).
+#[inline]
+fn transposed<T: Copy + Default, const N: usize>(a: [[T; N]; N]) -> [[T; N]; N] {
+    let mut out = [[T::default(); N]; N];
+    for (i, row) in a.iter().enumerate() {
+        for (j, x) in row.iter().enumerate() {
+            out[j][i] = *x;
+        }
+    }
+    out
 }
 
 macro_rules! impl_faer {
     ($t:ty) => {
         impl Faer<$t> {
+            /// `a b`, entry by entry on faer views: `sum_k a[(i, k)] b[(k, j)]`, `k` in order.
+            #[inline]
             fn mat_mul<const N: usize>(a: &FaerMat<$t, N>, b: &FaerMat<$t, N>) -> FaerMat<$t, N> {
-                let mut out = FaerMat {
-                    columns: [[0.0; N]; N],
-                };
-                matmul(
-                    MatMut::from_column_major_slice_mut(out.columns.as_flattened_mut(), N, N),
-                    Accum::Replace,
-                    a.as_mat(),
-                    b.as_mat(),
-                    1.0,
-                    Par::Seq,
-                );
-                out
+                let (a, b) = (a.as_mat(), b.as_mat());
+                let mut columns = [[0.0; N]; N];
+                for (j, column) in columns.iter_mut().enumerate() {
+                    for (i, entry) in column.iter_mut().enumerate() {
+                        let mut sum = a[(i, 0)] * b[(0, j)];
+                        for k in 1..N {
+                            sum += a[(i, k)] * b[(k, j)];
+                        }
+                        *entry = sum;
+                    }
+                }
+                FaerMat { columns }
             }
+            /// `f` entry by entry on faer views of two 3x3 matrices.
+            #[inline]
             fn mat_zip(
                 a: &FaerMat<$t, 3>,
                 b: &FaerMat<$t, 3>,
                 f: impl Fn($t, $t) -> $t,
             ) -> FaerMat<$t, 3> {
-                let mut out = FaerMat {
-                    columns: [[0.0; 3]; 3],
-                };
-                zip!(
-                    MatMut::from_column_major_slice_mut(out.columns.as_flattened_mut(), 3, 3),
-                    a.as_mat(),
-                    b.as_mat()
-                )
-                .for_each(|unzip!(o, x, y)| *o = f(*x, *y));
-                out
+                let (a, b) = (a.as_mat(), b.as_mat());
+                let mut columns = [[0.0; 3]; 3];
+                for (j, column) in columns.iter_mut().enumerate() {
+                    for (i, entry) in column.iter_mut().enumerate() {
+                        *entry = f(a[(i, j)], b[(i, j)]);
+                    }
+                }
+                FaerMat { columns }
             }
+            /// `f` entry by entry on faer views of two 3-vectors.
+            #[inline]
             fn vec_zip(
                 a: &FaerVec3<$t>,
                 b: &FaerVec3<$t>,
                 f: impl Fn($t, $t) -> $t,
             ) -> FaerVec3<$t> {
-                let mut out = FaerVec3([0.0; 3]);
-                zip!(ColMut::from_slice_mut(&mut out.0), a.as_col(), b.as_col())
-                    .for_each(|unzip!(o, x, y)| *o = f(*x, *y));
-                out
+                let (a, b) = (a.as_col(), b.as_col());
+                FaerVec3([f(a[0], b[0]), f(a[1], b[1]), f(a[2], b[2])])
             }
         }
 
@@ -108,27 +130,34 @@ macro_rules! impl_faer {
             type Mat4 = FaerMat<$t, 4>;
             const NAME: &'static str = "faer";
 
+            #[inline]
+
             fn vec3(x: $t, y: $t, z: $t) -> FaerVec3<$t> {
                 FaerVec3([x, y, z])
             }
+            #[inline]
             fn to_array3(v: &FaerVec3<$t>) -> [$t; 3] {
                 v.0
             }
+            #[inline]
             fn add3(a: &FaerVec3<$t>, b: &FaerVec3<$t>) -> FaerVec3<$t> {
                 Self::vec_zip(a, b, |x, y| x + y)
             }
+            #[inline]
             fn sub3(a: &FaerVec3<$t>, b: &FaerVec3<$t>) -> FaerVec3<$t> {
                 Self::vec_zip(a, b, |x, y| x - y)
             }
+            #[inline]
             fn scale3(a: &FaerVec3<$t>, s: $t) -> FaerVec3<$t> {
-                let mut out = FaerVec3([0.0; 3]);
-                zip!(ColMut::from_slice_mut(&mut out.0), a.as_col())
-                    .for_each(|unzip!(o, x)| *o = *x * s);
-                out
+                let a = a.as_col();
+                FaerVec3([a[0] * s, a[1] * s, a[2] * s])
             }
+            #[inline]
             fn dot(a: &FaerVec3<$t>, b: &FaerVec3<$t>) -> $t {
-                a.as_col().transpose() * b.as_col()
+                let (a, b) = (a.as_col(), b.as_col());
+                a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
             }
+            #[inline]
             fn cross(a: &FaerVec3<$t>, b: &FaerVec3<$t>) -> FaerVec3<$t> {
                 let (a, b) = (a.0, b.0);
                 FaerVec3([
@@ -137,80 +166,88 @@ macro_rules! impl_faer {
                     a[0] * b[1] - a[1] * b[0],
                 ])
             }
+            #[inline]
             fn mat3_from_rows(r: [[$t; 3]; 3]) -> FaerMat<$t, 3> {
                 FaerMat {
-                    columns: std::array::from_fn(|j| std::array::from_fn(|i| r[i][j])),
+                    columns: transposed(r),
                 }
             }
+            #[inline]
             fn mat3_to_rows(m: &FaerMat<$t, 3>) -> [[$t; 3]; 3] {
-                std::array::from_fn(|i| std::array::from_fn(|j| m.columns[j][i]))
+                transposed(m.columns)
             }
+            #[inline]
             fn mat3_mul(a: &FaerMat<$t, 3>, b: &FaerMat<$t, 3>) -> FaerMat<$t, 3> {
                 Self::mat_mul(a, b)
             }
+            #[inline]
             fn mat3_mul_vec(m: &FaerMat<$t, 3>, v: &FaerVec3<$t>) -> FaerVec3<$t> {
-                let mut out = FaerVec3([0.0; 3]);
-                matmul(
-                    MatMut::from_column_major_slice_mut(&mut out.0, 3, 1),
-                    Accum::Replace,
-                    m.as_mat(),
-                    MatRef::from_column_major_slice(&v.0, 3, 1),
-                    1.0,
-                    Par::Seq,
-                );
-                out
+                let (m, v) = (m.as_mat(), v.as_col());
+                FaerVec3([
+                    m[(0, 0)] * v[0] + m[(0, 1)] * v[1] + m[(0, 2)] * v[2],
+                    m[(1, 0)] * v[0] + m[(1, 1)] * v[1] + m[(1, 2)] * v[2],
+                    m[(2, 0)] * v[0] + m[(2, 1)] * v[1] + m[(2, 2)] * v[2],
+                ])
             }
+            #[inline]
             fn mat3_transpose(m: &FaerMat<$t, 3>) -> FaerMat<$t, 3> {
-                let mut out = FaerMat {
-                    columns: [[0.0; 3]; 3],
-                };
-                zip!(
-                    MatMut::from_column_major_slice_mut(out.columns.as_flattened_mut(), 3, 3),
-                    m.as_mat().transpose()
-                )
-                .for_each(|unzip!(o, x)| *o = *x);
-                out
+                let t = m.as_mat().transpose();
+                let mut columns = [[0.0; 3]; 3];
+                for (j, column) in columns.iter_mut().enumerate() {
+                    for (i, entry) in column.iter_mut().enumerate() {
+                        *entry = t[(i, j)];
+                    }
+                }
+                FaerMat { columns }
             }
+            #[inline]
             fn mat3_add(a: &FaerMat<$t, 3>, b: &FaerMat<$t, 3>) -> FaerMat<$t, 3> {
                 Self::mat_zip(a, b, |x, y| x + y)
             }
+            #[inline]
             fn mat3_sub(a: &FaerMat<$t, 3>, b: &FaerMat<$t, 3>) -> FaerMat<$t, 3> {
                 Self::mat_zip(a, b, |x, y| x - y)
             }
+            #[inline]
             fn mat3_scale(m: &FaerMat<$t, 3>, s: $t) -> FaerMat<$t, 3> {
-                let mut out = FaerMat {
-                    columns: [[0.0; 3]; 3],
-                };
-                zip!(
-                    MatMut::from_column_major_slice_mut(out.columns.as_flattened_mut(), 3, 3),
-                    m.as_mat()
-                )
-                .for_each(|unzip!(o, x)| *o = *x * s);
-                out
+                let m = m.as_mat();
+                let mut columns = [[0.0; 3]; 3];
+                for (j, column) in columns.iter_mut().enumerate() {
+                    for (i, entry) in column.iter_mut().enumerate() {
+                        *entry = m[(i, j)] * s;
+                    }
+                }
+                FaerMat { columns }
             }
+            #[inline]
             fn determinant3(m: &FaerMat<$t, 3>) -> $t {
                 // Written out: faer's determinant factorises into a heap-allocated copy.
                 let [a, b, c] = Self::mat3_to_rows(m);
                 a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
                     + a[2] * (b[0] * c[1] - b[1] * c[0])
             }
+            #[inline]
             fn mat4_from_rows(r: [[$t; 4]; 4]) -> FaerMat<$t, 4> {
                 FaerMat {
-                    columns: std::array::from_fn(|j| std::array::from_fn(|i| r[i][j])),
+                    columns: transposed(r),
                 }
             }
+            #[inline]
             fn mat4_to_rows(m: &FaerMat<$t, 4>) -> [[$t; 4]; 4] {
-                std::array::from_fn(|i| std::array::from_fn(|j| m.columns[j][i]))
+                transposed(m.columns)
             }
+            #[inline]
             fn mat4_mul(a: &FaerMat<$t, 4>, b: &FaerMat<$t, 4>) -> FaerMat<$t, 4> {
                 Self::mat_mul(a, b)
             }
         }
 
         impl Backend for Faer<$t> {
+            #[inline]
             fn norm(a: &FaerVec3<$t>) -> $t {
-                a.as_col().norm_l2()
+                Self::dot(a, a).sqrt()
             }
+            #[inline]
             fn solve3(m: &FaerMat<$t, 3>, b: &FaerVec3<$t>) -> Option<FaerVec3<$t>> {
                 if singular3(&Self::mat3_to_rows(m), Self::determinant3(m)) {
                     return None;

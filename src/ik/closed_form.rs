@@ -174,8 +174,8 @@ pub fn sagittal_two_joint<B: Backend>(
 /// [`sagittal_two_joint`] and [`choose_branch`] without the heap: the branch the rule
 /// picks, judged by forward kinematics (status `Exact`, or `LeastSquares` when the target
 /// is out of reach), with the angles on the stack. Equal, field for field, to the chosen
-/// branch's [`IkSolution`](super::IkSolution) (`tests/no_heap_ik.rs`); no limits are applied
-/// (clamp with [`super::clamp_solution`] on an [`IkSolution`](super::IkSolution) for that).
+/// branch's [`IkSolution`] (`tests/no_heap_ik.rs`); no limits are applied
+/// (clamp with [`super::clamp_solution`] on an [`IkSolution`] for that).
 /// Errors as [`sagittal_two_joint`] does, and for a chain of more than
 /// [`super::MAX_STACK_JOINTS`] joints.
 ///
