@@ -116,11 +116,36 @@ for group in ["SO3", "SE3"]:
         ratio_row("faer", f"{g} (faer backend)", median_ns(g, "screwkin-faer"),
                   "screwkin-nalgebra", median_ns(g, "screwkin-nalgebra"), 3.0)
 # faer's dense solves against nalgebra's DMatrix on the scaling bench's chains (the solves
-# inside Newton and DLS, on the 6 x n spatial Jacobian).
-for what, label in [("pinv", "SVD pseudo-inverse solve"), ("dls", "damped least-squares solve")]:
-    for n in [5, 10, 20, 40, 80]:
-        ratio_row("faer dense", f"{label}, 6 x {n} Jacobian, faer", median_ns(f"scaling {what} faer", f"n{n:03}"),
-                  "nalgebra DMatrix", median_ns(f"scaling {what} nalgebra", f"n{n:03}"), 1.0)
+# inside Newton and DLS, on the 6 x n spatial Jacobian), 5 to 1280 joints. The goal is that
+# faer is put to work where it wins: the Newton and DLS steps take faer's solve from the
+# crossover constants of src/backend/dense.rs (read from there) and nalgebra's below; a row is
+# met when the library the step takes at that size is the faster one in this run.
+DENSE_RS = (ROOT / "src" / "backend" / "dense.rs").read_text()
+
+
+def crossover(name):
+    m = re.search(rf"pub const {name}: usize = (\d+);", DENSE_RS)
+    return int(m.group(1)) if m else None
+
+
+for what, label, const in [("pinv", "SVD pseudo-inverse solve", "FAER_PSEUDO_INVERSE_FROM_COLUMNS"),
+                           ("dls", "damped least-squares solve", "FAER_DAMPED_FROM_COLUMNS")]:
+    start = crossover(const)
+    sizes = [(n, "scaling", f"n{n:03}") for n in [5, 10, 20, 40, 80]]
+    sizes += [(n, "crossover", f"n{n:04}") for n in [160, 320, 640, 1280]]
+    for n, prefix, name in sizes:
+        ours = median_ns(f"{prefix} {what} faer", name)
+        peer = median_ns(f"{prefix} {what} nalgebra", name)
+        takes = "faer" if start is not None and n >= start else "nalgebra"
+        goal_text = f"the step takes {takes}'s here ({const} = {start}): that one faster"
+        if ours is None or peer is None or start is None:
+            add("faer dense", f"{label}, 6 x {n} Jacobian, faer", fmt(ours), "ns",
+                "nalgebra DMatrix", fmt(peer), None, goal_text, "no")
+            continue
+        r = ours / peer
+        met = (r <= 1.0) == (takes == "faer")
+        add("faer dense", f"{label}, 6 x {n} Jacobian, faer", fmt(ours), "ns", "nalgebra DMatrix",
+            fmt(peer), r, goal_text, "yes" if met else "no")
 
 # 3. The subproblems against ik-geo, the leg's FK against the k crate.
 for pk in ["PK1", "PK2", "PK3"]:

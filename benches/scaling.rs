@@ -8,7 +8,9 @@
 //! Also the dense solves inside Newton and DLS on each chain's 6 x n spatial Jacobian (at the
 //! configuration above, right-hand side `(1, ..., 1)`), on nalgebra's `DMatrix` and on faer,
 //! side by side: groups `scaling pinv nalgebra` / `scaling pinv faer` (SVD pseudo-inverse)
-//! and `scaling dls nalgebra` / `scaling dls faer` (Cholesky of `J J^T + lambda^2 I`).
+//! and `scaling dls nalgebra` / `scaling dls faer` (Cholesky of `J J^T + lambda^2 I`); and
+//! the same solves alone on chains of 160 to 1280 joints (groups `crossover ...`), where
+//! faer overtakes nalgebra.
 //!
 //! Run: `cargo bench --bench scaling`; the medians land in `target/criterion/scaling <what>/
 //! n<joints>`, and `python3 benches/scaling.py` fits each exponent (time ~ n^k).
@@ -155,6 +157,54 @@ fn scaling(c: &mut Criterion) {
                 .sum::<f64>()
                 .sqrt();
             assert!(e < 1e-6, "{what} on {n} joints misses by {e}");
+        }
+    }
+    dense_crossover(c);
+}
+
+/// The dense solves alone on longer chains (160 to 1280 joints), nalgebra beside faer: where
+/// faer's overtake nalgebra's (`backend::dense::FAER_PSEUDO_INVERSE_FROM_COLUMNS`,
+/// `FAER_DAMPED_FROM_COLUMNS`). Groups `crossover pinv nalgebra` / `faer` and `crossover dls
+/// nalgebra` / `faer`.
+fn dense_crossover(c: &mut Criterion) {
+    for n in [160usize, 320, 640, 1280] {
+        let ch = chain(n);
+        let q: Vec<f64> = (0..n)
+            .map(|i| if i % 2 == 0 { 0.05 } else { -0.05 })
+            .collect();
+        let columns: Vec<[f64; 6]> = ch
+            .space_jacobian(&q)
+            .unwrap()
+            .iter()
+            .map(|t| t.to_vw_array())
+            .collect();
+        let jac: Vec<Vec<f64>> = (0..6)
+            .map(|r| columns.iter().map(|col| col[r]).collect())
+            .collect();
+        let rhs = [1.0; 6];
+        type Solve = fn(&[Vec<f64>], &[f64], f64) -> Option<Vec<f64>>;
+        let solves: [(&str, Solve, f64); 4] = [
+            (
+                "crossover pinv nalgebra",
+                dense::pseudo_inverse_solve,
+                1e-12,
+            ),
+            (
+                "crossover pinv faer",
+                faer_dense::pseudo_inverse_solve,
+                1e-12,
+            ),
+            ("crossover dls nalgebra", dense::damped_least_squares, 1e-3),
+            ("crossover dls faer", faer_dense::damped_least_squares, 1e-3),
+        ];
+        let name = format!("n{n:04}");
+        for (group, solve, parameter) in solves {
+            let mut g = c.benchmark_group(group);
+            g.sample_size(20);
+            g.bench_function(&name, |b| {
+                b.iter(|| solve(black_box(&jac), &rhs, parameter).unwrap())
+            });
+            g.finish();
         }
     }
 }

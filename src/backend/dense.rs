@@ -1,6 +1,8 @@
 //! Small dense matrices of any size, for the IK methods' Jacobians (row-major `Vec`s in,
 //! `Vec`s out), on nalgebra's SVD and Cholesky; and (feature `faer`) the same two solves on
-//! faer's, in [`faer_dense`], so that the two libraries can be compared on the same chains.
+//! faer's, in `faer_dense`, so that the two libraries can be compared on the same chains;
+//! the Newton and DLS steps ([`least_squares_step`], [`damped_step`]) take faer's from the
+//! sizes where it was measured faster.
 
 use nalgebra::DMatrix;
 
@@ -45,6 +47,40 @@ pub fn damped_least_squares(a: &[Vec<f64>], b: &[f64], lambda: f64) -> Option<Ve
     let x = m.transpose() * y;
     let out: Vec<f64> = x.iter().copied().collect();
     out.iter().all(|v| v.is_finite()).then_some(out)
+}
+
+/// From this many columns (joints) [`least_squares_step`] uses faer's SVD pseudo-inverse
+/// (with the `faer` feature) rather than nalgebra's. On the 6 x n spatial Jacobians of
+/// `benches/scaling.rs` (2026-12-16) faer's took 1.31x nalgebra's time at 80 columns, 0.94x
+/// at 160 (the edge: 1.07x in a plain timing loop the same hour), 0.58x at 320 and 0.55x at
+/// 1280 (groups `scaling pinv` and `crossover pinv`).
+pub const FAER_PSEUDO_INVERSE_FROM_COLUMNS: usize = 160;
+
+/// From this many columns [`damped_step`] uses faer's Cholesky rather than nalgebra's: in the
+/// same runs 1.22x at 80 columns, 1.51x at 320, 0.82x at 640 and 0.67x at 1280 (groups
+/// `scaling dls` and `crossover dls`).
+pub const FAER_DAMPED_FROM_COLUMNS: usize = 512;
+
+/// [`pseudo_inverse_solve`] on the library that is faster for the size: faer's
+/// (`faer_dense::pseudo_inverse_solve`) from [`FAER_PSEUDO_INVERSE_FROM_COLUMNS`]
+/// columns when the `faer` feature is on, nalgebra's otherwise. The Newton step's solve.
+pub fn least_squares_step(a: &[Vec<f64>], b: &[f64], rcond: f64) -> Option<Vec<f64>> {
+    #[cfg(feature = "faer")]
+    if a.first().map_or(0, Vec::len) >= FAER_PSEUDO_INVERSE_FROM_COLUMNS {
+        return faer_dense::pseudo_inverse_solve(a, b, rcond);
+    }
+    pseudo_inverse_solve(a, b, rcond)
+}
+
+/// [`damped_least_squares`] on the library that is faster for the size: faer's
+/// (`faer_dense::damped_least_squares`) from [`FAER_DAMPED_FROM_COLUMNS`] columns when the
+/// `faer` feature is on, nalgebra's otherwise. The DLS step's solve.
+pub fn damped_step(a: &[Vec<f64>], b: &[f64], lambda: f64) -> Option<Vec<f64>> {
+    #[cfg(feature = "faer")]
+    if a.first().map_or(0, Vec::len) >= FAER_DAMPED_FROM_COLUMNS {
+        return faer_dense::damped_least_squares(a, b, lambda);
+    }
+    damped_least_squares(a, b, lambda)
 }
 
 /// The solves of the module on faer's thin SVD and Cholesky (LLT) factorisations, with the
@@ -173,5 +209,61 @@ mod tests {
         );
         assert!(faer_dense::damped_least_squares(&[vec![1.0, 1.0]], &[1.0, 2.0], 0.1).is_none());
         assert!(faer_dense::pseudo_inverse_solve(&[vec![f64::NAN, 1.0]], &[1.0], 1e-12).is_none());
+    }
+
+    /// The Newton and DLS steps take nalgebra's solve below their crossovers and faer's from
+    /// them, exactly (the two libraries round differently, so equality tells which ran).
+    #[cfg(feature = "faer")]
+    #[test]
+    fn the_steps_take_the_library_measured_faster_for_the_size() {
+        let wide = |n: usize| -> Vec<Vec<f64>> {
+            (0..6)
+                .map(|r| {
+                    (0..n)
+                        .map(|c| {
+                            ((r * 7 + c * 13) % 17) as f64 / 17.0 - 0.4 + f64::from(r == c % 6)
+                        })
+                        .collect()
+                })
+                .collect()
+        };
+        let b = [1.0, -2.0, 0.5, 3.0, 0.25, -1.0];
+        let mut differed = (false, false);
+        for n in [
+            FAER_PSEUDO_INVERSE_FROM_COLUMNS - 1,
+            FAER_PSEUDO_INVERSE_FROM_COLUMNS,
+            FAER_DAMPED_FROM_COLUMNS - 1,
+            FAER_DAMPED_FROM_COLUMNS,
+        ] {
+            let a = wide(n);
+            let (na, fa) = (
+                pseudo_inverse_solve(&a, &b, 1e-12).unwrap(),
+                faer_dense::pseudo_inverse_solve(&a, &b, 1e-12).unwrap(),
+            );
+            let expected = if n >= FAER_PSEUDO_INVERSE_FROM_COLUMNS {
+                &fa
+            } else {
+                &na
+            };
+            assert_eq!(
+                &least_squares_step(&a, &b, 1e-12).unwrap(),
+                expected,
+                "{n} columns"
+            );
+            differed.0 |= na != fa;
+            let (nd, fd) = (
+                damped_least_squares(&a, &b, 0.1).unwrap(),
+                faer_dense::damped_least_squares(&a, &b, 0.1).unwrap(),
+            );
+            let expected = if n >= FAER_DAMPED_FROM_COLUMNS {
+                &fd
+            } else {
+                &nd
+            };
+            assert_eq!(&damped_step(&a, &b, 0.1).unwrap(), expected, "{n} columns");
+            differed.1 |= nd != fd;
+        }
+        // The check tells the libraries apart: their answers differ somewhere in the last bits.
+        assert_eq!(differed, (true, true));
     }
 }

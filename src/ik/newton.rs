@@ -9,7 +9,7 @@
 
 use super::task::{finish_iterative, Task};
 use super::{IkSolution, IkStatus, STALL_WINDOW};
-use crate::backend::dense::{damped_least_squares, pseudo_inverse_solve};
+use crate::backend::dense::{damped_step, least_squares_step};
 use crate::backend::Backend;
 use crate::chain::{Chain, JointKind};
 use crate::error::{Error, Result};
@@ -127,8 +127,8 @@ pub fn solve<B: Backend<Scalar = f64>>(
         let e = task.error(&pose);
         let j = task.jacobian(chain, &q, &pose)?;
         let dq = match step {
-            NewtonStep::PseudoInverse => pseudo_inverse_solve(&j, &e, 1e-12),
-            NewtonStep::Damped(lambda) => damped_least_squares(&j, &e, lambda),
+            NewtonStep::PseudoInverse => least_squares_step(&j, &e, 1e-12),
+            NewtonStep::Damped(lambda) => damped_step(&j, &e, lambda),
         }
         .ok_or(Error::SolverFailed {
             status: "the linear solve of a Newton step failed".into(),
