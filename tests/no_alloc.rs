@@ -6,9 +6,9 @@
 //! Jacobians; a twist's exponential; PK1, PK2 and PK3; forward kinematics of the leg; the
 //! closed form and the thesis's fix-point through their stack-held entry points
 //! (`sagittal_two_joint_no_heap`, `sagittal_two_joint_fixpoint_no_heap`, which
-//! `tests/no_heap_ik.rs` checks against the `Vec`-returning ones), on a target in reach, one
-//! out of reach and one whose other branch is outside the limits. The counting allocator is
-//! `screwkin::testing::allocations`.
+//! `tests/no_heap_ik.rs` checks against the `Vec`-returning ones), on a target in reach and
+//! one out of reach, and for the closed form one whose choice of branch depends on the
+//! limits (a branch outside them). The counting allocator is `screwkin::testing::allocations`.
 
 use screwkin::ik::closed_form::sagittal_two_joint_no_heap;
 use screwkin::ik::thesis::{sagittal_two_joint_fixpoint_no_heap, FixPointOptions};
@@ -84,10 +84,6 @@ fn the_hot_paths_do_not_allocate() {
         ),
         ("fix-point, in reach", fixpoint(in_reach)),
         ("fix-point, out of reach", fixpoint(out_of_reach)),
-        (
-            "fix-point, a branch outside the limits",
-            fixpoint(one_branch_outside_limits),
-        ),
         ("SO3::exp", allocations(|| SO3::<B>::exp(black_box(&phi)))),
         ("SO3::log", allocations(|| black_box(&s).log())),
         ("SO3::compose", allocations(|| black_box(&r).compose(&s))),

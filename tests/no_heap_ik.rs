@@ -7,10 +7,13 @@ use proptest::prelude::*;
 use screwkin::chain::Chain;
 use screwkin::ik::closed_form::{choose_branch, sagittal_two_joint, sagittal_two_joint_no_heap};
 use screwkin::ik::thesis::{
-    sagittal_two_joint_fixpoint, sagittal_two_joint_fixpoint_no_heap, FixPointOptions,
+    sagittal_two_joint_fixpoint, sagittal_two_joint_fixpoint_no_heap, two_joint_fixpoint,
+    FixPointOptions, StopOn,
 };
-use screwkin::ik::{reach_tolerance, IkStatus, JointValues, MAX_STACK_JOINTS};
+use screwkin::ik::{reach_tolerance, IkStatus, JointValues, MAX_STACK_JOINTS, STALL_WINDOW};
+use screwkin::lie::{LieGroup, TangentVector};
 use screwkin::prelude::*;
+use screwkin::robots::leg;
 use screwkin::robots::robonova_right_leg;
 
 type B = Nalgebra<f64>;
@@ -28,6 +31,79 @@ fn targets() -> impl Strategy<Value = [f64; 3]> {
 
 fn distance(g: &screwkin::lie::SE3<B>, t: [f64; 3]) -> f64 {
     (g.translation() - nalgebra::Vector3::from(t)).norm()
+}
+
+/// The branch rule as it was written before the stack-held branches (commit 3289c9c), with
+/// `Iterator::min_by` and every comparison's forward kinematics recomputed: the reference
+/// that `choose_branch` must still agree with. Returns the index chosen.
+fn reference_choice(
+    chain: &Chain<B>,
+    target: [f64; 3],
+    branches: &[(Vec<f64>, bool)],
+) -> Option<usize> {
+    let t = nalgebra::Vector3::from(target);
+    let error = |q: &Vec<f64>| {
+        chain
+            .fk_space(q)
+            .map(|g| (g.translation() - t).norm())
+            .unwrap_or(f64::MAX)
+    };
+    let tolerance = reach_tolerance(t.norm());
+    let compare = |a: f64, b: f64| {
+        if a <= tolerance && b <= tolerance {
+            std::cmp::Ordering::Equal
+        } else {
+            a.total_cmp(&b)
+        }
+    };
+    let inside = |q: &Vec<f64>| chain.limit_violations(q).is_ok_and(|v| v.is_empty());
+    let nearest = |it: &mut dyn Iterator<Item = (usize, &(Vec<f64>, bool))>| {
+        it.min_by(|(_, a), (_, b)| (!a.1).cmp(&!b.1).then(compare(error(&a.0), error(&b.0))))
+            .map(|(i, _)| i)
+    };
+    nearest(&mut branches.iter().enumerate().filter(|(_, (q, _))| inside(q)))
+        .or_else(|| nearest(&mut branches.iter().enumerate()))
+}
+
+/// Made-up branch lists: 1 to 4 branches, each 5 angles (some outside the leg's limits) or,
+/// now and then, a wrong number of them; exact or not; duplicates for ties.
+fn branch_lists() -> impl Strategy<Value = Vec<(Vec<f64>, bool)>> {
+    let angles = prop_oneof![
+        8 => proptest::collection::vec(-2.5..2.5f64, 5),
+        1 => proptest::collection::vec(-2.5..2.5f64, 4),
+    ];
+    proptest::collection::vec((angles, any::<bool>()), 1..4).prop_map(|mut list| {
+        // A duplicate of the first, for ties between equal errors.
+        let first = list[0].clone();
+        list.push(first);
+        list
+    })
+}
+
+/// The quantity that `stop_on` compares with the tolerance after pass `i` (thesis 4.2.5),
+/// computed from the returned passes alone.
+fn stop_quantity(
+    stop_on: StopOn,
+    passes: &[screwkin::ik::thesis::TwoJointPass<B>],
+    i: usize,
+    home: &screwkin::lie::SE3<B>,
+    target: [f64; 3],
+) -> f64 {
+    let previous = if i == 0 {
+        home.rotation()
+    } else {
+        passes[i - 1].reached.rotation()
+    };
+    let reached = passes[i].reached.rotation();
+    match stop_on {
+        StopOn::OrientationChange => reached.minus(previous).norm(),
+        StopOn::AngleChange if i == 0 => f64::INFINITY,
+        StopOn::AngleChange => (passes[i].theta_a - passes[i - 1].theta_a)
+            .abs()
+            .max((passes[i].theta_b - passes[i - 1].theta_b).abs()),
+        StopOn::MatrixChange => reached.max_abs_diff(previous),
+        StopOn::PositionError => distance(&passes[i].reached, target),
+    }
 }
 
 proptest! {
@@ -73,10 +149,100 @@ proptest! {
     }
 
     #[test]
+    fn the_branch_rule_is_the_rule_it_was(branches in branch_lists(), target in prop_oneof![
+        4 => targets(),
+        1 => Just([2.5, 0.0, 1e12]),
+        1 => Just([f64::NAN, 0.0, -17.0]),
+    ]) {
+        let leg = robonova_right_leg::<B>();
+        let chosen = choose_branch(&leg, target, &branches).map(|b| {
+            branches.iter().position(|x| std::ptr::eq(x, b)).unwrap()
+        });
+        prop_assert_eq!(chosen, reference_choice(&leg, target, &branches));
+        // The same branches held on the stack: the same choice.
+        let stack: Vec<(JointValues<f64>, bool)> = branches
+            .iter()
+            .map(|(q, e)| {
+                let mut v = JointValues::zeros(q.len()).unwrap();
+                v.copy_from_slice(q);
+                (v, *e)
+            })
+            .collect();
+        let held = choose_branch(&leg, target, &stack).map(|b| {
+            stack.iter().position(|x| std::ptr::eq(x, b)).unwrap()
+        });
+        prop_assert_eq!(held, chosen);
+    }
+
+    /// Every stopping rule ends where the passes say it should: the first pass whose
+    /// quantity is within the tolerance (converged or least squares), or none of them
+    /// (stalled, after more than `STALL_WINDOW` passes, or at the cap after exactly
+    /// `max_iterations` passes); and the no-heap entry
+    /// point ends the same way.
+    #[test]
+    fn every_stopping_rule_stops_at_the_first_pass_within_its_tolerance(
+        target in targets(),
+        tolerance in prop_oneof![Just(1e-12), Just(1e-6), Just(1e-3)],
+        cap in 1usize..40,
+    ) {
+        let leg = robonova_right_leg::<B>();
+        let t = nalgebra::Vector3::from(target);
+        let foot = *leg.home().translation();
+        for stop_on in [StopOn::OrientationChange, StopOn::AngleChange, StopOn::MatrixChange, StopOn::PositionError] {
+            let options = FixPointOptions { tolerance, max_iterations: cap, stop_on };
+            let (passes, status) = two_joint_fixpoint(&leg, leg::HIP_PITCH, leg::KNEE, leg.home(), &foot, &t, options).unwrap();
+            let q: Vec<f64> = (0..passes.len()).map(|i| stop_quantity(stop_on, &passes, i, leg.home(), target)).collect();
+            let last = passes.len() - 1;
+            prop_assert!(q[..last].iter().all(|x| *x > tolerance), "{stop_on:?}: an earlier pass was within {tolerance}: {q:?}");
+            match status {
+                IkStatus::Converged | IkStatus::LeastSquares => prop_assert!(q[last] <= tolerance),
+                IkStatus::MaxIterations => prop_assert!(q[last] > tolerance && passes.len() == cap),
+                // A stall is seen after STALL_WINDOW passes without improvement, at the
+                // cap's pass at the latest.
+                IkStatus::Stalled => prop_assert!(q[last] > tolerance && passes.len() > STALL_WINDOW && passes.len() <= cap),
+                other => prop_assert!(false, "unexpected status {other:?}"),
+            }
+            let s = sagittal_two_joint_fixpoint_no_heap(&leg, target, options).unwrap();
+            prop_assert_eq!(s.iterations, passes.len());
+            prop_assert_eq!(s.angles[leg::HIP_PITCH], passes[last].theta_a);
+            prop_assert_eq!(s.angles[leg::KNEE], passes[last].theta_b);
+        }
+    }
+
+    #[test]
     fn within_limits_is_no_limit_violation(q in proptest::collection::vec(-3.5..3.5f64, 5)) {
         let leg = robonova_right_leg::<B>();
         prop_assert_eq!(leg.within_limits(&q).unwrap(), leg.limit_violations(&q).unwrap().is_empty());
     }
+}
+
+/// A target 1e-10 cm off the leg's plane: its subproblems flag least squares (the axial gap is
+/// above their 1000-eps tolerance), yet forward kinematics reaches it within the reach
+/// tolerance, so the answers say exact (the closed form) and converged (the fix-point), as
+/// the heap-using entry points do.
+#[test]
+fn a_flagged_answer_that_reaches_is_exact_or_converged() {
+    let leg = robonova_right_leg::<B>();
+    let target = [2.5 + 1e-10, 6.0, -17.0];
+    let branches = sagittal_two_joint(&leg, target).unwrap();
+    assert!(branches.iter().all(|(_, exact)| !exact), "{branches:?}");
+    let s = sagittal_two_joint_no_heap(&leg, target).unwrap();
+    assert!(s.reached && s.position_error > 0.0);
+    assert_eq!(s.status, IkStatus::Exact);
+    let o = FixPointOptions::default();
+    let f = sagittal_two_joint_fixpoint_no_heap(&leg, target, o).unwrap();
+    let h = sagittal_two_joint_fixpoint(&leg, target, o, false).unwrap();
+    let foot = *leg.home().translation();
+    let t = nalgebra::Vector3::from(target);
+    let (passes, raw) =
+        two_joint_fixpoint(&leg, leg::HIP_PITCH, leg::KNEE, leg.home(), &foot, &t, o).unwrap();
+    assert!(passes.last().unwrap().is_least_squares);
+    assert_eq!(raw, IkStatus::LeastSquares);
+    assert!(f.reached && f.iterations > 1);
+    assert_eq!(
+        (f.status, h.status),
+        (IkStatus::Converged, IkStatus::Converged)
+    );
 }
 
 /// The branch rule takes stack-held branches as it takes `Vec`s: the same choice, including

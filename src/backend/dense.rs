@@ -58,7 +58,12 @@ pub const FAER_PSEUDO_INVERSE_FROM_COLUMNS: usize = 160;
 
 /// From this many columns [`damped_step`] uses faer's Cholesky rather than nalgebra's: in the
 /// same runs 1.22x at 80 columns, 1.51x at 320, 0.82x at 640 and 0.67x at 1280 (groups
-/// `scaling dls` and `crossover dls`).
+/// `scaling dls` and `crossover dls`); 512 is between the sizes measured, not itself
+/// measured.
+///
+/// Both crossovers were measured on the 6 x n Jacobians of pose tasks; a position task's
+/// are 3 x n. With the `faer` feature off (the default) the steps are nalgebra's at every
+/// size.
 pub const FAER_DAMPED_FROM_COLUMNS: usize = 512;
 
 /// [`pseudo_inverse_solve`] on the library that is faster for the size: faer's
@@ -228,7 +233,6 @@ mod tests {
                 .collect()
         };
         let b = [1.0, -2.0, 0.5, 3.0, 0.25, -1.0];
-        let mut differed = (false, false);
         for n in [
             FAER_PSEUDO_INVERSE_FROM_COLUMNS - 1,
             FAER_PSEUDO_INVERSE_FROM_COLUMNS,
@@ -240,6 +244,9 @@ mod tests {
                 pseudo_inverse_solve(&a, &b, 1e-12).unwrap(),
                 faer_dense::pseudo_inverse_solve(&a, &b, 1e-12).unwrap(),
             );
+            // The check tells the libraries apart at this size: their answers differ in the
+            // last bits.
+            assert_ne!(na, fa, "{n} columns");
             let expected = if n >= FAER_PSEUDO_INVERSE_FROM_COLUMNS {
                 &fa
             } else {
@@ -250,20 +257,17 @@ mod tests {
                 expected,
                 "{n} columns"
             );
-            differed.0 |= na != fa;
             let (nd, fd) = (
                 damped_least_squares(&a, &b, 0.1).unwrap(),
                 faer_dense::damped_least_squares(&a, &b, 0.1).unwrap(),
             );
+            assert_ne!(nd, fd, "{n} columns");
             let expected = if n >= FAER_DAMPED_FROM_COLUMNS {
                 &fd
             } else {
                 &nd
             };
             assert_eq!(&damped_step(&a, &b, 0.1).unwrap(), expected, "{n} columns");
-            differed.1 |= nd != fd;
         }
-        // The check tells the libraries apart: their answers differ somewhere in the last bits.
-        assert_eq!(differed, (true, true));
     }
 }

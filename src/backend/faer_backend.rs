@@ -3,8 +3,9 @@
 //! faer's views of them (`ColRef`, `MatRef`, built by `from_column_major_array`): products,
 //! sums and transposes entry by entry on the views' indexing (`m[(i, j)]`), the cross
 //! product and the 3x3 determinant written out, the norm `sqrt(v . v)` (as the nalgebra
-//! backend's). Nothing is allocated on the heap except by [`Backend::solve3`] (faer's LU owns
-//! its factors).
+//! backend's: it overflows above about 1e154 and underflows below about 1e-162 in `f64`,
+//! far outside the lengths the library accepts, `validate::MAX_LENGTH`). Nothing is
+//! allocated on the heap except by [`Backend::solve3`] (faer's LU owns its factors).
 //!
 //! Not faer's general kernels, measured: on 3x3s its `linalg::matmul` made a rotation
 //! product 36 ns against 9.8 ns for the entry-by-entry product on its views (criterion,
@@ -63,8 +64,9 @@ impl<T: faer::traits::ComplexField, const N: usize> FaerMat<T, N> {
     }
 }
 
-/// The transpose of an `N x N` array of arrays (rows to columns and back), with plain loops
-/// (`std::array::from_fn`'s closures were not inlined here, measured: 3x slower).
+/// The transpose of an `N x N` array of arrays (rows to columns and back), with plain loops,
+/// as everywhere in this backend: written with `std::array::from_fn` and closures, the
+/// products were left out of line (a rotation product 20 ns, against 6.3 ns as loops).
 #[inline]
 fn transposed<T: Copy + Default, const N: usize>(a: [[T; N]; N]) -> [[T; N]; N] {
     let mut out = [[T::default(); N]; N];
@@ -131,7 +133,6 @@ macro_rules! impl_faer {
             const NAME: &'static str = "faer";
 
             #[inline]
-
             fn vec3(x: $t, y: $t, z: $t) -> FaerVec3<$t> {
                 FaerVec3([x, y, z])
             }

@@ -172,10 +172,11 @@ pub fn sagittal_two_joint<B: Backend>(
 }
 
 /// [`sagittal_two_joint`] and [`choose_branch`] without the heap: the branch the rule
-/// picks, judged by forward kinematics (status `Exact`, or `LeastSquares` when the target
-/// is out of reach), with the angles on the stack. Equal, field for field, to the chosen
-/// branch's [`IkSolution`] (`tests/no_heap_ik.rs`); no limits are applied
-/// (clamp with [`super::clamp_solution`] on an [`IkSolution`] for that).
+/// picks, judged by forward kinematics of its angles for the position alone (status
+/// `Exact`, or `LeastSquares` when the target is out of reach), with the angles on the
+/// stack. Equal to that branch of [`sagittal_two_joint`] with its forward kinematics, its
+/// position error and [`super::reaches`]'s verdict (`tests/no_heap_ik.rs`); no limits are
+/// applied (clamp with [`super::clamp_solution`] on an [`IkSolution`] for that).
 /// Errors as [`sagittal_two_joint`] does, and for a chain of more than
 /// [`super::MAX_STACK_JOINTS`] joints.
 ///
@@ -195,9 +196,9 @@ pub fn sagittal_two_joint_no_heap<B: Backend<Scalar = f64>>(
     target: [f64; 3],
 ) -> Result<StackSolution<B>> {
     check_lengths("the target", &target)?;
+    let zeros = JointValues::zeros(chain.dof())?;
     let t = B::vec3(target[0], target[1], target[2]);
     let angles = two_joint_angles(chain, chain.home().translation(), &t)?;
-    let zeros = JointValues::zeros(chain.dof())?;
     let as_values = |&(hip, knee, exact): &(f64, f64, bool)| {
         let mut q = zeros;
         q[leg::HIP_PITCH] = hip;

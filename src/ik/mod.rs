@@ -257,7 +257,7 @@ impl<T: Field> JointValues<T> {
             return Err(crate::error::Error::OutOfRange {
                 what: "the number of joints of a stack-held configuration",
                 value: len as f64,
-                valid: "at most MAX_STACK_JOINTS (8)",
+                valid: "at most screwkin::ik::MAX_STACK_JOINTS",
             });
         }
         Ok(JointValues {
