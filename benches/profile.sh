@@ -30,10 +30,10 @@ profile lie_groups "SO3 log/screwkin-nalgebra" so3_log
 profile lie_groups "SO3 compose/screwkin-nalgebra" so3_compose
 profile lie_groups "SE3 exp/screwkin-nalgebra" se3_exp
 profile lie_groups "SE3 compose/screwkin-nalgebra" se3_compose
-profile lie_groups "SO3 compose/screwkin-faer" so3_compose_faer
+profile lie_groups "SE3 log/screwkin-nalgebra" se3_log
 profile subproblems_and_fk "PK1/screwkin-nalgebra" pk1
 profile subproblems_and_fk "PK2/screwkin-nalgebra" pk2
 profile subproblems_and_fk "leg FK/screwkin-nalgebra" leg_fk
 profile ik_methods "IK solve/qp-limits" qp_limits
 profile thesis_timings "thesis 5/screwkin" walk
-profile scaling "scaling pinv faer/n080" pinv_faer_80
+profile ik_methods "IK solve/closed-no-heap" closed_no_heap

@@ -177,8 +177,8 @@ proptest! {
     /// Every stopping rule ends where the passes say it should: the first pass whose
     /// quantity is within the tolerance (converged or least squares), or none of them
     /// (stalled, after more than `STALL_WINDOW` passes, or at the cap after exactly
-    /// `max_iterations` passes); and the no-heap entry
-    /// point ends the same way.
+    /// `max_iterations` passes), the stall where the documented rule puts it; and the
+    /// no-heap entry point ends the same way.
     #[test]
     fn every_stopping_rule_stops_at_the_first_pass_within_its_tolerance(
         target in targets(),
@@ -202,6 +202,26 @@ proptest! {
                 IkStatus::Stalled => prop_assert!(q[last] > tolerance && passes.len() > STALL_WINDOW && passes.len() <= cap),
                 other => prop_assert!(false, "unexpected status {other:?}"),
             }
+            // The stall rule as documented: the error, above the reach tolerance, has not
+            // improved on its best for STALL_WINDOW passes (checked after the stopping rule).
+            let reach = reach_tolerance(t.norm());
+            let (mut best, mut since, mut stall_at) = (f64::INFINITY, 0usize, None);
+            for (i, p) in passes.iter().enumerate() {
+                if q[i] <= tolerance {
+                    break;
+                }
+                let e = distance(&p.reached, target);
+                if e < best {
+                    (best, since) = (e, 0);
+                } else {
+                    since += 1;
+                    if since >= STALL_WINDOW && e > reach {
+                        stall_at = Some(i);
+                        break;
+                    }
+                }
+            }
+            prop_assert_eq!(status == IkStatus::Stalled, stall_at == Some(last), "{:?} {:?} {:?}", stop_on, status, stall_at);
             let s = sagittal_two_joint_fixpoint_no_heap(&leg, target, options).unwrap();
             prop_assert_eq!(s.iterations, passes.len());
             prop_assert_eq!(s.angles[leg::HIP_PITCH], passes[last].theta_a);
@@ -305,11 +325,14 @@ fn bad_input_is_refused_alike() {
                 .to_string()
         );
     }
-    let bad = FixPointOptions {
-        tolerance: f64::NAN,
-        ..FixPointOptions::default()
-    };
-    assert!(sagittal_two_joint_fixpoint_no_heap(&leg, [2.5, 0.0, -17.0], bad).is_err());
+    for tolerance in [f64::NAN, f64::INFINITY, -1e-12] {
+        let bad = FixPointOptions {
+            tolerance,
+            ..FixPointOptions::default()
+        };
+        assert!(sagittal_two_joint_fixpoint_no_heap(&leg, [2.5, 0.0, -17.0], bad).is_err());
+        assert!(sagittal_two_joint_fixpoint(&leg, [2.5, 0.0, -17.0], bad, false).is_err());
+    }
     // Short chains: the hip pitch and the knee must exist.
     let short = leg.subchain(&[0, 1]).unwrap();
     assert!(sagittal_two_joint_no_heap(&short, [2.5, 0.0, -17.0]).is_err());
@@ -335,4 +358,76 @@ fn bad_input_is_refused_alike() {
         sagittal_two_joint_fixpoint_no_heap(&long, target, FixPointOptions::default()),
         Err(screwkin::error::Error::OutOfRange { .. })
     ));
+}
+
+/// A value exactly at a joint's limit is within it, one ulp beyond is not: as
+/// `limit_violations` says.
+#[test]
+fn a_value_at_a_limit_is_within_it() {
+    let leg = robonova_right_leg::<B>();
+    for (j, joint) in leg.joints().iter().enumerate() {
+        for (at, beyond) in [
+            (joint.lower, joint.lower.next_down()),
+            (joint.upper, joint.upper.next_up()),
+        ] {
+            let mut q = vec![0.0; 5];
+            q[j] = at;
+            assert!(leg.within_limits(&q).unwrap(), "joint {j} at {at}");
+            assert!(leg.limit_violations(&q).unwrap().is_empty());
+            q[j] = beyond;
+            assert!(!leg.within_limits(&q).unwrap(), "joint {j} at {beyond}");
+            assert_eq!(leg.limit_violations(&q).unwrap(), vec![j]);
+        }
+    }
+    assert!(leg.within_limits(&[0.0; 4]).is_err());
+}
+
+/// `JointValues` holds up to `MAX_STACK_JOINTS` values, and writes through its mutable slice
+/// are what it then reads.
+#[test]
+fn joint_values_hold_up_to_the_stack_limit() {
+    let mut q = JointValues::<f64>::zeros(MAX_STACK_JOINTS).unwrap();
+    assert_eq!(q.len(), MAX_STACK_JOINTS);
+    assert!(JointValues::<f64>::zeros(MAX_STACK_JOINTS + 1).is_err());
+    q.as_mut_slice()[MAX_STACK_JOINTS - 1] = 2.5;
+    q.as_mut_slice()[0] = -1.0;
+    assert_eq!(q.as_slice()[MAX_STACK_JOINTS - 1], 2.5);
+    assert_eq!(q[0], -1.0);
+    assert_eq!(q.as_ref().iter().sum::<f64>(), 1.5);
+    assert_eq!(
+        JointValues::<f64>::zeros(0).unwrap().as_slice(),
+        &[] as &[f64]
+    );
+}
+
+/// Clamping re-evaluates the answer at the clamped angles: the pose, the errors, the verdict
+/// and the status are those of forward kinematics there, not the method's.
+#[test]
+fn clamping_judges_the_clamped_angles() {
+    let leg = robonova_right_leg::<B>();
+    let target = [2.5, 6.0, -17.0];
+    let s = sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+    assert!(s.reached);
+    // The knee pushed beyond its upper limit.
+    let mut pushed = s.clone();
+    pushed.angles[leg::KNEE] = leg.joints()[leg::KNEE].upper + 0.5;
+    let t = nalgebra::Vector3::from(target);
+    let c = screwkin::ik::clamp_solution(&leg, pushed, &t, None).unwrap();
+    assert_eq!(c.angles[leg::KNEE], leg.joints()[leg::KNEE].upper);
+    assert_eq!(c.clamped, vec![leg::KNEE + 1]);
+    assert_eq!(c.end_effector, leg.fk_space(&c.angles).unwrap());
+    assert_eq!(c.position_error, distance(&c.end_effector, target));
+    let tol = reach_tolerance(t.norm());
+    assert_eq!(c.reached, c.position_error <= tol);
+    if !c.reached {
+        assert_eq!(c.status, IkStatus::Clamped);
+    }
+    assert_ne!(c.end_effector, s.end_effector);
+    // Asked for an orientation, the orientation error is that of the clamped pose.
+    let sole = leg.home().rotation().clone();
+    let mut pushed = s.clone();
+    pushed.angles[leg::KNEE] = leg.joints()[leg::KNEE].upper + 0.5;
+    let c = screwkin::ik::clamp_solution(&leg, pushed, &t, Some(&sole)).unwrap();
+    let o = sole.inverse().compose(c.end_effector.rotation()).angle();
+    assert_eq!(c.orientation_error, Some(o));
 }
