@@ -51,20 +51,22 @@ pub fn damped_least_squares(a: &[Vec<f64>], b: &[f64], lambda: f64) -> Option<Ve
 
 /// From this many columns (joints) [`least_squares_step`] uses faer's SVD pseudo-inverse
 /// (with the `faer` feature) rather than nalgebra's. On the 6 x n spatial Jacobians of
-/// `benches/scaling.rs` (2026-12-16) faer's took 1.31x nalgebra's time at 80 columns, 0.94x
-/// at 160 (the edge: 1.07x in a plain timing loop the same hour), 0.58x at 320 and 0.55x at
-/// 1280 (groups `scaling pinv` and `crossover pinv`).
+/// `benches/scaling.rs`, in three runs (2026-12-16), faer's took 1.2x to 1.31x nalgebra's
+/// time at 80 columns, 0.85x to 0.95x at 160 (the edge: 1.07x in a plain timing loop),
+/// 0.53x to 0.58x at 320 and 0.49x to 0.55x at 1280 (groups `scaling pinv` and `crossover
+/// pinv`).
 pub const FAER_PSEUDO_INVERSE_FROM_COLUMNS: usize = 160;
 
-/// From this many columns [`damped_step`] uses faer's Cholesky rather than nalgebra's: in the
-/// same runs 1.22x at 80 columns, 1.51x at 320, 0.82x at 640 and 0.67x at 1280 (groups
-/// `scaling dls` and `crossover dls`); 512 is between the sizes measured, not itself
-/// measured.
+/// From this many columns [`damped_step`] uses faer's Cholesky rather than nalgebra's. In
+/// three runs of the same benches (2026-12-16) faer's took 1.22x, 1.21x and 1.18x
+/// nalgebra's time at 80 columns, 1.12x to 1.49x at 160, 1.51x, 0.963x and 0.968x at 320
+/// (the edge), 0.82x to 0.88x at 640 and 0.66x to 0.69x at 1280 (groups `scaling dls` and
+/// `crossover dls`).
 ///
 /// Both crossovers were measured on the 6 x n Jacobians of pose tasks; a position task's
 /// are 3 x n. With the `faer` feature off (the default) the steps are nalgebra's at every
 /// size.
-pub const FAER_DAMPED_FROM_COLUMNS: usize = 512;
+pub const FAER_DAMPED_FROM_COLUMNS: usize = 320;
 
 /// [`pseudo_inverse_solve`] on the library that is faster for the size: faer's
 /// (`faer_dense::pseudo_inverse_solve`) from [`FAER_PSEUDO_INVERSE_FROM_COLUMNS`]
