@@ -49,12 +49,60 @@ fn chain(n: usize) -> Chain<B> {
     Chain::new(joints, home).unwrap()
 }
 
+/// The configuration every bench evaluates: `0.05 (1, -1, 1, ...)` rad.
+fn configuration(n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| if i % 2 == 0 { 0.05 } else { -0.05 })
+        .collect()
+}
+
+/// The 6 x n spatial Jacobian at `q`, row by row (the dense solves' input).
+fn jacobian_rows(ch: &Chain<B>, q: &[f64]) -> Vec<Vec<f64>> {
+    let columns: Vec<[f64; 6]> = ch
+        .space_jacobian(q)
+        .unwrap()
+        .iter()
+        .map(|t| t.to_vw_array())
+        .collect();
+    (0..6)
+        .map(|r| columns.iter().map(|col| col[r]).collect())
+        .collect()
+}
+
+/// A dense solve: the Jacobian's rows, the right-hand side, its parameter (rcond or lambda).
+type Solve = fn(&[Vec<f64>], &[f64], f64) -> Option<Vec<f64>>;
+
+/// The four dense solves, nalgebra beside faer, in groups `<prefix> pinv nalgebra`,
+/// `<prefix> pinv faer`, `<prefix> dls nalgebra`, `<prefix> dls faer`.
+fn dense_solves(prefix: &str) -> [(String, Solve, f64); 4] {
+    [
+        (
+            format!("{prefix} pinv nalgebra"),
+            dense::pseudo_inverse_solve,
+            1e-12,
+        ),
+        (
+            format!("{prefix} pinv faer"),
+            faer_dense::pseudo_inverse_solve,
+            1e-12,
+        ),
+        (
+            format!("{prefix} dls nalgebra"),
+            dense::damped_least_squares,
+            1e-3,
+        ),
+        (
+            format!("{prefix} dls faer"),
+            faer_dense::damped_least_squares,
+            1e-3,
+        ),
+    ]
+}
+
 fn scaling(c: &mut Criterion) {
     for n in [5usize, 10, 20, 40, 80] {
         let ch = chain(n);
-        let q: Vec<f64> = (0..n)
-            .map(|i| if i % 2 == 0 { 0.05 } else { -0.05 })
-            .collect();
+        let q = configuration(n);
         let q0 = vec![0.0; n];
         let t = ch.fk_space(&q).unwrap();
         let tp = B::to_array3(t.translation());
@@ -67,23 +115,9 @@ fn scaling(c: &mut Criterion) {
                 b.iter(|| ch.space_jacobian(black_box(&q)).unwrap())
             });
         // The dense solves on the 6 x n spatial Jacobian, nalgebra beside faer.
-        let columns: Vec<[f64; 6]> = ch
-            .space_jacobian(&q)
-            .unwrap()
-            .iter()
-            .map(|t| t.to_vw_array())
-            .collect();
-        let jac: Vec<Vec<f64>> = (0..6)
-            .map(|r| columns.iter().map(|col| col[r]).collect())
-            .collect();
+        let jac = jacobian_rows(&ch, &q);
         let rhs = [1.0; 6];
-        type Solve = fn(&[Vec<f64>], &[f64], f64) -> Option<Vec<f64>>;
-        let solves: [(&str, Solve, f64); 4] = [
-            ("scaling pinv nalgebra", dense::pseudo_inverse_solve, 1e-12),
-            ("scaling pinv faer", faer_dense::pseudo_inverse_solve, 1e-12),
-            ("scaling dls nalgebra", dense::damped_least_squares, 1e-3),
-            ("scaling dls faer", faer_dense::damped_least_squares, 1e-3),
-        ];
+        let solves = dense_solves("scaling");
         // The two libraries agree on every chain (checked once here).
         for pair in solves.chunks(2) {
             let (a, b) = (&pair[0], &pair[1]);
@@ -169,34 +203,10 @@ fn scaling(c: &mut Criterion) {
 fn dense_crossover(c: &mut Criterion) {
     for n in [160usize, 320, 640, 1280] {
         let ch = chain(n);
-        let q: Vec<f64> = (0..n)
-            .map(|i| if i % 2 == 0 { 0.05 } else { -0.05 })
-            .collect();
-        let columns: Vec<[f64; 6]> = ch
-            .space_jacobian(&q)
-            .unwrap()
-            .iter()
-            .map(|t| t.to_vw_array())
-            .collect();
-        let jac: Vec<Vec<f64>> = (0..6)
-            .map(|r| columns.iter().map(|col| col[r]).collect())
-            .collect();
+        let q = configuration(n);
+        let jac = jacobian_rows(&ch, &q);
         let rhs = [1.0; 6];
-        type Solve = fn(&[Vec<f64>], &[f64], f64) -> Option<Vec<f64>>;
-        let solves: [(&str, Solve, f64); 4] = [
-            (
-                "crossover pinv nalgebra",
-                dense::pseudo_inverse_solve,
-                1e-12,
-            ),
-            (
-                "crossover pinv faer",
-                faer_dense::pseudo_inverse_solve,
-                1e-12,
-            ),
-            ("crossover dls nalgebra", dense::damped_least_squares, 1e-3),
-            ("crossover dls faer", faer_dense::damped_least_squares, 1e-3),
-        ];
+        let solves = dense_solves("crossover");
         let name = format!("n{n:04}");
         for (group, solve, parameter) in solves {
             let mut g = c.benchmark_group(group);

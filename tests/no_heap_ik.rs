@@ -65,6 +65,18 @@ fn reference_choice(
         .or_else(|| nearest(&mut branches.iter().enumerate()))
 }
 
+/// The same branches with their angles held in `JointValues`.
+fn on_the_stack(branches: &[(Vec<f64>, bool)]) -> Vec<(JointValues<f64>, bool)> {
+    branches
+        .iter()
+        .map(|(q, e)| {
+            let mut v = JointValues::zeros(q.len()).unwrap();
+            v.copy_from_slice(q);
+            (v, *e)
+        })
+        .collect()
+}
+
 /// Made-up branch lists: 1 to 4 branches, each 5 angles (some outside the leg's limits) or,
 /// now and then, a wrong number of them; exact or not; duplicates for ties.
 fn branch_lists() -> impl Strategy<Value = Vec<(Vec<f64>, bool)>> {
@@ -160,14 +172,7 @@ proptest! {
         });
         prop_assert_eq!(chosen, reference_choice(&leg, target, &branches));
         // The same branches held on the stack: the same choice.
-        let stack: Vec<(JointValues<f64>, bool)> = branches
-            .iter()
-            .map(|(q, e)| {
-                let mut v = JointValues::zeros(q.len()).unwrap();
-                v.copy_from_slice(q);
-                (v, *e)
-            })
-            .collect();
+        let stack = on_the_stack(&branches);
         let held = choose_branch(&leg, target, &stack).map(|b| {
             stack.iter().position(|x| std::ptr::eq(x, b)).unwrap()
         });
@@ -280,14 +285,7 @@ fn the_branch_rule_takes_stack_held_branches() {
         .map(|(q, _)| leg.within_limits(q).unwrap())
         .collect();
     assert_eq!(inside.iter().filter(|x| **x).count(), 1, "{branches:?}");
-    let stack: Vec<(JointValues<f64>, bool)> = branches
-        .iter()
-        .map(|(q, e)| {
-            let mut v = JointValues::zeros(q.len()).unwrap();
-            v.copy_from_slice(q);
-            (v, *e)
-        })
-        .collect();
+    let stack = on_the_stack(&branches);
     for order in [[0, 1], [1, 0]] {
         let vecs = [branches[order[0]].clone(), branches[order[1]].clone()];
         let held = [stack[order[0]], stack[order[1]]];
