@@ -126,8 +126,9 @@ impl<B: Backend> Twist<B> {
     ///
     /// The thesis prints the last term as `w w^ v theta`; its source has `w w^T v theta`,
     /// used here. `I - e^{w^ theta}` is formed as `-(sin [w]x + (1 - cos) [w]x^2)`, not by
-    /// subtracting the rotation from `I`, and `1 - cos` as `2 sin^2(theta/2)`
-    /// ([`coefficients::one_minus_cos`]), so that small angles and a small `|w|` lose no digits.
+    /// subtracting the rotation from `I`, and `1 - cos` as `2 sin^2(theta/2)`, so that small
+    /// angles and a small `|w|` lose no digits; `sin` and `1 - cos` come from one `sin_cos` of
+    /// the half angle ([`coefficients::sin_and_one_minus_cos`]).
     pub fn exp(&self, theta: B::Scalar) -> SE3<B> {
         let n = B::norm(&self.w);
         if n == B::Scalar::zero() {
@@ -135,7 +136,8 @@ impl<B: Backend> Twist<B> {
         }
         let inv = B::Scalar::one() / n;
         let (w, v, th) = (B::scale3(&self.w, inv), B::scale3(&self.v, inv), theta * n);
-        unit_motion::<B>(&w, &v, th.sin(), coefficients::one_minus_cos(th), th)
+        let (sin, one_minus_cos) = coefficients::sin_and_one_minus_cos(th);
+        unit_motion::<B>(&w, &v, sin, one_minus_cos, th)
     }
 
     /// The logarithm of a motion (thesis eq. \[8\]; Murray, Li & Sastry 1994, Prop. 2.9):

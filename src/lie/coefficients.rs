@@ -65,6 +65,27 @@ pub fn one_minus_cos<T: Real>(theta: T) -> T {
     T::lit(2.0) * s * s
 }
 
+/// `(sin(theta), 1 - cos(theta))` from one `sin_cos(theta / 2)`, by the double-angle
+/// formulas `sin(theta) = 2 sin(theta/2) cos(theta/2)` and `1 - cos(theta) = 2 sin^2(theta/2)`
+/// (the second is [`one_minus_cos`], bit for bit): one call to the C library's `sincos`
+/// instead of two sines. `sin(theta)` so formed is within about 1.5 ulp of the correctly
+/// rounded value (one rounding of the product beside those of the half-angle sine and cosine).
+///
+/// ```
+/// use screwkin::lie::coefficients::{one_minus_cos, sin_and_one_minus_cos};
+/// for t in [1e-9_f64, 0.3, 1.7, 3.1, -2.0, 40.0] {
+///     let (s, omc) = sin_and_one_minus_cos(t);
+///     assert!((s - t.sin()).abs() <= 2.0 * f64::EPSILON * t.sin().abs().max(f64::MIN_POSITIVE));
+///     assert_eq!(omc, one_minus_cos(t));
+/// }
+/// ```
+#[inline]
+pub fn sin_and_one_minus_cos<T: Real>(theta: T) -> (T, T) {
+    let (s, c) = (theta * T::lit(0.5)).sin_cos();
+    let two_s = T::lit(2.0) * s;
+    (two_s * c, two_s * s)
+}
+
 /// `sin(theta) / theta` (1 at `theta = 0`).
 pub fn sin_over_theta<T: Real>(theta: T) -> T {
     sin_over_theta_impl(theta * theta, || theta)
@@ -82,7 +103,7 @@ fn sin_over_theta_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
         factorial_series(theta_sq, 1)
     } else {
         let theta = theta();
-        theta.sin() / theta
+        sin_and_one_minus_cos(theta).0 / theta
     }
 }
 
@@ -103,7 +124,7 @@ fn one_minus_cos_over_theta_sq_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -
         factorial_series(theta_sq, 2)
     } else {
         let theta = theta();
-        one_minus_cos(theta) / (theta * theta)
+        sin_and_one_minus_cos(theta).1 / (theta * theta)
     }
 }
 
@@ -124,16 +145,16 @@ fn theta_minus_sin_over_theta_cubed_impl<T: Real>(theta_sq: T, theta: impl FnOnc
         factorial_series(theta_sq, 3)
     } else {
         let theta = theta();
-        (theta - theta.sin()) / (theta * theta * theta)
+        (theta - sin_and_one_minus_cos(theta).0) / (theta * theta * theta)
     }
 }
 
 /// The three coefficients of the SO(3) and SE(3) exponentials, `[sin(theta)/theta,
 /// (1 - cos(theta))/theta^2, (theta - sin(theta))/theta^3]` (Solà et al. 2018, eqs. 132 and
-/// 174), from `theta^2`, with one square root and two sines: bit for bit
-/// [`sin_over_theta_from_sq`], [`one_minus_cos_over_theta_sq_from_sq`] and
-/// [`theta_minus_sin_over_theta_cubed_from_sq`], which evaluated one by one take three square
-/// roots and three sines.
+/// 174), from `theta^2`, with one square root and one `sin_cos` of the half angle
+/// ([`sin_and_one_minus_cos`]): bit for bit [`sin_over_theta_from_sq`],
+/// [`one_minus_cos_over_theta_sq_from_sq`] and [`theta_minus_sin_over_theta_cubed_from_sq`],
+/// which evaluated one by one take three square roots and three `sin_cos`.
 ///
 /// ```
 /// use screwkin::lie::coefficients::*;
@@ -153,11 +174,11 @@ pub fn exp_coefficients_from_sq<T: Real>(theta_sq: T) -> [T; 3] {
         ]
     } else {
         let theta = theta_sq.sqrt();
-        let sin = theta.sin();
+        let (sin, one_minus_cos) = sin_and_one_minus_cos(theta);
         let theta_sq = theta * theta;
         [
             sin / theta,
-            one_minus_cos(theta) / theta_sq,
+            one_minus_cos / theta_sq,
             (theta - sin) / (theta_sq * theta),
         ]
     }

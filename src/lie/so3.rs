@@ -2,7 +2,7 @@
 //! (the rotation vector `phi = theta w`, `w` a unit axis).
 
 use super::coefficients::{
-    exp_coefficients_from_sq, inverse_jacobian_coefficient_from_sq, one_minus_cos,
+    exp_coefficients_from_sq, inverse_jacobian_coefficient_from_sq, sin_and_one_minus_cos,
 };
 use super::matrix::{Mat3, SquareMatrix, TangentVector};
 use super::LieGroup;
@@ -39,17 +39,16 @@ pub fn unskew<B: FieldBackend>(m: &B::Mat3) -> B::Vec3 {
 /// (thesis eq. \[9\]; Murray, Li & Sastry 1994, eq. 2.14; Lynch & Park 2017, eq. 3.51).
 ///
 /// The thesis prints the second term as `w w^ sin(theta)`; the formula of its sources, used
-/// here, has `w^ sin(theta)`. `1 - cos(theta)` is formed by [`one_minus_cos`]. The axis is assumed to be of unit length (use
+/// here, has `w^ sin(theta)`. `sin(theta)` and `1 - cos(theta)` are formed by
+/// [`sin_and_one_minus_cos`]. The axis is assumed to be of unit length (use
 /// [`SO3::from_axis_angle`] for a checked version).
 pub fn rodrigues<B: Backend>(w: &B::Vec3, theta: B::Scalar) -> B::Mat3 {
     let k = skew::<B>(w);
     let k2 = B::mat3_mul(&k, &k);
+    let (sin, one_minus_cos) = sin_and_one_minus_cos(theta);
     B::mat3_add(
         &B::mat3_identity(),
-        &B::mat3_add(
-            &B::mat3_scale(&k, theta.sin()),
-            &B::mat3_scale(&k2, one_minus_cos(theta)),
-        ),
+        &B::mat3_add(&B::mat3_scale(&k, sin), &B::mat3_scale(&k2, one_minus_cos)),
     )
 }
 
