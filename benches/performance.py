@@ -9,8 +9,12 @@ facts that `cargo run --release -p screwkin-experiments --example performance_fa
 - experiments/out/performance.md: the same as a Markdown table, with the machine's clock and
   the date of the run.
 
-Every ratio is screwkin's median over the peer's median in the same run. A figure that is
-missing (a bench not run) is reported as "not measured" and its goal as not met.
+Every ratio is screwkin's median over the peer's median in the same run. For the benches that
+benches/performance.sh runs in rounds (target/performance/rounds/<k>: the Lie groups, the
+subproblems and the leg's FK), the ratio is the median of the rounds' same-run ratios, its
+range over the rounds is reported beside it, and the figures are the medians over the rounds
+of each side's criterion median. A figure that is missing (a bench not run) is reported as
+"not measured" and its goal as not met.
 
 Usage: python3 benches/performance.py   (after benches/performance.sh's benches)"""
 
@@ -25,15 +29,39 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CRITERION = ROOT / "target" / "criterion"
 FACTS = ROOT / "target" / "performance" / "facts.csv"
+ROUNDS = ROOT / "target" / "performance" / "rounds"
 OUT = ROOT / "experiments" / "out"
 MATLAB_WALK_S = 0.8906  # the thesis's printed time of the walk (THESIS-NOTES, chapter 5)
 
 
-def median_ns(group, name):
-    path = CRITERION / group / name / "new" / "estimates.json"
+def median_ns(group, name, root=CRITERION):
+    path = root / group / name / "new" / "estimates.json"
     if not path.exists():
         return None
     return json.loads(path.read_text())["median"]["point_estimate"]
+
+
+def round_dirs():
+    if not ROUNDS.is_dir():
+        return []
+    return sorted((d for d in ROUNDS.iterdir() if d.is_dir()), key=lambda d: d.name)
+
+
+def middle(values):
+    """The median of a non-empty list (the mean of the two middle values for an even count)."""
+    v = sorted(values)
+    n = len(v)
+    return v[n // 2] if n % 2 else (v[n // 2 - 1] + v[n // 2]) / 2
+
+
+def in_rounds(group, ours_name, peer_name):
+    """(our figure, peer figure, [ratio of each round]) over the rounds in which both were
+    measured, the figures the medians over those rounds; None when no round has both."""
+    pairs = [(median_ns(group, ours_name, d), median_ns(group, peer_name, d)) for d in round_dirs()]
+    pairs = [(a, b) for a, b in pairs if a is not None and b is not None]
+    if not pairs:
+        return None
+    return middle([a for a, _ in pairs]), middle([b for _, b in pairs]), [a / b for a, b in pairs]
 
 
 def facts():
@@ -56,7 +84,7 @@ def clock_ghz():
 rows = []
 
 
-def add(goal, what, figure, unit, peer, peer_figure, ratio, goal_text, met):
+def add(goal, what, figure, unit, peer, peer_figure, ratio, goal_text, met, spread=""):
     rows.append(
         {
             "goal": goal,
@@ -66,6 +94,7 @@ def add(goal, what, figure, unit, peer, peer_figure, ratio, goal_text, met):
             "peer": peer,
             "peer_figure": "" if peer_figure is None else peer_figure,
             "ratio": "" if ratio is None else f"{ratio:.3g}",
+            "ratio_range": spread,
             "goal_text": goal_text,
             "met": met,
         }
@@ -78,7 +107,8 @@ def fmt(ns):
 
 def ratio_row(goal, what, ours, peer_name, peer, bound, direction="at most"):
     """A timing goal stated as a ratio screwkin / peer (at most `bound`), or as a speed-up
-    peer / screwkin (at least `bound`, direction "speed-up")."""
+    peer / screwkin (at least `bound`, direction "speed-up"), from one run."""
+    spread = "" if ours is None or peer is None else "one run"
     if ours is None or peer is None:
         text = f"speed-up at least {bound}x" if direction == "speed-up" else f"ratio at most {bound}"
         add(goal, what, fmt(ours), "ns", peer_name, fmt(peer), None, text, "no")
@@ -86,11 +116,26 @@ def ratio_row(goal, what, ours, peer_name, peer, bound, direction="at most"):
     if direction == "speed-up":
         r = peer / ours
         add(goal, what, fmt(ours), "ns", peer_name, fmt(peer), r, f"speed-up at least {bound}x",
-            "yes" if r >= bound else "no")
+            "yes" if r >= bound else "no", spread)
     else:
         r = ours / peer
         add(goal, what, fmt(ours), "ns", peer_name, fmt(peer), r, f"ratio at most {bound}",
-            "yes" if r <= bound else "no")
+            "yes" if r <= bound else "no", spread)
+
+
+def rounds_row(goal, what, group, ours_name, peer_label, peer_name, bound):
+    """A ratio goal screwkin / peer at most `bound` from the rounds: met when the median of
+    the rounds' ratios is; from the last run alone when there are no rounds."""
+    found = in_rounds(group, ours_name, peer_name)
+    if found is None:
+        ratio_row(goal, what, median_ns(group, ours_name), peer_label, median_ns(group, peer_name),
+                  bound)
+        return
+    ours, peer, ratios = found
+    r = middle(ratios)
+    spread = f"{min(ratios):.3g} to {max(ratios):.3g} over {len(ratios)} rounds"
+    add(goal, what, fmt(ours), "ns", peer_label, fmt(peer), r, f"ratio at most {bound}",
+        "yes" if r <= bound else "no", spread)
 
 
 # 1. Lie groups on the nalgebra backend against nalgebra's nearest types.
@@ -102,19 +147,19 @@ for group, peer in [("SO3", "nalgebra-Rotation3"), ("SE3", "nalgebra-Isometry3")
             peer_name = "nalgebra-Isometry3-new"
         if group == "SE3" and op == "log":
             peer_name = "nalgebra-Isometry3-parts"
-        ratio_row("lie", f"{g} (nalgebra backend)", median_ns(g, "screwkin-nalgebra"), peer_name,
-                  median_ns(g, peer_name), 1.0)
+        rounds_row("lie", f"{g} (nalgebra backend)", g, "screwkin-nalgebra", peer_name, peer_name,
+                   1.0)
     # compose amortised: 32 successive products, one of which re-orthonormalises.
     g = f"{group} compose x32"
-    ratio_row("lie", f"{g}: 32 successive products (nalgebra backend)", median_ns(g, "screwkin-nalgebra"),
-              peer, median_ns(g, peer), 1.0)
+    rounds_row("lie", f"{g}: 32 successive products (nalgebra backend)", g, "screwkin-nalgebra",
+               peer, peer, 1.0)
 
 # 2. The faer backend against the nalgebra backend.
 for group in ["SO3", "SE3"]:
     for op in ["exp", "log", "compose", "act"]:
         g = f"{group} {op}"
-        ratio_row("faer", f"{g} (faer backend)", median_ns(g, "screwkin-faer"),
-                  "screwkin-nalgebra", median_ns(g, "screwkin-nalgebra"), 3.0)
+        rounds_row("faer", f"{g} (faer backend)", g, "screwkin-faer", "screwkin-nalgebra",
+                   "screwkin-nalgebra", 3.0)
 # faer's dense solves against nalgebra's DMatrix on the scaling bench's chains (the solves
 # inside Newton and DLS, on the 6 x n spatial Jacobian), 5 to 1280 joints. The goal is that
 # faer is put to work where it wins: the Newton and DLS steps take faer's solve from the
@@ -149,10 +194,9 @@ for what, label, const in [("pinv", "SVD pseudo-inverse solve", "FAER_PSEUDO_INV
 
 # 3. The subproblems against ik-geo, the leg's FK against the k crate.
 for pk in ["PK1", "PK2", "PK3"]:
-    ratio_row("subproblems", pk, median_ns(pk, "screwkin-nalgebra"), "ik-geo",
-              median_ns(pk, "ik-geo"), 1.0)
-ratio_row("fk", "leg FK (5 joints)", median_ns("leg FK", "screwkin-nalgebra"), "k-SerialChain",
-          median_ns("leg FK", "k-SerialChain"), 0.25)
+    rounds_row("subproblems", pk, pk, "screwkin-nalgebra", "ik-geo", "ik-geo", 1.0)
+rounds_row("fk", "leg FK (5 joints)", "leg FK", "screwkin-nalgebra", "k-SerialChain",
+           "k-SerialChain", 0.25)
 
 # 4. The walk against MATLAB's printed time; the closed form against the fix-point.
 walk = median_ns("thesis 5", "screwkin")
@@ -209,7 +253,8 @@ else:
 ghz = clock_ghz()
 for what, group, name in [("PK1", "PK1", "screwkin-nalgebra"), ("leg FK", "leg FK", "screwkin-nalgebra")]:
     r = f.get(f"{what} flops")
-    t = median_ns(group, name)
+    timed_in_rounds = [m for m in (median_ns(group, name, d) for d in round_dirs()) if m is not None]
+    t = middle(timed_in_rounds) if timed_in_rounds else median_ns(group, name)
     if r is None or ghz is None:
         add("limit", f"{what}: floating-point operations", None, "", "", None, None, "reported", "no")
         continue
@@ -241,7 +286,8 @@ if not any(r["figure"] != "not measured" and r["unit"] == "ns" for r in rows):
     # Nothing timed (no target/criterion): do not overwrite the committed report with blanks.
     sys.exit("benches/performance.py: no criterion results in target/criterion; run `bash benches/performance.sh`")
 OUT.mkdir(parents=True, exist_ok=True)
-fields = ["goal", "what", "figure", "unit", "peer", "peer_figure", "ratio", "goal_text", "met"]
+fields = ["goal", "what", "figure", "unit", "peer", "peer_figure", "ratio", "ratio_range",
+          "goal_text", "met"]
 with (OUT / "performance.csv").open("w", newline="") as out:
     w = csv.DictWriter(out, fieldnames=fields, lineterminator="\n")
     w.writeheader()
@@ -254,19 +300,22 @@ lines = [
     "",
     f"Run {datetime.date.today().isoformat()} on {platform.machine()}, "
     f"{'%.2f GHz' % ghz if ghz else 'clock unknown'} as reported by /proc/cpuinfo; "
-    "criterion medians of one run each, ratio = screwkin / peer in the same run "
-    "(for the batch rows, the speed-up serial / parallel). Regenerate: `bash benches/performance.sh`.",
+    "criterion medians, ratio = screwkin / peer in the same run "
+    "(for the batch rows, the speed-up serial / parallel). The Lie-group, subproblem and leg-FK "
+    f"benches ran in {len(round_dirs())} rounds: their ratio is the median of the rounds' "
+    "ratios, with its range, and their figures the medians over the rounds; the other rows are "
+    "of one run. Regenerate: `bash benches/performance.sh`.",
     "",
     f"Goals met: {met} of {len(timed)}.",
     "",
-    "| what | figure | unit | peer | peer figure | ratio | goal | met |",
-    "|---|---:|---|---|---:|---:|---|---|",
+    "| what | figure | unit | peer | peer figure | ratio | ratio's range | goal | met |",
+    "|---|---:|---|---|---:|---:|---|---|---|",
 ]
 for r in rows:
     cell = {k: str(v).replace("|", "\\|") for k, v in r.items()}
     lines.append(
         f"| {cell['what']} | {cell['figure']} | {cell['unit']} | {cell['peer']} | {cell['peer_figure']} | "
-        f"{cell['ratio']} | {cell['goal_text']} | {cell['met']} |"
+        f"{cell['ratio']} | {cell['ratio_range']} | {cell['goal_text']} | {cell['met']} |"
     )
 (OUT / "performance.md").write_text("\n".join(lines) + "\n")
 print("\n".join(lines))

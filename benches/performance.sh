@@ -5,9 +5,17 @@
 # counts, allocations), then writes experiments/out/performance.csv, performance.md,
 # scaling.csv and figures/scaling.svg.
 #
-# Usage: bash benches/performance.sh   (about 10 minutes on 2 cores; needs python3, and cmake
+# The two benches whose goals are ratios near 1 against a peer (the Lie groups against
+# nalgebra, the subproblems and the leg's FK against ik-geo and the k crate) run ROUNDS times
+# (default 3), one after the other; each round's criterion results are kept under
+# target/performance/rounds/<k>, and the report takes, for each of their ratios, the median of
+# the rounds' same-run ratios and shows their range. On a shared machine whose speed drifts
+# between benches a few seconds apart, one run's ratio moves by tens of percent (2026-12-17,
+# leg FK against the k crate: 0.285, 0.469 and 0.284 in three runs of a minute each).
+#
+# Usage: bash benches/performance.sh   (about 20 minutes on 2 cores; needs python3, and cmake
 # for the peers member's ik-geo). WARM and MEASURE (seconds, default 1 and 3) set criterion's
-# warm-up and measurement time per bench.
+# warm-up and measurement time per bench; ROUNDS the number of rounds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if ! command -v cmake >/dev/null; then
@@ -16,13 +24,17 @@ if ! command -v cmake >/dev/null; then
 fi
 times=(--warm-up-time "${WARM:-1}" --measurement-time "${MEASURE:-3}")
 # Start from an empty criterion folder, so that every figure of the report is of this run.
-rm -rf target/criterion
-cargo bench --bench lie_groups -- "${times[@]}"
+rm -rf target/criterion target/performance/rounds
+for round in $(seq 1 "${ROUNDS:-3}"); do
+    cargo bench --bench lie_groups -- "${times[@]}"
+    cargo bench -p screwkin-peers --bench subproblems_and_fk -- "${times[@]}"
+    mkdir -p "target/performance/rounds/$round"
+    cp -r target/criterion/. "target/performance/rounds/$round/"
+done
 cargo bench --bench scaling -- "${times[@]}"
 cargo bench --bench ik_batch -- "${times[@]}"
 cargo bench -p screwkin-experiments --bench ik_methods -- "${times[@]}"
 cargo bench -p screwkin-experiments --bench thesis_timings -- "${times[@]}"
-cargo bench -p screwkin-peers --bench subproblems_and_fk -- "${times[@]}"
 mkdir -p target/performance
 cargo run --release -q -p screwkin-experiments --example performance_facts >target/performance/facts.csv
 python3 benches/scaling.py
