@@ -7,7 +7,7 @@
 //! (eq. \[7\]) moves a body by the joint's motion through `theta`; the logarithm (eq. \[8\])
 //! recovers `(xi, theta)` from a motion.
 
-use crate::backend::{Backend, Field, FieldBackend};
+use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::error::{Error, Result};
 use crate::lie::coefficients;
 use crate::lie::so3::{self, SO3};
@@ -130,7 +130,14 @@ impl<B: Backend> Twist<B> {
     /// angles and a small `|w|` lose no digits; `sin` and `1 - cos` come from one `sin_cos` of
     /// the half angle ([`coefficients::sin_and_one_minus_cos`]).
     pub fn exp(&self, theta: B::Scalar) -> SE3<B> {
-        let n = B::norm(&self.w);
+        let n_sq = B::dot(&self.w, &self.w);
+        if n_sq.is_exactly_one() {
+            // A unit axis (every joint of a checked chain whose axis is exactly of unit
+            // length): the scaling below would be by 1, exactly; skipped.
+            let (sin, one_minus_cos) = coefficients::sin_and_one_minus_cos(theta);
+            return unit_motion::<B>(&self.w, &self.v, sin, one_minus_cos, theta);
+        }
+        let n = n_sq.sqrt();
         if n == B::Scalar::zero() {
             return SE3::from_parts(SO3::identity(), B::scale3(&self.v, theta));
         }

@@ -1,6 +1,6 @@
 //! No heap allocation per call on the hot paths: a counting global allocator wraps the
 //! system allocator, and each operation is run (after a warm-up call) with the count read
-//! before and after. One test function, so that no other test thread allocates meanwhile.
+//! before and after, in the calling thread (`allocations_per_call`).
 //!
 //! Checked alloc-free: SO(3) and SE(3) exp, log, compose, act, inverse, adjoint and the
 //! Jacobians; a twist's exponential; PK1, PK2 and PK3; forward kinematics of the leg; the

@@ -204,3 +204,42 @@ fn exp_from_cos_sin_on_an_axis_through_the_origin() {
         }
     }
 }
+
+/// The unit-axis fast path of `Twist::exp` (taken when `|w|^2` is exactly one) must not be
+/// taken for a dual-number axis of value length 1 whose length has a derivative: there the
+/// normalisation by `|w|` carries a derivative. `w = (1 + e, 0, 0)`, `v = (1 + e) v0` is
+/// `|w| = 1 + e` times the unit twist `((1, 0, 0), v0)`, so its exponential at `theta` is
+/// that unit twist's at `theta (1 + e)`, derivative included; the fast path taken on the value
+/// alone would treat `(1 + e, 0, 0)` as a unit axis and get another derivative.
+#[test]
+fn exp_of_a_dual_axis_of_unit_value_but_growing_length_normalises_it() {
+    use screwkin::backend::dual::Dual;
+    use screwkin::backend::Arrays;
+    type D = Arrays<Dual<f64>>;
+    let c = Dual::<f64>::constant;
+    let (one, zero) = (Dual::<f64>::constant(1.0), Dual::<f64>::constant(0.0));
+    let grow = Dual::<f64>::new(1.0, 1.0);
+    let v0 = [0.0, 2.0, -3.0];
+    let theta = 0.7;
+    let scaled = Twist::<D> {
+        v: [zero, grow * c(v0[1]), grow * c(v0[2])],
+        w: [grow, zero, zero],
+    };
+    let unit = Twist::<D> {
+        v: [zero, c(v0[1]), c(v0[2])],
+        w: [one, zero, zero],
+    };
+    let got = scaled.exp(c(theta)).rows();
+    let want = unit.exp(Dual::<f64>::new(theta, theta)).rows();
+    let mut largest = 0.0_f64;
+    for (a, b) in got.as_flattened().iter().zip(want.as_flattened()) {
+        largest = largest.max((a.value() - b.value()).abs());
+        largest = largest.max((a.derivative() - b.derivative()).abs());
+    }
+    assert!(largest < 1e-14, "value or derivative off by {largest:e}");
+    // The test is not empty: the motion's derivative is not zero.
+    assert!(want
+        .as_flattened()
+        .iter()
+        .any(|x| x.derivative().abs() > 0.1));
+}

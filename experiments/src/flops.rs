@@ -375,6 +375,9 @@ impl Real for Counted {
     fn next_down_ulp(self) -> Self {
         Counted(self.0.next_down())
     }
+    fn is_exactly_one(self) -> bool {
+        self.0 == 1.0
+    }
 }
 
 #[cfg(test)]

@@ -235,6 +235,10 @@ macro_rules! impl_dual {
             fn next_down_ulp(self) -> Self {
                 Self::new(self.0.re.next_down(), self.0.eps)
             }
+            /// Value 1 and derivative exactly 0.
+            fn is_exactly_one(self) -> bool {
+                self.0.re == 1.0 && self.0.eps == 0.0
+            }
         }
     };
     (@op $f:ty, $tr:ident, $m:ident, $tra:ident, $ma:ident, $o:tt) => {

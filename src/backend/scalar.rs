@@ -100,6 +100,12 @@ pub trait Real:
 
     /// The next representable value towards -infinity.
     fn next_down_ulp(self) -> Self;
+
+    /// Whether the value is exactly 1 and has no other part (for a dual number: value 1 and
+    /// derivative 0). The test under which a fast path may skip a division or a scaling by
+    /// the value and give the same result, derivatives included; `==` does not do for a dual
+    /// number, whose comparison reads its value only.
+    fn is_exactly_one(self) -> bool;
 }
 
 macro_rules! impl_real {
@@ -149,6 +155,11 @@ macro_rules! impl_real {
             #[inline]
             fn next_down_ulp(self) -> Self {
                 <$t>::next_down(self)
+            }
+
+            #[inline]
+            fn is_exactly_one(self) -> bool {
+                self == 1.0
             }
         }
     };

@@ -103,6 +103,7 @@ impl<B: FieldBackend> SE3<B> {
     }
 
     /// `(R1, p1)(R2, p2) = (R1 R2, R1 p2 + p1)`.
+    #[inline]
     pub fn compose(&self, o: &Self) -> Self {
         Self::from_parts(
             self.rotation.compose(&o.rotation),

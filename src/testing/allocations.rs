@@ -1,7 +1,11 @@
 //! Counting heap allocations, for tests and benches that check a hot path allocates
 //! nothing: [`CountingAllocator`] wraps the system allocator and counts every allocation and
-//! reallocation; install it as the global allocator of a test or example binary, then
-//! [`allocations_per_call`] measures a closure.
+//! reallocation, in the whole process and in each thread; install it as the global allocator
+//! of a test or example binary, then [`allocations_per_call`] measures a closure by the
+//! allocations of the thread that calls it (so that the test harness's own threads, which
+//! allocate now and then, are not counted: with the process-wide count, `tests/no_alloc.rs`
+//! once saw 4 allocations in 100 calls of the leg's FK, from outside the calls, in two of three
+//! `cargo test -q` runs on 2026-12-17).
 //!
 //! ```
 //! use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};
@@ -14,10 +18,22 @@
 //! ```
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    // Const-initialised and without a destructor: reading or bumping it never allocates.
+    static THREAD_ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    // A thread being torn down has no counter left; its allocations count in the total only.
+    let _ = THREAD_ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+}
 
 /// The system allocator, counting each allocation and reallocation (see the
 /// [module documentation](self)).
@@ -27,14 +43,14 @@ pub struct CountingAllocator;
 // effect on an atomic.
 unsafe impl GlobalAlloc for CountingAllocator {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -45,14 +61,19 @@ pub fn allocations_so_far() -> usize {
     ALLOCATIONS.load(Ordering::SeqCst)
 }
 
-/// Heap allocations per call of `f`: the mean over 100 calls after one warm-up call
-/// (meaningful only with [`CountingAllocator`] as the global allocator, and with no other
-/// thread allocating meanwhile).
+/// The allocations counted so far by [`CountingAllocator`] in the calling thread.
+pub fn thread_allocations_so_far() -> usize {
+    THREAD_ALLOCATIONS.with(Cell::get)
+}
+
+/// Heap allocations per call of `f`: the mean over 100 calls after one warm-up call, of the
+/// allocations made by the calling thread (meaningful only with [`CountingAllocator`] as the
+/// global allocator; what `f` hands to other threads is not counted).
 pub fn allocations_per_call<R>(mut f: impl FnMut() -> R) -> f64 {
     black_box(f());
-    let before = allocations_so_far();
+    let before = thread_allocations_so_far();
     for _ in 0..100 {
         black_box(f());
     }
-    (allocations_so_far() - before) as f64 / 100.0
+    (thread_allocations_so_far() - before) as f64 / 100.0
 }
