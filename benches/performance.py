@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""The performance report of issue 12, from one run of the benches (benches/performance.sh
+"""The performance report of issue 12, from one session of the benches (benches/performance.sh
 runs them first): reads the criterion medians under target/criterion and the non-timing
 facts that `cargo run --release -p screwkin-experiments --example performance_facts` wrote
 (target/performance/facts.csv), and writes
 
 - experiments/out/performance.csv: goal, what, figure, unit, peer, peer figure, ratio,
-  goal (as text), met (yes / no / "reported" for figures without a goal);
+  ratio_range (over the rounds, or "one run"), goal (as text), met (yes / no / "reported"
+  for figures without a goal);
 - experiments/out/performance.md: the same as a Markdown table, with the machine's clock and
   the date of the run.
 
@@ -13,8 +14,11 @@ Every ratio is screwkin's median over the peer's median in the same run. For the
 benches/performance.sh runs in rounds (target/performance/rounds/<k>: the Lie groups, the
 subproblems and the leg's FK), the ratio is the median of the rounds' same-run ratios, its
 range over the rounds is reported beside it, and the figures are the medians over the rounds
-of each side's criterion median. A figure that is missing (a bench not run) is reported as
-"not measured" and its goal as not met.
+of each side's criterion median (so figure / peer figure need not be the ratio). The rounds
+are used only when the last one holds the same results as target/criterion (a `cargo bench`
+run by hand after benches/performance.sh makes them stale: then every row is of that last
+run). A figure that is missing (a bench not run) is reported as "not measured" and its goal
+as not met.
 
 Usage: python3 benches/performance.py   (after benches/performance.sh's benches)"""
 
@@ -41,10 +45,31 @@ def median_ns(group, name, root=CRITERION):
     return json.loads(path.read_text())["median"]["point_estimate"]
 
 
-def round_dirs():
+def _round_dirs():
+    """The rounds of benches/performance.sh, in order, if they are of the results in
+    target/criterion: its last round's estimates of every bench it holds equal to those in
+    target/criterion (else a later `cargo bench` has replaced them, and the rounds are stale)."""
     if not ROUNDS.is_dir():
         return []
-    return sorted((d for d in ROUNDS.iterdir() if d.is_dir()), key=lambda d: d.name)
+    dirs = sorted((d for d in ROUNDS.iterdir() if d.is_dir() and d.name.isdigit()),
+                  key=lambda d: int(d.name))
+    if not dirs:
+        return []
+    last = dirs[-1]
+    for est in last.glob("*/*/new/estimates.json"):
+        now = CRITERION / est.relative_to(last)
+        if not now.exists() or now.read_bytes() != est.read_bytes():
+            print(f"benches/performance.py: {ROUNDS} is older than target/criterion "
+                  f"({est.relative_to(last).parts[0]} differs); not using the rounds", file=sys.stderr)
+            return []
+    return dirs
+
+
+ROUND_DIRS = _round_dirs()
+
+
+def round_dirs():
+    return ROUND_DIRS
 
 
 def middle(values):
@@ -190,7 +215,7 @@ for what, label, const in [("pinv", "SVD pseudo-inverse solve", "FAER_PSEUDO_INV
         r = ours / peer
         met = (r <= 1.0) == (takes == "faer")
         add("faer dense", f"{label}, 6 x {n} Jacobian, faer", fmt(ours), "ns", "nalgebra DMatrix",
-            fmt(peer), r, goal_text, "yes" if met else "no")
+            fmt(peer), r, goal_text, "yes" if met else "no", "one run")
 
 # 3. The subproblems against ik-geo, the leg's FK against the k crate.
 for pk in ["PK1", "PK2", "PK3"]:
@@ -301,10 +326,12 @@ lines = [
     f"Run {datetime.date.today().isoformat()} on {platform.machine()}, "
     f"{'%.2f GHz' % ghz if ghz else 'clock unknown'} as reported by /proc/cpuinfo; "
     "criterion medians, ratio = screwkin / peer in the same run "
-    "(for the batch rows, the speed-up serial / parallel). The Lie-group, subproblem and leg-FK "
-    f"benches ran in {len(round_dirs())} rounds: their ratio is the median of the rounds' "
-    "ratios, with its range, and their figures the medians over the rounds; the other rows are "
-    "of one run. Regenerate: `bash benches/performance.sh`.",
+    "(for the batch rows, the speed-up serial / parallel). "
+    + (f"The Lie-group, subproblem and leg-FK benches ran in {len(round_dirs())} rounds: their "
+       "ratio is the median of the rounds' ratios, with its range, and their figures the medians "
+       "over the rounds (so figure / peer figure need not be the ratio); the other rows are of "
+       "one run. " if round_dirs() else "Every row is of one run. ")
+    + "Regenerate: `bash benches/performance.sh`.",
     "",
     f"Goals met: {met} of {len(timed)}.",
     "",

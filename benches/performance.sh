@@ -13,7 +13,7 @@
 # between benches a few seconds apart, one run's ratio moves by tens of percent (2026-12-17,
 # leg FK against the k crate: 0.285, 0.469 and 0.284 in three runs of a minute each).
 #
-# Usage: bash benches/performance.sh   (about 20 minutes on 2 cores; needs python3, and cmake
+# Usage: bash benches/performance.sh   (about 21 minutes on 2 cores, 2026-12-17; needs python3, and cmake
 # for the peers member's ik-geo). WARM and MEASURE (seconds, default 1 and 3) set criterion's
 # warm-up and measurement time per bench; ROUNDS the number of rounds.
 set -euo pipefail
@@ -23,9 +23,14 @@ if ! command -v cmake >/dev/null; then
     exit 1
 fi
 times=(--warm-up-time "${WARM:-1}" --measurement-time "${MEASURE:-3}")
+rounds="${ROUNDS:-3}"
+if ! [[ "$rounds" =~ ^[1-9][0-9]*$ ]]; then
+    echo "benches/performance.sh: ROUNDS must be a whole number, at least 1 (got '$rounds')" >&2
+    exit 1
+fi
 # Start from an empty criterion folder, so that every figure of the report is of this run.
 rm -rf target/criterion target/performance/rounds
-for round in $(seq 1 "${ROUNDS:-3}"); do
+for round in $(seq 1 "$rounds"); do
     cargo bench --bench lie_groups -- "${times[@]}"
     cargo bench -p screwkin-peers --bench subproblems_and_fk -- "${times[@]}"
     mkdir -p "target/performance/rounds/$round"

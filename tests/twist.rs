@@ -237,6 +237,12 @@ fn exp_of_a_dual_axis_of_unit_value_but_growing_length_normalises_it() {
         largest = largest.max((a.derivative() - b.derivative()).abs());
     }
     assert!(largest < 1e-14, "value or derivative off by {largest:e}");
+    // And independently of the library: about x by the angle theta (1 + e), the entry (1, 1)
+    // is cos(theta (1 + e)), with derivative -theta sin(theta) along e.
+    let (c11, s21) = (got[1][1], got[2][1]);
+    assert!((c11.value() - theta.cos()).abs() < 1e-15);
+    assert!((c11.derivative() + theta * theta.sin()).abs() < 1e-15);
+    assert!((s21.derivative() - theta * theta.cos()).abs() < 1e-15);
     // The test is not empty: the motion's derivative is not zero.
     assert!(want
         .as_flattened()

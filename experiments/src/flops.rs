@@ -376,6 +376,7 @@ impl Real for Counted {
         Counted(self.0.next_down())
     }
     fn is_exactly_one(self) -> bool {
+        record(|t| t.compare += 1);
         self.0 == 1.0
     }
 }
@@ -432,7 +433,8 @@ mod tests {
         let expected = SO3::<Arrays<f64>>::exp(&SO3Tangent::new(phi[0], phi[1], phi[2]));
         let rows = r.rows().map(|row| row.map(Counted::value));
         assert_eq!(rows, expected.rows());
-        // Above the series threshold: one square root, and sin(theta), sin(theta / 2).
+        // Above the series threshold: one square root, and the sine and cosine of theta / 2
+        // (one `sin_cos`).
         assert_eq!((t.sqrt, t.elementary), (1, 2));
     }
 }

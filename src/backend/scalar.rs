@@ -104,8 +104,11 @@ pub trait Real:
     /// Whether the value is exactly 1 and has no other part (for a dual number: value 1 and
     /// derivative 0). The test under which a fast path may skip a division or a scaling by
     /// the value and give the same result, derivatives included; `==` does not do for a dual
-    /// number, whose comparison reads its value only.
-    fn is_exactly_one(self) -> bool;
+    /// number, whose comparison reads its value only. By default `false`, which only turns
+    /// such fast paths off: a scalar type of one's own stays correct without implementing it.
+    fn is_exactly_one(self) -> bool {
+        false
+    }
 }
 
 macro_rules! impl_real {

@@ -67,9 +67,11 @@ pub fn one_minus_cos<T: Real>(theta: T) -> T {
 
 /// `(sin(theta), 1 - cos(theta))` from one `sin_cos(theta / 2)`, by the double-angle
 /// formulas `sin(theta) = 2 sin(theta/2) cos(theta/2)` and `1 - cos(theta) = 2 sin^2(theta/2)`
-/// (the second is [`one_minus_cos`], bit for bit): one call to the C library's `sincos`
-/// instead of two sines. `sin(theta)` so formed is within about 1.5 ulp of the correctly
-/// rounded value (one rounding of the product beside those of the half-angle sine and cosine).
+/// (the second is [`one_minus_cos`], bit for bit): one `sin_cos`, which LLVM merges into one
+/// call to glibc's `sincos` in an optimised build (two calls, `sin` and `cos`, elsewhere),
+/// instead of two sines. `sin(theta)` so formed carries three roundings (the half-angle sine
+/// and cosine and the product): within 1.5 eps relative, under 3 ulp (measured against
+/// mpmath: at most 1.9 ulp).
 ///
 /// ```
 /// use screwkin::lie::coefficients::{one_minus_cos, sin_and_one_minus_cos};

@@ -31,7 +31,8 @@ thread_local! {
 
 fn count() {
     ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-    // A thread being torn down has no counter left; its allocations count in the total only.
+    // `try_with`, not `with`: it cannot panic inside the allocator (a const-initialised
+    // counter without a destructor is not torn down, so it always succeeds here).
     let _ = THREAD_ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
 }
 
