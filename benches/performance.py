@@ -28,6 +28,7 @@ import json
 import pathlib
 import platform
 import re
+import statistics
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -66,23 +67,13 @@ def _round_dirs():
 
 
 ROUND_DIRS = _round_dirs()
-
-
-def round_dirs():
-    return ROUND_DIRS
-
-
-def middle(values):
-    """The median of a non-empty list (the mean of the two middle values for an even count)."""
-    v = sorted(values)
-    n = len(v)
-    return v[n // 2] if n % 2 else (v[n // 2 - 1] + v[n // 2]) / 2
+middle = statistics.median
 
 
 def in_rounds(group, ours_name, peer_name):
     """(our figure, peer figure, [ratio of each round]) over the rounds in which both were
     measured, the figures the medians over those rounds; None when no round has both."""
-    pairs = [(median_ns(group, ours_name, d), median_ns(group, peer_name, d)) for d in round_dirs()]
+    pairs = [(median_ns(group, ours_name, d), median_ns(group, peer_name, d)) for d in ROUND_DIRS]
     pairs = [(a, b) for a, b in pairs if a is not None and b is not None]
     if not pairs:
         return None
@@ -278,7 +269,7 @@ else:
 ghz = clock_ghz()
 for what, group, name in [("PK1", "PK1", "screwkin-nalgebra"), ("leg FK", "leg FK", "screwkin-nalgebra")]:
     r = f.get(f"{what} flops")
-    timed_in_rounds = [m for m in (median_ns(group, name, d) for d in round_dirs()) if m is not None]
+    timed_in_rounds = [m for m in (median_ns(group, name, d) for d in ROUND_DIRS) if m is not None]
     t = middle(timed_in_rounds) if timed_in_rounds else median_ns(group, name)
     if r is None or ghz is None:
         add("limit", f"{what}: floating-point operations", None, "", "", None, None, "reported", "no")
@@ -327,10 +318,10 @@ lines = [
     f"{'%.2f GHz' % ghz if ghz else 'clock unknown'} as reported by /proc/cpuinfo; "
     "criterion medians, ratio = screwkin / peer in the same run "
     "(for the batch rows, the speed-up serial / parallel). "
-    + (f"The Lie-group, subproblem and leg-FK benches ran in {len(round_dirs())} rounds: their "
+    + (f"The Lie-group, subproblem and leg-FK benches ran in {len(ROUND_DIRS)} rounds: their "
        "ratio is the median of the rounds' ratios, with its range, and their figures the medians "
        "over the rounds (so figure / peer figure need not be the ratio); the other rows are of "
-       "one run. " if round_dirs() else "Every row is of one run. ")
+       "one run. " if ROUND_DIRS else "Every row is of one run. ")
     + "Regenerate: `bash benches/performance.sh`.",
     "",
     f"Goals met: {met} of {len(timed)}.",
