@@ -241,8 +241,15 @@ impl<B: Backend> Chain<B> {
         self.check_configuration(q)?;
         // Folded joint by joint from the first exponential (no product with the identity),
         // with no intermediate vector: no heap allocation on a backend whose vectors and
-        // matrices are on the stack (all of this crate's).
-        let mut exponentials = self.joints.iter().zip(q).map(|(j, &x)| j.twist.exp(x));
+        // matrices are on the stack (all of this crate's). A joint at exactly 0 (and, for a
+        // dual number, of derivative 0) is skipped: its exponential is the identity, and the
+        // product with it would give back the same entries (up to the sign of a zero).
+        let mut exponentials = self
+            .joints
+            .iter()
+            .zip(q)
+            .filter(|(_, x)| !x.is_exactly_zero())
+            .map(|(j, &x)| j.twist.exp(x));
         Ok(match exponentials.next() {
             Some(first) => exponentials
                 .fold(first, |acc, e| acc.compose(&e))

@@ -379,6 +379,10 @@ impl Real for Counted {
         record(|t| t.compare += 1);
         self.0 == 1.0
     }
+    fn is_exactly_zero(self) -> bool {
+        record(|t| t.compare += 1);
+        self.0 == 0.0
+    }
 }
 
 #[cfg(test)]

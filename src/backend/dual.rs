@@ -239,6 +239,10 @@ macro_rules! impl_dual {
             fn is_exactly_one(self) -> bool {
                 self.0.re == 1.0 && self.0.eps == 0.0
             }
+            /// Value 0 and derivative exactly 0.
+            fn is_exactly_zero(self) -> bool {
+                self.0.re == 0.0 && self.0.eps == 0.0
+            }
         }
     };
     (@op $f:ty, $tr:ident, $m:ident, $tra:ident, $ma:ident, $o:tt) => {

@@ -109,6 +109,14 @@ pub trait Real:
     fn is_exactly_one(self) -> bool {
         false
     }
+
+    /// Whether the value is exactly 0 (either sign) and has no other part (for a dual number:
+    /// value 0 and derivative 0): the test under which a fast path may skip a factor that is
+    /// then the identity, such as a joint's exponential at angle 0 in forward kinematics,
+    /// derivatives included. By default `false`, like [`Real::is_exactly_one`].
+    fn is_exactly_zero(self) -> bool {
+        false
+    }
 }
 
 macro_rules! impl_real {
@@ -163,6 +171,11 @@ macro_rules! impl_real {
             #[inline]
             fn is_exactly_one(self) -> bool {
                 self == 1.0
+            }
+
+            #[inline]
+            fn is_exactly_zero(self) -> bool {
+                self == 0.0
             }
         }
     };
