@@ -66,7 +66,8 @@ impl<Q: AsRef<[f64]>, B: Backend<Scalar = f64>> Candidate<'_, Q, B> {
 
 /// [`choose_branch`] with the chosen branch's forward kinematics when the choice computed it:
 /// a branch's forward kinematics is computed only when it is compared with another of the
-/// same exactness, and at most once; without the heap.
+/// same exactness (the newcomer's only when the best so far misses the target), and at most
+/// once; without the heap.
 fn choose_branch_with_pose<'a, B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
     chain: &Chain<B>,
     target: [f64; 3],
@@ -87,9 +88,15 @@ fn choose_branch_with_pose<'a, B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
             let replace = match best.as_mut() {
                 None => true,
                 Some(old) if old.branch.1 != branch.1 => branch.1,
+                // A best that reaches (error within the tolerance) is never replaced: a
+                // strictly smaller error would reach too, and reaching errors are equal. So
+                // the newcomer's forward kinematics is computed only against a best that
+                // does not reach (`!(b <= tolerance)`, so that a NaN error, of a NaN target,
+                // is compared by `total_cmp` as before).
                 Some(old) => {
-                    let (a, b) = (new.error(chain, &t), old.error(chain, &t));
-                    !(a <= tolerance && b <= tolerance) && a.total_cmp(&b).is_lt()
+                    let b = old.error(chain, &t);
+                    let old_reaches = b <= tolerance;
+                    !old_reaches && new.error(chain, &t).total_cmp(&b).is_lt()
                 }
             };
             if replace {
