@@ -86,3 +86,61 @@ fn mat6_entries_out_of_range_are_nan() {
     assert!(ad.entry(0, 6).is_nan());
     assert!(ad.entry(9, 9).is_nan());
 }
+
+#[derive(Clone, Debug, PartialEq)]
+struct V4([f64; 4]);
+
+impl TangentVector for V4 {
+    type Scalar = f64;
+    const DIM: usize = 4;
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        V4([f(0), f(1), f(2), f(3)])
+    }
+    fn coord(&self, i: usize) -> f64 {
+        self.0.get(i).copied().unwrap_or(f64::NAN)
+    }
+}
+
+/// `m v` as the trait's default forms it, from `entry` and `coord` alone.
+fn by_entries<M: SquareMatrix<Scalar = f64>, V: TangentVector<Scalar = f64>>(m: &M, v: &V) -> V {
+    V::from_fn(|i| (0..M::DIM).map(|j| m.entry(i, j) * v.coord(j)).sum())
+}
+
+/// Bit patterns, so that a result that differs in its last bit (another order of the sums)
+/// or in the sign of a zero fails.
+fn bits<V: TangentVector<Scalar = f64>>(v: &V) -> Vec<u64> {
+    (0..V::DIM).map(|i| v.coord(i).to_bits()).collect()
+}
+
+/// screwkin's 3x3, 4x4 and 6x6 matrices override `apply` (each reads its rows once): the
+/// same sums in the same order as the default, to the bit, on matrices and vectors whose
+/// products round (entries of many digits, mixed signs and magnitudes).
+#[test]
+fn the_matrices_apply_overrides_give_the_defaults_sums_to_the_bit() {
+    use screwkin::lie::matrix::{Mat3, Mat4, Mat6};
+    use screwkin::lie::{SO3Tangent, Twist};
+    use screwkin::prelude::Nalgebra;
+    type B = Nalgebra<f64>;
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let unit = (state >> 11) as f64 / (1u64 << 53) as f64;
+        (unit - 0.5) * 10f64.powi((state % 7) as i32 - 3)
+    };
+    for _ in 0..200 {
+        let m3 = Mat3::<B>::from_fn(|_, _| next());
+        let v3 = SO3Tangent::<B>::from_fn(|_| next());
+        assert_eq!(bits(&m3.apply(&v3)), bits(&by_entries(&m3, &v3)));
+        let m4 = Mat4::<B>::from_fn(|_, _| next());
+        let v4 = V4::from_fn(|_| next());
+        assert_eq!(bits(&m4.apply(&v4)), bits(&by_entries(&m4, &v4)));
+        let m6 = Mat6::<B>::from_fn(|_, _| next());
+        let v6 = Twist::<B>::from_fn(|_| next());
+        assert_eq!(bits(&m6.apply(&v6)), bits(&by_entries(&m6, &v6)));
+    }
+    // A vector shorter than the matrix: the missing coordinates are NaN, as in the default.
+    let m6 = Mat6::<B>::from_fn(|i, j| (i * 6 + j) as f64);
+    assert!(m6.apply(&V3([1.0, 2.0, 3.0])).0.iter().all(|x| x.is_nan()));
+}

@@ -192,6 +192,18 @@ impl<B: FieldBackend> Mat6<B> {
     }
 }
 
+/// `m v` from the rows of `m`, read once: `(m v)_i = sum_j m_ij v_j`, summed in the order of
+/// [`SquareMatrix::apply`]'s default (so the same result to the bit), which reads the matrix
+/// again for every entry. A row `i >= rows.len()` gives [`Field::invalid`], as the default.
+fn apply_rows<S: Field, V: TangentVector<Scalar = S>, const N: usize>(rows: &[[S; N]], v: &V) -> V {
+    let x: [S; N] = std::array::from_fn(|j| v.coord(j));
+    V::from_fn(|i| {
+        rows.get(i).map_or_else(S::invalid, |row| {
+            row.iter().zip(&x).map(|(m, x)| *m * *x).sum()
+        })
+    })
+}
+
 impl<B: FieldBackend> SquareMatrix for Mat3<B> {
     type Scalar = B::Scalar;
     const DIM: usize = 3;
@@ -209,6 +221,9 @@ impl<B: FieldBackend> SquareMatrix for Mat3<B> {
     }
     fn mul(&self, other: &Self) -> Self {
         Mat3(B::mat3_mul(&self.0, &other.0))
+    }
+    fn apply<V: TangentVector<Scalar = B::Scalar>>(&self, v: &V) -> V {
+        apply_rows(&self.rows(), v)
     }
     fn identity() -> Self {
         Mat3(B::mat3_identity())
@@ -239,6 +254,9 @@ impl<B: FieldBackend> SquareMatrix for Mat4<B> {
     fn mul(&self, other: &Self) -> Self {
         Mat4(B::mat4_mul(&self.0, &other.0))
     }
+    fn apply<V: TangentVector<Scalar = B::Scalar>>(&self, v: &V) -> V {
+        apply_rows(&self.rows(), v)
+    }
 }
 
 impl<B: FieldBackend> SquareMatrix for Mat6<B> {
@@ -267,5 +285,22 @@ impl<B: FieldBackend> SquareMatrix for Mat6<B> {
             )
         };
         Self::from_blocks(p(0, 0), p(0, 1), p(1, 0), p(1, 1))
+    }
+    /// The default's sums, from each block's rows read once (the adjoint's action on a
+    /// twist, in every Jacobian and rebasing, is this).
+    fn apply<V: TangentVector<Scalar = B::Scalar>>(&self, v: &V) -> V {
+        let [[a, b], [c, d]] = self
+            .blocks
+            .each_ref()
+            .map(|r| r.each_ref().map(B::mat3_to_rows));
+        let rows: [[B::Scalar; 6]; 6] = std::array::from_fn(|i| {
+            let (left, right) = if i < 3 {
+                (&a[i], &b[i])
+            } else {
+                (&c[i - 3], &d[i - 3])
+            };
+            std::array::from_fn(|j| if j < 3 { left[j] } else { right[j - 3] })
+        });
+        apply_rows(&rows, v)
     }
 }
