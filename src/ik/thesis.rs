@@ -133,30 +133,62 @@ pub fn two_joint_pass<B: Backend>(
     p_b: &B::Vec3,
     desired: &SE3<B>,
 ) -> Result<TwoJointPass<B>> {
-    let (axis_a, axis_b) = (axis(chain, a)?, axis(chain, b)?);
-    let motion = desired.compose(&tool_home.inverse());
-    let p_a = chain.joints()[b].point.clone();
-    let k_a = motion.act(&p_a);
-    let first = pk1(&axis_a, &p_a, &k_a)?;
-    let theta_a = first.theta;
-    let exp_a = chain.joints()[a].twist.exp(theta_a);
-    let k_b = exp_a.inverse().act(&motion.act(p_b));
-    let second = pk1(&axis_b, p_b, &k_b)?;
-    let theta_b = second.theta;
-    let exp_b = chain.joints()[b].twist.exp(theta_b);
-    let reached = exp_a.compose(&exp_b).compose(tool_home);
-    Ok(TwoJointPass {
-        theta_a,
-        theta_b,
-        p_a,
-        k_a,
-        p_b: p_b.clone(),
-        k_b,
-        exp_a,
-        exp_b,
-        reached,
-        is_least_squares: first.is_least_squares || second.is_least_squares,
-    })
+    PassGeometry::new(chain, a, b, tool_home)?.pass(chain, p_b, desired)
+}
+
+/// What every pass of [`two_joint_pass`] on the same joints and tool shares, computed once
+/// for a whole fix-point: the two rotation axes (checked) and `g(0)⁻¹`.
+struct PassGeometry<'a, B: Backend> {
+    /// The first and second joint's indices.
+    a: usize,
+    b: usize,
+    /// Their rotation axes.
+    axis_a: RotationAxis<B>,
+    axis_b: RotationAxis<B>,
+    /// The tool's home pose `g(0)` and its inverse.
+    tool_home: &'a SE3<B>,
+    home_inverse: SE3<B>,
+}
+
+impl<'a, B: Backend> PassGeometry<'a, B> {
+    fn new(chain: &Chain<B>, a: usize, b: usize, tool_home: &'a SE3<B>) -> Result<Self> {
+        Ok(PassGeometry {
+            a,
+            b,
+            axis_a: axis(chain, a)?,
+            axis_b: axis(chain, b)?,
+            tool_home,
+            home_inverse: tool_home.inverse(),
+        })
+    }
+
+    /// One pass towards `desired` (the body of [`two_joint_pass`]).
+    fn pass(&self, chain: &Chain<B>, p_b: &B::Vec3, desired: &SE3<B>) -> Result<TwoJointPass<B>> {
+        let (a, b) = (self.a, self.b);
+        let motion = desired.compose(&self.home_inverse);
+        let p_a = chain.joints()[b].point.clone();
+        let k_a = motion.act(&p_a);
+        let first = pk1(&self.axis_a, &p_a, &k_a)?;
+        let theta_a = first.theta;
+        let exp_a = chain.joints()[a].twist.exp(theta_a);
+        let k_b = exp_a.inverse().act(&motion.act(p_b));
+        let second = pk1(&self.axis_b, p_b, &k_b)?;
+        let theta_b = second.theta;
+        let exp_b = chain.joints()[b].twist.exp(theta_b);
+        let reached = exp_a.compose(&exp_b).compose(self.tool_home);
+        Ok(TwoJointPass {
+            theta_a,
+            theta_b,
+            p_a,
+            k_a,
+            p_b: p_b.clone(),
+            k_b,
+            exp_a,
+            exp_b,
+            reached,
+            is_least_squares: first.is_least_squares || second.is_least_squares,
+        })
+    }
 }
 
 /// The ending of a closed-form pass: exact, or least squares when a subproblem was.
@@ -385,6 +417,7 @@ pub fn two_joint_fixpoint_visit<B: Backend>(
             valid: "a finite number >= 0",
         });
     }
+    let geometry = PassGeometry::new(chain, a, b, tool_home)?;
     let mut rotation = tool_home.rotation().clone();
     let mut last: Option<(B::Scalar, B::Scalar)> = None;
     let mut passes = 0usize;
@@ -393,7 +426,7 @@ pub fn two_joint_fixpoint_visit<B: Backend>(
     let mut status = IkStatus::MaxIterations;
     for _ in 0..options.max_iterations.max(1) {
         let desired = SE3::from_parts(rotation.clone(), target.clone());
-        let pass = two_joint_pass(chain, a, b, tool_home, p_b, &desired)?;
+        let pass = geometry.pass(chain, p_b, &desired)?;
         let reached = pass.reached.rotation().clone();
         let error = super::position_error(&pass.reached, target);
         let change = match (options.stop_on, last) {
