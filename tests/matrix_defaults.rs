@@ -101,9 +101,25 @@ impl TangentVector for V4 {
     }
 }
 
-/// `m v` as the trait's default forms it, from `entry` and `coord` alone.
+/// A matrix of screwkin's read through `entry` alone, so that its `apply` is the trait's
+/// own default (whatever that default becomes), not screwkin's override.
+#[derive(Clone, Debug)]
+struct Entries<M>(M);
+
+impl<M: SquareMatrix> SquareMatrix for Entries<M> {
+    type Scalar = M::Scalar;
+    const DIM: usize = M::DIM;
+    fn from_fn(f: impl FnMut(usize, usize) -> M::Scalar) -> Self {
+        Entries(M::from_fn(f))
+    }
+    fn entry(&self, i: usize, j: usize) -> M::Scalar {
+        self.0.entry(i, j)
+    }
+}
+
+/// `m v` by the trait's default `apply`.
 fn by_entries<M: SquareMatrix<Scalar = f64>, V: TangentVector<Scalar = f64>>(m: &M, v: &V) -> V {
-    V::from_fn(|i| (0..M::DIM).map(|j| m.entry(i, j) * v.coord(j)).sum())
+    Entries(m.clone()).apply(v)
 }
 
 /// Bit patterns, so that a result that differs in its last bit (another order of the sums)
@@ -140,7 +156,31 @@ fn the_matrices_apply_overrides_give_the_defaults_sums_to_the_bit() {
         let v6 = Twist::<B>::from_fn(|_| next());
         assert_eq!(bits(&m6.apply(&v6)), bits(&by_entries(&m6, &v6)));
     }
+    // Signed zeros: every product -0 (the sums' start value shows), or of mixed signs.
+    for sign in [-1.0, 1.0] {
+        let m3 = Mat3::<B>::from_fn(|i, j| if (i + j) % 2 == 0 { sign * 0.0 } else { 0.0 });
+        let v3 = SO3Tangent::<B>::from_fn(|j| if j == 1 { -1.0 } else { 1.0 });
+        assert_eq!(bits(&m3.apply(&v3)), bits(&by_entries(&m3, &v3)));
+        let m6 = Mat6::<B>::from_fn(|_, _| sign * 0.0);
+        let v6 = Twist::<B>::from_fn(|_| 1.0);
+        assert_eq!(bits(&m6.apply(&v6)), bits(&by_entries(&m6, &v6)));
+    }
     // A vector shorter than the matrix: the missing coordinates are NaN, as in the default.
     let m6 = Mat6::<B>::from_fn(|i, j| (i * 6 + j) as f64);
     assert!(m6.apply(&V3([1.0, 2.0, 3.0])).0.iter().all(|x| x.is_nan()));
+    assert!(by_entries(&m6, &V3([1.0, 2.0, 3.0]))
+        .0
+        .iter()
+        .all(|x| x.is_nan()));
+    // A vector longer than the matrix: the rows past it are NaN, as in the default.
+    let m3 = Mat3::<B>::from_fn(|i, j| (i * 3 + j) as f64);
+    let v6 = Twist::<B>::from_fn(|j| j as f64 + 1.0);
+    let (ours, default) = (m3.apply(&v6), by_entries(&m3, &v6));
+    for i in 0..6 {
+        if i < 3 {
+            assert_eq!(ours.coord(i).to_bits(), default.coord(i).to_bits(), "{i}");
+        } else {
+            assert!(ours.coord(i).is_nan() && default.coord(i).is_nan(), "{i}");
+        }
+    }
 }

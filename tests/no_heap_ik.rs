@@ -179,6 +179,49 @@ proptest! {
         prop_assert_eq!(held, chosen);
     }
 
+    /// The same rule on targets that branches reach: the target is the foot of one branch,
+    /// moved by nothing, by less than, about, or more than the reach tolerance, and a copy
+    /// of that branch nudged by a hair (its foot within the tolerance of the other's, at
+    /// another distance from the target) goes first in the list, so that two different
+    /// errors both reach, or one, or none. The rule keeps the first of the reaching ones;
+    /// its shortcut (a best that reaches is not compared again) must give the reference's
+    /// choice.
+    #[test]
+    fn the_branch_rule_is_the_rule_it_was_on_targets_that_branches_reach(
+        mut branches in branch_lists(),
+        pick in any::<proptest::sample::Index>(),
+        joint in 0usize..5,
+        nudge in prop_oneof![Just(0.0), 1e-13..1e-10f64, -1e-10..-1e-13f64],
+        offset in prop_oneof![Just(0.0), 1e-12..1e-9f64, 1e-9..1e-6f64, 1e-3..1.0f64],
+        direction in proptest::collection::vec(-1.0..1.0f64, 3),
+    ) {
+        let leg = robonova_right_leg::<B>();
+        let chosen_one = pick.get(&branches).clone();
+        let mut nudged = chosen_one.clone();
+        if let Some(x) = nudged.0.get_mut(joint) {
+            *x += nudge;
+        }
+        branches.insert(0, nudged);
+        let Ok(foot) = leg.fk_space(&chosen_one.0) else {
+            return Ok(());
+        };
+        let foot = foot.translation();
+        let target = [
+            foot[0] + offset * direction[0],
+            foot[1] + offset * direction[1],
+            foot[2] + offset * direction[2],
+        ];
+        let chosen = choose_branch(&leg, target, &branches).map(|b| {
+            branches.iter().position(|x| std::ptr::eq(x, b)).unwrap()
+        });
+        prop_assert_eq!(chosen, reference_choice(&leg, target, &branches));
+        let stack = on_the_stack(&branches);
+        let held = choose_branch(&leg, target, &stack).map(|b| {
+            stack.iter().position(|x| std::ptr::eq(x, b)).unwrap()
+        });
+        prop_assert_eq!(held, chosen);
+    }
+
     /// Every stopping rule ends where the passes say it should: the first pass whose
     /// quantity is within the tolerance (converged or least squares), or none of them
     /// (stalled, after more than `STALL_WINDOW` passes, or at the cap after exactly

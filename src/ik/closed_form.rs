@@ -89,7 +89,9 @@ fn choose_branch_with_pose<'a, B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
                 None => true,
                 Some(old) if old.branch.1 != branch.1 => branch.1,
                 // A best that reaches (error within the tolerance) is never replaced: a
-                // strictly smaller error would reach too, and reaching errors are equal. So
+                // strictly smaller error would reach too (errors are norms, or f64::MAX when
+                // forward kinematics refuses the angles; NaN only for a NaN target, whose
+                // tolerance no error is within), and reaching errors are equal. So
                 // the newcomer's forward kinematics is computed only against a best that
                 // does not reach (`!(b <= tolerance)`, so that a NaN error, of a NaN target,
                 // is compared by `total_cmp` as before).

@@ -194,7 +194,8 @@ impl<B: FieldBackend> Mat6<B> {
 
 /// `m v` from the rows of `m`, read once: `(m v)_i = sum_j m_ij v_j`, summed in the order of
 /// [`SquareMatrix::apply`]'s default (so the same result to the bit), which reads the matrix
-/// again for every entry. A row `i >= rows.len()` gives [`Field::invalid`], as the default.
+/// again for every entry. A row `i >= rows.len()` gives [`Field::invalid`] (NaN for a float,
+/// as the default; for a dual number, NaN with derivative 0).
 fn apply_rows<S: Field, V: TangentVector<Scalar = S>, const N: usize>(rows: &[[S; N]], v: &V) -> V {
     let x: [S; N] = std::array::from_fn(|j| v.coord(j));
     V::from_fn(|i| {
@@ -286,8 +287,8 @@ impl<B: FieldBackend> SquareMatrix for Mat6<B> {
         };
         Self::from_blocks(p(0, 0), p(0, 1), p(1, 0), p(1, 1))
     }
-    /// The default's sums, from each block's rows read once (the adjoint's action on a
-    /// twist, in every Jacobian and rebasing, is this).
+    /// The matrix-vector product `self v`: the default's sums, from each block's rows read
+    /// once (the adjoint's action on a twist, in every Jacobian and rebasing, is this).
     fn apply<V: TangentVector<Scalar = B::Scalar>>(&self, v: &V) -> V {
         let [[a, b], [c, d]] = self
             .blocks
