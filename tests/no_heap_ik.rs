@@ -65,6 +65,23 @@ fn reference_choice(
         .or_else(|| nearest(&mut branches.iter().enumerate()))
 }
 
+/// `choose_branch` picks the branch that [`reference_choice`] picks, and the same one when
+/// the branches are held on the stack.
+fn same_choice_as_the_reference(
+    leg: &Chain<B>,
+    target: [f64; 3],
+    branches: &[(Vec<f64>, bool)],
+) -> std::result::Result<(), TestCaseError> {
+    let chosen = choose_branch(leg, target, branches)
+        .map(|b| branches.iter().position(|x| std::ptr::eq(x, b)).unwrap());
+    prop_assert_eq!(chosen, reference_choice(leg, target, branches));
+    let stack = on_the_stack(branches);
+    let held = choose_branch(leg, target, &stack)
+        .map(|b| stack.iter().position(|x| std::ptr::eq(x, b)).unwrap());
+    prop_assert_eq!(held, chosen);
+    Ok(())
+}
+
 /// The same branches with their angles held in `JointValues`.
 fn on_the_stack(branches: &[(Vec<f64>, bool)]) -> Vec<(JointValues<f64>, bool)> {
     branches
@@ -166,17 +183,7 @@ proptest! {
         1 => Just([2.5, 0.0, 1e12]),
         1 => Just([f64::NAN, 0.0, -17.0]),
     ]) {
-        let leg = robonova_right_leg::<B>();
-        let chosen = choose_branch(&leg, target, &branches).map(|b| {
-            branches.iter().position(|x| std::ptr::eq(x, b)).unwrap()
-        });
-        prop_assert_eq!(chosen, reference_choice(&leg, target, &branches));
-        // The same branches held on the stack: the same choice.
-        let stack = on_the_stack(&branches);
-        let held = choose_branch(&leg, target, &stack).map(|b| {
-            stack.iter().position(|x| std::ptr::eq(x, b)).unwrap()
-        });
-        prop_assert_eq!(held, chosen);
+        same_choice_as_the_reference(&robonova_right_leg::<B>(), target, &branches)?;
     }
 
     /// The same rule on targets that branches reach: the target is the foot of one branch,
@@ -211,15 +218,7 @@ proptest! {
             foot[1] + offset * direction[1],
             foot[2] + offset * direction[2],
         ];
-        let chosen = choose_branch(&leg, target, &branches).map(|b| {
-            branches.iter().position(|x| std::ptr::eq(x, b)).unwrap()
-        });
-        prop_assert_eq!(chosen, reference_choice(&leg, target, &branches));
-        let stack = on_the_stack(&branches);
-        let held = choose_branch(&leg, target, &stack).map(|b| {
-            stack.iter().position(|x| std::ptr::eq(x, b)).unwrap()
-        });
-        prop_assert_eq!(held, chosen);
+        same_choice_as_the_reference(&leg, target, &branches)?;
     }
 
     /// Every stopping rule ends where the passes say it should: the first pass whose
