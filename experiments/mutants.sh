@@ -11,6 +11,9 @@
 #                                                # of the file missed (after adding tests)
 #   MUTANTS_SUMMARY_ONLY=1 bash experiments/mutants.sh --recheck FILES   # rewrite the rows
 #                                                # from the outcomes already on disk
+#   bash experiments/mutants.sh --since 605de6d FILES   # only the mutants of lines changed
+#                                                # since that commit (cargo-mutants --in-diff);
+#                                                # rows in experiments/out/mutants_since_<rev>.csv
 #
 # The missed mutants of each file are listed in mutants.out/<file>/missed.txt: each is a
 # missing test (or, if it is equivalent, an exclusion to add with its reason).
@@ -42,6 +45,11 @@ all_filters() {
 
 recheck=false
 if [ "${1:-}" = "--recheck" ]; then recheck=true; shift; fi
+since=""
+if [ "${1:-}" = "--since" ]; then
+  since=$(git rev-parse --short "${2:?--since needs a commit}"); shift 2
+  $recheck && { echo "--recheck and --since do not go together"; exit 1; }
+fi
 files=("$@")
 if [ ${#files[@]} -eq 0 ]; then
   files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/subproblems.rs src/chain.rs)
@@ -67,10 +75,18 @@ trap restore_regressions EXIT
 CARGO_ENCODED_RUSTFLAGS="--cap-lints=warn" cargo test --package screwkin --profile mutants -q \
   $(all_filters | sed 's/^/--test /; s/^--test --lib$/--lib/') >/dev/null
 out=experiments/out/mutants.csv
+[ -z "$since" ] || out="experiments/out/mutants_since_$since.csv"
 header="file,mutants,caught,missed,unviable,timeouts,excluded"
 [ -f "$out" ] && [ "$(head -1 "$out")" = "$header" ] || echo "$header" > "$out"
 for f in "${files[@]}"; do
   dir="mutants.out/$(echo "$f" | tr '/' '_')"
+  diff_args=()
+  if [ -n "$since" ]; then
+    dir="mutants.out/since_$since/$(echo "$f" | tr '/' '_')"
+    mkdir -p "$dir"
+    git diff "$since" -- "$f" > "$dir.diff"
+    diff_args=("--in-diff=$dir.diff")
+  fi
   run="$dir/mutants.out"
   select=()
   if $recheck; then
@@ -91,10 +107,10 @@ for f in "${files[@]}"; do
   # shellcheck disable=SC2046
   [ "$recheck" = true ] && { [ ! -s "$dir/missed.txt" ] || [ -n "${MUTANTS_SUMMARY_ONLY:-}" ]; } || cargo mutants --package screwkin --file "$f" --output "$out_dir" --no-shuffle --in-place \
     --profile mutants --cap-lints true --baseline skip --timeout 60 --build-timeout 600 \
-    "${select[@]}" $(tests_for "$f" | sed 's/--test /-C=--test -C=/g') >/dev/null 2>&1 || true
+    "${select[@]}" "${diff_args[@]}" $(tests_for "$f" | sed 's/--test /-C=--test -C=/g') >/dev/null 2>&1 || true
   # The mutants .cargo/mutants.toml excludes: listed without the configuration, not with it.
-  comm -23 <(cargo mutants --list --no-config --file "$f" 2>/dev/null | sort) \
-    <(cargo mutants --list --file "$f" 2>/dev/null | sort) > "$dir/excluded.txt"
+  comm -23 <(cargo mutants --list --no-config --file "$f" "${diff_args[@]}" 2>/dev/null | sort) \
+    <(cargo mutants --list --file "$f" "${diff_args[@]}" 2>/dev/null | sort) > "$dir/excluded.txt"
   python3 - "$f" "$dir" "$out" "$recheck" <<'PY'
 import json, re, sys, pathlib
 f, d, out, recheck = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4] == "true"
