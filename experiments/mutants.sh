@@ -14,6 +14,7 @@
 #   bash experiments/mutants.sh --since 605de6d FILES   # only the mutants of lines changed
 #                                                # since that commit (cargo-mutants --in-diff);
 #                                                # rows in experiments/out/mutants_since_<rev>.csv
+#   bash experiments/mutants.sh --recheck --since 605de6d FILES   # of those, the ones missed
 #
 # The missed mutants of each file are listed in mutants.out/<file>/missed.txt: each is a
 # missing test (or, if it is equivalent, an exclusion to add with its reason).
@@ -35,6 +36,9 @@ tests_for() {
     src/twist.rs) echo "--test twist --test exact_laws --test chain" ;;
     src/subproblems.rs) echo "--test subproblems --test exact_laws --test invalid_input" ;;
     src/chain.rs) echo "--test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
+    src/ik/closed_form.rs) echo "--test no_heap_ik --test baselines --test full_leg --test dual_jacobians" ;;
+    src/ik/thesis.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines" ;;
+    src/backend/scalar.rs|src/backend/dual.rs) echo "--test dual_jacobians --test field_laws --test exact_laws --test chain" ;;
     *) echo "" ;;
   esac
 }
@@ -48,7 +52,6 @@ if [ "${1:-}" = "--recheck" ]; then recheck=true; shift; fi
 since=""
 if [ "${1:-}" = "--since" ]; then
   since=$(git rev-parse --short "${2:?--since needs a commit}"); shift 2
-  $recheck && { echo "--recheck and --since do not go together"; exit 1; }
 fi
 files=("$@")
 if [ ${#files[@]} -eq 0 ]; then

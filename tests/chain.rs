@@ -427,3 +427,34 @@ fn the_mirror_conjugates_a_rotated_home_pose() {
         }
     }
 }
+
+/// `within_limits` counts a limit as within: at exactly either limit of any joint (the
+/// others mid-range) the configuration is within, one ulp beyond it is not, and then
+/// `limit_violations` names that joint alone. A wrong count or a NaN is an error, not an
+/// answer.
+#[test]
+fn within_limits_includes_each_limit_and_nothing_beyond_it() {
+    let leg = robonova_right_leg::<B>();
+    let middle: Vec<f64> = leg
+        .joints()
+        .iter()
+        .map(|j| 0.5 * (j.lower + j.upper))
+        .collect();
+    assert!(leg.within_limits(&middle).unwrap());
+    for (i, j) in leg.joints().iter().enumerate() {
+        assert!(j.lower.is_finite() && j.upper.is_finite() && j.lower < j.upper);
+        for (at, beyond) in [(j.lower, j.lower.next_down()), (j.upper, j.upper.next_up())] {
+            let mut q = middle.clone();
+            q[i] = at;
+            assert!(leg.within_limits(&q).unwrap(), "{} at {at}", j.name);
+            assert!(leg.limit_violations(&q).unwrap().is_empty());
+            q[i] = beyond;
+            assert!(!leg.within_limits(&q).unwrap(), "{} at {beyond}", j.name);
+            assert_eq!(leg.limit_violations(&q).unwrap(), vec![i]);
+        }
+    }
+    assert!(leg.within_limits(&middle[1..]).is_err());
+    let mut nan = middle.clone();
+    nan[2] = f64::NAN;
+    assert!(leg.within_limits(&nan).is_err());
+}
