@@ -218,6 +218,14 @@ rounds_row("fk", "leg FK (5 joints)", "leg FK", "screwkin-nalgebra", "k-SerialCh
 walk = median_ns("thesis 5", "screwkin")
 ratio_row("walk", "the thesis's walk (8 positions)", walk, "MATLAB (thesis, printed)",
           MATLAB_WALK_S * 1e9, 1e-5)
+# Beyond the goal (which is of the thesis's method): the same eight positions by the closed
+# form, each from the home pose (the walk's absolute angles, experiments/tests/walk_closed_form.rs).
+closed_walk = median_ns("thesis 5", "closed-form")
+add("walk", "the walk's 8 positions by the closed form (each from the home pose; not the "
+    "thesis's method, so not the goal's figure)", fmt(closed_walk), "ns", "MATLAB (thesis, printed)",
+    fmt(MATLAB_WALK_S * 1e9), None if closed_walk is None else closed_walk / (MATLAB_WALK_S * 1e9),
+    "reported (the goal above, 1e-05, is for the thesis's method)",
+    "reported" if closed_walk is not None else "no", "" if closed_walk is None else "one run")
 ratio_row("closed form", "closed form vs fix-point (target of 4.2.3)",
           median_ns("IK solve", "closed"), "fix-point", median_ns("IK solve", "fixpoint"), 0.1)
 ratio_row("closed form", "closed form vs fix-point, stack-held entry points (*_no_heap)",

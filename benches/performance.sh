@@ -7,8 +7,9 @@
 #
 # The two benches whose goals are ratios near 1 against a peer (the Lie groups against
 # nalgebra, the subproblems and the leg's FK against ik-geo and the k crate) run ROUNDS times
-# (default 3), one after the other; each round's criterion results are kept under
-# target/performance/rounds/<k>, and the report takes, for each of their ratios, the median of
+# (default 4), one after the other, with each group's members (screwkin and its peers doing
+# the same job) back to back, in the reverse order on even rounds; each round's criterion
+# results are kept under target/performance/rounds/<k>, and the report takes, for each of their ratios, the median of
 # the rounds' same-run ratios and shows their range. On a shared machine whose speed drifts
 # between benches a few seconds apart, one run's ratio moves by tens of percent (2026-12-17,
 # leg FK against the k crate: 0.285, 0.469 and 0.284 in three runs of a minute each).
@@ -23,7 +24,7 @@ if ! command -v cmake >/dev/null; then
     exit 1
 fi
 times=(--warm-up-time "${WARM:-1}" --measurement-time "${MEASURE:-3}")
-rounds="${ROUNDS:-3}"
+rounds="${ROUNDS:-4}"
 if ! [[ "$rounds" =~ ^[1-9][0-9]*$ ]]; then
     echo "benches/performance.sh: ROUNDS must be a whole number, at least 1 (got '$rounds')" >&2
     exit 1
@@ -31,8 +32,11 @@ fi
 # Start from an empty criterion folder, so that every figure of the report is of this run.
 rm -rf target/criterion target/performance/rounds
 for round in $(seq 1 "$rounds"); do
-    cargo bench --bench lie_groups -- "${times[@]}"
-    cargo bench -p screwkin-peers --bench subproblems_and_fk -- "${times[@]}"
+    # Each group's members run back to back; on even rounds in the reverse order
+    # (benches/support/paired.rs), so that a drift within a group favours neither side.
+    reverse=$(( round % 2 == 0 ))
+    SCREWKIN_BENCH_REVERSE=$reverse cargo bench --bench lie_groups -- "${times[@]}"
+    SCREWKIN_BENCH_REVERSE=$reverse cargo bench -p screwkin-peers --bench subproblems_and_fk -- "${times[@]}"
     mkdir -p "target/performance/rounds/$round"
     cp -r target/criterion/. "target/performance/rounds/$round/"
 done

@@ -62,6 +62,19 @@ fn run(c: &mut Criterion) {
     g("5", &mut || {
         black_box(step_sequence(&leg, black_box(&walk), o, false).unwrap());
     });
+    // Beyond the thesis: the same eight positions by the closed form, each from the home
+    // pose (the same absolute angles as the walk's, experiments/tests/walk_closed_form.rs),
+    // each judged by forward kinematics. benches/performance.py reports it beside the walk.
+    c.benchmark_group("thesis 5")
+        .bench_function("closed-form", |b| {
+            b.iter(|| {
+                for &h in black_box(&walk) {
+                    black_box(
+                        screwkin::ik::closed_form::sagittal_three_joint_ik(&leg, h, false).unwrap(),
+                    );
+                }
+            })
+        });
 }
 
 fn median_seconds(root: &std::path::Path, id: &str) -> Option<f64> {

@@ -1,0 +1,50 @@
+//! The walk's eight positions (thesis section 5, eq. \[105\]) by the closed form, against the
+//! thesis's method: `step_sequence` solves each position by the three-joint fix-point from
+//! the state the previous one left; `sagittal_three_joint_ik` solves each from the home pose.
+//! With the sole kept level (the virtual ankle) the two are the same problem, so their
+//! absolute angles must agree (to 1e-9 rad: the largest gap was 1.0e-12 rad, at h3, on
+//! 2026-12-17; the other branch is tenths of a radian away), and each must reach its position
+//! by forward kinematics. The performance report times the second beside the first
+//! (`benches/performance.py`).
+
+use screwkin::ik::closed_form::sagittal_three_joint_ik;
+use screwkin::ik::thesis::{step_sequence, FixPointOptions};
+use screwkin::prelude::*;
+use screwkin::robots::robonova_right_leg;
+use screwkin_experiments::thesis_data::thesis;
+
+type B = Nalgebra<f64>;
+
+#[test]
+fn the_closed_form_gives_the_walks_absolute_angles() {
+    let leg = robonova_right_leg::<B>();
+    let walk = &thesis().unwrap().walk;
+    let steps = step_sequence(&leg, walk, FixPointOptions::default(), false).unwrap();
+    assert_eq!(steps.len(), walk.len());
+    for (k, (step, &h)) in steps.iter().zip(walk).enumerate() {
+        let closed = sagittal_three_joint_ik(&leg, h, false).unwrap().solution;
+        // Reached by forward kinematics of the returned angles, position and sole orientation.
+        assert!(closed.reached, "h{}: the closed form misses", k + 1);
+        assert!(step.solution.reached, "h{}: the walk misses", k + 1);
+        let foot = leg.fk_space(&closed.angles).unwrap();
+        let error = (foot.translation() - nalgebra::Vector3::from(h)).norm();
+        assert!(
+            error < 1e-9,
+            "h{}: FK of the closed form is {error} cm away",
+            k + 1
+        );
+        let largest_gap = closed
+            .angles
+            .iter()
+            .zip(&step.absolute_angles)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            largest_gap < 1e-9,
+            "h{}: closed form {:?} against the walk's {:?} (rad)",
+            k + 1,
+            closed.angles,
+            step.absolute_angles
+        );
+    }
+}
