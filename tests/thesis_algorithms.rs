@@ -167,3 +167,37 @@ fn limits_clamp_and_report_the_joints() {
     let free = lateral(&leg, target, false).unwrap();
     assert!(free.clamped.is_empty() && (free.angles[4].to_degrees() - 70.0).abs() < 1e-9);
 }
+
+/// A pass is least squares when either of its two PK1s is. The desired pose turns the leg
+/// by the hip pitch, after turning it about a vertical axis through the knee: the knee
+/// point is where the hip pitch alone takes it (the first PK1 exact), but the foot is off
+/// the circle the knee can swing it on (the second least squares). The pass's own PK1s,
+/// recomputed from the points it reports, say so too; without the turn both are exact.
+#[test]
+fn a_pass_is_least_squares_when_either_of_its_subproblems_is() {
+    use screwkin::robots::leg;
+    use screwkin::subproblems::{pk1, RotationAxis};
+    let chain = robonova_right_leg::<B>();
+    let (a, b) = (leg::HIP_PITCH, leg::KNEE);
+    let home = chain.home().clone();
+    let foot = *home.translation();
+    let (axis_a, axis_b) = (
+        RotationAxis::<B>::from_twist(&chain.joints()[a].twist).unwrap(),
+        RotationAxis::<B>::from_twist(&chain.joints()[b].twist).unwrap(),
+    );
+    let hip = chain.joints()[a].twist.exp(0.3);
+    let knee_bend = chain.joints()[b].twist.exp(-0.5);
+    let knee: [f64; 3] = chain.joints()[b].point.into();
+    let turn = Twist::<B>::revolute([0.0, 0.0, 1.0], knee)
+        .unwrap()
+        .exp(0.4);
+    for (second, expected) in [(knee_bend, false), (turn, true)] {
+        let desired = hip.compose(&second).compose(&home);
+        let pass = two_joint_pass(&chain, a, b, &home, &foot, &desired).unwrap();
+        let first_pk1 = pk1(&axis_a, &pass.p_a, &pass.k_a).unwrap();
+        let second_pk1 = pk1(&axis_b, &pass.p_b, &pass.k_b).unwrap();
+        assert!(!first_pk1.is_least_squares && (pass.theta_a - 0.3).abs() < 1e-12);
+        assert_eq!(second_pk1.is_least_squares, expected);
+        assert_eq!(pass.is_least_squares, expected, "{pass:?}");
+    }
+}
