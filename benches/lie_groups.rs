@@ -43,6 +43,9 @@ fn so3_members<B: Backend<Scalar = f64>>() -> Vec<Member<'static>> {
         member("SO3 compose", &name, (g.clone(), h.clone()), |(g, h)| {
             g.compose(h)
         }),
+        // 32 successive products from the identity: one of them re-orthonormalises, so the
+        // correction's cost is in the figure (a single product from two fresh rotations
+        // never takes that branch).
         member(
             "SO3 compose x32",
             &name,

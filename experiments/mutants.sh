@@ -39,6 +39,12 @@ tests_for() {
     src/ik/closed_form.rs) echo "--test no_heap_ik --test baselines --test full_leg --test dual_jacobians" ;;
     src/ik/thesis.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines" ;;
     src/backend/scalar.rs|src/backend/dual.rs) echo "--test dual_jacobians --test field_laws --test exact_laws --test chain" ;;
+    src/ik/mod.rs) echo "--test no_heap_ik --test baselines --test ik_harness --test full_leg --test thesis_algorithms" ;;
+    src/ik/newton.rs) echo "--test baselines --test full_leg" ;;
+    # dense.rs's solves are checked by its own unit tests (--lib) and through Newton and DLS.
+    src/backend/dense.rs) echo "--lib --test baselines" ;;
+    src/backend/faer_backend.rs) echo "--test backend_agreement --test lie_group_laws --test subproblems" ;;
+    src/testing/allocations.rs) echo "--test no_alloc" ;;
     *) echo "" ;;
   esac
 }
@@ -48,11 +54,15 @@ all_filters() {
 }
 
 recheck=false
-if [ "${1:-}" = "--recheck" ]; then recheck=true; shift; fi
 since=""
-if [ "${1:-}" = "--since" ]; then
-  since=$(git rev-parse --short "${2:?--since needs a commit}"); shift 2
-fi
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --recheck) recheck=true; shift ;;
+    --since) since=$(git rev-parse --short "${2:?--since needs a commit}"); shift 2 ;;
+    --*) echo "experiments/mutants.sh: unknown option $1" >&2; exit 1 ;;
+    *) break ;;
+  esac
+done
 files=("$@")
 if [ ${#files[@]} -eq 0 ]; then
   files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/subproblems.rs src/chain.rs)
@@ -110,7 +120,7 @@ for f in "${files[@]}"; do
   # shellcheck disable=SC2046
   [ "$recheck" = true ] && { [ ! -s "$dir/missed.txt" ] || [ -n "${MUTANTS_SUMMARY_ONLY:-}" ]; } || cargo mutants --package screwkin --file "$f" --output "$out_dir" --no-shuffle --in-place \
     --profile mutants --cap-lints true --baseline skip --timeout 60 --build-timeout 600 \
-    "${select[@]}" "${diff_args[@]}" $(tests_for "$f" | sed 's/--test /-C=--test -C=/g') >/dev/null 2>&1 || true
+    "${select[@]}" "${diff_args[@]}" $(tests_for "$f" | sed 's/--test /-C=--test -C=/g; s/--lib/-C=--lib/g') >/dev/null 2>&1 || true
   # The mutants .cargo/mutants.toml excludes: listed without the configuration, not with it.
   comm -23 <(cargo mutants --list --no-config --file "$f" "${diff_args[@]}" 2>/dev/null | sort) \
     <(cargo mutants --list --file "$f" "${diff_args[@]}" 2>/dev/null | sort) > "$dir/excluded.txt"

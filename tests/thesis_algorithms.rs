@@ -168,13 +168,14 @@ fn limits_clamp_and_report_the_joints() {
     assert!(free.clamped.is_empty() && (free.angles[4].to_degrees() - 70.0).abs() < 1e-9);
 }
 
-/// A pass is least squares when either of its two PK1s is. The desired pose turns the leg
-/// by the hip pitch, after turning it about a vertical axis through the knee: the knee
-/// point is where the hip pitch alone takes it (the first PK1 exact), but the foot is off
-/// the circle the knee can swing it on (the second least squares). The pass's own PK1s,
-/// recomputed from the points it reports, say so too; without the turn both are exact.
+/// A pass is least squares when either of its two PK1s is; here the second. The desired
+/// pose turns the leg by the hip pitch, after turning it about a vertical axis through the
+/// knee: the knee point is where the hip pitch alone takes it (the first PK1 exact), but the
+/// foot is off the circle the knee can swing it on (the second least squares). The pass's
+/// own PK1s, recomputed from the points it reports, say so too; without the turn both are
+/// exact.
 #[test]
-fn a_pass_is_least_squares_when_either_of_its_subproblems_is() {
+fn a_pass_is_least_squares_when_its_second_subproblem_is() {
     use screwkin::robots::leg;
     use screwkin::subproblems::{pk1, RotationAxis};
     let chain = robonova_right_leg::<B>();

@@ -23,7 +23,8 @@ fn the_closed_form_gives_the_walks_absolute_angles() {
     assert_eq!(steps.len(), walk.len());
     for (k, (step, &h)) in steps.iter().zip(walk).enumerate() {
         let closed = sagittal_three_joint_ik(&leg, h, false).unwrap().solution;
-        // Reached by forward kinematics of the returned angles, position and sole orientation.
+        // Reached (position and sole orientation, by forward kinematics of the returned
+        // angles), and the position checked here once more.
         assert!(closed.reached, "h{}: the closed form misses", k + 1);
         assert!(step.solution.reached, "h{}: the walk misses", k + 1);
         let foot = leg.fk_space(&closed.angles).unwrap();
@@ -33,6 +34,8 @@ fn the_closed_form_gives_the_walks_absolute_angles() {
             "h{}: FK of the closed form is {error} cm away",
             k + 1
         );
+        assert_eq!(closed.angles.len(), step.absolute_angles.len());
+        assert!(closed.angles.iter().all(|a| a.is_finite()));
         let largest_gap = closed
             .angles
             .iter()
