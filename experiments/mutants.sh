@@ -38,7 +38,7 @@ tests_for() {
     src/chain.rs) echo "--test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
     src/ik/closed_form.rs) echo "--test no_heap_ik --test baselines --test full_leg --test dual_jacobians" ;;
     src/ik/thesis.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines" ;;
-    src/backend/scalar.rs|src/backend/dual.rs) echo "--test dual_jacobians --test field_laws --test exact_laws --test chain" ;;
+    src/backend/scalar.rs|src/backend/dual.rs) echo "--test scalar_defaults --test dual_jacobians --test field_laws --test exact_laws --test chain" ;;
     src/ik/mod.rs) echo "--test no_heap_ik --test baselines --test ik_harness --test full_leg --test thesis_algorithms" ;;
     src/ik/newton.rs) echo "--test baselines --test full_leg" ;;
     # dense.rs's solves are checked by its own unit tests (--lib) and through Newton and DLS.
