@@ -132,3 +132,17 @@ fn the_hot_paths_do_not_allocate() {
     // The counter counts: a call that allocates is seen.
     assert!(allocations(|| vec![1.0_f64; 5]) >= 100);
 }
+
+/// The counter counts: a call that makes one `Vec` is one allocation a call, and two `Vec`s
+/// add two to the thread's count and at least two to the process's (other tests' threads
+/// add theirs).
+#[test]
+fn the_counter_counts_each_allocation() {
+    use screwkin::testing::allocations::{allocations_so_far, thread_allocations_so_far};
+    assert_eq!(allocations_per_call(|| black_box(vec![1u8; 3])), 1.0);
+    let (process, thread) = (allocations_so_far(), thread_allocations_so_far());
+    black_box(vec![1u8; 3]);
+    black_box(vec![2u8; 5]);
+    assert_eq!(thread_allocations_so_far(), thread + 2);
+    assert!(allocations_so_far() >= process + 2);
+}

@@ -17,10 +17,11 @@ fn to_matrix(rows: &[Vec<f64>]) -> Option<DMatrix<f64>> {
 
 /// The least-squares solution `x = A⁺ b` of `A x = b` by the SVD pseudo-inverse, with
 /// singular values below `rcond` times the largest treated as zero. `None` for empty or
-/// ragged input, a wrong length of `b`, or a non-finite result.
+/// ragged input, a wrong length of `b`, a negative or non-finite `rcond` (as
+/// [`faer_dense::pseudo_inverse_solve`]), or a non-finite result.
 pub fn pseudo_inverse_solve(a: &[Vec<f64>], b: &[f64], rcond: f64) -> Option<Vec<f64>> {
     let m = to_matrix(a)?;
-    if b.len() != m.nrows() {
+    if b.len() != m.nrows() || !(rcond >= 0.0 && rcond.is_finite()) {
         return None;
     }
     let svd = m.svd(true, true);
@@ -216,6 +217,44 @@ mod tests {
         );
         assert!(faer_dense::damped_least_squares(&[vec![1.0, 1.0]], &[1.0, 2.0], 0.1).is_none());
         assert!(faer_dense::pseudo_inverse_solve(&[vec![f64::NAN, 1.0]], &[1.0], 1e-12).is_none());
+    }
+
+    /// Both pseudo-inverses at their edges: rows with no entries; a cut between two singular
+    /// values (1000 and 1e-3 with `rcond = 1e-5`: the cut is `rcond` times the largest,
+    /// 1e-2, so the second is dropped and `x = (1, 0)` for `b = (1000, 1)`); a singular value
+    /// of exactly 0 with `rcond = 0`, dropped rather than divided by; and an infinite,
+    /// negative or NaN `rcond`, refused.
+    #[cfg(feature = "faer")]
+    #[test]
+    fn the_pseudo_inverses_agree_at_their_edges() {
+        type Solve = fn(&[Vec<f64>], &[f64], f64) -> Option<Vec<f64>>;
+        let solves: [(&str, Solve); 2] = [
+            ("nalgebra", pseudo_inverse_solve),
+            ("faer", faer_dense::pseudo_inverse_solve),
+        ];
+        for (name, solve) in solves {
+            assert!(
+                solve(&[vec![], vec![]], &[1.0, 2.0], 1e-12).is_none(),
+                "{name}"
+            );
+            let spread = vec![vec![1000.0, 0.0], vec![0.0, 1e-3]];
+            let x = solve(&spread, &[1000.0, 1.0], 1e-5).unwrap();
+            assert!(
+                (x[0] - 1.0).abs() < 1e-12 && x[1].abs() < 1e-12,
+                "{name}: {x:?}"
+            );
+            let x = solve(&spread, &[1000.0, 1.0], 1e-12).unwrap();
+            assert!((x[1] - 1000.0).abs() < 1e-9, "{name}: {x:?}");
+            let rank_one = vec![vec![1.0, 0.0], vec![0.0, 0.0]];
+            let x = solve(&rank_one, &[3.0, 4.0], 0.0).unwrap();
+            assert!((x[0] - 3.0).abs() < 1e-15 && x[1] == 0.0, "{name}: {x:?}");
+            for rcond in [f64::INFINITY, -1.0, f64::NAN] {
+                assert!(
+                    solve(&rank_one, &[3.0, 4.0], rcond).is_none(),
+                    "{name}: {rcond}"
+                );
+            }
+        }
     }
 
     /// The Newton and DLS steps take nalgebra's solve below their crossovers and faer's from
