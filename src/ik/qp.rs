@@ -17,6 +17,12 @@
 //! same iterate; only when no QP at all succeeds is it an error; a limit that is not finite gives no constraint row (Clarabel has no infinite
 //! bounds); the objective gets `mu > 0`, so that even a one-joint QP is strictly convex; a
 //! start outside the limits is first moved onto them.
+//!
+//! One Clarabel solver serves every step of a solve: it is built on the first step's QP and
+//! then given each new `P`, `q` and `b` in place (the structure never changes), with
+//! Clarabel's default settings but for two (no printing; no presolve, which data updating
+//! needs). The model is divided by `|e|^2` so that those defaults stay accurate as the
+//! residual shrinks (see `StepSolver::step`).
 
 use super::newton::IterationOptions;
 use super::task::{finish_iterative, Task};
@@ -63,89 +69,182 @@ pub struct QpSolution<B: Backend<Scalar = f64>> {
     pub solver_status: String,
 }
 
-/// One QP step: the minimiser of the model within the trust region and the limits.
-fn qp_step(
-    j: &[Vec<f64>],
-    e: &[f64],
-    bounds: &[(f64, f64)],
-    radius: f64,
-    mu: f64,
-) -> Result<(Vec<f64>, SolverStatus)> {
-    let n = bounds.len();
-    let m = j.len();
-    // P = J^T J + mu I (upper triangle), q = -J^T e.
-    let mut p = vec![vec![0.0; n]; n];
-    for (a, row) in p.iter_mut().enumerate() {
-        for (b, entry) in row.iter_mut().enumerate().skip(a) {
-            *entry = (0..m).map(|k| j[k][a] * j[k][b]).sum::<f64>() + if a == b { mu } else { 0.0 };
-        }
-    }
-    let q: Vec<f64> = (0..n)
-        .map(|a| -(0..m).map(|k| j[k][a] * e[k]).sum::<f64>())
-        .collect();
-    let mut rows: Vec<Vec<f64>> = Vec::new();
-    let mut b = Vec::new();
-    for (i, &(lo, hi)) in bounds.iter().enumerate() {
-        if hi.is_finite() {
-            let mut r = vec![0.0; n];
-            r[i] = 1.0;
-            rows.push(r);
-            b.push(hi);
-        }
-        if lo.is_finite() {
-            let mut r = vec![0.0; n];
-            r[i] = -1.0;
-            rows.push(r);
-            b.push(-lo);
-        }
-    }
-    let boxes = rows.len();
-    rows.push(vec![0.0; n]);
-    b.push(radius);
-    for i in 0..n {
-        let mut r = vec![0.0; n];
-        r[i] = -1.0;
-        rows.push(r);
-        b.push(0.0);
-    }
-    let mut cones = Vec::new();
-    if boxes > 0 {
-        cones.push(SupportedConeT::NonnegativeConeT(boxes));
-    }
-    cones.push(SupportedConeT::SecondOrderConeT(n + 1));
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .max_iter(200)
-        .tol_gap_abs(1e-12)
-        .tol_gap_rel(1e-12)
-        .tol_feas(1e-12)
-        .build()
-        .map_err(|e| Error::SolverFailed {
-            status: format!("settings: {e}"),
-        })?;
-    let pm = CscMatrix::from(&p);
-    let am = CscMatrix::from(&rows);
-    let mut solver = DefaultSolver::new(&pm, &q, &am, &b, &cones, settings).map_err(|e| {
-        Error::SolverFailed {
-            status: format!("setup: {e}"),
-        }
-    })?;
-    solver.solve();
-    let status = solver.solution.status;
-    match status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {
-            let x = solver.solution.x.clone();
-            if x.iter().all(|v| v.is_finite()) {
-                Ok((x, status))
-            } else {
-                Err(Error::SolverFailed {
-                    status: format!("{status:?} with a non-finite step"),
-                })
+/// The QP of every step of one solve, on one Clarabel solver.
+///
+/// The problem's structure is the same at every step: `P = J^T J + mu I` is dense (its upper
+/// triangle), the constraint matrix `A` holds a `+1` and a `-1` row for each finite upper and
+/// lower limit and the `n + 1` rows of the trust region's cone, and only the numbers `P`, `q`
+/// and `b` change. So the solver is built once, on the first step's data (its equilibration,
+/// its KKT matrix's pattern and symbolic factorisation, its work vectors), and each later step
+/// overwrites `P`, `q` and `b` in place (Clarabel's data updating, which needs the presolve
+/// off) and solves again. Clarabel starts every solve from its default point, so a step's
+/// answer does not depend on the steps before it, only the scaling computed at the first one.
+struct StepSolver {
+    /// The solver, once the first step has built it.
+    solver: Option<DefaultSolver<f64>>,
+    /// For each limit row of `A`, in order: the joint and whether it is the upper limit.
+    limit_rows: Vec<(usize, bool)>,
+    /// The values of `P`'s upper triangle, column by column (rows 0 to the column).
+    p: Vec<f64>,
+    /// The linear term `q = -J^T e`.
+    q: Vec<f64>,
+    /// The right-hand side `b`: the limit rows, then the cone's `(radius, 0, ..., 0)`.
+    b: Vec<f64>,
+    /// `A`, which does not change.
+    a: CscMatrix<f64>,
+    /// The cones: the limit rows' nonnegative cone (if any) and the trust region's
+    /// second-order cone.
+    cones: Vec<SupportedConeT<f64>>,
+}
+
+impl StepSolver {
+    /// The structure for `n` joints with these (absolute) limits.
+    fn new(limits: &[(f64, f64)]) -> Self {
+        let n = limits.len();
+        let mut limit_rows = Vec::new();
+        for (i, &(lo, hi)) in limits.iter().enumerate() {
+            if hi.is_finite() {
+                limit_rows.push((i, true));
+            }
+            if lo.is_finite() {
+                limit_rows.push((i, false));
             }
         }
-        other => Err(Error::SolverFailed {
-            status: format!("{other:?}"),
-        }),
+        let boxes = limit_rows.len();
+        // A, column by column: joint i's limit rows (+1 upper, -1 lower), then its row of the
+        // cone, -1 at row boxes + 1 + i (row `boxes` is the cone's first, all zero), so that
+        // b - A dq = (limit slacks; radius, dq) with (radius, dq) in the second-order cone.
+        let (mut colptr, mut rowval, mut nzval) = (vec![0], Vec::new(), Vec::new());
+        for i in 0..n {
+            for (row, &(joint, upper)) in limit_rows.iter().enumerate() {
+                if joint == i {
+                    rowval.push(row);
+                    nzval.push(if upper { 1.0 } else { -1.0 });
+                }
+            }
+            rowval.push(boxes + 1 + i);
+            nzval.push(-1.0);
+            colptr.push(rowval.len());
+        }
+        let a = CscMatrix::new(boxes + 1 + n, n, colptr, rowval, nzval);
+        let mut cones = Vec::new();
+        if boxes > 0 {
+            cones.push(SupportedConeT::NonnegativeConeT(boxes));
+        }
+        cones.push(SupportedConeT::SecondOrderConeT(n + 1));
+        StepSolver {
+            solver: None,
+            limit_rows,
+            p: vec![0.0; n * (n + 1) / 2],
+            q: vec![0.0; n],
+            b: vec![0.0; boxes + 1 + n],
+            a,
+            cones,
+        }
+    }
+
+    /// `P`'s pattern: the whole upper triangle, zeros included, so that every step's `P`
+    /// fits it.
+    fn p_matrix(&self, n: usize) -> CscMatrix<f64> {
+        let mut colptr = vec![0];
+        let mut rowval = Vec::with_capacity(self.p.len());
+        for c in 0..n {
+            rowval.extend(0..=c);
+            colptr.push(rowval.len());
+        }
+        CscMatrix::new(n, n, colptr, rowval, self.p.clone())
+    }
+
+    /// One QP step: the minimiser of the model within the trust region and the bounds
+    /// `bounds[i] = (lower - q_i, upper - q_i)` on the step.
+    fn step(
+        &mut self,
+        j: &[Vec<f64>],
+        e: &[f64],
+        bounds: &[(f64, f64)],
+        radius: f64,
+        mu: f64,
+    ) -> Result<(Vec<f64>, SolverStatus)> {
+        let n = bounds.len();
+        let m = j.len();
+        // P = (J^T J + mu I) / |e|^2 (upper triangle), q = -J^T e / |e|^2: the model divided
+        // by |e|^2, which leaves its minimiser alone. Its optimal value is then about -1/2
+        // at every step, so Clarabel's duality-gap test (absolute below a cost of 1, relative
+        // above) stays relative as e shrinks, and its default tolerances (1e-8) suffice.
+        // Without the scaling, the comparison's QP within the limits (`screwkin reproduce`,
+        // 2026-12-18) reached 412 of the 422 targets reachable within them, stalling on
+        // inexact steps; with it, all 422.
+        let e2: f64 = e.iter().map(|x| x * x).sum();
+        let scale = if e2 > 0.0 && e2.is_finite() {
+            1.0 / e2
+        } else {
+            1.0
+        };
+        let mut k = 0;
+        for c in 0..n {
+            for r in 0..=c {
+                self.p[k] =
+                    (0..m).map(|i| j[i][r] * j[i][c]).sum::<f64>() + if r == c { mu } else { 0.0 };
+                self.p[k] *= scale;
+                k += 1;
+            }
+        }
+        for (a, qa) in self.q.iter_mut().enumerate() {
+            *qa = -scale * (0..m).map(|i| j[i][a] * e[i]).sum::<f64>();
+        }
+        for (row, &(joint, upper)) in self.limit_rows.iter().enumerate() {
+            let (lo, hi) = bounds[joint];
+            self.b[row] = if upper { hi } else { -lo };
+        }
+        self.b[self.limit_rows.len()] = radius;
+        let failed = |what: &str, e: &dyn std::fmt::Display| Error::SolverFailed {
+            status: format!("{what}: {e}"),
+        };
+        match self.solver.as_mut() {
+            Some(solver) => {
+                solver
+                    .update_P(&self.p)
+                    .map_err(|e| failed("update of P", &e))?;
+                solver
+                    .update_q(&self.q)
+                    .map_err(|e| failed("update of q", &e))?;
+                solver
+                    .update_b(&self.b)
+                    .map_err(|e| failed("update of b", &e))?;
+            }
+            None => {
+                // Clarabel's defaults (tolerances 1e-8), but for two: no printing, and no
+                // presolve, which data updating needs.
+                let settings = DefaultSettingsBuilder::default()
+                    .verbose(false)
+                    .presolve_enable(false)
+                    .build()
+                    .map_err(|e| failed("settings", &e))?;
+                let pm = self.p_matrix(n);
+                let solver =
+                    DefaultSolver::new(&pm, &self.q, &self.a, &self.b, &self.cones, settings)
+                        .map_err(|e| failed("setup", &e))?;
+                self.solver = Some(solver);
+            }
+        }
+        let solver = self.solver.as_mut().expect("built above");
+        solver.solve();
+        let status = solver.solution.status;
+        match status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {
+                let x = solver.solution.x.clone();
+                if x.iter().all(|v| v.is_finite()) {
+                    Ok((x, status))
+                } else {
+                    Err(Error::SolverFailed {
+                        status: format!("{status:?} with a non-finite step"),
+                    })
+                }
+            }
+            other => Err(Error::SolverFailed {
+                status: format!("{other:?}"),
+            }),
+        }
     }
 }
 
@@ -182,6 +281,7 @@ pub fn solve<B: Backend<Scalar = f64>>(
             }
         })
         .collect();
+    let mut steps = StepSolver::new(&limits);
     let mut q: Vec<f64> = q0
         .iter()
         .zip(&limits)
@@ -213,7 +313,7 @@ pub fn solve<B: Backend<Scalar = f64>>(
             .zip(&q)
             .map(|((lo, hi), x)| (lo - x, hi - x))
             .collect();
-        let (dq, s) = match qp_step(&j, &e, &bounds, radius, options.damping) {
+        let (dq, s) = match steps.step(&j, &e, &bounds, radius, options.damping) {
             Ok(step) => step,
             Err(Error::SolverFailed { status: failure }) => {
                 // A QP Clarabel cannot solve (typically a degenerate, tiny trust region at a
@@ -287,4 +387,77 @@ pub fn solve<B: Backend<Scalar = f64>>(
         solution,
         solver_status: status,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `P dq - J^T e` with `P = J^T J + mu I`: the model's gradient at `dq`, for a 2-joint
+    /// `J`.
+    fn gradient(j: &[Vec<f64>], e: &[f64], mu: f64, dq: &[f64]) -> [f64; 2] {
+        let mut g = [0.0; 2];
+        for (a, ga) in g.iter_mut().enumerate() {
+            let jtj_dq: f64 = (0..2)
+                .map(|b| (0..j.len()).map(|k| j[k][a] * j[k][b]).sum::<f64>() * dq[b])
+                .sum();
+            let jte: f64 = (0..j.len()).map(|k| j[k][a] * e[k]).sum();
+            *ga = jtj_dq + mu * dq[a] - jte;
+        }
+        g
+    }
+
+    /// One solver, reused as the solve reuses it, on steps whose optimum is known by its
+    /// first-order conditions (computed here, not by Clarabel): the free damped Gauss-Newton
+    /// step at residuals from 1 down to 1e-10 (the scaling of the model), then a step held by
+    /// the trust region, then one held by a limit, then a free one again.
+    #[test]
+    fn a_reused_step_solver_meets_each_steps_optimality_conditions() {
+        let j = vec![vec![3.0, -1.0], vec![0.5, 2.0], vec![1.0, 1.0]];
+        let mu = 1e-9;
+        let free = [(-1.0, 1.0), (f64::NEG_INFINITY, f64::INFINITY)];
+        let mut solver = StepSolver::new(&free);
+        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let mut free_steps = Vec::new();
+        for k in 0..=10 {
+            let s = 10f64.powi(-k);
+            free_steps.push([0.3 * s, -0.2 * s, 0.1 * s]);
+        }
+        for e in &free_steps {
+            let (dq, _) = solver.step(&j, e, &free, 0.5, mu).unwrap();
+            // Inside the trust region and the limits, so the gradient vanishes, relative to
+            // |e| (|J^T e| is about |e| here). Measured on 2026-12-18: at most 2.3e-10 |e|;
+            // without the model's scaling by 1 / |e|^2, about 8e-9 |e| from |e| = 0.1 down.
+            let g = gradient(&j, e, mu, &dq);
+            assert!(norm(&dq) < 0.5 && dq[0].abs() < 1.0);
+            assert!(
+                norm(&g) <= 1e-9 * norm(e),
+                "e {e:?}: gradient {g:?}, step {dq:?}"
+            );
+        }
+        // A long free step (|dq| about 2.6) cut by a radius of 0.1: |dq| = 0.1 and
+        // P dq - J^T e = -lambda dq with lambda >= 0.
+        let e = [5.0, 4.0, 3.0];
+        let (dq, _) = solver.step(&j, &e, &free, 0.1, mu).unwrap();
+        let g = gradient(&j, &e, mu, &dq);
+        let lambda = -(g[0] * dq[0] + g[1] * dq[1]) / (norm(&dq) * norm(&dq));
+        assert!((norm(&dq) - 0.1).abs() < 1e-6, "{dq:?}");
+        assert!(lambda > 0.0);
+        // To 1e-4 relative: on the cone's boundary, Clarabel's default duality gap (1e-8)
+        // leaves the direction of the step accurate to about its square root (3e-5 here).
+        let r = norm(&[g[0] + lambda * dq[0], g[1] + lambda * dq[1]]);
+        assert!(r < 1e-4 * norm(&g), "{r} {g:?} {dq:?} {lambda}");
+        // The first joint's upper limit 0.01 holds it (free, it would move about +1.9):
+        // dq0 = 0.01, the second joint's gradient vanishes and the first's multiplier
+        // -g0 is positive.
+        let held = [(-1.0, 0.01), (f64::NEG_INFINITY, f64::INFINITY)];
+        let (dq, _) = solver.step(&j, &e, &held, 10.0, mu).unwrap();
+        let g = gradient(&j, &e, mu, &dq);
+        assert!((dq[0] - 0.01).abs() < 1e-6, "{dq:?}");
+        assert!(g[1].abs() < 1e-6 * norm(&g) && -g[0] > 0.0, "{g:?}");
+        // And free again, at a small residual.
+        let e = free_steps[8];
+        let (dq, _) = solver.step(&j, &e, &free, 0.5, mu).unwrap();
+        assert!(norm(&gradient(&j, &e, mu, &dq)) <= 1e-6 * norm(&e));
+    }
 }
