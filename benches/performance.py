@@ -12,8 +12,8 @@ facts that `cargo run --release -p screwkin-experiments --example performance_fa
 
 Every ratio is screwkin's median over the peer's median in the same run. For the benches that
 benches/performance.sh runs in rounds (target/performance/rounds/<k>: the Lie groups, the
-subproblems and the leg's FK), the ratio is the median of the rounds' same-run ratios, its
-range over the rounds is reported beside it, and the figures are the medians over the rounds
+subproblems and the leg's FK, the batch API, the IK methods), the ratio is the median of the
+rounds' same-run ratios, its range over the rounds is reported beside it, and the figures are the medians over the rounds
 of each side's criterion median (so figure / peer figure need not be the ratio). The rounds
 are used only when the last one holds the same results as target/criterion (a `cargo bench`
 run by hand after benches/performance.sh makes them stale: then every row is of that last
@@ -139,19 +139,26 @@ def ratio_row(goal, what, ours, peer_name, peer, bound, direction="at most"):
             "yes" if r <= bound else "no", spread)
 
 
-def rounds_row(goal, what, group, ours_name, peer_label, peer_name, bound):
-    """A ratio goal screwkin / peer at most `bound` from the rounds: met when the median of
-    the rounds' ratios is; from the last run alone when there are no rounds."""
+def rounds_row(goal, what, group, ours_name, peer_label, peer_name, bound, direction="at most"):
+    """A ratio goal screwkin / peer at most `bound` (or a speed-up peer / screwkin at least
+    `bound`, direction "speed-up") from the rounds: met when the median of the rounds' ratios
+    is; from the last run alone when there are no rounds."""
     found = in_rounds(group, ours_name, peer_name)
     if found is None:
         ratio_row(goal, what, median_ns(group, ours_name), peer_label, median_ns(group, peer_name),
-                  bound)
+                  bound, direction)
         return
     ours, peer, ratios = found
+    if direction == "speed-up":
+        ratios = [1 / r for r in ratios]
     r = middle(ratios)
     spread = f"{min(ratios):.3g} to {max(ratios):.3g} over {len(ratios)} rounds"
-    add(goal, what, fmt(ours), "ns", peer_label, fmt(peer), r, f"ratio at most {bound}",
-        "yes" if r <= bound else "no", spread)
+    if direction == "speed-up":
+        add(goal, what, fmt(ours), "ns", peer_label, fmt(peer), r, f"speed-up at least {bound}x",
+            "yes" if r >= bound else "no", spread)
+    else:
+        add(goal, what, fmt(ours), "ns", peer_label, fmt(peer), r, f"ratio at most {bound}",
+            "yes" if r <= bound else "no", spread)
 
 
 # 1. Lie groups on the nalgebra backend against nalgebra's nearest types.
@@ -226,16 +233,14 @@ add("walk", "the walk's 8 positions by the closed form (each from the home pose;
     fmt(MATLAB_WALK_S * 1e9), None if closed_walk is None else closed_walk / (MATLAB_WALK_S * 1e9),
     "reported (the goal above, 1e-05, is for the thesis's method)",
     "reported" if closed_walk is not None else "no", "" if closed_walk is None else "one run")
-ratio_row("closed form", "closed form vs fix-point (target of 4.2.3)",
-          median_ns("IK solve", "closed"), "fix-point", median_ns("IK solve", "fixpoint"), 0.1)
-ratio_row("closed form", "closed form vs fix-point, stack-held entry points (*_no_heap)",
-          median_ns("IK solve", "closed-no-heap"), "fix-point (no heap)",
-          median_ns("IK solve", "fixpoint-no-heap"), 0.1)
+rounds_row("closed form", "closed form vs fix-point (target of 4.2.3)", "IK solve", "closed",
+           "fix-point", "fixpoint", 0.1)
+rounds_row("closed form", "closed form vs fix-point, stack-held entry points (*_no_heap)",
+           "IK solve", "closed-no-heap", "fix-point (no heap)", "fixpoint-no-heap", 0.1)
 
 # 5. The Clarabel QP against DLS.
-dls = median_ns("IK solve", "dls")
-ratio_row("qp", "Clarabel QP, no limits", median_ns("IK solve", "qp"), "DLS", dls, 5.0)
-ratio_row("qp", "Clarabel QP, joint limits", median_ns("IK solve", "qp-limits"), "DLS", dls, 5.0)
+rounds_row("qp", "Clarabel QP, no limits", "IK solve", "qp", "DLS", "dls", 5.0)
+rounds_row("qp", "Clarabel QP, joint limits", "IK solve", "qp-limits", "DLS", "dls", 5.0)
 
 # 6. Heap allocations per call.
 f = facts()
@@ -257,8 +262,8 @@ for what in ["SO3 exp", "SO3 log", "SO3 compose", "SE3 exp", "SE3 log", "PK1", "
 
 # 7. Batch throughput on all cores.
 for g in ["batch closed form", "batch fix-point"]:
-    ratio_row("batch", f"{g}, parallel vs serial", median_ns(g, "parallel"), "serial (1 thread)",
-              median_ns(g, "serial"), 1.8, "speed-up")
+    rounds_row("batch", f"{g}, parallel vs serial", g, "parallel", "serial (1 thread)", "serial",
+               1.8, "speed-up")
 
 # 8. Scaling exponents (benches/scaling.py writes scaling.csv).
 scaling = OUT / "scaling.csv"
@@ -326,7 +331,8 @@ lines = [
     f"{'%.2f GHz' % ghz if ghz else 'clock unknown'} as reported by /proc/cpuinfo; "
     "criterion medians, ratio = screwkin / peer in the same run "
     "(for the batch rows, the speed-up serial / parallel). "
-    + (f"The Lie-group, subproblem and leg-FK benches ran in {len(ROUND_DIRS)} rounds: their "
+    + (f"The Lie-group, subproblem, leg-FK, batch and IK-method benches ran in {len(ROUND_DIRS)} "
+       "rounds: their "
        "ratio is the median of the rounds' ratios, with its range, and their figures the medians "
        "over the rounds (so figure / peer figure need not be the ratio); the other rows are of "
        "one run. " if ROUND_DIRS else "Every row is of one run. ")

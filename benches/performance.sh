@@ -5,10 +5,11 @@
 # counts, allocations), then writes experiments/out/performance.csv, performance.md,
 # scaling.csv and figures/scaling.svg.
 #
-# The two benches whose goals are ratios near 1 against a peer (the Lie groups against
-# nalgebra, the subproblems and the leg's FK against ik-geo and the k crate) run ROUNDS times
-# (default 4), one after the other, with each group's members (screwkin and its peers doing
-# the same job) back to back, in the reverse order on even rounds; each round's criterion
+# The benches whose goals are ratios against a peer in the same run (the Lie groups against
+# nalgebra, the subproblems and the leg's FK against ik-geo and the k crate, and since
+# 2026-12-18 the batch speed-ups and the IK methods' ratios) run ROUNDS times (default 4),
+# one after the other; in the first two, each group's members (screwkin and its peers doing
+# the same job) run back to back, in the reverse order on even rounds. Each round's criterion
 # results are kept under target/performance/rounds/<k>, and the report takes, for each of their ratios, the median of
 # the rounds' same-run ratios and shows their range. On a shared machine whose speed drifts
 # between benches a few seconds apart, one run's ratio moves by tens of percent (2026-12-17,
@@ -37,12 +38,14 @@ for round in $(seq 1 "$rounds"); do
     reverse=$(( round % 2 == 0 ))
     SCREWKIN_BENCH_REVERSE=$reverse cargo bench --bench lie_groups -- "${times[@]}"
     SCREWKIN_BENCH_REVERSE=$reverse cargo bench -p screwkin-peers --bench subproblems_and_fk -- "${times[@]}"
+    # The batch speed-ups and the IK methods' ratios (closed form / fix-point, QP / DLS):
+    # their members run one after the other within their group, in one order.
+    cargo bench --bench ik_batch -- "${times[@]}"
+    cargo bench -p screwkin-experiments --bench ik_methods -- "${times[@]}"
     mkdir -p "target/performance/rounds/$round"
     cp -r target/criterion/. "target/performance/rounds/$round/"
 done
 cargo bench --bench scaling -- "${times[@]}"
-cargo bench --bench ik_batch -- "${times[@]}"
-cargo bench -p screwkin-experiments --bench ik_methods -- "${times[@]}"
 cargo bench -p screwkin-experiments --bench thesis_timings -- "${times[@]}"
 mkdir -p target/performance
 cargo run --release -q -p screwkin-experiments --example performance_facts >target/performance/facts.csv

@@ -33,7 +33,7 @@ command -v cargo-mutants >/dev/null || { echo "cargo-mutants is not installed: c
 tests_for() {
   case "$1" in
     src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test field_laws --test log_near_pi --test nalgebra_conversions --test law_suite_bites --test coefficients --test matrix_defaults --test so3_constructors --test invalid_input" ;;
-    src/twist.rs) echo "--test twist --test exact_laws --test chain" ;;
+    src/twist.rs) echo "--lib --test twist --test exact_laws --test chain" ;;
     src/subproblems.rs) echo "--test subproblems --test exact_laws --test invalid_input" ;;
     src/chain.rs) echo "--test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
     src/ik/closed_form.rs) echo "--test no_heap_ik --test baselines --test full_leg --test dual_jacobians" ;;

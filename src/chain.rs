@@ -8,7 +8,7 @@
 use crate::backend::{Backend, FieldBackend, Real};
 use crate::error::{Error, Result};
 use crate::lie::{SquareMatrix, SE3, SO3};
-use crate::twist::Twist;
+use crate::twist::{Twist, TwistExp};
 use crate::validate::{check_angles, check_lengths};
 use num_traits::{Float, One, Zero};
 
@@ -93,6 +93,9 @@ pub struct ChainState<B: FieldBackend> {
 pub struct Chain<B: FieldBackend> {
     joints: Vec<Joint<B>>,
     home: SE3<B>,
+    /// Each joint's exponential with its angle-independent parts computed once (from
+    /// `joints`, by [`Chain::assemble`], the one place a chain is put together).
+    exps: Vec<TwistExp<B>>,
 }
 
 impl<B: Backend> Chain<B> {
@@ -149,7 +152,7 @@ impl<B: Backend> Chain<B> {
                 });
             }
         }
-        Ok(Chain { joints, home })
+        Ok(Chain::assemble(joints, home))
     }
 
     /// Checks that `q` has one finite value per joint.
@@ -217,11 +220,7 @@ impl<B: Backend> Chain<B> {
 
     /// The exponentials `exp(xi_i^ theta_i)`, one per joint (thesis eq. \[7\]).
     fn exponentials(&self, q: &[B::Scalar]) -> Vec<SE3<B>> {
-        self.joints
-            .iter()
-            .zip(q)
-            .map(|(j, &x)| j.twist.exp(x))
-            .collect()
+        self.exps.iter().zip(q).map(|(e, &x)| e.exp(x)).collect()
     }
 
     /// The running products `P_i = exp(xi_1 theta_1) ... exp(xi_i theta_i)`, `P_0 = I`.
@@ -235,6 +234,14 @@ impl<B: Backend> Chain<B> {
         out
     }
 
+    /// Joint `j`'s motion `exp(xi_j^ theta)` (thesis eq. \[7\]), from the exponential the
+    /// chain prepared for it: [`Twist::exp`] of the joint's twist up to rounding, in about
+    /// half the operations. [`Error::WrongCount`] when the chain has no joint `j`.
+    pub fn joint_motion(&self, j: usize, theta: B::Scalar) -> Result<SE3<B>> {
+        self.joint(j)?;
+        Ok(self.exps[j].exp(theta))
+    }
+
     /// Forward kinematics in space form, `g(theta) = prod exp(xi_i^ theta_i) g(0)` (thesis
     /// eq. \[12\]; Murray, Li & Sastry 1994, eq. 3.3; Lynch & Park 2017, eq. 4.14).
     pub fn fk_space(&self, q: &[B::Scalar]) -> Result<SE3<B>> {
@@ -245,11 +252,11 @@ impl<B: Backend> Chain<B> {
         // dual number, of derivative 0) is skipped: its exponential is the identity, and the
         // product with it would give back the same entries (up to the sign of a zero).
         let mut exponentials = self
-            .joints
+            .exps
             .iter()
             .zip(q)
             .filter(|(_, x)| !x.is_exactly_zero())
-            .map(|(j, &x)| j.twist.exp(x));
+            .map(|(e, &x)| e.exp(x));
         Ok(match exponentials.next() {
             Some(first) => exponentials
                 .fold(first, |acc, e| acc.compose(&e))
@@ -350,7 +357,7 @@ impl<B: Backend> Chain<B> {
                 upper: j.upper - x,
             })
             .collect();
-        Ok(Chain { joints, home })
+        Ok(Chain::assemble(joints, home))
     }
 
     /// The chain of only the joints `keep` (indices, in order), the others fixed at 0: the
@@ -367,10 +374,7 @@ impl<B: Backend> Chain<B> {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
-        Ok(Chain {
-            joints,
-            home: self.home.clone(),
-        })
+        Ok(Chain::assemble(joints, self.home.clone()))
     }
 
     /// The same chain seen from another base frame: `T g(theta)` for every `theta`, where
@@ -442,7 +446,13 @@ impl<B: FieldBackend> Chain<B> {
     /// A chain from parts the crate itself built and knows to be valid (the thesis's
     /// constants), without the checks of [`Chain::new`].
     pub(crate) fn from_trusted_parts(joints: Vec<Joint<B>>, home: SE3<B>) -> Self {
-        Chain { joints, home }
+        Chain::assemble(joints, home)
+    }
+
+    /// The chain of these parts, with each joint's exponential prepared ([`TwistExp`]).
+    fn assemble(joints: Vec<Joint<B>>, home: SE3<B>) -> Self {
+        let exps = joints.iter().map(|j| TwistExp::new(&j.twist)).collect();
+        Chain { joints, home, exps }
     }
 
     /// The joints, base to tip.
@@ -545,6 +555,6 @@ impl<B: FieldBackend> Chain<B> {
         });
         let rotation = SO3::from_matrix_unchecked(B::mat3_from_rows(conj));
         let home = SE3::from_parts(rotation, m(self.home.translation()));
-        Chain { joints, home }
+        Chain::assemble(joints, home)
     }
 }

@@ -38,6 +38,132 @@ fn unit_motion<B: FieldBackend>(
     SE3::from_parts(rotation, p)
 }
 
+/// A twist's exponential `theta -> exp(xi^ theta)` with the parts that do not depend on
+/// `theta` computed once: a chain holds one per joint, for its forward kinematics.
+///
+/// With `n^2 = |w|^2` and, for `w != 0`, the unit twist `xi / n` and the angle `n theta`,
+/// eq. \[7\] (Murray, Li & Sastry 1994, eqs. 2.32 and 2.36) is
+///
+/// ```text
+/// R = I + (s / n) [w]x + (1 - c) [w]x^2 / n^2
+/// p = (I - R) (w x v) / n^2 + theta w (w . v) / n^2
+///   = (s / n) (v - w (w . v) / n^2) + (1 - c) (w x v) / n^2 + theta w (w . v) / n^2
+/// ```
+///
+/// (`s`, `c` of `n theta`), by `[w]x (w x v) = w (w . v) - n^2 v` and
+/// `[w]x^2 (w x v) = -n^2 (w x v)`. So `[w]x^2 / n^2` and the three vectors
+/// `e = v - w (w . v) / n^2`, `d = (w x v) / n^2`, `a = w (w . v) / n^2` are kept, and an
+/// exponential costs one `sin_cos` and about 30 operations (the 9 entries of `R`, then
+/// `p = (s / n) e + (1 - c) d + theta a`) instead of about 60. With `w = 0` it is the
+/// translation `v theta`. The constants need only field operations, so any
+/// [`FieldBackend`] can hold them; the exponential itself needs `sin_cos` (and `sqrt` when
+/// `|w|^2` is not exactly 1), so it is for a [`Backend`]. It equals [`Twist::exp`] up to
+/// rounding.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum TwistExp<B: FieldBackend> {
+    /// `w = 0`: `exp(xi^ theta) = (I, v theta)`.
+    Translation {
+        /// `v`.
+        v: [B::Scalar; 3],
+    },
+    /// `w != 0`.
+    Screw {
+        /// `|w|^2`.
+        n_sq: B::Scalar,
+        /// `w`.
+        w: [B::Scalar; 3],
+        /// `[w]x^2 / |w|^2`, row by row.
+        w_hat_sq: [[B::Scalar; 3]; 3],
+        /// `v - w (w . v) / |w|^2`.
+        e: [B::Scalar; 3],
+        /// `(w x v) / |w|^2`.
+        d: [B::Scalar; 3],
+        /// `w (w . v) / |w|^2`.
+        a: [B::Scalar; 3],
+    },
+}
+
+impl<B: FieldBackend> TwistExp<B> {
+    /// The constants of `twist`'s exponential.
+    pub(crate) fn new(twist: &Twist<B>) -> Self {
+        let w = B::to_array3(&twist.w);
+        let v = B::to_array3(&twist.v);
+        let n_sq = B::dot(&twist.w, &twist.w);
+        if n_sq == B::Scalar::zero() {
+            return TwistExp::Translation { v };
+        }
+        let inv = B::Scalar::one() / n_sq;
+        let wv = B::dot(&twist.w, &twist.v) * inv;
+        let a = w.map(|x| x * wv);
+        let e = std::array::from_fn(|i| v[i] - a[i]);
+        let d = B::to_array3(&B::cross(&twist.w, &twist.v)).map(|x| x * inv);
+        // [w]x^2 = w w^T - |w|^2 I.
+        let w_hat_sq = std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                let outer = w[i] * w[j] * inv;
+                if i == j {
+                    outer - B::Scalar::one()
+                } else {
+                    outer
+                }
+            })
+        });
+        TwistExp::Screw {
+            n_sq,
+            w,
+            w_hat_sq,
+            e,
+            d,
+            a,
+        }
+    }
+}
+
+impl<B: Backend> TwistExp<B> {
+    /// `exp(xi^ theta)`.
+    pub(crate) fn exp(&self, theta: B::Scalar) -> SE3<B> {
+        match self {
+            TwistExp::Translation { v } => SE3::from_parts(
+                SO3::identity(),
+                B::vec3(v[0] * theta, v[1] * theta, v[2] * theta),
+            ),
+            TwistExp::Screw {
+                n_sq,
+                w,
+                w_hat_sq: k,
+                e,
+                d,
+                a,
+            } => {
+                // A unit axis (every joint of the Robonova model): n = 1, skipped.
+                let (angle, inv_n) = if n_sq.is_exactly_one() {
+                    (theta, None)
+                } else {
+                    let n = n_sq.sqrt();
+                    (theta * n, Some(B::Scalar::one() / n))
+                };
+                let (sin, omc) = coefficients::sin_and_one_minus_cos(angle);
+                let s = match inv_n {
+                    Some(i) => sin * i,
+                    None => sin,
+                };
+                let one = B::Scalar::one();
+                let (sx, sy, sz) = (s * w[0], s * w[1], s * w[2]);
+                let rotation = B::mat3_from_rows([
+                    [one + omc * k[0][0], omc * k[0][1] - sz, omc * k[0][2] + sy],
+                    [omc * k[1][0] + sz, one + omc * k[1][1], omc * k[1][2] - sx],
+                    [omc * k[2][0] - sy, omc * k[2][1] + sx, one + omc * k[2][2]],
+                ]);
+                let p = |i: usize| s * e[i] + omc * d[i] + theta * a[i];
+                SE3::from_parts(
+                    SO3::from_matrix_unchecked(rotation),
+                    B::vec3(p(0), p(1), p(2)),
+                )
+            }
+        }
+    }
+}
+
 /// The joint motion from `(cos, sin)`, a polynomial, for any [`FieldBackend`] (exact scalars
 /// included).
 impl<B: FieldBackend> Twist<B> {
@@ -167,5 +293,90 @@ impl<B: Backend> Twist<B> {
             return (tau, theta);
         }
         (tau.scale(B::Scalar::one() / theta), theta)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::backend::dual::Dual;
+    use crate::backend::{Arrays, Nalgebra};
+    use proptest::prelude::*;
+
+    type B = Nalgebra<f64>;
+    type D = Arrays<Dual<f64>>;
+
+    fn twist<K: FieldBackend>(v: [K::Scalar; 3], w: [K::Scalar; 3]) -> Twist<K> {
+        Twist {
+            v: K::vec3(v[0], v[1], v[2]),
+            w: K::vec3(w[0], w[1], w[2]),
+        }
+    }
+
+    /// The four kinds of twist a chain can hold, and more: a unit axis with `w . v = 0` (a
+    /// revolute joint), a unit axis with `w . v != 0` (a screw), an axis of length 1e-3 to
+    /// 1e3 (as a rebased or scaled twist), and `w = 0` (a prismatic joint).
+    fn any_twist() -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
+        let unit = prop::array::uniform3(-1.0..1.0f64)
+            .prop_filter("not too short", |w| {
+                w.iter().map(|x| x * x).sum::<f64>() > 1e-2
+            })
+            .prop_map(|w| {
+                let n = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+                w.map(|x| x / n)
+            });
+        let v = prop::array::uniform3(-30.0..30.0f64);
+        (unit, v, 0..4usize, -3.0..3.0f64).prop_map(|(w, v, kind, exponent)| match kind {
+            // v made normal to w: a revolute joint's twist.
+            0 => {
+                let wv: f64 = (0..3).map(|i| w[i] * v[i]).sum();
+                (std::array::from_fn(|i| v[i] - wv * w[i]), w)
+            }
+            1 => (v, w),
+            2 => (v, w.map(|x| x * 10f64.powf(exponent))),
+            _ => (v, [0.0; 3]),
+        })
+    }
+
+    proptest! {
+        /// The prepared exponential is [`Twist::exp`]: every entry within 1e-13 of
+        /// `1 + |v| |theta|` (the size of the translation).
+        #[test]
+        fn the_prepared_exponential_is_the_twists((v, w) in any_twist(), theta in -10.0..10.0f64) {
+            let t = twist::<B>(v, w);
+            let (got, want) = (TwistExp::new(&t).exp(theta).rows(), t.exp(theta).rows());
+            let size = 1.0 + v.iter().map(|x| x * x).sum::<f64>().sqrt() * theta.abs();
+            for (g, x) in got.as_flattened().iter().zip(want.as_flattened()) {
+                prop_assert!((g - x).abs() <= 1e-13 * size, "{got:?} against {want:?}");
+            }
+        }
+
+        /// And so is its derivative, on dual numbers, along a direction in the twist and the
+        /// angle together (of an axis not exactly of unit length, so that the normalisation is
+        /// differentiated too).
+        #[test]
+        fn its_derivative_is_the_twists(
+            (v, w) in any_twist(),
+            dv in prop::array::uniform3(-1.0..1.0f64),
+            dw in prop::array::uniform3(-1.0..1.0f64),
+            theta in -10.0..10.0f64,
+        ) {
+            let dual = |re: f64, eps: f64| Dual(num_dual::Dual::new(re, eps));
+            let t = twist::<D>(
+                std::array::from_fn(|i| dual(v[i], dv[i])),
+                std::array::from_fn(|i| dual(w[i], if w == [0.0; 3] { 0.0 } else { dw[i] })),
+            );
+            let th = dual(theta, 0.5);
+            let (got, want) = (TwistExp::new(&t).exp(th).rows(), t.exp(th).rows());
+            let size = 1.0 + v.iter().map(|x| x * x).sum::<f64>().sqrt() * (1.0 + theta.abs());
+            // A derivative through the normalisation by |w| = n is amplified by up to about
+            // 1 / n (a short axis) or n (a long one).
+            let n = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let amplified = if n > 0.0 { size * (n + 1.0 / n) } else { size };
+            for (g, x) in got.as_flattened().iter().zip(want.as_flattened()) {
+                prop_assert!((g.0.re - x.0.re).abs() <= 1e-13 * size);
+                prop_assert!((g.0.eps - x.0.eps).abs() <= 1e-13 * amplified, "{g:?} {x:?}");
+            }
+        }
     }
 }

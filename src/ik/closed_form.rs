@@ -133,7 +133,7 @@ fn two_joint_angles<B: Backend>(
     let delta = B::norm(&B::sub3(target, r_hip));
     let knee_solutions = pk3(&knee, tool, r_hip, delta)?;
     let branch = |t3: B::Scalar| -> Result<AnglePair<B::Scalar>> {
-        let moved = chain.joints()[leg::KNEE].twist.exp(t3).act(tool);
+        let moved = chain.joint_motion(leg::KNEE, t3)?.act(tool);
         let s = pk1(&hip, &moved, target)?;
         Ok((
             s.theta,
@@ -403,7 +403,7 @@ pub fn full_leg<B: Backend<Scalar = f64>>(
     let (rolls, roll_exact) = hip_roll_roots(chain, &t)?;
     let mut out = Vec::new();
     for theta1 in rolls {
-        let e1 = chain.joint(leg::HIP_ROLL)?.twist.exp(theta1);
+        let e1 = chain.joint_motion(leg::HIP_ROLL, theta1)?;
         // The orientation the pitch joints and the ankle roll must give (relative to home).
         let rest = e1
             .rotation()

@@ -170,11 +170,11 @@ impl<'a, B: Backend> PassGeometry<'a, B> {
         let k_a = motion.act(&p_a);
         let first = pk1(&self.axis_a, &p_a, &k_a)?;
         let theta_a = first.theta;
-        let exp_a = chain.joints()[a].twist.exp(theta_a);
+        let exp_a = chain.joint_motion(a, theta_a)?;
         let k_b = exp_a.inverse().act(&motion.act(p_b));
         let second = pk1(&self.axis_b, p_b, &k_b)?;
         let theta_b = second.theta;
-        let exp_b = chain.joints()[b].twist.exp(theta_b);
+        let exp_b = chain.joint_motion(b, theta_b)?;
         let reached = exp_a.compose(&exp_b).compose(self.tool_home);
         Ok(TwoJointPass {
             theta_a,
