@@ -272,11 +272,11 @@ impl<B: Backend> LieGroup for SE3<B> {
     /// Solà eqs. 172 and 174 (Lynch & Park 2017, eq. 3.88, in the order `(w, v)`).
     fn exp(tau: &Twist<B>) -> Self {
         // The coefficients once for both: R = I + a w^ + b w^2, V = I + b w^ + c w^2.
+        // V v by two cross products, without forming V.
         let [a, b, c] = exp_coefficients_from_sq(B::dot(&tau.w, &tau.w));
-        let v = so3::quadratic_in_skew::<B>(&tau.w, b, c);
         Self::from_parts(
             SO3::from_matrix_unchecked(so3::quadratic_in_skew::<B>(&tau.w, a, b)),
-            B::mat3_mul_vec(&v, &tau.v),
+            so3::apply_quadratic_in_skew::<B>(&tau.w, b, c, &tau.v),
         )
     }
 
@@ -290,8 +290,13 @@ impl<B: Backend> LieGroup for SE3<B> {
             Some((c, theta_sin)) => inverse_jacobian_coefficient_from_cos(theta_sq, c, theta_sin),
             None => inverse_jacobian_coefficient_from_sq(theta_sq),
         };
-        let ji = so3::quadratic_in_skew::<B>(&phi, -B::Scalar::lit(0.5), coefficient);
-        let v = B::mat3_mul_vec(&ji, &self.translation);
+        // J_l^-1 p by two cross products, without forming J_l^-1.
+        let v = so3::apply_quadratic_in_skew::<B>(
+            &phi,
+            -B::Scalar::lit(0.5),
+            coefficient,
+            &self.translation,
+        );
         Twist { v, w: phi }
     }
 

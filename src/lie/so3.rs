@@ -475,6 +475,26 @@ pub(crate) fn quadratic_in_skew<B: FieldBackend>(
     skew_quadratic::<B>(phi, B::Scalar::one(), a, b)
 }
 
+/// `(I + a [phi]x + b [phi]x^2) x = x + a (phi x x) + b (phi x (phi x x))`, by two cross
+/// products, without forming the matrix (12 products and 6 differences, then 6 products and
+/// 6 sums, against 15 + 9 products for the matrix and its product with `x`).
+pub(crate) fn apply_quadratic_in_skew<B: FieldBackend>(
+    phi: &B::Vec3,
+    a: B::Scalar,
+    b: B::Scalar,
+    x: &B::Vec3,
+) -> B::Vec3 {
+    let [p0, p1, p2] = B::to_array3(phi);
+    let [x0, x1, x2] = B::to_array3(x);
+    let (c0, c1, c2) = (p1 * x2 - p2 * x1, p2 * x0 - p0 * x2, p0 * x1 - p1 * x0);
+    let (d0, d1, d2) = (p1 * c2 - p2 * c1, p2 * c0 - p0 * c2, p0 * c1 - p1 * c0);
+    B::vec3(
+        x0 + a * c0 + b * d0,
+        x1 + a * c1 + b * d1,
+        x2 + a * c2 + b * d2,
+    )
+}
+
 /// `d I + a [phi]x + b [phi]x^2`, entry by entry, with `[phi]x^2 = phi phi^T - |phi|^2 I`
 /// (Murray, Li & Sastry 1994, eq. 2.12's identity `[w]x^2 = w w^T - I` for a unit `w`,
 /// scaled): 15 multiplications instead of a matrix product and two scalings.
