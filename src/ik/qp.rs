@@ -455,6 +455,10 @@ mod tests {
         let g = gradient(&j, &e, mu, &dq);
         assert!((dq[0] - 0.01).abs() < 1e-6, "{dq:?}");
         assert!(g[1].abs() < 1e-6 * norm(&g) && -g[0] > 0.0, "{g:?}");
+        // A zero residual (which the solve stops at before any step) gives the zero step,
+        // not a division by |e|^2 = 0.
+        let (dq, _) = solver.step(&j, &[0.0; 3], &free, 0.5, mu).unwrap();
+        assert!(norm(&dq) <= 1e-12, "{dq:?}");
         // And free again, at a small residual.
         let e = free_steps[8];
         let (dq, _) = solver.step(&j, &e, &free, 0.5, mu).unwrap();
