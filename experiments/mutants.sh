@@ -42,7 +42,7 @@ tests_for() {
     src/ik/mod.rs) echo "--test no_heap_ik --test baselines --test ik_harness --test full_leg --test thesis_algorithms" ;;
     src/ik/newton.rs) echo "--test baselines --test full_leg" ;;
     # qp.rs's step solver is checked by its own unit test (--lib) and the SQP through these.
-    src/ik/qp.rs) echo "--lib --test baselines --test full_leg --test ik_harness --test urdf" ;;
+    src/ik/qp.rs) echo "--lib --test baselines --test full_leg --test ik_harness --test urdf --test no_panic" ;;
     # dense.rs's solves are checked by its own unit tests (--lib) and through Newton and DLS.
     src/backend/dense.rs) echo "--lib --test baselines" ;;
     src/backend/faer_backend.rs) echo "--test backend_agreement --test lie_group_laws --test subproblems" ;;

@@ -58,7 +58,9 @@ fn unit_motion<B: FieldBackend>(
 /// translation `v theta`. The constants need only field operations, so any
 /// [`FieldBackend`] can hold them; the exponential itself needs `sin_cos` (and `sqrt` when
 /// `|w|^2` is not exactly 1), so it is for a [`Backend`]. It equals [`Twist::exp`] up to
-/// rounding.
+/// rounding; where `1 / |w|^2` is not a number (`|w|` below about 1e-154, which no chain
+/// holds: its axes are of unit length or zero) it is [`Twist::exp`]. Like [`Twist::exp`], it
+/// tells `w = 0` by value: a dual `w` of value 0 is a translation, whatever its derivative.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum TwistExp<B: FieldBackend> {
     /// `w = 0`: `exp(xi^ theta) = (I, v theta)`.
@@ -66,6 +68,8 @@ pub(crate) enum TwistExp<B: FieldBackend> {
         /// `v`.
         v: [B::Scalar; 3],
     },
+    /// `|w|` so small that `1 / |w|^2` is not a number: [`Twist::exp`] of the twist.
+    Tiny(Twist<B>),
     /// `w != 0`.
     Screw {
         /// `|w|^2`.
@@ -93,6 +97,9 @@ impl<B: FieldBackend> TwistExp<B> {
             return TwistExp::Translation { v };
         }
         let inv = B::Scalar::one() / n_sq;
+        if !inv.is_number() {
+            return TwistExp::Tiny(twist.clone());
+        }
         let wv = B::dot(&twist.w, &twist.v) * inv;
         let a = w.map(|x| x * wv);
         let e = std::array::from_fn(|i| v[i] - a[i]);
@@ -127,6 +134,7 @@ impl<B: Backend> TwistExp<B> {
                 SO3::identity(),
                 B::vec3(v[0] * theta, v[1] * theta, v[2] * theta),
             ),
+            TwistExp::Tiny(twist) => twist.exp(theta),
             TwistExp::Screw {
                 n_sq,
                 w,
@@ -299,11 +307,13 @@ impl<B: Backend> Twist<B> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::backend::dual::Dual;
-    use crate::backend::{Arrays, Nalgebra};
+    use crate::backend::Nalgebra;
+    #[cfg(feature = "dual")]
+    use crate::backend::{dual::Dual, Arrays};
     use proptest::prelude::*;
 
     type B = Nalgebra<f64>;
+    #[cfg(feature = "dual")]
     type D = Arrays<Dual<f64>>;
 
     fn twist<K: FieldBackend>(v: [K::Scalar; 3], w: [K::Scalar; 3]) -> Twist<K> {
@@ -313,9 +323,9 @@ mod tests {
         }
     }
 
-    /// The four kinds of twist a chain can hold, and more: a unit axis with `w . v = 0` (a
-    /// revolute joint), a unit axis with `w . v != 0` (a screw), an axis of length 1e-3 to
-    /// 1e3 (as a rebased or scaled twist), and `w = 0` (a prismatic joint).
+    /// The twists a chain holds and more: a unit axis with `w . v = 0` (a revolute joint), a
+    /// unit axis with `w . v != 0` (a screw), an axis of length 1e-3 to 1e3 (not normalised),
+    /// and `w = 0` (a prismatic joint).
     fn any_twist() -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
         let unit = prop::array::uniform3(-1.0..1.0f64)
             .prop_filter("not too short", |w| {
@@ -338,6 +348,18 @@ mod tests {
         })
     }
 
+    /// An axis so short that `1 / |w|^2` overflows: the prepared exponential is still
+    /// [`Twist::exp`] (finite), not a division by zero's infinities.
+    #[test]
+    fn a_tiny_axis_is_the_twists_exponential() {
+        for n in [1e-160, 1e-200, 5e-324] {
+            let t = twist::<B>([0.0, -3.0, 1.0], [n, 0.0, n]);
+            let (got, want) = (TwistExp::new(&t).exp(0.7).rows(), t.exp(0.7).rows());
+            assert!(want.as_flattened().iter().all(|x| x.is_finite()));
+            assert_eq!(got, want, "|w| about {n}");
+        }
+    }
+
     proptest! {
         /// The prepared exponential is [`Twist::exp`]: every entry within 1e-13 of
         /// `1 + |v| |theta|` (the size of the translation).
@@ -350,7 +372,11 @@ mod tests {
                 prop_assert!((g - x).abs() <= 1e-13 * size, "{got:?} against {want:?}");
             }
         }
+    }
 
+    // Dual numbers (feature `dual`, which the tests enable).
+    #[cfg(feature = "dual")]
+    proptest! {
         /// And so is its derivative, on dual numbers, along a direction in the twist and the
         /// angle together (of an axis not exactly of unit length, so that the normalisation is
         /// differentiated too).

@@ -168,18 +168,19 @@ impl StepSolver {
         let n = bounds.len();
         let m = j.len();
         // P = (J^T J + mu I) / |e|^2 (upper triangle), q = -J^T e / |e|^2: the model divided
-        // by |e|^2, which leaves its minimiser alone. Its optimal value is then about -1/2
-        // at every step, so Clarabel's duality-gap test (absolute below a cost of 1, relative
-        // above) stays relative as e shrinks, and its default tolerances (1e-8) suffice.
-        // Without the scaling, the comparison's QP within the limits (`screwkin reproduce`,
-        // 2026-12-18) reached 412 of the 422 targets reachable within them, stalling on
-        // inexact steps; with it, all 422.
+        // by |e|^2, which leaves its minimiser alone. Its value at dq = 0 is 0 and its
+        // minimum is at least -1/2 (|J dq - e|^2 >= 0), so Clarabel's duality-gap test, an
+        // absolute 1e-8 for objectives below 1, asks for 1e-8 |e|^2 of the undivided model
+        // whatever the size of e. Measured (2026-12-18, Clarabel 0.11.1 at its defaults):
+        // with the division, the comparison's QP within the limits (`screwkin reproduce`)
+        // reaches all 422 targets reachable within them; without it, 412, the others
+        // stalling on inexact steps; and the free steps of this module's test leave a
+        // gradient of at most 2.3e-10 |e| with it, about 8e-9 |e| without.
         let e2: f64 = e.iter().map(|x| x * x).sum();
-        let scale = if e2 > 0.0 && e2.is_finite() {
-            1.0 / e2
-        } else {
-            1.0
-        };
+        let inv = 1.0 / e2;
+        // (e = 0, or |e|^2 so small that 1 / |e|^2 overflows: the model as it is; e is
+        // finite, the error of a finite pose.)
+        let scale = if inv.is_finite() { inv } else { 1.0 };
         let mut k = 0;
         for c in 0..n {
             for r in 0..=c {
@@ -425,9 +426,12 @@ mod tests {
         }
         for e in &free_steps {
             let (dq, _) = solver.step(&j, e, &free, 0.5, mu).unwrap();
-            // Inside the trust region and the limits, so the gradient vanishes, relative to
-            // |e| (|J^T e| is about |e| here). Measured on 2026-12-18: at most 2.3e-10 |e|;
-            // without the model's scaling by 1 / |e|^2, about 8e-9 |e| from |e| = 0.1 down.
+            // Inside the trust region and the limits, so the gradient vanishes. The bound is
+            // measured, not derived: on 2026-12-18 (Clarabel 0.11.1, as locked) at most
+            // 2.3e-10 |e|, a margin of 4; without the model's division by |e|^2, about
+            // 8e-9 |e| from |e| = 0.1 down, which fails it. Clarabel's stopping rule alone
+            // (dual residual below 1e-8 of |q| = |J^T e| / |e|^2, about 2.9 / |e| here)
+            // promises only about 3e-8 |e|.
             let g = gradient(&j, e, mu, &dq);
             assert!(norm(&dq) < 0.5 && dq[0].abs() < 1.0);
             assert!(
@@ -435,7 +439,7 @@ mod tests {
                 "e {e:?}: gradient {g:?}, step {dq:?}"
             );
         }
-        // A long free step (|dq| about 2.6) cut by a radius of 0.1: |dq| = 0.1 and
+        // A long free step (|dq| about 2.5) cut by a radius of 0.1: |dq| = 0.1 and
         // P dq - J^T e = -lambda dq with lambda >= 0.
         let e = [5.0, 4.0, 3.0];
         let (dq, _) = solver.step(&j, &e, &free, 0.1, mu).unwrap();
@@ -443,11 +447,11 @@ mod tests {
         let lambda = -(g[0] * dq[0] + g[1] * dq[1]) / (norm(&dq) * norm(&dq));
         assert!((norm(&dq) - 0.1).abs() < 1e-6, "{dq:?}");
         assert!(lambda > 0.0);
-        // To 1e-4 relative: on the cone's boundary, Clarabel's default duality gap (1e-8)
-        // leaves the direction of the step accurate to about its square root (3e-5 here).
+        // To 1e-4 relative: on the cone's boundary the direction of the step is less
+        // accurate at Clarabel's default tolerances (measured 3.3e-5 relative here).
         let r = norm(&[g[0] + lambda * dq[0], g[1] + lambda * dq[1]]);
         assert!(r < 1e-4 * norm(&g), "{r} {g:?} {dq:?} {lambda}");
-        // The first joint's upper limit 0.01 holds it (free, it would move about +1.9):
+        // The first joint's upper limit 0.01 holds it (free, it would move about +2.1):
         // dq0 = 0.01, the second joint's gradient vanishes and the first's multiplier
         // -g0 is positive.
         let held = [(-1.0, 0.01), (f64::NEG_INFINITY, f64::INFINITY)];
@@ -457,8 +461,15 @@ mod tests {
         assert!(g[1].abs() < 1e-6 * norm(&g) && -g[0] > 0.0, "{g:?}");
         // A zero residual (which the solve stops at before any step) gives the zero step,
         // not a division by |e|^2 = 0.
+        // (Clarabel's dual residual bounds |P dq| by about 1e-8, and P's smallest eigenvalue
+        // is above 1 here.)
         let (dq, _) = solver.step(&j, &[0.0; 3], &free, 0.5, mu).unwrap();
-        assert!(norm(&dq) <= 1e-12, "{dq:?}");
+        assert!(norm(&dq) <= 1e-8, "{dq:?}");
+        // And a residual so small that 1 / |e|^2 overflows: a finite step, of the size of e.
+        let (dq, _) = solver
+            .step(&j, &[1e-160, 0.0, 0.0], &free, 0.5, mu)
+            .unwrap();
+        assert!(norm(&dq) <= 1e-150, "{dq:?}");
         // And free again, at a small residual.
         let e = free_steps[8];
         let (dq, _) = solver.step(&j, &e, &free, 0.5, mu).unwrap();
