@@ -15,7 +15,7 @@
 # between benches a few seconds apart, one run's ratio moves by tens of percent (2026-12-17,
 # leg FK against the k crate: 0.285, 0.469 and 0.284 in three runs of a minute each).
 #
-# Usage: bash benches/performance.sh   (about 27 minutes on 2 cores with 4 rounds, 2026-12-18;
+# Usage: bash benches/performance.sh   (about 28 minutes on 2 cores with 4 rounds, 2026-12-18;
 # needs python3, and cmake for the peers member's ik-geo). WARM and MEASURE (seconds, default 1 and 3) set criterion's
 # warm-up and measurement time per bench; ROUNDS the number of rounds.
 set -euo pipefail
