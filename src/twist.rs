@@ -53,8 +53,8 @@ fn unit_motion<B: FieldBackend>(
 /// (`s`, `c` of `n theta`), by `[w]x (w x v) = w (w . v) - n^2 v` and
 /// `[w]x^2 (w x v) = -n^2 (w x v)`. So `[w]x^2 / n^2` and the three vectors
 /// `e = v - w (w . v) / n^2`, `d = (w x v) / n^2`, `a = w (w . v) / n^2` are kept, and an
-/// exponential costs one `sin_cos` and about 30 operations (the 9 entries of `R`, then
-/// `p = (s / n) e + (1 - c) d + theta a`) instead of about 60. With `w = 0` it is the
+/// exponential costs one `sin_cos` and 40 operations as the counting scalar counts them
+/// (the 9 entries of `R`, then `p = (s / n) e + (1 - c) d + theta a`) instead of 81. With `w = 0` it is the
 /// translation `v theta`. The constants need only field operations, so any
 /// [`FieldBackend`] can hold them; the exponential itself needs `sin_cos` (and `sqrt` when
 /// `|w|^2` is not exactly 1), so it is for a [`Backend`]. It equals [`Twist::exp`] up to
