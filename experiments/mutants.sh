@@ -70,11 +70,12 @@ if [ ${#files[@]} -eq 0 ]; then
   files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/subproblems.rs src/chain.rs)
 fi
 # A mutant that fails a proptest makes proptest save its seed beside the test
-# (tests/*.proptest-regressions): those are the mutants' failures, not the code's, so the
+# (tests/*.proptest-regressions, and proptest-regressions/ for the library's unit tests):
+# those are the mutants' failures, not the code's, so the
 # ones this run creates or changes are put back when it ends (the ones there before stay).
-regressions_before=$(git status --porcelain -- 'tests/*.proptest-regressions')
+regressions_before=$(git status --porcelain -uall -- 'tests/*.proptest-regressions' 'proptest-regressions')
 restore_regressions() {
-  git status --porcelain -- 'tests/*.proptest-regressions' | while IFS= read -r entry; do
+  git status --porcelain -uall -- 'tests/*.proptest-regressions' 'proptest-regressions' | while IFS= read -r entry; do
     grep -qxF "$entry" <<<"$regressions_before" && continue
     name="${entry:3}"
     case "$entry" in
@@ -82,6 +83,7 @@ restore_regressions() {
       *) git checkout -q -- "$name" ;;
     esac
   done
+  rmdir proptest-regressions 2>/dev/null || true
 }
 trap restore_regressions EXIT
 # Build every test target once with the mutants profile, and check they pass unmutated.
