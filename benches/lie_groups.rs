@@ -106,6 +106,10 @@ fn nalgebra_members() -> Vec<Member<'static>> {
             |(a, b)| a * b,
         ),
         member("SO3 compose", "nalgebra-Rotation3", (r, r2), |(a, b)| a * b),
+        // A/A: the same routine under two names, measured as every pair is; the spread of
+        // its ratio over the rounds is the noise of a ratio of identical code.
+        member("A/A compose", "first", (r, r2), |(a, b)| a * b),
+        member("A/A compose", "second", (r, r2), |(a, b)| a * b),
         member(
             "SO3 compose x32",
             "nalgebra-Rotation3",

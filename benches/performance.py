@@ -161,6 +161,29 @@ def rounds_row(goal, what, group, ours_name, peer_label, peer_name, bound, direc
             "yes" if r <= bound else "no", spread)
 
 
+def rounds_report(goal, what, group, ours_name, peer_label, peer_name, goal_text, speed_up=False,
+                  scale=1.0, unit_figure=None):
+    """A ratio without a goal (met "reported"), from the rounds as `rounds_row` takes them:
+    screwkin / peer (or peer / screwkin with `speed_up`), times `scale`; the figure is ours
+    times `scale` unless `unit_figure` gives it."""
+    found = in_rounds(group, ours_name, peer_name)
+    if found is None:
+        ours, peer = median_ns(group, ours_name), median_ns(group, peer_name)
+        if ours is None or peer is None:
+            add(goal, what, None, "ns", peer_label, fmt(peer), None, goal_text, "no")
+            return
+        ratios, spread = [ours / peer], "one run"
+    else:
+        ours, peer, ratios = found
+        spread = None
+    ratios = [(1 / r if speed_up else r) * (1 if speed_up else scale) for r in ratios]
+    if spread is None:
+        spread = f"{min(ratios):.3g} to {max(ratios):.3g} over {len(ratios)} rounds"
+    figure = ours * scale if unit_figure is None else unit_figure
+    add(goal, what, fmt(figure), "ns", peer_label, fmt(peer), middle(ratios), goal_text,
+        "reported", spread)
+
+
 # 1. Lie groups on the nalgebra backend against nalgebra's nearest types.
 for group, peer in [("SO3", "nalgebra-Rotation3"), ("SE3", "nalgebra-Isometry3")]:
     for op in ["exp", "log", "compose", "act"]:
@@ -260,10 +283,70 @@ for what in ["SO3 exp", "SO3 log", "SO3 compose", "SE3 exp", "SE3 log", "PK1", "
     add("no allocation", f"{label}: heap allocations per call", None if r is None else f"{n:g}",
         "allocations", "", None, None, "reported" if reported else "0", met)
 
-# 7. Batch throughput on all cores.
-for g in ["batch closed form", "batch fix-point"]:
+# 7. Batch throughput on all cores: the goal on the stack-held entry points (no allocation per
+# target); the Vec-returning ones, whose allocations contend between the threads, and the
+# same API on pure arithmetic (the speed-up two threads of this machine give in this run)
+# reported beside.
+for g in ["batch closed form (no heap)", "batch fix-point (no heap)"]:
     rounds_row("batch", f"{g}, parallel vs serial", g, "parallel", "serial (1 thread)", "serial",
                1.8, "speed-up")
+for g, what in [("batch closed form", "batch closed form, every branch in a Vec"),
+                ("batch fix-point", "batch fix-point, every pass in a Vec"),
+                ("batch ceiling", "batch ceiling: the same API on 400 dependent multiply-adds a "
+                 "target (no memory, no allocation)")]:
+    rounds_report("batch", f"{what}, parallel vs serial", g, "parallel", "serial (1 thread)",
+                  "serial", "reported: the speed-up", speed_up=True)
+
+# 7b. The noise of a same-run ratio: identical code under two names, measured as every pair
+# is (benches/lie_groups.rs, peers/benches/subproblems_and_fk.rs).
+for g, what in [("A/A compose", "A/A: nalgebra's Rotation3 product under two names"),
+                ("A/A PK1", "A/A: screwkin's PK1 under two names")]:
+    rounds_report("noise", what, g, "second", "the same code, first", "first",
+                  "reported: the spread of a ratio of identical code")
+
+# 7c. Floors: the part of a method's time that no implementation of it removes, timed alone
+# (experiments/src/floors.rs). The libm calls of the thesis's walk, of the closed form and
+# of the fix-point (recorded on the counting scalar, replayed alone); Clarabel's time on the
+# QP baseline's iterations.
+WALK_GOAL_NS = MATLAB_WALK_S * 1e9 * 1e-5
+
+
+def fact_int(key):
+    r = f.get(key)
+    return None if r is None else int(float(r["value"]))
+
+
+def calls_note(key):
+    r = f.get(key)
+    return "" if r is None else f" ({r['note']})"
+
+
+walk_libm = median_ns("thesis 5", "libm-calls-alone")
+add("floor", f"the walk's {fact_int('walk libm calls')} libm calls alone, the thesis's method"
+    f"{calls_note('walk libm calls')}", fmt(walk_libm), "ns", "the goal's 8.9 us",
+    fmt(WALK_GOAL_NS), None if walk_libm is None else walk_libm / WALK_GOAL_NS,
+    "reported: a floor under the walk by the thesis's method on glibc's functions (above 1: "
+    "the goal is below it)", "reported" if walk_libm is not None else "no",
+    "" if walk_libm is None else "one run")
+rounds_report("floor", f"the closed form's {fact_int('closed-no-heap libm calls')} libm calls "
+              f"alone{calls_note('closed-no-heap libm calls')}, against the whole fix-point (no heap)",
+              "IK solve", "closed-no-heap-libm-alone", "fix-point (no heap)", "fixpoint-no-heap",
+              "reported: a floor under the closed form / fix-point ratio (below 0.1: the goal is "
+              "not ruled out by it)")
+rounds_report("floor", f"the fix-point's {fact_int('fixpoint-no-heap libm calls')} libm calls "
+              f"alone{calls_note('fixpoint-no-heap libm calls')}, against the whole fix-point (no heap)",
+              "IK solve", "fixpoint-no-heap-libm-alone", "fix-point (no heap)", "fixpoint-no-heap",
+              "reported: the share of libm in the fix-point")
+k_first, k_all = fact_int("first QP interior-point iterations"), fact_int("qp-limits interior-point iterations")
+if k_first and k_all:
+    rounds_report("floor", f"Clarabel alone: the QP baseline's {k_all} interior-point iterations "
+                  f"(over {fact_int('qp-limits QPs')} QPs, with limits) at the time per iteration "
+                  f"of its first QP ({k_first} iterations) solved alone, against DLS",
+                  "IK solve", "clarabel-first-qp-alone", "DLS", "dls",
+                  "reported: a floor under the QP / DLS ratio (above 5: the goal is below it)",
+                  scale=k_all / k_first)
+else:
+    add("floor", "Clarabel alone", None, "ns", "DLS", None, None, "reported", "no")
 
 # 8. Scaling exponents (benches/scaling.py writes scaling.csv).
 scaling = OUT / "scaling.csv"

@@ -1,7 +1,9 @@
 //! One solve by each IK method on the thesis's forward sagittal target (that of 4.2.3), in
 //! one run. Ratios: `python3 benches/ratios.py fixpoint` (group "IK solve").
 
+use clarabel::solver::IPSolver;
 use criterion::{criterion_group, criterion_main, Criterion};
+use screwkin::backend::Arrays;
 use screwkin::ik::closed_form;
 use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
 use screwkin::ik::qp::{self, QpOptions};
@@ -9,6 +11,8 @@ use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::prelude::*;
 use screwkin::robots::robonova_right_leg;
+use screwkin_experiments::floors::first_step_qp;
+use screwkin_experiments::flops::{trace, Counted};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -61,6 +65,35 @@ fn all(c: &mut Criterion) {
     g.bench_function("closed-no-heap", |b| {
         b.iter(|| closed_form::sagittal_two_joint_no_heap(&leg, black_box(t)).unwrap())
     });
+    // Floors: the calls to libm's sin_cos, atan2 and acos that each of the two stack-held
+    // methods makes on this target (recorded on the counting scalar,
+    // `screwkin_experiments::flops::trace`), made again alone.
+    let counted_leg = robonova_right_leg::<Arrays<Counted>>();
+    let counted_t = t.map(Counted::new);
+    // The stack-held closed form is of f64 only; its libm calls are those of its branches
+    // (`sagittal_two_joint`, generic) and of the forward kinematics of the branch it picks,
+    // here the first (asserted).
+    let chosen = closed_form::sagittal_two_joint_no_heap(&leg, t).unwrap();
+    let first = &closed_form::sagittal_two_joint(&leg, t).unwrap()[0].0;
+    assert_eq!(chosen.angles.as_slice(), first.as_slice());
+    let (_, closed_calls) = trace(|| {
+        let branches = closed_form::sagittal_two_joint(&counted_leg, counted_t).unwrap();
+        counted_leg.fk_space(&branches[0].0).unwrap()
+    });
+    let (_, fixpoint_calls) = trace(|| {
+        thesis::sagittal_two_joint_fixpoint_no_heap(
+            &counted_leg,
+            counted_t,
+            FixPointOptions::default(),
+        )
+        .unwrap()
+    });
+    g.bench_function("closed-no-heap-libm-alone", |b| {
+        b.iter(|| closed_calls.replay())
+    });
+    g.bench_function("fixpoint-no-heap-libm-alone", |b| {
+        b.iter(|| fixpoint_calls.replay())
+    });
     g.bench_function("newton", |b| {
         b.iter(|| {
             newton::solve(
@@ -101,6 +134,28 @@ fn all(c: &mut Criterion) {
     });
     g.bench_function("qp-limits", |b| {
         b.iter(|| qp::solve(&two, black_box(&task), &[0.0, 0.0], QpOptions::default()).unwrap())
+    });
+    // A floor under the QP baseline's time: Clarabel alone, set up once, solving again and
+    // again the QP of the first step of the solve with limits (built here as src/ik/qp.rs
+    // builds it). benches/performance.py multiplies its time per interior-point iteration by
+    // the iterations of the whole solve (`QpSolution::interior_point_iterations`).
+    let mut first = first_step_qp(&two, &task).unwrap();
+    eprintln!(
+        "ik_methods: clarabel-first-qp-alone takes {} interior-point iterations; the solve \
+         with limits {} over {} QPs",
+        first.1,
+        qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default())
+            .unwrap()
+            .interior_point_iterations,
+        qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default())
+            .unwrap()
+            .qp_solves
+    );
+    g.bench_function("clarabel-first-qp-alone", |b| {
+        b.iter(|| {
+            first.0.solve();
+            black_box(first.0.solution.status)
+        })
     });
     g.finish();
 }

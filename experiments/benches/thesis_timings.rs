@@ -8,10 +8,12 @@
 //! tick; the file records the tick count beside each time.
 
 use criterion::Criterion;
+use screwkin::backend::Arrays;
 use screwkin::ik::thesis::*;
 use screwkin::lie::SE3;
 use screwkin::prelude::*;
 use screwkin::robots::{leg, robonova_right_leg};
+use screwkin_experiments::flops::{trace, Counted};
 use screwkin_experiments::thesis_data::thesis;
 use std::hint::black_box;
 use std::time::Duration;
@@ -75,6 +77,23 @@ fn run(c: &mut Criterion) {
                 }
             })
         });
+    // A floor under the walk's time: the calls to libm's sin_cos, atan2 and acos that the
+    // thesis's method makes over the eight positions (recorded by running it on the counting
+    // scalar, `screwkin_experiments::flops::trace`), made again alone. No implementation of
+    // the method that calls glibc's functions as often can take less.
+    let counted_leg = robonova_right_leg::<Arrays<Counted>>();
+    let counted_walk: Vec<[Counted; 3]> = walk.iter().map(|h| h.map(Counted::new)).collect();
+    let (_, calls) = trace(|| {
+        step_sequence(
+            &counted_leg,
+            &counted_walk,
+            FixPointOptions::default(),
+            false,
+        )
+        .unwrap()
+    });
+    c.benchmark_group("thesis 5")
+        .bench_function("libm-calls-alone", |b| b.iter(|| calls.replay()));
 }
 
 fn median_seconds(root: &std::path::Path, id: &str) -> Option<f64> {

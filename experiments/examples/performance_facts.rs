@@ -10,6 +10,8 @@
 
 use screwkin::backend::{Arrays, Faer};
 use screwkin::ik::closed_form;
+use screwkin::ik::qp::{self, QpOptions};
+use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::lie::so3::reorthonormalize;
 use screwkin::lie::{LieGroup, SO3Tangent, SE3, SO3};
@@ -17,7 +19,8 @@ use screwkin::prelude::*;
 use screwkin::robots::robonova_right_leg;
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
 use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};
-use screwkin_experiments::flops::{count, Counted, Tally};
+use screwkin_experiments::floors::first_step_qp;
+use screwkin_experiments::flops::{count, trace, Counted, LibmCalls, Tally};
 use std::hint::black_box;
 
 #[global_allocator]
@@ -198,6 +201,70 @@ fn main() {
                 .collect::<Vec<_>>()
                 .join(" ")
         ),
+    );
+
+    // The floors' counts (screwkin_experiments::floors): the libm calls of the walk and of
+    // the two stack-held methods on the IK benches' target (that of 4.2.3), and the QPs and
+    // Clarabel iterations of the QP baseline there.
+    let counted_leg = robonova_right_leg::<C>();
+    let libm_row = |what: &str, calls: &LibmCalls| {
+        row(
+            &format!("{what} libm calls"),
+            calls.replay(),
+            "calls",
+            &format!(
+                "{} sin_cos {} atan2 {} acos {} asin replayed; {} other calls not replayed",
+                calls.sin_cos.len(),
+                calls.atan2.len(),
+                calls.acos.len(),
+                calls.asin.len(),
+                calls.other.len()
+            ),
+        )
+    };
+    let counted_walk: Vec<[Counted; 3]> = data.walk.iter().map(|h| h.map(Counted::new)).collect();
+    let (_, calls) = trace(|| {
+        thesis::step_sequence(
+            &counted_leg,
+            &counted_walk,
+            FixPointOptions::default(),
+            false,
+        )
+        .unwrap()
+    });
+    libm_row("walk", &calls);
+    let bench_target = data.target("4.2.3").unwrap();
+    let counted_target = bench_target.map(Counted::new);
+    let (_, calls) = trace(|| {
+        let branches = closed_form::sagittal_two_joint(&counted_leg, counted_target).unwrap();
+        counted_leg.fk_space(&branches[0].0).unwrap()
+    });
+    libm_row("closed-no-heap", &calls);
+    let (_, calls) = trace(|| {
+        thesis::sagittal_two_joint_fixpoint_no_heap(
+            &counted_leg,
+            counted_target,
+            FixPointOptions::default(),
+        )
+        .unwrap()
+    });
+    libm_row("fixpoint-no-heap", &calls);
+    let two = robonova_right_leg::<B>().subchain(&[1, 2]).unwrap();
+    let task = Task::<B>::position(bench_target);
+    let solved = qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default()).unwrap();
+    row("qp-limits QPs", solved.qp_solves, "QPs", "one per step");
+    row(
+        "qp-limits interior-point iterations",
+        solved.interior_point_iterations,
+        "iterations",
+        "Clarabel's, over the solve's QPs",
+    );
+    let (_, first) = first_step_qp(&two, &task).unwrap();
+    row(
+        "first QP interior-point iterations",
+        first,
+        "iterations",
+        "Clarabel's, on the first step's QP (benches/ik_methods.rs times it alone)",
     );
 
     // Heap allocations per call.

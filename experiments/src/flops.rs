@@ -17,7 +17,7 @@
 
 use num_traits::{Float, FloatConst, Num, NumCast, One, ToPrimitive, Zero};
 use screwkin::backend::{Field, Real};
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::cmp::Ordering;
 use std::fmt;
 use std::iter::Sum;
@@ -71,6 +71,97 @@ pub fn count<R>(f: impl FnOnce() -> R) -> (R, Tally) {
     let r = f();
     let tally = TALLY.with(|t| t.replace(before));
     (r, tally)
+}
+
+/// The calls to libm's elementary functions that a computation on [`Counted`] numbers made,
+/// with their arguments, by function: what [`trace`] records, so that
+/// [`LibmCalls::replay`] can make the same calls alone, without the computation around them
+/// (`benches/performance.sh` times that replay: the time a method spends in libm, a floor
+/// under its own time as long as it calls the same functions).
+///
+/// `sin_cos` is one call (an optimised `f64` build makes it one call to glibc's `sincos`);
+/// `sin` and `cos` called apart are in `other`, with every function but `atan2`, `acos` and
+/// `asin`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LibmCalls {
+    /// The arguments of the `sin_cos` calls.
+    pub sin_cos: Vec<f64>,
+    /// The arguments `(y, x)` of the `atan2` calls (`y.atan2(x)`).
+    pub atan2: Vec<(f64, f64)>,
+    /// The arguments of the `acos` calls.
+    pub acos: Vec<f64>,
+    /// The arguments of the `asin` calls.
+    pub asin: Vec<f64>,
+    /// Every other elementary function called, by name, with its first argument.
+    pub other: Vec<(&'static str, f64)>,
+}
+
+impl LibmCalls {
+    /// The number of calls of every function.
+    pub fn len(&self) -> usize {
+        self.replayed() + self.other.len()
+    }
+
+    /// The number of calls [`LibmCalls::replay`] makes: all but [`LibmCalls::other`].
+    pub fn replayed(&self) -> usize {
+        self.sin_cos.len() + self.atan2.len() + self.acos.len() + self.asin.len()
+    }
+
+    /// Whether no call was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Makes the recorded `sin_cos`, `atan2`, `acos` and `asin` calls again, on `f64`, each function's
+    /// calls in one loop (no dispatch between them; every argument and result passes through
+    /// [`std::hint::black_box`], so that no call is hoisted or dropped); the calls in
+    /// [`LibmCalls::other`] are not made. Returns the number of calls made.
+    pub fn replay(&self) -> usize {
+        use std::hint::black_box;
+        for &x in &self.sin_cos {
+            black_box(black_box(x).sin_cos());
+        }
+        for &(y, x) in &self.atan2 {
+            black_box(black_box(y).atan2(black_box(x)));
+        }
+        for &x in &self.acos {
+            black_box(black_box(x).acos());
+        }
+        for &x in &self.asin {
+            black_box(black_box(x).asin());
+        }
+        self.replayed()
+    }
+}
+
+thread_local! {
+    static TRACE: RefCell<Option<LibmCalls>> = const { RefCell::new(None) };
+}
+
+fn trace_call(f: impl FnOnce(&mut LibmCalls)) {
+    TRACE.with(|t| {
+        if let Some(calls) = t.borrow_mut().as_mut() {
+            f(calls);
+        }
+    });
+}
+
+/// Runs `f` and returns its result with the libm calls it made on [`Counted`] numbers (on
+/// this thread), in the order of each function's calls; a nested `trace` takes the calls
+/// made inside it.
+///
+/// ```
+/// use screwkin_experiments::flops::{trace, Counted};
+/// use num_traits::Float;
+/// let (_, calls) = trace(|| Counted::new(0.5).sin_cos().0 + Counted::new(1.0).atan2(Counted::new(2.0)));
+/// assert_eq!((&calls.sin_cos, &calls.atan2), (&vec![0.5], &vec![(1.0, 2.0)]));
+/// assert_eq!(calls.replay(), 2);
+/// ```
+pub fn trace<R>(f: impl FnOnce() -> R) -> (R, LibmCalls) {
+    let before = TRACE.with(|t| t.replace(Some(LibmCalls::default())));
+    let r = f();
+    let calls = TRACE.with(|t| t.replace(before)).unwrap_or_default();
+    (r, calls)
 }
 
 /// An `f64` whose operations are counted (see the [module documentation](self)).
@@ -230,6 +321,16 @@ macro_rules! elementary {
     ($($m:ident),*) => {
         $(fn $m(self) -> Self {
             record(|t| t.elementary += 1);
+            let x = self.0;
+            trace_call(|c| {
+                if stringify!($m) == "acos" {
+                    c.acos.push(x)
+                } else if stringify!($m) == "asin" {
+                    c.asin.push(x)
+                } else {
+                    c.other.push((stringify!($m), x))
+                }
+            });
             Counted(self.0.$m())
         })*
     };
@@ -300,10 +401,12 @@ impl Float for Counted {
     }
     fn powi(self, n: i32) -> Self {
         record(|t| t.elementary += 1);
+        trace_call(|c| c.other.push(("powi", self.0)));
         Counted(self.0.powi(n))
     }
     fn powf(self, n: Self) -> Self {
         record(|t| t.elementary += 1);
+        trace_call(|c| c.other.push(("powf", self.0)));
         Counted(self.0.powf(n.0))
     }
     fn sqrt(self) -> Self {
@@ -312,6 +415,7 @@ impl Float for Counted {
     }
     fn log(self, base: Self) -> Self {
         record(|t| t.elementary += 1);
+        trace_call(|c| c.other.push(("log", self.0)));
         Counted(self.0.log(base.0))
     }
     fn max(self, o: Self) -> Self {
@@ -329,14 +433,20 @@ impl Float for Counted {
     }
     fn hypot(self, o: Self) -> Self {
         record(|t| t.elementary += 1);
+        trace_call(|c| c.other.push(("hypot", self.0)));
         Counted(self.0.hypot(o.0))
     }
     fn atan2(self, o: Self) -> Self {
         record(|t| t.elementary += 1);
+        trace_call(|c| c.atan2.push((self.0, o.0)));
         Counted(self.0.atan2(o.0))
     }
+    /// Counted as two elementary functions (a sine and a cosine), traced as one call.
     fn sin_cos(self) -> (Self, Self) {
-        (self.sin(), self.cos())
+        record(|t| t.elementary += 2);
+        trace_call(|c| c.sin_cos.push(self.0));
+        let (s, c) = self.0.sin_cos();
+        (Counted(s), Counted(c))
     }
     fn integer_decode(self) -> (u64, i16, i8) {
         Float::integer_decode(self.0)
@@ -440,5 +550,57 @@ mod tests {
         // Above the series threshold: one square root, and the sine and cosine of theta / 2
         // (one `sin_cos`).
         assert_eq!((t.sqrt, t.elementary), (1, 2));
+    }
+
+    #[test]
+    fn a_trace_holds_each_call_with_its_arguments_and_only_the_inner_ones() {
+        let (x, y) = (Counted::new(0.3), Counted::new(-0.8));
+        let ((_, inner), outer) = trace(|| {
+            let _ = x.sin_cos();
+            let _ = y.acos();
+            let _ = x.asin();
+            let nested = trace(|| x.atan2(y));
+            let _ = x.sin();
+            nested
+        });
+        assert_eq!(inner.atan2, vec![(0.3, -0.8)]);
+        assert_eq!(inner.len(), 1);
+        assert_eq!(outer.sin_cos, vec![0.3]);
+        assert_eq!(outer.acos, vec![-0.8]);
+        assert_eq!(outer.asin, vec![0.3]);
+        assert!(outer.atan2.is_empty());
+        assert_eq!(outer.other, vec![("sin", 0.3)]);
+        // The replay makes the sin_cos, the acos and the asin, not the `other` sine.
+        assert_eq!(outer.replay(), 3);
+        assert_eq!(outer.len(), 4);
+        // Outside a trace nothing is recorded.
+        let _ = x.sin_cos();
+        let ((), none) = trace(|| ());
+        assert!(none.is_empty());
+    }
+
+    #[test]
+    fn the_walk_traces_every_elementary_call_it_counts() {
+        let data = crate::thesis_data::thesis().unwrap();
+        let leg = screwkin::robots::robonova_right_leg::<C>();
+        let walk: Vec<[Counted; 3]> = data.walk.iter().map(|h| h.map(Counted::new)).collect();
+        let ((_, calls), tally) = count(|| {
+            trace(|| {
+                screwkin::ik::thesis::step_sequence(
+                    &leg,
+                    &walk,
+                    screwkin::ik::thesis::FixPointOptions::default(),
+                    false,
+                )
+                .unwrap()
+            })
+        });
+        // A sin_cos counts two (a sine and a cosine), every other call one.
+        let counted = calls.sin_cos.len() + calls.len();
+        assert_eq!(counted as u64, tally.elementary);
+        assert!(calls.sin_cos.len() > 100 && calls.atan2.len() > 100);
+        // The replay makes them all.
+        assert!(calls.other.is_empty(), "{:?}", calls.other);
+        assert_eq!(calls.replay(), calls.len());
     }
 }

@@ -28,6 +28,7 @@ macro_rules! errln {
 
 pub mod cli;
 pub mod figures;
+pub mod floors;
 pub mod flops;
 pub mod ik_comparison;
 pub mod peer_agreement;

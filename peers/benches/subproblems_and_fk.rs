@@ -100,6 +100,16 @@ fn all(c: &mut Criterion) {
     members.push(member("leg FK", "k-SerialChain", angles, move |q| {
         k_foot_rows(&k_leg, q)
     }));
+    // A/A: screwkin's PK1 under two names (the noise of a ratio of identical code here).
+    let a1 = RotationAxis::<B>::new(w, [0.0; 3]).unwrap();
+    for name in ["first", "second"] {
+        members.push(member(
+            "A/A PK1",
+            name,
+            (a1.clone(), V::from(p), V::from(k1)),
+            |(a, p, k)| pk1(a, p, k),
+        ));
+    }
     // Each group's members back to back, the reverse on alternate rounds
     // (benches/support/paired.rs).
     paired::run(c, members);

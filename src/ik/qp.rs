@@ -67,6 +67,10 @@ pub struct QpSolution<B: Backend<Scalar = f64>> {
     /// Clarabel's status on the last QP, e.g. `"Solved"` (how the IK ended is
     /// `solution.status`).
     pub solver_status: String,
+    /// The QPs Clarabel was given (one per step, and one per retry after a failed QP).
+    pub qp_solves: usize,
+    /// Clarabel's interior-point iterations, summed over those QPs.
+    pub interior_point_iterations: usize,
 }
 
 /// The QP of every step of one solve, on one Clarabel solver.
@@ -95,6 +99,10 @@ struct StepSolver {
     /// The cones: the limit rows' nonnegative cone (if any) and the trust region's
     /// second-order cone.
     cones: Vec<SupportedConeT<f64>>,
+    /// The QPs given to Clarabel so far.
+    solves: usize,
+    /// Clarabel's interior-point iterations so far, summed over those QPs.
+    iterations: usize,
 }
 
 impl StepSolver {
@@ -140,6 +148,8 @@ impl StepSolver {
             b: vec![0.0; boxes + 1 + n],
             a,
             cones,
+            solves: 0,
+            iterations: 0,
         }
     }
 
@@ -165,6 +175,7 @@ impl StepSolver {
         radius: f64,
         mu: f64,
     ) -> Result<(Vec<f64>, SolverStatus)> {
+        self.solves += 1;
         let n = bounds.len();
         let m = j.len();
         // P = (J^T J + mu I) / |e|^2 (upper triangle), q = -J^T e / |e|^2: the model divided
@@ -230,6 +241,7 @@ impl StepSolver {
         }
         let solver = self.solver.as_mut().expect("built above");
         solver.solve();
+        self.iterations += solver.info.iterations as usize;
         let status = solver.solution.status;
         match status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {
@@ -387,6 +399,8 @@ pub fn solve<B: Backend<Scalar = f64>>(
     Ok(QpSolution {
         solution,
         solver_status: status,
+        qp_solves: steps.solves,
+        interior_point_iterations: steps.iterations,
     })
 }
 

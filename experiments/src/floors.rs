@@ -1,0 +1,120 @@
+//! Floors under the times of the performance report (issue 12): the part of a method's time
+//! that no implementation of it can remove, measured alone.
+//!
+//! - The calls to libm a method makes: [`crate::flops::trace`] records them and
+//!   [`crate::flops::LibmCalls::replay`] makes them again alone (`benches/performance.sh`
+//!   times the replay in `thesis_timings` and `ik_methods`).
+//! - The time Clarabel takes on the QPs of the baseline [`screwkin::ik::qp`]: [`first_step_qp`]
+//!   builds the QP of its first step on a Clarabel solver with the baseline's settings;
+//!   `benches/ik_methods.rs` times Clarabel solving it, and `benches/performance.py`
+//!   multiplies that time per interior-point iteration by the iterations of a whole solve
+//!   ([`screwkin::ik::qp::QpSolution::interior_point_iterations`]).
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
+use screwkin::chain::Chain;
+use screwkin::ik::qp::QpOptions;
+use screwkin::ik::task::Task;
+use screwkin::prelude::*;
+
+/// The QP of the first step of [`screwkin::ik::qp::solve`] from `q = 0` with the default
+/// [`QpOptions`] (joint limits on, damping `1e-9`, trust radius `0.5`), built as
+/// `src/ik/qp.rs` builds it (the model `1/2 |J dq - e|^2 + mu/2 |dq|^2` divided by `|e|^2`,
+/// an upper and a lower limit row of a nonnegative cone for each joint, the trust region as
+/// a second-order cone) and solved once on a Clarabel solver with the same settings (no
+/// printing, no presolve): the solver, ready to solve again, and the interior-point
+/// iterations it took. `None` when a joint limit is not finite (the leg's are) or Clarabel
+/// does not solve it.
+pub fn first_step_qp(
+    chain: &Chain<Nalgebra<f64>>,
+    task: &Task<Nalgebra<f64>>,
+) -> Option<(DefaultSolver<f64>, u32)> {
+    let opts = QpOptions::default();
+    let n = chain.dof();
+    let q = vec![0.0; n];
+    let pose = chain.fk_space(&q).ok()?;
+    let (e, j) = (task.error(&pose), task.jacobian(chain, &q, &pose).ok()?);
+    let scale = 1.0 / e.iter().map(|x| x * x).sum::<f64>();
+    // P = (J^T J + mu I) / |e|^2, its upper triangle column by column; q = -J^T e / |e|^2.
+    let (mut colptr, mut rowval, mut p) = (vec![0], Vec::new(), Vec::new());
+    for c in 0..n {
+        for r in 0..=c {
+            let jtj: f64 = j.iter().map(|row| row[r] * row[c]).sum();
+            rowval.push(r);
+            p.push(scale * (jtj + if r == c { opts.damping } else { 0.0 }));
+        }
+        colptr.push(rowval.len());
+    }
+    let pm = CscMatrix::new(n, n, colptr, rowval, p);
+    let lin: Vec<f64> = (0..n)
+        .map(|a| -scale * j.iter().zip(&e).map(|(row, ei)| row[a] * ei).sum::<f64>())
+        .collect();
+    // Rows 2i and 2i + 1: joint i's upper and lower limit; row 2n: the cone's radius; rows
+    // 2n + 1 + i: the cone's dq_i.
+    let (mut colptr, mut rowval, mut nz, mut b) = (vec![0], Vec::new(), Vec::new(), Vec::new());
+    for (i, joint) in chain.joints().iter().enumerate() {
+        if !(joint.lower.is_finite() && joint.upper.is_finite()) {
+            return None;
+        }
+        rowval.extend([2 * i, 2 * i + 1, 2 * n + 1 + i]);
+        nz.extend([1.0, -1.0, -1.0]);
+        colptr.push(rowval.len());
+        b.extend([joint.upper - q[i], -(joint.lower - q[i])]);
+    }
+    b.push(opts.trust_radius);
+    b.extend(std::iter::repeat_n(0.0, n));
+    let a = CscMatrix::new(3 * n + 1, n, colptr, rowval, nz);
+    let cones = [
+        SupportedConeT::NonnegativeConeT(2 * n),
+        SupportedConeT::SecondOrderConeT(n + 1),
+    ];
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .build()
+        .ok()?;
+    let mut solver = DefaultSolver::new(&pm, &lin, &a, &b, &cones, settings).ok()?;
+    solver.solve();
+    if solver.solution.status != SolverStatus::Solved {
+        return None;
+    }
+    let iterations = solver.info.iterations;
+    Some((solver, iterations))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use screwkin::ik::qp;
+    use screwkin::robots::robonova_right_leg;
+
+    /// The QP built here is the baseline's first: its step, taken from `q = 0` (and kept
+    /// inside the limits), lands where the baseline's first iterate does.
+    #[test]
+    fn the_first_step_qp_is_the_baselines_first_step() {
+        let leg = robonova_right_leg::<Nalgebra<f64>>();
+        let two = leg.subchain(&[1, 2]).unwrap();
+        for target in [[2.5, 5.0, -15.0], [2.5, -3.0, -17.0], [2.5, 1.0, -18.5]] {
+            let task = Task::position(target);
+            let (solver, iterations) = first_step_qp(&two, &task).unwrap();
+            assert!(iterations >= 1);
+            let step: Vec<f64> = solver
+                .solution
+                .x
+                .iter()
+                .zip(two.joints())
+                .map(|(d, j)| d.max(j.lower).min(j.upper))
+                .collect();
+            let pose = two.fk_space(&step).unwrap();
+            let error = task.position_error(&pose);
+            let baseline = qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default()).unwrap();
+            let first = baseline.solution.residuals[0];
+            assert!(
+                (error - first).abs() <= 1e-9 * (1.0 + first),
+                "{target:?}: {error} against the baseline's {first}"
+            );
+        }
+    }
+}
