@@ -218,17 +218,12 @@ impl<B: Backend> Chain<B> {
         Ok(())
     }
 
-    /// The exponentials `exp(xi_i^ theta_i)`, one per joint (thesis eq. \[7\]).
-    fn exponentials(&self, q: &[B::Scalar]) -> Vec<SE3<B>> {
-        self.exps.iter().zip(q).map(|(e, &x)| e.exp(x)).collect()
-    }
-
     /// The running products `P_i = exp(xi_1 theta_1) ... exp(xi_i theta_i)`, `P_0 = I`.
     fn prefix_products(&self, q: &[B::Scalar]) -> Vec<SE3<B>> {
         let mut out = Vec::with_capacity(self.dof() + 1);
         out.push(SE3::identity());
-        for e in self.exponentials(q) {
-            let next = out[out.len() - 1].compose(&e);
+        for (e, &x) in self.exps.iter().zip(q) {
+            let next = e.compose_after(&out[out.len() - 1], x);
             out.push(next);
         }
         out
@@ -251,15 +246,16 @@ impl<B: Backend> Chain<B> {
         // matrices are on the stack (all of this crate's). A joint at exactly 0 (and, for a
         // dual number, of derivative 0) is skipped: its exponential is the identity, and the
         // product with it would give back the same entries (up to the sign of a zero).
-        let mut exponentials = self
+        // Each product with a joint's motion is `TwistExp::compose_after`, written out for a
+        // coordinate axis.
+        let mut joints = self
             .exps
             .iter()
             .zip(q)
-            .filter(|(_, x)| !x.is_exactly_zero())
-            .map(|(e, &x)| e.exp(x));
-        Ok(match exponentials.next() {
-            Some(first) => exponentials
-                .fold(first, |acc, e| acc.compose(&e))
+            .filter(|(_, x)| !x.is_exactly_zero());
+        Ok(match joints.next() {
+            Some((e, &x)) => joints
+                .fold(e.exp(x), |acc, (e, &x)| e.compose_after(&acc, x))
                 .compose(&self.home),
             None => self.home.clone(),
         })

@@ -72,6 +72,10 @@ pub(crate) enum TwistExp<B: FieldBackend> {
     Tiny(Twist<B>),
     /// `w != 0`.
     Screw {
+        /// `Some(k)` when `w` is `+e_k` or `-e_k` by value (compared with `==`): then
+        /// [`TwistExp::compose_after`] writes the product out, once it has checked that `w`
+        /// is exactly that axis ([`Real::is_exactly_one`], derivatives included).
+        coordinate: Option<usize>,
         /// `|w|^2`.
         n_sq: B::Scalar,
         /// `w`.
@@ -115,7 +119,12 @@ impl<B: FieldBackend> TwistExp<B> {
                 }
             })
         });
+        let zero = B::Scalar::zero();
+        let one = B::Scalar::one();
+        let coordinate = (0..3)
+            .find(|&k| (w[k] == one || w[k] == -one) && (0..3).all(|i| i == k || w[i] == zero));
         TwistExp::Screw {
+            coordinate,
             n_sq,
             w,
             w_hat_sq,
@@ -142,6 +151,7 @@ impl<B: Backend> TwistExp<B> {
                 e,
                 d,
                 a,
+                ..
             } => {
                 // A unit axis (every joint of the Robonova model): n = 1, skipped.
                 let (angle, inv_n) = if n_sq.is_exactly_one() {
@@ -170,6 +180,73 @@ impl<B: Backend> TwistExp<B> {
             }
         }
     }
+}
+
+impl<B: Backend> TwistExp<B> {
+    /// `g exp(xi^ theta)`: `g.compose(&self.exp(theta))`, equal to it entry by entry (up to
+    /// the sign of a zero), and cheaper when the axis is a coordinate axis `w = +-e_k`
+    /// exactly (every joint of the Robonova model). Then `R = exp([w]x theta)` mixes only
+    /// the two other coordinates `i, j` (`(i, j, k)` a cyclic order): with
+    /// `c = 1 - (1 - cos theta)` and `s' = w_k sin theta` as [`TwistExp::exp`] rounds them, the
+    /// columns of `R_g R` are `col_k`, `c col_i + s' col_j` and `c col_j - s' col_i` of `R_g`
+    /// (12 products and 6 sums), where the full product takes 27 and 18 on a matrix whose
+    /// other entries are exact zeros and ones. Adding those zero terms changes no sum, so the
+    /// entries are those of the full product; the translation `R_g p + p_g` is computed as
+    /// [`SE3::compose`] computes it, and the product counted as [`SO3::compose`] counts it.
+    #[inline]
+    pub(crate) fn compose_after(&self, g: &SE3<B>, theta: B::Scalar) -> SE3<B> {
+        if let TwistExp::Screw {
+            coordinate: Some(k),
+            w,
+            e,
+            d,
+            a,
+            ..
+        } = self
+        {
+            let k = *k;
+            let sign = w[k];
+            let exact = (sign.is_exactly_one() || (-sign).is_exactly_one())
+                && (0..3).all(|m| m == k || w[m].is_exactly_zero());
+            if exact {
+                let (s, omc) = coefficients::sin_and_one_minus_cos(theta);
+                let c = B::Scalar::one() - omc;
+                let sk = s * sign;
+                let rows = B::mat3_to_rows(g.rotation().matrix());
+                // The indices known at compile time, for each axis.
+                let product = match k {
+                    0 => mix_columns::<_, 1, 2>(rows, c, sk),
+                    1 => mix_columns::<_, 2, 0>(rows, c, sk),
+                    _ => mix_columns::<_, 0, 1>(rows, c, sk),
+                };
+                let rotation = g.rotation().with_product(B::mat3_from_rows(product), 0);
+                let p = |m: usize| s * e[m] + omc * d[m] + theta * a[m];
+                let translation = B::add3(
+                    &g.rotation().act(&B::vec3(p(0), p(1), p(2))),
+                    g.translation(),
+                );
+                return SE3::from_parts(rotation, translation);
+            }
+        }
+        g.compose(&self.exp(theta))
+    }
+}
+
+/// The rows of `A R` for the rotation `R` about the coordinate axis other than `I` and `J`
+/// with `R_II = R_JJ = c`, `R_JI = s`, `R_IJ = -s` (`(I, J, k)` in cyclic order): columns `I`
+/// and `J` mixed, the third kept (see [`TwistExp::compose_after`]).
+#[inline(always)]
+fn mix_columns<T: Field, const I: usize, const J: usize>(
+    rows: [[T; 3]; 3],
+    c: T,
+    s: T,
+) -> [[T; 3]; 3] {
+    rows.map(|row| {
+        let mut out = row;
+        out[I] = row[I] * c + row[J] * s;
+        out[J] = row[I] * -s + row[J] * c;
+        out
+    })
 }
 
 /// The joint motion from `(cos, sin)`, a polynomial, for any [`FieldBackend`] (exact scalars
@@ -370,6 +447,100 @@ mod tests {
             let size = 1.0 + v.iter().map(|x| x * x).sum::<f64>().sqrt() * theta.abs();
             for (g, x) in got.as_flattened().iter().zip(want.as_flattened()) {
                 prop_assert!((g - x).abs() <= 1e-13 * size, "{got:?} against {want:?}");
+            }
+        }
+    }
+
+    /// A twist `(v, w)` and an angle.
+    type Part<S> = ([S; 3], [S; 3], S);
+
+    /// A pose holding up to 39 products (so that the products' count and its correction
+    /// every 32 are exercised too): the product of the exponentials of the parts.
+    fn some_pose<K: Backend>(parts: &[Part<K::Scalar>]) -> SE3<K> {
+        parts.iter().fold(SE3::identity(), |g, (v, w, t)| {
+            g.compose(&twist::<K>(*v, *w).exp(*t))
+        })
+    }
+
+    /// A coordinate axis `+-e_k` with an arbitrary `v` (a revolute joint's when `v . w = 0`,
+    /// else a screw's).
+    fn coordinate_twist() -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
+        (
+            0..3usize,
+            prop::bool::ANY,
+            prop::array::uniform3(-30.0..30.0f64),
+            prop::bool::ANY,
+        )
+            .prop_map(|(k, negative, mut v, revolute)| {
+                let mut w = [0.0; 3];
+                w[k] = if negative { -1.0 } else { 1.0 };
+                if revolute {
+                    v[k] = 0.0;
+                }
+                (v, w)
+            })
+    }
+
+    fn pose_parts() -> impl Strategy<Value = Vec<([f64; 3], [f64; 3], f64)>> {
+        prop::collection::vec(
+            (any_twist(), -3.0..3.0f64).prop_map(|((v, w), t)| (v, w, t)),
+            0..40,
+        )
+    }
+
+    proptest! {
+        /// `g exp(xi^ theta)` written out for a coordinate axis is the full product, entry
+        /// by entry (`==`: equal but for the sign of a zero), and holds the same count of
+        /// products; for any other axis it is the full product.
+        #[test]
+        fn the_product_after_a_pose_is_the_full_product(
+            (v, w) in prop_oneof![coordinate_twist(), any_twist()],
+            parts in pose_parts(),
+            theta in -10.0..10.0f64,
+        ) {
+            let g = some_pose::<B>(&parts);
+            let t = twist::<B>(v, w);
+            let prepared = TwistExp::new(&t);
+            let (got, want) = (prepared.compose_after(&g, theta), g.compose(&prepared.exp(theta)));
+            prop_assert_eq!(got.rows(), want.rows());
+            prop_assert_eq!(
+                got.rotation().products_since_reorthonormalization(),
+                want.rotation().products_since_reorthonormalization()
+            );
+        }
+    }
+
+    // Dual numbers (feature `dual`, which the tests enable).
+    #[cfg(feature = "dual")]
+    proptest! {
+        /// The same on dual numbers, derivatives included: along the angle and the pose (a
+        /// coordinate axis of derivative 0, written out), and along the axis too (an axis of
+        /// value `+-e_k` and derivative not 0, which must not be written out: the product
+        /// would drop the axis's derivative).
+        #[test]
+        fn the_product_after_a_pose_is_the_full_product_on_dual_numbers(
+            (v, w) in coordinate_twist(),
+            parts in pose_parts(),
+            dw in prop::array::uniform3(-1.0..1.0f64),
+            moving_axis in prop::bool::ANY,
+            theta in -10.0..10.0f64,
+        ) {
+            let dual = |re: f64, eps: f64| Dual(num_dual::Dual::new(re, eps));
+            let dual_parts: Vec<_> = parts
+                .iter()
+                .map(|(v, w, t)| (v.map(|x| dual(x, 0.1)), w.map(|x| dual(x, 0.0)), dual(*t, -0.2)))
+                .collect();
+            let g = some_pose::<D>(&dual_parts);
+            let t = twist::<D>(
+                v.map(|x| dual(x, 0.3)),
+                std::array::from_fn(|i| dual(w[i], if moving_axis { dw[i] } else { 0.0 })),
+            );
+            let th = dual(theta, 0.5);
+            let got = TwistExp::new(&t).compose_after(&g, th).rows();
+            let want = g.compose(&TwistExp::new(&t).exp(th)).rows();
+            for (a, b) in got.as_flattened().iter().zip(want.as_flattened()) {
+                prop_assert_eq!(a.0.re, b.0.re);
+                prop_assert_eq!(a.0.eps, b.0.eps, "{:?} against {:?}", got, want);
             }
         }
     }

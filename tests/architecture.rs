@@ -35,8 +35,9 @@ const LAYERS: [&str; 24] = [
 ];
 
 /// The experiments crate's modules, in the order data flows.
-const EXPERIMENT_LAYERS: [&str; 13] = [
+const EXPERIMENT_LAYERS: [&str; 14] = [
     "flops",
+    "floors",
     "thesis_data",
     "thesis_tables::printed",
     "thesis_tables::explainers",

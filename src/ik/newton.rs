@@ -130,7 +130,7 @@ pub fn solve<B: Backend<Scalar = f64>>(
             NewtonStep::PseudoInverse => least_squares_step(&j, &e, 1e-12),
             NewtonStep::Damped(lambda) => damped_step(&j, &e, lambda),
         }
-        .ok_or(Error::SolverFailed {
+        .ok_or_else(|| Error::SolverFailed {
             status: "the linear solve of a Newton step failed".into(),
         })?;
         // Backtracking: halve the step until the task error decreases (at most 30 times). A

@@ -228,10 +228,18 @@ impl<B: FieldBackend> SO3<B> {
     /// On exact rotations the re-orthonormalisation is the identity.
     #[inline]
     pub fn compose(&self, other: &Self) -> Self {
-        let r = B::mat3_mul(&self.r, &other.r);
+        self.with_product(B::mat3_mul(&self.r, &other.r), other.products)
+    }
+
+    /// The rotation whose matrix `r` is this one's times that of a rotation holding
+    /// `other_products` products, counted and corrected as [`SO3::compose`] counts and
+    /// corrects its product (for a product computed another way, as
+    /// `twist::TwistExp::compose_after` does for a rotation about a coordinate axis).
+    #[inline]
+    pub(crate) fn with_product(&self, r: B::Mat3, other_products: u32) -> Self {
         let products = self
             .products
-            .saturating_add(other.products)
+            .saturating_add(other_products)
             .saturating_add(1);
         if products >= REORTHONORMALIZE_AFTER_PRODUCTS {
             Self::reorthonormalized_from(&r)
