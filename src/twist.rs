@@ -183,6 +183,26 @@ impl<B: Backend> TwistExp<B> {
 }
 
 impl<B: Backend> TwistExp<B> {
+    /// `Some(k)` when [`TwistExp::compose_after`] writes its product out: the axis is `+e_k`
+    /// or `-e_k` exactly, each entry of `w` a constant (for a dual number, of derivative 0:
+    /// [`Real::is_exactly_one`], [`Real::is_exactly_zero`]).
+    #[inline]
+    pub(crate) fn written_out(&self) -> Option<usize> {
+        match self {
+            TwistExp::Screw {
+                coordinate: Some(k),
+                w,
+                ..
+            } => {
+                let sign = w[*k];
+                let exact = (sign.is_exactly_one() || (-sign).is_exactly_one())
+                    && (0..3).all(|m| m == *k || w[m].is_exactly_zero());
+                exact.then_some(*k)
+            }
+            _ => None,
+        }
+    }
+
     /// `g exp(xi^ theta)`: `g.compose(&self.exp(theta))`, equal to it entry by entry (up to
     /// the sign of a zero), and cheaper when the axis is a coordinate axis `w = +-e_k`
     /// exactly (every joint of the Robonova model). Then `R = exp([w]x theta)` mixes only
@@ -195,38 +215,25 @@ impl<B: Backend> TwistExp<B> {
     /// [`SE3::compose`] computes it, and the product counted as [`SO3::compose`] counts it.
     #[inline]
     pub(crate) fn compose_after(&self, g: &SE3<B>, theta: B::Scalar) -> SE3<B> {
-        if let TwistExp::Screw {
-            coordinate: Some(k),
-            w,
-            e,
-            d,
-            a,
-            ..
-        } = self
-        {
-            let k = *k;
+        if let (Some(k), TwistExp::Screw { w, e, d, a, .. }) = (self.written_out(), self) {
             let sign = w[k];
-            let exact = (sign.is_exactly_one() || (-sign).is_exactly_one())
-                && (0..3).all(|m| m == k || w[m].is_exactly_zero());
-            if exact {
-                let (s, omc) = coefficients::sin_and_one_minus_cos(theta);
-                let c = B::Scalar::one() - omc;
-                let sk = s * sign;
-                let rows = B::mat3_to_rows(g.rotation().matrix());
-                // The indices known at compile time, for each axis.
-                let product = match k {
-                    0 => mix_columns::<_, 1, 2>(rows, c, sk),
-                    1 => mix_columns::<_, 2, 0>(rows, c, sk),
-                    _ => mix_columns::<_, 0, 1>(rows, c, sk),
-                };
-                let rotation = g.rotation().with_product(B::mat3_from_rows(product), 0);
-                let p = |m: usize| s * e[m] + omc * d[m] + theta * a[m];
-                let translation = B::add3(
-                    &g.rotation().act(&B::vec3(p(0), p(1), p(2))),
-                    g.translation(),
-                );
-                return SE3::from_parts(rotation, translation);
-            }
+            let (s, omc) = coefficients::sin_and_one_minus_cos(theta);
+            let c = B::Scalar::one() - omc;
+            let sk = s * sign;
+            let rows = B::mat3_to_rows(g.rotation().matrix());
+            // The indices known at compile time, for each axis.
+            let product = match k {
+                0 => mix_columns::<_, 1, 2>(rows, c, sk),
+                1 => mix_columns::<_, 2, 0>(rows, c, sk),
+                _ => mix_columns::<_, 0, 1>(rows, c, sk),
+            };
+            let rotation = g.rotation().with_product(B::mat3_from_rows(product), 0);
+            let p = |m: usize| s * e[m] + omc * d[m] + theta * a[m];
+            let translation = B::add3(
+                &g.rotation().act(&B::vec3(p(0), p(1), p(2))),
+                g.translation(),
+            );
+            return SE3::from_parts(rotation, translation);
         }
         g.compose(&self.exp(theta))
     }
@@ -486,6 +493,46 @@ mod tests {
             (any_twist(), -3.0..3.0f64).prop_map(|((v, w), t)| (v, w, t)),
             0..40,
         )
+    }
+
+    /// The product is written out for the coordinate axes of constant entries only.
+    #[test]
+    fn the_product_is_written_out_for_constant_coordinate_axes_only() {
+        for k in 0..3 {
+            for sign in [1.0, -1.0] {
+                let mut w = [0.0; 3];
+                w[k] = sign;
+                let t = twist::<B>([0.5, -2.0, 3.0], w);
+                assert_eq!(TwistExp::new(&t).written_out(), Some(k), "{w:?}");
+                let twice = twist::<B>([0.5, -2.0, 3.0], w.map(|x| 2.0 * x));
+                assert_eq!(TwistExp::new(&twice).written_out(), None);
+            }
+        }
+        for w in [[0.6, 0.8, 0.0], [0.0; 3], [1.0, 1e-300, 0.0]] {
+            assert_eq!(
+                TwistExp::new(&twist::<B>([0.5, -2.0, 3.0], w)).written_out(),
+                None
+            );
+        }
+        #[cfg(feature = "dual")]
+        {
+            let dual = |re: f64, eps: f64| Dual(num_dual::Dual::new(re, eps));
+            let v = [0.5, -2.0, 3.0].map(|x| dual(x, 0.3));
+            for k in 0..3 {
+                for sign in [1.0, -1.0] {
+                    // Of derivative 0 but for at most one entry, the axis's or another's.
+                    for moving in [None, Some(k), Some((k + 1) % 3), Some((k + 2) % 3)] {
+                        let w = std::array::from_fn(|m| {
+                            let value = if m == k { sign } else { 0.0 };
+                            dual(value, if moving == Some(m) { 0.7 } else { 0.0 })
+                        });
+                        let got = TwistExp::new(&twist::<D>(v, w)).written_out();
+                        let want = if moving.is_none() { Some(k) } else { None };
+                        assert_eq!(got, want, "axis {k}, sign {sign}, moving {moving:?}");
+                    }
+                }
+            }
+        }
     }
 
     proptest! {
