@@ -299,8 +299,9 @@ for g, what in [("batch closed form", "batch closed form, every branch in a Vec"
 
 # 7b. The noise of a same-run ratio: identical code under two names, measured as every pair
 # is (benches/lie_groups.rs, peers/benches/subproblems_and_fk.rs).
-for g, what in [("A/A compose", "A/A: nalgebra's Rotation3 product under two names"),
-                ("A/A PK1", "A/A: screwkin's PK1 under two names")]:
+# (criterion writes the groups "A/A ..." to the folders "A_A ...")
+for g, what in [("A_A compose", "A/A: nalgebra's Rotation3 product under two names"),
+                ("A_A PK1", "A/A: screwkin's PK1 under two names")]:
     rounds_report("noise", what, g, "second", "the same code, first", "first",
                   "reported: the spread of a ratio of identical code")
 
