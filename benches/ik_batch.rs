@@ -3,8 +3,8 @@
 //! Vec-returning ones), on one thread (`serial`, the reference) and on every core
 //! (`parallel`), in one run. The ratio serial / parallel of the medians is
 //! the speed-up; on this machine's 2 cores the goal is at least 1.8. Beside them, the
-//! speed-up of the same API on pure arithmetic (group `batch ceiling`): the most that two
-//! threads of this machine give in the same run.
+//! speed-up of the same API on pure arithmetic (group `batch ceiling`, a reference for what
+//! two threads of this machine gave in the same run, not an upper bound).
 //!
 //! Run: `cargo bench --bench ik_batch`, then `python3 benches/ratios.py serial`.
 
@@ -61,11 +61,12 @@ fn batches(c: &mut Criterion) {
     );
     pair(c, "batch closed form", &t, closed, None);
     pair(c, "batch fix-point", &t, fixpoint, Some(10));
-    // The machine's ceiling in this run: the same batch API on work that shares nothing (no
-    // memory beyond the target, no allocation): a chain of 400 dependent multiply-adds per
-    // target (about 2 us, between a closed-form solve and a fix-point one). Its speed-up is
-    // what two threads give this work now; on a shared machine, with another job on a
-    // core, it is below 2.
+    // A reference for the machine in this run: the same batch API on work that shares
+    // nothing (no memory but the thread's own stack, no allocation): a chain of 400
+    // dependent multiply-adds per target (about 2 us, between a closed-form solve and a
+    // fix-point one). Its speed-up is what two threads gave this work in the run; on a
+    // shared machine, with another job on a core, it is below 2. Not an upper bound for the
+    // other groups (each measures its serial and parallel runs at its own moments).
     let arithmetic = |x: &[f64; 3]| {
         let mut y = x[1];
         for _ in 0..400 {

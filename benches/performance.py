@@ -292,8 +292,8 @@ for g in ["batch closed form (no heap)", "batch fix-point (no heap)"]:
                1.8, "speed-up")
 for g, what in [("batch closed form", "batch closed form, every branch in a Vec"),
                 ("batch fix-point", "batch fix-point, every pass in a Vec"),
-                ("batch ceiling", "batch ceiling: the same API on 400 dependent multiply-adds a "
-                 "target (no memory, no allocation)")]:
+                ("batch ceiling", "batch reference: the same API on 400 dependent multiply-adds "
+                 "a target (no memory but the thread's stack, no allocation; not an upper bound)")]:
     rounds_report("batch", f"{what}, parallel vs serial", g, "parallel", "serial (1 thread)",
                   "serial", "reported: the speed-up", speed_up=True)
 

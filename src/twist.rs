@@ -203,8 +203,9 @@ impl<B: Backend> TwistExp<B> {
         }
     }
 
-    /// `g exp(xi^ theta)`: `g.compose(&self.exp(theta))`, equal to it entry by entry (up to
-    /// the sign of a zero), and cheaper when the axis is a coordinate axis `w = +-e_k`
+    /// `g exp(xi^ theta)`: `g.compose(&self.exp(theta))`, equal to it entry by entry for a
+    /// finite `g` (up to the sign of a zero; an infinite entry of `g` times the full
+    /// product's exact zeros would give NaN where this gives a number), and cheaper when the axis is a coordinate axis `w = +-e_k`
     /// exactly (every joint of the Robonova model). Then `R = exp([w]x theta)` mixes only
     /// the two other coordinates `i, j` (`(i, j, k)` a cyclic order): with
     /// `c = 1 - (1 - cos theta)` and `s' = w_k sin theta` as [`TwistExp::exp`] rounds them, the
@@ -493,6 +494,29 @@ mod tests {
             (any_twist(), -3.0..3.0f64).prop_map(|((v, w), t)| (v, w, t)),
             0..40,
         )
+    }
+
+    /// Every coordinate axis and sign, for certain (the property test below draws them at
+    /// random): the written-out product is the full one, `==` entry by entry.
+    #[test]
+    fn the_product_after_a_pose_is_the_full_product_for_each_axis_and_sign() {
+        let g = some_pose::<B>(&[
+            ([1.0, -2.0, 0.5], [0.3, 0.4, -0.2], 0.9),
+            ([0.0, 3.0, -1.0], [0.0, 0.6, 0.8], -1.7),
+        ]);
+        for k in 0..3 {
+            for sign in [1.0, -1.0] {
+                let mut w = [0.0; 3];
+                w[k] = sign;
+                let prepared = TwistExp::new(&twist::<B>([2.5, -19.0, 4.0], w));
+                assert_eq!(prepared.written_out(), Some(k));
+                for theta in [0.7, -2.9, 1e-9, 3.1] {
+                    let got = prepared.compose_after(&g, theta);
+                    let want = g.compose(&prepared.exp(theta));
+                    assert_eq!(got.rows(), want.rows(), "axis {k}, sign {sign}, {theta}");
+                }
+            }
+        }
     }
 
     /// The product is written out for the coordinate axes of constant entries only.

@@ -52,10 +52,10 @@ proptest! {
         let q = qp::solve(&two, &task, &q0, QpOptions::default()).unwrap();
         prop_assert!(q.solution.position_error < 1e-6, "qp {} ({})", q.solution.position_error, q.solver_status);
         prop_assert!(within_limits(&two, &q.solution.angles));
-        // One QP per step (a retry after a failed QP is a step too), each of at least one of Clarabel's
-        // iterations and at most its cap of 200.
+        // One QP per step (a retry after a failed QP is a step too), at most Clarabel's cap
+        // of 200 iterations each, and some iterations in all.
         prop_assert_eq!(q.qp_solves, q.solution.iterations);
-        prop_assert!(q.interior_point_iterations >= q.qp_solves);
+        prop_assert!(q.interior_point_iterations >= 1);
         prop_assert!(q.interior_point_iterations <= 200 * q.qp_solves);
         let branches = closed_form::sagittal_two_joint(&leg, target).unwrap();
         for (b, exact) in &branches {

@@ -65,7 +65,7 @@ fn all(c: &mut Criterion) {
     g.bench_function("closed-no-heap", |b| {
         b.iter(|| closed_form::sagittal_two_joint_no_heap(&leg, black_box(t)).unwrap())
     });
-    // Floors: the calls to libm's sin_cos, atan2 and acos that each of the two stack-held
+    // Floors: the calls to libm's sin_cos, atan2, acos and asin that each of the two stack-held
     // methods makes on this target (recorded on the counting scalar,
     // `screwkin_experiments::flops::trace`), made again alone.
     let counted_leg = robonova_right_leg::<Arrays<Counted>>();

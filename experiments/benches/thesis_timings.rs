@@ -77,10 +77,11 @@ fn run(c: &mut Criterion) {
                 }
             })
         });
-    // A floor under the walk's time: the calls to libm's sin_cos, atan2 and acos that the
-    // thesis's method makes over the eight positions (recorded by running it on the counting
-    // scalar, `screwkin_experiments::flops::trace`), made again alone. No implementation of
-    // the method that calls glibc's functions as often can take less.
+    // A floor under the walk's time: the calls to libm's sin_cos, atan2, acos and asin that
+    // the thesis's method makes over the eight positions (recorded by running it on the
+    // counting scalar, `screwkin_experiments::flops::trace`), made again alone. An
+    // implementation of the method that makes the same glibc calls on the same arguments
+    // cannot take less on this machine.
     let counted_leg = robonova_right_leg::<Arrays<Counted>>();
     let counted_walk: Vec<[Counted; 3]> = walk.iter().map(|h| h.map(Counted::new)).collect();
     let (_, calls) = trace(|| {

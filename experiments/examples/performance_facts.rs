@@ -210,7 +210,7 @@ fn main() {
     let libm_row = |what: &str, calls: &LibmCalls| {
         row(
             &format!("{what} libm calls"),
-            calls.replay(),
+            calls.replayed(),
             "calls",
             &format!(
                 "{} sin_cos {} atan2 {} acos {} asin replayed; {} other calls not replayed",

@@ -36,7 +36,9 @@ pub fn first_step_qp(
     let q = vec![0.0; n];
     let pose = chain.fk_space(&q).ok()?;
     let (e, j) = (task.error(&pose), task.jacobian(chain, &q, &pose).ok()?);
-    let scale = 1.0 / e.iter().map(|x| x * x).sum::<f64>();
+    // As src/ik/qp.rs: the model as it is when 1 / |e|^2 is not a number.
+    let inv = 1.0 / e.iter().map(|x| x * x).sum::<f64>();
+    let scale = if inv.is_finite() { inv } else { 1.0 };
     // P = (J^T J + mu I) / |e|^2, its upper triangle column by column; q = -J^T e / |e|^2.
     let (mut colptr, mut rowval, mut p) = (vec![0], Vec::new(), Vec::new());
     for c in 0..n {
@@ -91,7 +93,8 @@ mod tests {
     use screwkin::robots::robonova_right_leg;
 
     /// The QP built here is the baseline's first: its step, taken from `q = 0` (and kept
-    /// inside the limits), lands where the baseline's first iterate does.
+    /// inside the limits), is the angles of the baseline stopped after one step (which it
+    /// accepts: its error is below the start's).
     #[test]
     fn the_first_step_qp_is_the_baselines_first_step() {
         let leg = robonova_right_leg::<Nalgebra<f64>>();
@@ -107,14 +110,21 @@ mod tests {
                 .zip(two.joints())
                 .map(|(d, j)| d.max(j.lower).min(j.upper))
                 .collect();
-            let pose = two.fk_space(&step).unwrap();
-            let error = task.position_error(&pose);
-            let baseline = qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default()).unwrap();
-            let first = baseline.solution.residuals[0];
+            let mut one_step = QpOptions::default();
+            one_step.iterations.max_iterations = 1;
+            let baseline = qp::solve(&two, &task, &[0.0, 0.0], one_step).unwrap();
+            let start = task.position_error(&two.fk_space(&[0.0, 0.0]).unwrap());
             assert!(
-                (error - first).abs() <= 1e-9 * (1.0 + first),
-                "{target:?}: {error} against the baseline's {first}"
+                baseline.solution.position_error < start,
+                "{target:?}: step not taken"
             );
+            for (a, b) in step.iter().zip(&baseline.solution.angles) {
+                assert!(
+                    (a - b).abs() <= 1e-9,
+                    "{target:?}: {step:?} against {:?}",
+                    baseline.solution.angles
+                );
+            }
         }
     }
 }

@@ -584,7 +584,7 @@ mod tests {
         let data = crate::thesis_data::thesis().unwrap();
         let leg = screwkin::robots::robonova_right_leg::<C>();
         let walk: Vec<[Counted; 3]> = data.walk.iter().map(|h| h.map(Counted::new)).collect();
-        let ((_, calls), tally) = count(|| {
+        let ((steps, calls), tally) = count(|| {
             trace(|| {
                 screwkin::ik::thesis::step_sequence(
                     &leg,
@@ -595,6 +595,20 @@ mod tests {
                 .unwrap()
             })
         });
+        // The counted walk is the f64 one: the same passes at every position (151).
+        let plain = screwkin::ik::thesis::step_sequence(
+            &screwkin::robots::robonova_right_leg::<Arrays<f64>>(),
+            &data.walk,
+            screwkin::ik::thesis::FixPointOptions::default(),
+            false,
+        )
+        .unwrap();
+        let passes = |i: usize| (steps[i].solution.iterations, plain[i].solution.iterations);
+        assert!((0..8).all(|i| passes(i).0 == passes(i).1));
+        assert_eq!(
+            plain.iter().map(|s| s.solution.iterations).sum::<usize>(),
+            151
+        );
         // A sin_cos counts two (a sine and a cosine), every other call one.
         let counted = calls.sin_cos.len() + calls.len();
         assert_eq!(counted as u64, tally.elementary);
