@@ -3,7 +3,6 @@
 
 use clarabel::solver::IPSolver;
 use criterion::{criterion_group, criterion_main, Criterion};
-use screwkin::backend::Arrays;
 use screwkin::ik::closed_form;
 use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
 use screwkin::ik::qp::{self, QpOptions};
@@ -11,8 +10,7 @@ use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::prelude::*;
 use screwkin::robots::robonova_right_leg;
-use screwkin_experiments::floors::first_step_qp;
-use screwkin_experiments::flops::{trace, Counted};
+use screwkin_experiments::floors::{closed_form_libm_calls, first_step_qp, fixpoint_libm_calls};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -67,27 +65,9 @@ fn all(c: &mut Criterion) {
     });
     // Floors: the calls to libm's sin_cos, atan2, acos and asin that each of the two stack-held
     // methods makes on this target (recorded on the counting scalar,
-    // `screwkin_experiments::flops::trace`), made again alone.
-    let counted_leg = robonova_right_leg::<Arrays<Counted>>();
-    let counted_t = t.map(Counted::new);
-    // The stack-held closed form is of f64 only; its libm calls are those of its branches
-    // (`sagittal_two_joint`, generic) and of the forward kinematics of the branch it picks,
-    // here the first (asserted).
-    let chosen = closed_form::sagittal_two_joint_no_heap(&leg, t).unwrap();
-    let first = &closed_form::sagittal_two_joint(&leg, t).unwrap()[0].0;
-    assert_eq!(chosen.angles.as_slice(), first.as_slice());
-    let (_, closed_calls) = trace(|| {
-        let branches = closed_form::sagittal_two_joint(&counted_leg, counted_t).unwrap();
-        counted_leg.fk_space(&branches[0].0).unwrap()
-    });
-    let (_, fixpoint_calls) = trace(|| {
-        thesis::sagittal_two_joint_fixpoint_no_heap(
-            &counted_leg,
-            counted_t,
-            FixPointOptions::default(),
-        )
-        .unwrap()
-    });
+    // `screwkin_experiments::floors`), made again alone.
+    let closed_calls = closed_form_libm_calls(t).expect("the closed form picks its first branch");
+    let fixpoint_calls = fixpoint_libm_calls(t);
     g.bench_function("closed-no-heap-libm-alone", |b| {
         b.iter(|| closed_calls.replay())
     });

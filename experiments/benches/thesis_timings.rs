@@ -8,12 +8,11 @@
 //! tick; the file records the tick count beside each time.
 
 use criterion::Criterion;
-use screwkin::backend::Arrays;
 use screwkin::ik::thesis::*;
 use screwkin::lie::SE3;
 use screwkin::prelude::*;
 use screwkin::robots::{leg, robonova_right_leg};
-use screwkin_experiments::flops::{trace, Counted};
+use screwkin_experiments::floors::walk_libm_calls;
 use screwkin_experiments::thesis_data::thesis;
 use std::hint::black_box;
 use std::time::Duration;
@@ -82,17 +81,7 @@ fn run(c: &mut Criterion) {
     // counting scalar, `screwkin_experiments::flops::trace`), made again alone. An
     // implementation of the method that makes the same glibc calls on the same arguments
     // cannot take less on this machine.
-    let counted_leg = robonova_right_leg::<Arrays<Counted>>();
-    let counted_walk: Vec<[Counted; 3]> = walk.iter().map(|h| h.map(Counted::new)).collect();
-    let (_, calls) = trace(|| {
-        step_sequence(
-            &counted_leg,
-            &counted_walk,
-            FixPointOptions::default(),
-            false,
-        )
-        .unwrap()
-    });
+    let calls = walk_libm_calls(&walk);
     c.benchmark_group("thesis 5")
         .bench_function("libm-calls-alone", |b| b.iter(|| calls.replay()));
 }

@@ -19,8 +19,10 @@ use screwkin::prelude::*;
 use screwkin::robots::robonova_right_leg;
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
 use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};
-use screwkin_experiments::floors::first_step_qp;
-use screwkin_experiments::flops::{count, trace, Counted, LibmCalls, Tally};
+use screwkin_experiments::floors::{
+    closed_form_libm_calls, first_step_qp, fixpoint_libm_calls, walk_libm_calls,
+};
+use screwkin_experiments::flops::{count, Counted, LibmCalls, Tally};
 use std::hint::black_box;
 
 #[global_allocator]
@@ -206,7 +208,6 @@ fn main() {
     // The floors' counts (screwkin_experiments::floors): the libm calls of the walk and of
     // the two stack-held methods on the IK benches' target (that of 4.2.3), and the QPs and
     // Clarabel iterations of the QP baseline there.
-    let counted_leg = robonova_right_leg::<C>();
     let libm_row = |what: &str, calls: &LibmCalls| {
         row(
             &format!("{what} libm calls"),
@@ -222,33 +223,13 @@ fn main() {
             ),
         )
     };
-    let counted_walk: Vec<[Counted; 3]> = data.walk.iter().map(|h| h.map(Counted::new)).collect();
-    let (_, calls) = trace(|| {
-        thesis::step_sequence(
-            &counted_leg,
-            &counted_walk,
-            FixPointOptions::default(),
-            false,
-        )
-        .unwrap()
-    });
-    libm_row("walk", &calls);
+    libm_row("walk", &walk_libm_calls(&data.walk));
     let bench_target = data.target("4.2.3").unwrap();
-    let counted_target = bench_target.map(Counted::new);
-    let (_, calls) = trace(|| {
-        let branches = closed_form::sagittal_two_joint(&counted_leg, counted_target).unwrap();
-        counted_leg.fk_space(&branches[0].0).unwrap()
-    });
-    libm_row("closed-no-heap", &calls);
-    let (_, calls) = trace(|| {
-        thesis::sagittal_two_joint_fixpoint_no_heap(
-            &counted_leg,
-            counted_target,
-            FixPointOptions::default(),
-        )
-        .unwrap()
-    });
-    libm_row("fixpoint-no-heap", &calls);
+    libm_row(
+        "closed-no-heap",
+        &closed_form_libm_calls(bench_target).expect("the closed form picks its first branch"),
+    );
+    libm_row("fixpoint-no-heap", &fixpoint_libm_calls(bench_target));
     let two = robonova_right_leg::<B>().subchain(&[1, 2]).unwrap();
     let task = Task::<B>::position(bench_target);
     let solved = qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default()).unwrap();

@@ -10,14 +10,19 @@
 //!   multiplies that time per interior-point iteration by the iterations of a whole solve
 //!   ([`screwkin::ik::qp::QpSolution::interior_point_iterations`]).
 
+use crate::flops::{trace, Counted, LibmCalls};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
+use screwkin::backend::Arrays;
 use screwkin::chain::Chain;
+use screwkin::ik::closed_form;
 use screwkin::ik::qp::QpOptions;
 use screwkin::ik::task::Task;
+use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::prelude::*;
+use screwkin::robots::robonova_right_leg;
 
 /// The QP of the first step of [`screwkin::ik::qp::solve`] from `q = 0` with the default
 /// [`QpOptions`] (joint limits on, damping `1e-9`, trust radius `0.5`), built as
@@ -86,11 +91,55 @@ pub fn first_step_qp(
     Some((solver, iterations))
 }
 
+/// The Robonova right leg on the counting scalar.
+fn counted_leg() -> Chain<Arrays<Counted>> {
+    robonova_right_leg::<Arrays<Counted>>()
+}
+
+/// The libm calls of the thesis's walk over `positions` (its method, the fix-point per
+/// position from the state the previous one left, as `thesis::step_sequence`).
+pub fn walk_libm_calls(positions: &[[f64; 3]]) -> LibmCalls {
+    let leg = counted_leg();
+    let walk: Vec<[Counted; 3]> = positions.iter().map(|h| h.map(Counted::new)).collect();
+    trace(|| thesis::step_sequence(&leg, &walk, FixPointOptions::default(), false).unwrap()).1
+}
+
+/// The libm calls of `closed_form::sagittal_two_joint_no_heap` on `target` when it picks the
+/// first branch (the stack-held closed form is of f64 only: its calls are those of its
+/// branches, `sagittal_two_joint`, generic, and of the first branch's forward kinematics).
+/// `None` when it picks another branch at this target.
+pub fn closed_form_libm_calls(target: [f64; 3]) -> Option<LibmCalls> {
+    let leg = robonova_right_leg::<Nalgebra<f64>>();
+    let chosen = closed_form::sagittal_two_joint_no_heap(&leg, target).ok()?;
+    let first = closed_form::sagittal_two_joint(&leg, target).ok()?;
+    if chosen.angles.as_slice() != first.first()?.0.as_slice() {
+        return None;
+    }
+    let counted = counted_leg();
+    let t = target.map(Counted::new);
+    Some(
+        trace(|| {
+            let branches = closed_form::sagittal_two_joint(&counted, t).unwrap();
+            counted.fk_space(&branches[0].0).unwrap()
+        })
+        .1,
+    )
+}
+
+/// The libm calls of `thesis::sagittal_two_joint_fixpoint_no_heap` on `target`.
+pub fn fixpoint_libm_calls(target: [f64; 3]) -> LibmCalls {
+    let leg = counted_leg();
+    let t = target.map(Counted::new);
+    trace(|| {
+        thesis::sagittal_two_joint_fixpoint_no_heap(&leg, t, FixPointOptions::default()).unwrap()
+    })
+    .1
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use screwkin::ik::qp;
-    use screwkin::robots::robonova_right_leg;
 
     /// The QP built here is the baseline's first: its step, taken from `q = 0` (and kept
     /// inside the limits), is the angles of the baseline stopped after one step (which it
