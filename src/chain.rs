@@ -5,7 +5,7 @@
 //! Joint values are radians for revolute joints and the model's length unit for prismatic
 //! ones. Jacobians are lists of columns, one [`Twist`] per joint, in the `[v; w]` order.
 
-use crate::backend::{Backend, FieldBackend, Real};
+use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::error::{Error, Result};
 use crate::lie::{SquareMatrix, SE3, SO3};
 use crate::twist::{Twist, TwistExp};
@@ -96,6 +96,10 @@ pub struct Chain<B: FieldBackend> {
     /// Each joint's exponential with its angle-independent parts computed once (from
     /// `joints`, by [`Chain::assemble`], the one place a chain is put together).
     exps: Vec<TwistExp<B>>,
+    /// Whether the home rotation is the identity matrix exactly ([`Field::is_exactly_one`],
+    /// [`Field::is_exactly_zero`]): then [`Chain::fk_space`]'s product with the home pose
+    /// is [`SE3::compose_unrotated`]. From `home`, by [`Chain::assemble`].
+    home_unrotated: bool,
 }
 
 impl<B: Backend> Chain<B> {
@@ -247,16 +251,22 @@ impl<B: Backend> Chain<B> {
         // dual number, of derivative 0) is skipped: its exponential is the identity, and the
         // product with it would give back the same entries (up to the sign of a zero).
         // Each product with a joint's motion is `TwistExp::compose_after`, written out for a
-        // coordinate axis.
+        // coordinate axis; the product with a home pose of identity rotation (the Robonova
+        // leg's) is `SE3::compose_unrotated`.
         let mut joints = self
             .exps
             .iter()
             .zip(q)
             .filter(|(_, x)| !x.is_exactly_zero());
         Ok(match joints.next() {
-            Some((e, &x)) => joints
-                .fold(e.exp(x), |acc, (e, &x)| e.compose_after(&acc, x))
-                .compose(&self.home),
+            Some((e, &x)) => {
+                let product = joints.fold(e.exp(x), |acc, (e, &x)| e.compose_after(&acc, x));
+                if self.home_unrotated {
+                    product.compose_unrotated(&self.home)
+                } else {
+                    product.compose(&self.home)
+                }
+            }
             None => self.home.clone(),
         })
     }
@@ -448,7 +458,21 @@ impl<B: FieldBackend> Chain<B> {
     /// The chain of these parts, with each joint's exponential prepared ([`TwistExp`]).
     fn assemble(joints: Vec<Joint<B>>, home: SE3<B>) -> Self {
         let exps = joints.iter().map(|j| TwistExp::new(&j.twist)).collect();
-        Chain { joints, home, exps }
+        let home_unrotated = home.rotation().rows().iter().enumerate().all(|(i, row)| {
+            row.iter().enumerate().all(|(j, x)| {
+                if i == j {
+                    x.is_exactly_one()
+                } else {
+                    x.is_exactly_zero()
+                }
+            })
+        });
+        Chain {
+            joints,
+            home,
+            exps,
+            home_unrotated,
+        }
     }
 
     /// The joints, base to tip.
@@ -552,5 +576,83 @@ impl<B: FieldBackend> Chain<B> {
         let rotation = SO3::from_matrix_unchecked(B::mat3_from_rows(conj));
         let home = SE3::from_parts(rotation, m(self.home.translation()));
         Chain::assemble(joints, home)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::backend::Nalgebra;
+    use crate::lie::{LieGroup, SO3Tangent};
+    use crate::robots::robonova_right_leg;
+    use proptest::prelude::*;
+
+    type B = Nalgebra<f64>;
+
+    /// The same chain with its product with the home pose taken in full ([`SE3::compose`]).
+    fn in_full(chain: &Chain<B>) -> Chain<B> {
+        Chain {
+            home_unrotated: false,
+            ..chain.clone()
+        }
+    }
+
+    /// The leg's joints cycled to `n` joints, with the leg's home pose.
+    fn cycled_leg(n: usize) -> Chain<B> {
+        let leg = robonova_right_leg::<B>();
+        let joints = leg.joints().iter().cycle().take(n).cloned().collect();
+        Chain::from_trusted_parts(joints, leg.home().clone())
+    }
+
+    #[test]
+    fn only_a_home_rotation_that_is_the_identity_exactly_skips_the_product() {
+        let leg = robonova_right_leg::<B>();
+        assert!(leg.home_unrotated);
+        assert!(cycled_leg(32).home_unrotated);
+        // A rotation whose cosine rounds to 1 but whose sine does not vanish, and a turn.
+        for phi in [[0.0, 0.0, 1e-17], [0.3, -0.2, 0.1]] {
+            let turn = SO3::<B>::exp(&SO3Tangent::new(phi[0], phi[1], phi[2]));
+            let home = SE3::from_parts(turn, *leg.home().translation());
+            let turned = Chain::new(leg.joints().to_vec(), home).unwrap();
+            assert!(!turned.home_unrotated, "{phi:?}");
+        }
+    }
+
+    proptest! {
+        /// Forward kinematics with the product with an unrotated home pose skipped is the full
+        /// product, entry by entry (`==`) and in its count of products: on the leg, with
+        /// joints at exactly 0 too, and on 32 joints, whose 32nd product (with the home pose)
+        /// re-orthonormalises.
+        #[test]
+        fn the_product_with_an_unrotated_home_is_the_full_product(
+            q in prop::collection::vec(-3.2..3.2f64, 32),
+            zeros in prop::collection::vec(prop::bool::weighted(0.3), 5),
+        ) {
+            let leg = robonova_right_leg::<B>();
+            let q5: Vec<f64> = q[..5]
+                .iter()
+                .zip(&zeros)
+                .map(|(&x, &zero)| if zero { 0.0 } else { x })
+                .collect();
+            let q32: Vec<f64> = q.iter().map(|&x| if x == 0.0 { 0.5 } else { x }).collect();
+            for (chain, q) in [(leg, q5), (cycled_leg(32), q32)] {
+                let (got, want) = (chain.fk_space(&q).unwrap(), in_full(&chain).fk_space(&q).unwrap());
+                prop_assert_eq!(got.rows(), want.rows());
+                prop_assert_eq!(
+                    got.rotation().products_since_reorthonormalization(),
+                    want.rotation().products_since_reorthonormalization()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn thirty_two_joints_re_orthonormalise_at_the_home_pose() {
+        let chain = cycled_leg(32);
+        let q = vec![0.4; 32];
+        let g = chain.fk_space(&q).unwrap();
+        assert_eq!(g.rotation().products_since_reorthonormalization(), 0);
+        let g31 = cycled_leg(31).fk_space(&q[..31]).unwrap();
+        assert_eq!(g31.rotation().products_since_reorthonormalization(), 31);
     }
 }

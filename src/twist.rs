@@ -7,7 +7,7 @@
 //! (eq. \[7\]) moves a body by the joint's motion through `theta`; the logarithm (eq. \[8\])
 //! recovers `(xi, theta)` from a motion.
 
-use crate::backend::{Backend, Field, FieldBackend, Real};
+use crate::backend::{Backend, Field, FieldBackend};
 use crate::error::{Error, Result};
 use crate::lie::coefficients;
 use crate::lie::so3::{self, SO3};
@@ -72,9 +72,11 @@ pub(crate) enum TwistExp<B: FieldBackend> {
     Tiny(Twist<B>),
     /// `w != 0`.
     Screw {
-        /// `Some(k)` when `w` is `+e_k` or `-e_k` by value (compared with `==`): then
-        /// [`TwistExp::compose_after`] writes the product out, once it has checked that `w`
-        /// is exactly that axis ([`Real::is_exactly_one`], derivatives included).
+        /// `Some(k)` when `w` is `+e_k` or `-e_k` exactly ([`Field::is_exactly_one`] and
+        /// [`Field::is_exactly_zero`], derivatives included) and the motion's translation
+        /// constants have their exact zeros (`e_k = d_k = 0`, `a_m = 0` off `k`; so for
+        /// every twist with such an axis and finite `v`): then
+        /// [`TwistExp::compose_after`] writes the product out.
         coordinate: Option<usize>,
         /// `|w|^2`.
         n_sq: B::Scalar,
@@ -119,10 +121,14 @@ impl<B: FieldBackend> TwistExp<B> {
                 }
             })
         });
-        let zero = B::Scalar::zero();
-        let one = B::Scalar::one();
-        let coordinate = (0..3)
-            .find(|&k| (w[k] == one || w[k] == -one) && (0..3).all(|i| i == k || w[i] == zero));
+        // Checked once here, so that the product need not check it (see `coordinate`).
+        let coordinate = (0..3).find(|&k| {
+            let axis = (w[k].is_exactly_one() || (-w[k]).is_exactly_one())
+                && (0..3).all(|i| i == k || w[i].is_exactly_zero());
+            axis && e[k].is_exactly_zero()
+                && d[k].is_exactly_zero()
+                && (0..3).all(|i| i == k || a[i].is_exactly_zero())
+        });
         TwistExp::Screw {
             coordinate,
             n_sq,
@@ -136,8 +142,50 @@ impl<B: FieldBackend> TwistExp<B> {
 }
 
 impl<B: Backend> TwistExp<B> {
-    /// `exp(xi^ theta)`.
+    /// `exp(xi^ theta)` (thesis eq. \[7\]; Murray, Li & Sastry 1994, eq. 2.36): written out
+    /// for a coordinate axis `w = +-e_k` ([`TwistExp::written_out`]), where the rotation's
+    /// entries are `1` at `(k, k)`, `c = 1 - (1 - cos theta)` at `(i, i)` and `(j, j)`,
+    /// `w_k sin theta` at `(j, i)`, its negative at `(i, j)` and 0 elsewhere, and the
+    /// translation is that of [`TwistExp::compose_after`]: the entries of
+    /// [`TwistExp::exp_in_full`] but for the terms in exact zeros (so up to the sign of a
+    /// zero), without computing them.
+    #[inline]
     pub(crate) fn exp(&self, theta: B::Scalar) -> SE3<B> {
+        match self.planar(theta) {
+            Some((0, motion)) => motion.exp::<B, 1, 2, 0>(),
+            Some((1, motion)) => motion.exp::<B, 2, 0, 1>(),
+            Some((_, motion)) => motion.exp::<B, 0, 1, 2>(),
+            None => self.exp_in_full(theta),
+        }
+    }
+
+    /// The coordinate axis `k` and the motion's coefficients at `theta` when the motion is
+    /// written out ([`TwistExp::written_out`]).
+    #[inline(always)]
+    fn planar(&self, theta: B::Scalar) -> Option<(usize, Planar<'_, B::Scalar>)> {
+        if let (Some(k), TwistExp::Screw { w, e, d, a, .. }) = (self.written_out(), self) {
+            let (s, omc) = coefficients::sin_and_one_minus_cos(theta);
+            return Some((
+                k,
+                Planar {
+                    c: B::Scalar::one() - omc,
+                    sk: s * w[k],
+                    s,
+                    omc,
+                    theta,
+                    e,
+                    d,
+                    a,
+                },
+            ));
+        }
+        None
+    }
+
+    /// `exp(xi^ theta)` by the whole formula, `I + sin(theta) [w]x + (1 - cos theta) [w]x^2`
+    /// (for a unit `w`; Murray, Li & Sastry 1994, eq. 2.14) and its translation `s e +
+    /// (1 - cos) d + theta a`, whatever the axis.
+    pub(crate) fn exp_in_full(&self, theta: B::Scalar) -> SE3<B> {
         match self {
             TwistExp::Translation { v } => SE3::from_parts(
                 SO3::identity(),
@@ -185,58 +233,107 @@ impl<B: Backend> TwistExp<B> {
 impl<B: Backend> TwistExp<B> {
     /// `Some(k)` when [`TwistExp::compose_after`] writes its product out: the axis is `+e_k`
     /// or `-e_k` exactly, each entry of `w` a constant (for a dual number, of derivative 0:
-    /// [`Real::is_exactly_one`], [`Real::is_exactly_zero`]).
+    /// [`Field::is_exactly_one`], [`Field::is_exactly_zero`]), checked once by
+    /// [`TwistExp::new`].
     #[inline]
     pub(crate) fn written_out(&self) -> Option<usize> {
         match self {
-            TwistExp::Screw {
-                coordinate: Some(k),
-                w,
-                ..
-            } => {
-                let sign = w[*k];
-                let exact = (sign.is_exactly_one() || (-sign).is_exactly_one())
-                    && (0..3).all(|m| m == *k || w[m].is_exactly_zero());
-                exact.then_some(*k)
-            }
+            TwistExp::Screw { coordinate, .. } => *coordinate,
             _ => None,
         }
     }
 
     /// `g exp(xi^ theta)`: `g.compose(&self.exp(theta))`, equal to it entry by entry for a
     /// finite `g` (up to the sign of a zero; an infinite entry of `g` times the full
-    /// product's exact zeros would give NaN where this gives a number), and cheaper when the axis is a coordinate axis `w = +-e_k`
-    /// exactly (every joint of the Robonova model). Then `R = exp([w]x theta)` mixes only
-    /// the two other coordinates `i, j` (`(i, j, k)` a cyclic order): with
-    /// `c = 1 - (1 - cos theta)` and `s' = w_k sin theta` as [`TwistExp::exp`] rounds them, the
-    /// columns of `R_g R` are `col_k`, `c col_i + s' col_j` and `c col_j - s' col_i` of `R_g`
-    /// (12 products and 6 sums), where the full product takes 27 and 18 on a matrix whose
-    /// other entries are exact zeros and ones. Adding those zero terms changes no sum, so the
-    /// entries are those of the full product; the translation `R_g p + p_g` is computed as
-    /// [`SE3::compose`] computes it, and the product counted as [`SO3::compose`] counts it.
+    /// product's exact zeros would give NaN where this gives a number), and cheaper when the
+    /// axis is a coordinate axis `w = +-e_k` exactly (every joint of the Robonova model).
+    /// Then `R = exp([w]x theta)` mixes only the two other coordinates `i, j` (`(i, j, k)` a
+    /// cyclic order): with `c = 1 - (1 - cos theta)` and `s' = w_k sin theta` as
+    /// [`TwistExp::exp`] rounds them, the columns of `R_g R` are `col_k`, `c col_i + s' col_j`
+    /// and `c col_j - s' col_i` of `R_g` (12 products and 6 sums), where the full product
+    /// takes 27 and 18 on a matrix whose other entries are exact zeros and ones. The motion's
+    /// translation `p = s e + (1 - cos) d + theta a` is formed without its terms in the exact
+    /// zeros `e_k`, `d_k` and `a_i`, `a_j` (so `p_k = theta a_k`: 5 products and 2 sums
+    /// instead of 9 and 6). Adding or dropping zero terms changes no sum, so the entries are
+    /// those of the full product; `R_g p + p_g` is computed as [`SE3::compose`] computes it,
+    /// and the product counted as [`SO3::compose`] counts it.
     #[inline]
     pub(crate) fn compose_after(&self, g: &SE3<B>, theta: B::Scalar) -> SE3<B> {
-        if let (Some(k), TwistExp::Screw { w, e, d, a, .. }) = (self.written_out(), self) {
-            let sign = w[k];
-            let (s, omc) = coefficients::sin_and_one_minus_cos(theta);
-            let c = B::Scalar::one() - omc;
-            let sk = s * sign;
-            let rows = B::mat3_to_rows(g.rotation().matrix());
-            // The indices known at compile time, for each axis.
-            let product = match k {
-                0 => mix_columns::<_, 1, 2>(rows, c, sk),
-                1 => mix_columns::<_, 2, 0>(rows, c, sk),
-                _ => mix_columns::<_, 0, 1>(rows, c, sk),
-            };
-            let rotation = g.rotation().with_product(B::mat3_from_rows(product), 0);
-            let p = |m: usize| s * e[m] + omc * d[m] + theta * a[m];
-            let translation = B::add3(
-                &g.rotation().act(&B::vec3(p(0), p(1), p(2))),
-                g.translation(),
-            );
-            return SE3::from_parts(rotation, translation);
+        // The indices known at compile time, for each axis.
+        match self.planar(theta) {
+            Some((0, motion)) => motion.after::<B, 1, 2, 0>(g),
+            Some((1, motion)) => motion.after::<B, 2, 0, 1>(g),
+            Some((_, motion)) => motion.after::<B, 0, 1, 2>(g),
+            None => g.compose(&self.exp_in_full(theta)),
         }
-        g.compose(&self.exp(theta))
+    }
+}
+
+/// The motion about a coordinate axis `e_K` that [`TwistExp::compose_after`] writes out:
+/// its angle's coefficients and the twist's translation constants.
+struct Planar<'a, T> {
+    /// `1 - (1 - cos theta)`.
+    c: T,
+    /// `w_K sin theta`.
+    sk: T,
+    /// `sin theta`.
+    s: T,
+    /// `1 - cos theta`.
+    omc: T,
+    /// `theta`.
+    theta: T,
+    /// The constants `e`, `d`, `a` of [`TwistExp::Screw`].
+    e: &'a [T; 3],
+    d: &'a [T; 3],
+    a: &'a [T; 3],
+}
+
+impl<T: Field> Planar<'_, T> {
+    /// `g exp(xi^ theta)` for `(I, J, K)` a cyclic order of the axes (see
+    /// [`TwistExp::compose_after`]).
+    #[inline(always)]
+    fn after<B: Backend<Scalar = T>, const I: usize, const J: usize, const K: usize>(
+        &self,
+        g: &SE3<B>,
+    ) -> SE3<B> {
+        let rows = B::mat3_to_rows(g.rotation().matrix());
+        let product = mix_columns::<_, I, J>(rows, self.c, self.sk);
+        let rotation = g.rotation().with_product(B::mat3_from_rows(product), 0);
+        let translation = B::add3(
+            &g.rotation().act(&self.translation::<B, I, J, K>()),
+            g.translation(),
+        );
+        SE3::from_parts(rotation, translation)
+    }
+
+    /// The motion's translation `p`, without its terms in exact zeros: `p_I = s e_I +
+    /// (1 - cos) d_I`, the same for `J`, and `p_K = theta a_K`.
+    #[inline(always)]
+    fn translation<B: Backend<Scalar = T>, const I: usize, const J: usize, const K: usize>(
+        &self,
+    ) -> B::Vec3 {
+        let mut p = [T::zero(); 3];
+        p[I] = self.s * self.e[I] + self.omc * self.d[I];
+        p[J] = self.s * self.e[J] + self.omc * self.d[J];
+        p[K] = self.theta * self.a[K];
+        B::vec3(p[0], p[1], p[2])
+    }
+
+    /// `exp(xi^ theta)` itself (see [`TwistExp::exp`]).
+    #[inline(always)]
+    fn exp<B: Backend<Scalar = T>, const I: usize, const J: usize, const K: usize>(
+        &self,
+    ) -> SE3<B> {
+        let mut r = [[T::zero(); 3]; 3];
+        r[K][K] = T::one();
+        r[I][I] = self.c;
+        r[J][J] = self.c;
+        r[J][I] = self.sk;
+        r[I][J] = -self.sk;
+        SE3::from_parts(
+            SO3::from_matrix_unchecked(B::mat3_from_rows(r)),
+            self.translation::<B, I, J, K>(),
+        )
     }
 }
 
@@ -508,12 +605,27 @@ mod tests {
             for sign in [1.0, -1.0] {
                 let mut w = [0.0; 3];
                 w[k] = sign;
-                let prepared = TwistExp::new(&twist::<B>([2.5, -19.0, 4.0], w));
-                assert_eq!(prepared.written_out(), Some(k));
-                for theta in [0.7, -2.9, 1e-9, 3.1] {
-                    let got = prepared.compose_after(&g, theta);
-                    let want = g.compose(&prepared.exp(theta));
-                    assert_eq!(got.rows(), want.rows(), "axis {k}, sign {sign}, {theta}");
+                // A screw's (v . w != 0) and a revolute joint's (v_k = 0).
+                let mut revolute = [2.5, -19.0, 4.0];
+                revolute[k] = 0.0;
+                for v in [[2.5, -19.0, 4.0], revolute] {
+                    let prepared = TwistExp::new(&twist::<B>(v, w));
+                    assert_eq!(prepared.written_out(), Some(k));
+                    for theta in [0.7, -2.9, 1e-9, 3.1] {
+                        let got = prepared.compose_after(&g, theta);
+                        let want = g.compose(&prepared.exp_in_full(theta));
+                        assert_eq!(
+                            got.rows(),
+                            want.rows(),
+                            "axis {k}, sign {sign}, {v:?}, {theta}"
+                        );
+                        let (got, want) = (prepared.exp(theta), prepared.exp_in_full(theta));
+                        assert_eq!(
+                            got.rows(),
+                            want.rows(),
+                            "exp: axis {k}, sign {sign}, {v:?}, {theta}"
+                        );
+                    }
                 }
             }
         }
@@ -562,7 +674,8 @@ mod tests {
     proptest! {
         /// `g exp(xi^ theta)` written out for a coordinate axis is the full product, entry
         /// by entry (`==`: equal but for the sign of a zero), and holds the same count of
-        /// products; for any other axis it is the full product.
+        /// products; for any other axis it is the full product. The same for `exp(xi^
+        /// theta)` alone.
         #[test]
         fn the_product_after_a_pose_is_the_full_product(
             (v, w) in prop_oneof![coordinate_twist(), any_twist()],
@@ -572,8 +685,9 @@ mod tests {
             let g = some_pose::<B>(&parts);
             let t = twist::<B>(v, w);
             let prepared = TwistExp::new(&t);
-            let (got, want) = (prepared.compose_after(&g, theta), g.compose(&prepared.exp(theta)));
+            let (got, want) = (prepared.compose_after(&g, theta), g.compose(&prepared.exp_in_full(theta)));
             prop_assert_eq!(got.rows(), want.rows());
+            prop_assert_eq!(prepared.exp(theta).rows(), prepared.exp_in_full(theta).rows());
             prop_assert_eq!(
                 got.rotation().products_since_reorthonormalization(),
                 want.rotation().products_since_reorthonormalization()
@@ -608,10 +722,16 @@ mod tests {
             );
             let th = dual(theta, 0.5);
             let got = TwistExp::new(&t).compose_after(&g, th).rows();
-            let want = g.compose(&TwistExp::new(&t).exp(th)).rows();
+            let want = g.compose(&TwistExp::new(&t).exp_in_full(th)).rows();
             for (a, b) in got.as_flattened().iter().zip(want.as_flattened()) {
                 prop_assert_eq!(a.0.re, b.0.re);
                 prop_assert_eq!(a.0.eps, b.0.eps, "{:?} against {:?}", got, want);
+            }
+            let got = TwistExp::new(&t).exp(th).rows();
+            let want = TwistExp::new(&t).exp_in_full(th).rows();
+            for (a, b) in got.as_flattened().iter().zip(want.as_flattened()) {
+                prop_assert_eq!(a.0.re, b.0.re);
+                prop_assert_eq!(a.0.eps, b.0.eps, "exp: {:?} against {:?}", got, want);
             }
         }
     }

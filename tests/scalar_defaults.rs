@@ -1,5 +1,5 @@
-//! A scalar type of one's own that implements only what `Real` requires, leaving
-//! `Real::is_exactly_one` and `Real::is_exactly_zero` at their defaults, gets the same
+//! A scalar type of one's own that implements only what `Field` and `Real` require, leaving
+//! `Field::is_exactly_one` and `Field::is_exactly_zero` at their defaults, gets the same
 //! results as `f64`: the defaults (`false`) only turn the fast paths off. `Plain` is an `f64`
 //! in a wrapper, every operation the `f64` one, so its results must be `f64`'s exactly
 //! (values compared with `==`, which does not tell the signs of zeros apart: the skipped
@@ -197,8 +197,8 @@ impl Field for Plain {
     }
 }
 
-/// `Real` with only its required items: `is_exactly_one` and `is_exactly_zero` are the
-/// defaults.
+/// `Real` with only its required items (and `Field` above with only its own):
+/// `is_exactly_one` and `is_exactly_zero` are the defaults.
 impl Real for Plain {
     const EPSILON: Self = Plain(f64::EPSILON);
     fn to_f64_lossless(self) -> f64 {

@@ -472,6 +472,14 @@ impl Field for Counted {
     fn to_f64_approx(self) -> f64 {
         self.0
     }
+    fn is_exactly_one(self) -> bool {
+        record(|t| t.compare += 1);
+        self.0 == 1.0
+    }
+    fn is_exactly_zero(self) -> bool {
+        record(|t| t.compare += 1);
+        self.0 == 0.0
+    }
 }
 
 impl Real for Counted {
@@ -484,14 +492,6 @@ impl Real for Counted {
     }
     fn next_down_ulp(self) -> Self {
         Counted(self.0.next_down())
-    }
-    fn is_exactly_one(self) -> bool {
-        record(|t| t.compare += 1);
-        self.0 == 1.0
-    }
-    fn is_exactly_zero(self) -> bool {
-        record(|t| t.compare += 1);
-        self.0 == 0.0
     }
 }
 

@@ -223,6 +223,14 @@ macro_rules! impl_dual {
             fn to_f64_approx(self) -> f64 {
                 self.0.re as f64
             }
+            /// Value 1 and derivative exactly 0.
+            fn is_exactly_one(self) -> bool {
+                self.0.re == 1.0 && self.0.eps == 0.0
+            }
+            /// Value 0 and derivative exactly 0.
+            fn is_exactly_zero(self) -> bool {
+                self.0.re == 0.0 && self.0.eps == 0.0
+            }
         }
         impl Real for Dual<$f> {
             const EPSILON: Self = Self::constant(<$f>::EPSILON);
@@ -234,14 +242,6 @@ macro_rules! impl_dual {
             }
             fn next_down_ulp(self) -> Self {
                 Self::new(self.0.re.next_down(), self.0.eps)
-            }
-            /// Value 1 and derivative exactly 0.
-            fn is_exactly_one(self) -> bool {
-                self.0.re == 1.0 && self.0.eps == 0.0
-            }
-            /// Value 0 and derivative exactly 0.
-            fn is_exactly_zero(self) -> bool {
-                self.0.re == 0.0 && self.0.eps == 0.0
             }
         }
     };

@@ -66,6 +66,23 @@ pub trait Field:
     /// The value as the nearest `f64`, for error reports (a prime-field element reports its
     /// representative in `[0, p)`; "not a number" reports NaN).
     fn to_f64_approx(self) -> f64;
+
+    /// Whether the value is exactly 1 and has no other part (for a dual number: value 1 and
+    /// derivative 0). The test under which a fast path may skip a division or a scaling by
+    /// the value and give the same result, derivatives included; `==` does not do for a dual
+    /// number, whose comparison reads its value only. By default `false`, which only turns
+    /// such fast paths off: a scalar type of one's own stays correct without implementing it.
+    fn is_exactly_one(self) -> bool {
+        false
+    }
+
+    /// Whether the value is exactly 0 (either sign) and has no other part (for a dual number:
+    /// value 0 and derivative 0): the test under which a fast path may skip a factor that is
+    /// then the identity, such as a joint's exponential at angle 0 in forward kinematics,
+    /// derivatives included. By default `false`, like [`Field::is_exactly_one`].
+    fn is_exactly_zero(self) -> bool {
+        false
+    }
 }
 
 /// A real floating-point scalar: the arithmetic, elementary functions and constants the
@@ -100,23 +117,6 @@ pub trait Real:
 
     /// The next representable value towards -infinity.
     fn next_down_ulp(self) -> Self;
-
-    /// Whether the value is exactly 1 and has no other part (for a dual number: value 1 and
-    /// derivative 0). The test under which a fast path may skip a division or a scaling by
-    /// the value and give the same result, derivatives included; `==` does not do for a dual
-    /// number, whose comparison reads its value only. By default `false`, which only turns
-    /// such fast paths off: a scalar type of one's own stays correct without implementing it.
-    fn is_exactly_one(self) -> bool {
-        false
-    }
-
-    /// Whether the value is exactly 0 (either sign) and has no other part (for a dual number:
-    /// value 0 and derivative 0): the test under which a fast path may skip a factor that is
-    /// then the identity, such as a joint's exponential at angle 0 in forward kinematics,
-    /// derivatives included. By default `false`, like [`Real::is_exactly_one`].
-    fn is_exactly_zero(self) -> bool {
-        false
-    }
 }
 
 macro_rules! impl_real {
@@ -148,6 +148,16 @@ macro_rules! impl_real {
             fn to_f64_approx(self) -> f64 {
                 self as f64
             }
+
+            #[inline]
+            fn is_exactly_one(self) -> bool {
+                self == 1.0
+            }
+
+            #[inline]
+            fn is_exactly_zero(self) -> bool {
+                self == 0.0
+            }
         }
 
         impl Real for $t {
@@ -166,16 +176,6 @@ macro_rules! impl_real {
             #[inline]
             fn next_down_ulp(self) -> Self {
                 <$t>::next_down(self)
-            }
-
-            #[inline]
-            fn is_exactly_one(self) -> bool {
-                self == 1.0
-            }
-
-            #[inline]
-            fn is_exactly_zero(self) -> bool {
-                self == 0.0
             }
         }
     };

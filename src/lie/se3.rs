@@ -111,6 +111,22 @@ impl<B: FieldBackend> SE3<B> {
         )
     }
 
+    /// [`SE3::compose`] with an `o` whose rotation is the identity matrix exactly, which the
+    /// caller has checked: `(R1, p1)(I, p2) = (R1, R1 p2 + p1)`, without the matrix product.
+    /// Equal to [`SE3::compose`] entry by entry for a finite `self` (the product's terms in
+    /// the identity's exact zeros change no sum, up to the sign of a zero), and counted
+    /// and corrected as [`SO3::compose`] counts and corrects its product.
+    #[inline]
+    pub(crate) fn compose_unrotated(&self, o: &Self) -> Self {
+        Self::from_parts(
+            self.rotation.with_product(
+                self.rotation.matrix().clone(),
+                o.rotation.products_since_reorthonormalization(),
+            ),
+            B::add3(&self.rotation.act(&o.translation), &self.translation),
+        )
+    }
+
     /// `(R, p)⁻¹ = (R^T, -R^T p)`.
     pub fn inverse(&self) -> Self {
         let ri = self.rotation.inverse();
