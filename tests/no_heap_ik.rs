@@ -471,3 +471,39 @@ fn clamping_judges_the_clamped_angles() {
     let o = sole.inverse().compose(c.end_effector.rotation()).angle();
     assert_eq!(c.orientation_error, Some(o));
 }
+
+/// The stack-held closed form does not compute the second branch when the first is exact,
+/// inside the limits and reaches the target (the rule picks it whatever the second); its
+/// answer is the rule's on targets of each kind: such a first branch, a first branch outside
+/// the limits (the second chosen), and a target out of reach (both branches least squares).
+#[test]
+fn the_closed_form_on_the_stack_is_the_rule_s_choice_on_each_path() {
+    let leg = robonova_right_leg::<B>();
+    let mut kinds = [0usize; 3];
+    for target in [
+        [2.5, 6.0, -17.0],
+        [2.5, 3.0, -16.0],
+        [2.5, -3.0, -16.0],
+        [2.5, 0.5, -12.0],
+        [2.5, 60.0, -17.0],
+        [4.0, 2.0, -15.0],
+    ] {
+        let branches = sagittal_two_joint(&leg, target).unwrap();
+        let (q0, exact0) = &branches[0];
+        let g0 = leg.fk_space(q0).unwrap();
+        let tol = reach_tolerance(nalgebra::Vector3::from(target).norm());
+        let kind = if !leg.within_limits(q0).unwrap() {
+            1
+        } else if *exact0 && distance(&g0, target) <= tol {
+            0
+        } else {
+            2
+        };
+        kinds[kind] += 1;
+        let s = sagittal_two_joint_no_heap(&leg, target).unwrap();
+        let (q, _) = choose_branch(&leg, target, &branches).unwrap();
+        assert_eq!(s.angles.as_slice(), q.as_slice(), "{target:?}");
+        assert_eq!(&s.end_effector, &leg.fk_space(q).unwrap());
+    }
+    assert!(kinds.iter().all(|&n| n > 0), "{kinds:?}");
+}

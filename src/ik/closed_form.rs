@@ -114,37 +114,61 @@ fn choose_branch_with_pose<'a, B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
 /// A two-joint branch: hip pitch, knee (radians) and whether it is exact.
 type AnglePair<T> = (T, T, bool);
 
-/// Hip pitch and knee placing the point `tool` (home position) at `target`, every branch
-/// (knee forward and backward) as `(hip pitch, knee, exact)`: PK3 for the knee, then PK1 for
-/// the hip pitch. The one computation behind [`two_joint_point`] and the stack-held
+/// The two-joint problem placing the point `tool` (home position) at `target`, solved as far
+/// as the knee: PK3's knee angles, each branch's hip pitch by PK1 to come
+/// ([`TwoJoint::branch`]). The one computation behind [`two_joint_point`] and the stack-held
 /// branches of [`sagittal_two_joint_no_heap`].
-fn two_joint_angles<B: Backend>(
-    chain: &Chain<B>,
-    tool: &B::Vec3,
-    target: &B::Vec3,
-) -> Result<Solutions<AnglePair<B::Scalar>>> {
-    crate::validate::check_lengths_within(
-        "the point's target",
-        &B::to_array3(target),
-        crate::validate::SUBPROBLEM_MAX_LENGTH,
-    )?;
-    let (hip, knee) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::KNEE)?);
-    let r_hip = &chain.joints()[leg::HIP_PITCH].point;
-    let delta = B::norm(&B::sub3(target, r_hip));
-    let knee_solutions = pk3(&knee, tool, r_hip, delta)?;
-    let branch = |t3: B::Scalar| -> Result<AnglePair<B::Scalar>> {
-        let moved = chain.joint_motion(leg::KNEE, t3)?.act(tool);
-        let s = pk1(&hip, &moved, target)?;
+struct TwoJoint<'a, B: Backend> {
+    chain: &'a Chain<B>,
+    tool: &'a B::Vec3,
+    target: &'a B::Vec3,
+    /// The hip pitch's axis.
+    hip: RotationAxis<B>,
+    /// PK3's knee angles, and whether they are least squares.
+    knees: Solutions<B::Scalar>,
+    knees_least_squares: bool,
+}
+
+impl<'a, B: Backend> TwoJoint<'a, B> {
+    /// PK3 for the knee.
+    fn new(chain: &'a Chain<B>, tool: &'a B::Vec3, target: &'a B::Vec3) -> Result<Self> {
+        crate::validate::check_lengths_within(
+            "the point's target",
+            &B::to_array3(target),
+            crate::validate::SUBPROBLEM_MAX_LENGTH,
+        )?;
+        let (hip, knee) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::KNEE)?);
+        let r_hip = &chain.joints()[leg::HIP_PITCH].point;
+        let delta = B::norm(&B::sub3(target, r_hip));
+        let knee_solutions = pk3(&knee, tool, r_hip, delta)?;
+        Ok(TwoJoint {
+            chain,
+            tool,
+            target,
+            hip,
+            knees: knee_solutions.solutions,
+            knees_least_squares: knee_solutions.is_least_squares,
+        })
+    }
+
+    /// The branch of knee angle `t3`: `(hip pitch, knee, exact)`, the hip pitch by PK1.
+    fn branch(&self, t3: B::Scalar) -> Result<AnglePair<B::Scalar>> {
+        let moved = self.chain.joint_motion(leg::KNEE, t3)?.act(self.tool);
+        let s = pk1(&self.hip, &moved, self.target)?;
         Ok((
             s.theta,
             t3,
-            !(knee_solutions.is_least_squares || s.is_least_squares),
+            !(self.knees_least_squares || s.is_least_squares),
         ))
-    };
-    Ok(match knee_solutions.solutions.as_slice() {
-        [a, b] => Solutions::two(branch(*a)?, branch(*b)?),
-        _ => Solutions::one(branch(knee_solutions.solutions.first())?),
-    })
+    }
+
+    /// Every branch (knee forward and backward).
+    fn branches(&self) -> Result<Solutions<AnglePair<B::Scalar>>> {
+        Ok(match self.knees.as_slice() {
+            [a, b] => Solutions::two(self.branch(*a)?, self.branch(*b)?),
+            _ => Solutions::one(self.branch(self.knees.first())?),
+        })
+    }
 }
 
 /// Hip pitch and knee placing the point `tool` (home position) at `target`: every branch
@@ -156,7 +180,7 @@ pub fn two_joint_point<B: Backend>(
     tool: &B::Vec3,
     target: &B::Vec3,
 ) -> Result<Vec<(Vec<B::Scalar>, bool)>> {
-    let branches = two_joint_angles(chain, tool, target)?;
+    let branches = TwoJoint::new(chain, tool, target)?.branches()?;
     Ok(branches
         .as_slice()
         .iter()
@@ -185,7 +209,9 @@ pub fn sagittal_two_joint<B: Backend>(
 /// `Exact`, or `LeastSquares` when the target is out of reach), with the angles on the
 /// stack. Equal to that branch of [`sagittal_two_joint`] with its forward kinematics, its
 /// position error and [`super::reaches`]'s verdict (`tests/no_heap_ik.rs`); no limits are
-/// applied (clamp with [`super::clamp_solution`] on an [`IkSolution`] for that).
+/// applied (clamp with [`super::clamp_solution`] on an [`IkSolution`] for that). When the
+/// first branch is exact, inside the limits and reaches the target, the rule picks it
+/// whatever the second, which is then not computed (nor its PK1).
 /// Errors as [`sagittal_two_joint`] does, and for a chain of more than
 /// [`super::MAX_STACK_JOINTS`] joints.
 ///
@@ -207,18 +233,38 @@ pub fn sagittal_two_joint_no_heap<B: Backend<Scalar = f64>>(
     check_lengths("the target", &target)?;
     let zeros = JointValues::zeros(chain.dof())?;
     let t = B::vec3(target[0], target[1], target[2]);
-    let angles = two_joint_angles(chain, chain.home().translation(), &t)?;
+    let problem = TwoJoint::new(chain, chain.home().translation(), &t)?;
     let as_values = |&(hip, knee, exact): &(f64, f64, bool)| {
         let mut q = zeros;
         q[leg::HIP_PITCH] = hip;
         q[leg::KNEE] = knee;
         (q, exact)
     };
-    let branches = match angles.as_slice() {
-        [a, b] => [as_values(a), as_values(b)],
-        _ => [as_values(&angles.first()); 2],
+    let judged = |q: JointValues<f64>, exact: bool, end_effector: SE3<B>| {
+        let status = if exact {
+            IkStatus::Exact
+        } else {
+            IkStatus::LeastSquares
+        };
+        StackSolution::judged_pose(q, end_effector, &t, status, 1)
     };
-    let chosen = choose_branch_with_pose(chain, target, &branches[..angles.len()]).ok_or(
+    // The first branch, and its forward kinematics when it is exact and inside the limits:
+    // if it reaches the target, the rule picks it whatever the second branch (no later
+    // branch replaces an exact branch inside the limits that reaches), which is then not
+    // computed.
+    let first = as_values(&problem.branch(problem.knees.first())?);
+    if first.1 && chain.within_limits(first.0.as_ref()).unwrap_or(false) {
+        if let Ok(g) = chain.fk_space(first.0.as_ref()) {
+            if super::position_error(&g, &t) <= super::reach_tolerance(B::norm(&t)) {
+                return Ok(judged(first.0, true, g));
+            }
+        }
+    }
+    let branches = match problem.knees.as_slice() {
+        [_, b] => [first, as_values(&problem.branch(*b)?)],
+        _ => [first; 2],
+    };
+    let chosen = choose_branch_with_pose(chain, target, &branches[..problem.knees.len()]).ok_or(
         Error::WrongCount {
             what: "closed-form branches",
             expected: 1,
@@ -226,17 +272,12 @@ pub fn sagittal_two_joint_no_heap<B: Backend<Scalar = f64>>(
         },
     )?;
     let (q, exact) = *chosen.branch;
-    let status = if exact {
-        IkStatus::Exact
-    } else {
-        IkStatus::LeastSquares
-    };
     // The chosen branch's forward kinematics, if the choice computed it.
     let end_effector = match chosen.judged {
         Some((_, Some(g))) => g,
         _ => chain.fk_space(&q)?,
     };
-    Ok(StackSolution::judged_pose(q, end_effector, &t, status, 1))
+    Ok(judged(q, exact, end_effector))
 }
 
 /// Three joints (hip pitch, knee, ankle pitch) placing the foot at `target` with the sole
