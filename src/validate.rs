@@ -74,8 +74,21 @@ pub fn check_lengths<T: Real>(what: &'static str, values: &[T]) -> Result<()> {
     check_lengths_within(what, values, MAX_LENGTH)
 }
 
+/// Whether every value is finite with magnitude at most `limit`: the common case of
+/// [`check_lengths_within`] and [`check_angles`], told without a branch per value (those then
+/// return at once; otherwise they look for the value to report, as before).
+#[inline]
+fn all_finite_within<T: Real>(values: &[T], limit: T) -> bool {
+    values
+        .iter()
+        .fold(true, |ok, x| ok & x.is_finite() & (x.abs() <= limit))
+}
+
 /// Checks that every value is a finite length within `limit`.
 pub fn check_lengths_within<T: Real>(what: &'static str, values: &[T], limit: f64) -> Result<()> {
+    if all_finite_within(values, T::lit(limit)) {
+        return Ok(());
+    }
     check_finite(what, values)?;
     match values.iter().find(|x| x.abs() > T::lit(limit)) {
         Some(x) => Err(Error::OutOfDomain {
@@ -91,6 +104,9 @@ pub fn check_lengths_within<T: Real>(what: &'static str, values: &[T], limit: f6
 
 /// Checks that every value is a finite angle within [`MAX_ANGLE`] (radians).
 pub fn check_angles<T: Real>(what: &'static str, values: &[T]) -> Result<()> {
+    if all_finite_within(values, T::lit(MAX_ANGLE)) {
+        return Ok(());
+    }
     check_finite(what, values)?;
     match values.iter().find(|x| x.abs() > T::lit(MAX_ANGLE)) {
         Some(x) => Err(Error::OutOfDomain {
@@ -129,5 +145,26 @@ mod tests {
         assert!(check_angles::<f32>("t", &[2e6f32]).is_err());
         // Tiny values are fine.
         assert!(check_lengths("x", &[1e-300, -5e-324]).is_ok());
+    }
+
+    /// The fast test itself (its `false` only sends a check down the slow path, which gives
+    /// the same answer, so the checks' results alone could not tell a wrong one).
+    #[test]
+    fn the_fast_test_tells_each_value_that_is_not_a_finite_one_within_the_limit() {
+        assert!(all_finite_within(&[1.0, -2.0, 2.0], 2.0));
+        assert!(all_finite_within::<f64>(&[], 2.0));
+        for bad in [
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+            2.0f64.next_up(),
+            -3.0,
+        ] {
+            for at in 0..3 {
+                let mut values = [0.5, -1.0, 2.0];
+                values[at] = bad;
+                assert!(!all_finite_within(&values, 2.0), "{values:?}");
+            }
+        }
     }
 }
