@@ -35,7 +35,7 @@ tests_for() {
     src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test field_laws --test log_near_pi --test nalgebra_conversions --test law_suite_bites --test coefficients --test matrix_defaults --test so3_constructors --test invalid_input" ;;
     src/twist.rs) echo "--lib --test twist --test exact_laws --test chain" ;;
     src/subproblems.rs) echo "--test subproblems --test exact_laws --test invalid_input" ;;
-    src/chain.rs) echo "--test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
+    src/chain.rs) echo "--lib --test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
     src/ik/closed_form.rs) echo "--test no_heap_ik --test baselines --test full_leg --test dual_jacobians" ;;
     src/ik/thesis.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines" ;;
     src/backend/scalar.rs|src/backend/dual.rs) echo "--test scalar_defaults --test dual_jacobians --test field_laws --test exact_laws --test chain" ;;
@@ -47,6 +47,7 @@ tests_for() {
     src/backend/dense.rs) echo "--lib --test baselines" ;;
     src/backend/faer_backend.rs) echo "--test backend_agreement --test lie_group_laws --test subproblems" ;;
     src/testing/allocations.rs) echo "--test no_alloc" ;;
+    src/validate.rs) echo "--lib --test invalid_input --test no_panic --test chain" ;;
     *) echo "" ;;
   esac
 }
