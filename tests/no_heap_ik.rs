@@ -5,7 +5,9 @@
 
 use proptest::prelude::*;
 use screwkin::chain::Chain;
-use screwkin::ik::closed_form::{choose_branch, sagittal_two_joint, sagittal_two_joint_no_heap};
+use screwkin::ik::closed_form::{
+    choose_branch, sagittal_two_joint, sagittal_two_joint_first_branch, sagittal_two_joint_no_heap,
+};
 use screwkin::ik::thesis::{
     sagittal_two_joint_fixpoint, sagittal_two_joint_fixpoint_no_heap, two_joint_fixpoint,
     FixPointOptions, StopOn,
@@ -143,6 +145,7 @@ proptest! {
         let leg = robonova_right_leg::<B>();
         let s = sagittal_two_joint_no_heap(&leg, target).unwrap();
         let branches = sagittal_two_joint(&leg, target).unwrap();
+        prop_assert_eq!(&sagittal_two_joint_first_branch(&leg, target).unwrap(), &branches[0]);
         let (q, exact) = choose_branch(&leg, target, &branches).unwrap();
         prop_assert_eq!(s.angles.as_slice(), q.as_slice());
         prop_assert_eq!(&s.end_effector, &leg.fk_space(q).unwrap());
@@ -475,24 +478,32 @@ fn clamping_judges_the_clamped_angles() {
 /// The stack-held closed form does not compute the second branch when the first is exact,
 /// inside the limits and reaches the target (the rule picks it whatever the second); its
 /// answer is the rule's on targets of each kind: such a first branch, a first branch outside
-/// the limits (the second chosen), and a target out of reach (both branches least squares).
+/// the limits with the second inside (on the leg with its knee's range moved, since the
+/// leg's first branch, knee bent back, is the one inside), and a target out of reach (both
+/// branches least squares).
 #[test]
 fn the_closed_form_on_the_stack_is_the_rule_s_choice_on_each_path() {
     let leg = robonova_right_leg::<B>();
-    let mut kinds = [0usize; 3];
-    for target in [
-        [2.5, 6.0, -17.0],
-        [2.5, 3.0, -16.0],
-        [2.5, -3.0, -16.0],
-        [2.5, 0.5, -12.0],
-        [2.5, 60.0, -17.0],
-        [4.0, 2.0, -15.0],
-    ] {
-        let branches = sagittal_two_joint(&leg, target).unwrap();
+    let mut joints = leg.joints().to_vec();
+    (joints[2].lower, joints[2].upper) = (-0.3, 2.5);
+    let knee_forward = Chain::new(joints, leg.home().clone()).unwrap();
+    let (mut kinds, mut second_chosen) = ([0usize; 3], 0);
+    let cases = [
+        (&leg, [2.5, 6.0, -17.0]),
+        (&leg, [2.5, 3.0, -16.0]),
+        (&leg, [2.5, -3.0, -16.0]),
+        (&leg, [2.5, 0.5, -12.0]),
+        (&leg, [2.5, 60.0, -17.0]),
+        (&leg, [4.0, 2.0, -15.0]),
+        (&knee_forward, [2.5, 3.0, -16.0]),
+        (&knee_forward, [2.5, -3.0, -16.0]),
+    ];
+    for (chain, target) in cases {
+        let branches = sagittal_two_joint(chain, target).unwrap();
         let (q0, exact0) = &branches[0];
-        let g0 = leg.fk_space(q0).unwrap();
+        let g0 = chain.fk_space(q0).unwrap();
         let tol = reach_tolerance(nalgebra::Vector3::from(target).norm());
-        let kind = if !leg.within_limits(q0).unwrap() {
+        let kind = if !chain.within_limits(q0).unwrap() {
             1
         } else if *exact0 && distance(&g0, target) <= tol {
             0
@@ -500,10 +511,21 @@ fn the_closed_form_on_the_stack_is_the_rule_s_choice_on_each_path() {
             2
         };
         kinds[kind] += 1;
-        let s = sagittal_two_joint_no_heap(&leg, target).unwrap();
-        let (q, _) = choose_branch(&leg, target, &branches).unwrap();
+        let s = sagittal_two_joint_no_heap(chain, target).unwrap();
+        let (q, _) = choose_branch(chain, target, &branches).unwrap();
         assert_eq!(s.angles.as_slice(), q.as_slice(), "{target:?}");
-        assert_eq!(&s.end_effector, &leg.fk_space(q).unwrap());
+        assert_eq!(&s.end_effector, &chain.fk_space(q).unwrap());
+        if kind == 1 && branches.len() == 2 && chain.within_limits(&branches[1].0).unwrap() {
+            assert_eq!(
+                q, &branches[1].0,
+                "{target:?}: the second, inside the limits"
+            );
+            second_chosen += 1;
+        }
     }
-    assert!(kinds.iter().all(|&n| n > 0), "{kinds:?}");
+    // Each kind, and the second branch chosen for the first's limits.
+    assert!(
+        kinds.iter().all(|&n| n > 0) && second_chosen == 2,
+        "{kinds:?}"
+    );
 }

@@ -66,7 +66,8 @@ fn all(c: &mut Criterion) {
     // Floors: the calls to libm's sin_cos, atan2, acos and asin that each of the two stack-held
     // methods makes on this target (recorded on the counting scalar,
     // `screwkin_experiments::floors`), made again alone.
-    let closed_calls = closed_form_libm_calls(t).expect("the closed form picks its first branch");
+    let closed_calls =
+        closed_form_libm_calls(t).expect("the closed form takes its first branch alone");
     let fixpoint_calls = fixpoint_libm_calls(t);
     g.bench_function("closed-no-heap-libm-alone", |b| {
         b.iter(|| closed_calls.replay())

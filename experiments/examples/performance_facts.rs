@@ -227,7 +227,8 @@ fn main() {
     let bench_target = data.target("4.2.3").unwrap();
     libm_row(
         "closed-no-heap",
-        &closed_form_libm_calls(bench_target).expect("the closed form picks its first branch"),
+        &closed_form_libm_calls(bench_target)
+            .expect("the closed form takes its first branch alone"),
     );
     libm_row("fixpoint-no-heap", &fixpoint_libm_calls(bench_target));
     let two = robonova_right_leg::<B>().subchain(&[1, 2]).unwrap();

@@ -104,23 +104,26 @@ pub fn walk_libm_calls(positions: &[[f64; 3]]) -> LibmCalls {
     trace(|| thesis::step_sequence(&leg, &walk, FixPointOptions::default(), false).unwrap()).1
 }
 
-/// The libm calls of `closed_form::sagittal_two_joint_no_heap` on `target` when it picks the
-/// first branch (the stack-held closed form is of f64 only: its calls are those of its
-/// branches, `sagittal_two_joint`, generic, and of the first branch's forward kinematics).
-/// `None` when it picks another branch at this target.
+/// The libm calls of `closed_form::sagittal_two_joint_no_heap` on `target` when its first
+/// branch is exact, inside the limits and reaches the target, so that it computes that branch
+/// alone and answers with it (the stack-held closed form is of f64 only: its calls are those
+/// of `sagittal_two_joint_first_branch`, generic, and of that branch's forward kinematics).
+/// `None` when the first branch is not such a branch at this target.
 pub fn closed_form_libm_calls(target: [f64; 3]) -> Option<LibmCalls> {
     let leg = robonova_right_leg::<Nalgebra<f64>>();
-    let chosen = closed_form::sagittal_two_joint_no_heap(&leg, target).ok()?;
-    let first = closed_form::sagittal_two_joint(&leg, target).ok()?;
-    if chosen.angles.as_slice() != first.first()?.0.as_slice() {
+    let (q, exact) = closed_form::sagittal_two_joint_first_branch(&leg, target).ok()?;
+    let t = Nalgebra::<f64>::vec3(target[0], target[1], target[2]);
+    let reaches = screwkin::ik::position_error(&leg.fk_space(&q).ok()?, &t)
+        <= screwkin::ik::reach_tolerance(Nalgebra::<f64>::norm(&t));
+    if !(exact && leg.within_limits(&q).ok()? && reaches) {
         return None;
     }
     let counted = counted_leg();
     let t = target.map(Counted::new);
     Some(
         trace(|| {
-            let branches = closed_form::sagittal_two_joint(&counted, t).unwrap();
-            counted.fk_space(&branches[0].0).unwrap()
+            let (q, _) = closed_form::sagittal_two_joint_first_branch(&counted, t).unwrap();
+            counted.fk_space(&q).unwrap()
         })
         .1,
     )
@@ -140,6 +143,32 @@ pub fn fixpoint_libm_calls(target: [f64; 3]) -> LibmCalls {
 mod tests {
     use super::*;
     use screwkin::ik::qp;
+
+    /// On 4.2.3's target the stack-held closed form computes its first branch alone: PK3
+    /// (one `atan2`, one `acos`), the knee's motion (one `sin_cos`), PK1 (one `atan2`), and
+    /// the forward kinematics of the answer, whose two joints not at 0 make two `sin_cos`.
+    /// On a target out of reach (its one branch least squares) there is no such recipe.
+    #[test]
+    fn the_closed_form_s_calls_are_those_of_its_first_branch_alone() {
+        let target = crate::thesis_data::thesis()
+            .unwrap()
+            .target("4.2.3")
+            .unwrap();
+        let calls = closed_form_libm_calls(target).expect("its first branch is taken alone");
+        let counts = (
+            calls.sin_cos.len(),
+            calls.atan2.len(),
+            calls.acos.len(),
+            calls.asin.len(),
+            calls.other.len(),
+        );
+        assert_eq!(counts, (3, 2, 1, 0, 0));
+        let leg = robonova_right_leg::<Nalgebra<f64>>();
+        let far = [2.5, 60.0, -17.0];
+        let (_, exact) = closed_form::sagittal_two_joint_first_branch(&leg, far).unwrap();
+        assert!(!exact);
+        assert!(closed_form_libm_calls(far).is_none());
+    }
 
     /// The QP built here is the baseline's first: its step, taken from `q = 0` (and kept
     /// inside the limits), is the angles of the baseline stopped after one step (which it

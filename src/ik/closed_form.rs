@@ -204,6 +204,33 @@ pub fn sagittal_two_joint<B: Backend>(
     two_joint_point(chain, chain.home().translation(), &t)
 }
 
+/// The first branch of [`sagittal_two_joint`] alone (the knee from PK3's first solution,
+/// then PK1), equal to it: the branch [`sagittal_two_joint_no_heap`] computes alone when it
+/// is exact, inside the limits and reaches the target. Generic over the scalar, so that the
+/// counting scalar of the experiments can count what that entry point computes.
+///
+/// ```
+/// use screwkin::ik::closed_form::{sagittal_two_joint, sagittal_two_joint_first_branch};
+/// use screwkin::prelude::*;
+/// use screwkin::robots::robonova_right_leg;
+/// let leg = robonova_right_leg::<Nalgebra<f64>>();
+/// let first = sagittal_two_joint_first_branch(&leg, [2.5, 5.0, -15.0]).unwrap();
+/// assert_eq!(first, sagittal_two_joint(&leg, [2.5, 5.0, -15.0]).unwrap()[0]);
+/// ```
+pub fn sagittal_two_joint_first_branch<B: Backend>(
+    chain: &Chain<B>,
+    target: [B::Scalar; 3],
+) -> Result<(Vec<B::Scalar>, bool)> {
+    check_lengths("the target", &target)?;
+    let t = B::vec3(target[0], target[1], target[2]);
+    let problem = TwoJoint::new(chain, chain.home().translation(), &t)?;
+    let (hip, knee, exact) = problem.branch(problem.knees.first())?;
+    let mut q = vec![num_traits::Zero::zero(); chain.dof()];
+    q[leg::HIP_PITCH] = hip;
+    q[leg::KNEE] = knee;
+    Ok((q, exact))
+}
+
 /// [`sagittal_two_joint`] and [`choose_branch`] without the heap: the branch the rule
 /// picks, judged by forward kinematics of its angles for the position alone (status
 /// `Exact`, or `LeastSquares` when the target is out of reach), with the angles on the
