@@ -611,6 +611,9 @@ mod tests {
                 for v in [[2.5, -19.0, 4.0], revolute] {
                     let prepared = TwistExp::new(&twist::<B>(v, w));
                     assert_eq!(prepared.written_out(), Some(k));
+                    // Written out indeed (its results alone could not tell: they are the
+                    // full formula's).
+                    assert_eq!(prepared.planar(0.7).map(|(axis, _)| axis), Some(k));
                     for theta in [0.7, -2.9, 1e-9, 3.1] {
                         let got = prepared.compose_after(&g, theta);
                         let want = g.compose(&prepared.exp_in_full(theta));
@@ -645,10 +648,9 @@ mod tests {
             }
         }
         for w in [[0.6, 0.8, 0.0], [0.0; 3], [1.0, 1e-300, 0.0]] {
-            assert_eq!(
-                TwistExp::new(&twist::<B>([0.5, -2.0, 3.0], w)).written_out(),
-                None
-            );
+            let prepared = TwistExp::new(&twist::<B>([0.5, -2.0, 3.0], w));
+            assert_eq!(prepared.written_out(), None);
+            assert!(prepared.planar(0.7).is_none());
         }
         #[cfg(feature = "dual")]
         {
