@@ -280,12 +280,8 @@ pub fn sagittal_two_joint_no_heap<B: Backend<Scalar = f64>>(
     // branch replaces an exact branch inside the limits that reaches), which is then not
     // computed.
     let first = as_values(&problem.branch(problem.knees.first())?);
-    if first.1 && chain.within_limits(first.0.as_ref()).unwrap_or(false) {
-        if let Ok(g) = chain.fk_space(first.0.as_ref()) {
-            if super::position_error(&g, &t) <= super::reach_tolerance(B::norm(&t)) {
-                return Ok(judged(first.0, true, g));
-            }
-        }
+    if let Some(g) = taken_whatever_follows(chain, &first, &t) {
+        return Ok(judged(first.0, true, g));
     }
     let branches = match problem.knees.as_slice() {
         [_, b] => [first, as_values(&problem.branch(*b)?)],
@@ -305,6 +301,21 @@ pub fn sagittal_two_joint_no_heap<B: Backend<Scalar = f64>>(
         _ => chain.fk_space(&q)?,
     };
     Ok(judged(q, exact, end_effector))
+}
+
+/// The forward kinematics of `branch` when the branch rule picks it whatever branches follow
+/// it: it is exact, inside the limits and reaches `target` (no later branch replaces such a
+/// branch, [`choose_branch`]); `None` otherwise.
+fn taken_whatever_follows<B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
+    chain: &Chain<B>,
+    (q, exact): &(Q, bool),
+    target: &B::Vec3,
+) -> Option<SE3<B>> {
+    if !(*exact && chain.within_limits(q.as_ref()).unwrap_or(false)) {
+        return None;
+    }
+    let g = chain.fk_space(q.as_ref()).ok()?;
+    (super::position_error(&g, target) <= super::reach_tolerance(B::norm(target))).then_some(g)
 }
 
 /// Three joints (hip pitch, knee, ankle pitch) placing the foot at `target` with the sole
@@ -621,4 +632,41 @@ pub fn six_joint_leg_ik<B: Backend<Scalar = f64>>(
     let branches = six_joint_leg(chain, target)?;
     let t = B::to_array3(target.translation());
     answer(chain, t, branches, target.rotation().clone(), limits)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::backend::{FieldBackend, Nalgebra};
+    use crate::robots::robonova_right_leg;
+
+    type B = Nalgebra<f64>;
+
+    /// A branch is taken whatever follows only when it is exact, inside the limits and
+    /// reaches the target: each of the three missing, and a target a hair beyond the
+    /// tolerance, gives `None` (the closed form's answers alone could not tell: the rule
+    /// then picks the same branch after computing the second).
+    #[test]
+    fn a_branch_is_taken_whatever_follows_only_when_exact_inside_and_reaching() {
+        let leg = robonova_right_leg::<B>();
+        let target = [2.5, 5.0, -15.0];
+        let first = sagittal_two_joint_first_branch(&leg, target).unwrap();
+        let t = B::vec3(target[0], target[1], target[2]);
+        let g = taken_whatever_follows(&leg, &first, &t).expect("exact, inside, reaching");
+        assert_eq!(g, leg.fk_space(&first.0).unwrap());
+        // Not exact (as claimed).
+        assert!(taken_whatever_follows(&leg, &(first.0.clone(), false), &t).is_none());
+        // Outside the limits: the knee beyond its upper limit, the foot placed there.
+        let mut bent = first.0.clone();
+        bent[2] = 0.6;
+        let at = *leg.fk_space(&bent).unwrap().translation();
+        assert!(taken_whatever_follows(&leg, &(bent, true), &at).is_none());
+        // Missing the target by twice the tolerance, then by half of it.
+        let tolerance = crate::ik::reach_tolerance(B::norm(&t));
+        for (off, taken) in [(2.0, false), (0.5, true)] {
+            let moved = B::vec3(target[0], target[1] + off * tolerance, target[2]);
+            let got = taken_whatever_follows(&leg, &first, &moved).is_some();
+            assert_eq!(got, taken, "off by {off} tolerances");
+        }
+    }
 }
