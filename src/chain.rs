@@ -102,6 +102,15 @@ pub struct Chain<B: FieldBackend> {
     home_unrotated: bool,
 }
 
+/// Checks one joint's value: an angle for a revolute joint, a length for a prismatic one
+/// ([`check_angles`], [`check_lengths`]).
+fn check_joint_value<B: Backend>(joint: &Joint<B>, x: B::Scalar) -> Result<()> {
+    match joint.kind {
+        JointKind::Revolute => check_angles("a revolute joint's value", &[x]),
+        JointKind::Prismatic => check_lengths("a prismatic joint's value", &[x]),
+    }
+}
+
 impl<B: Backend> Chain<B> {
     /// The chain of these joints (base to tip) with the home pose `g(0)`; checked, whatever
     /// way the joints and the pose were built: each joint's twist and point finite and in the
@@ -169,10 +178,7 @@ impl<B: Backend> Chain<B> {
             });
         }
         for (j, x) in self.joints.iter().zip(q) {
-            match j.kind {
-                JointKind::Revolute => check_angles("a revolute joint's value", &[*x])?,
-                JointKind::Prismatic => check_lengths("a prismatic joint's value", &[*x])?,
-            }
+            check_joint_value(j, *x)?;
         }
         Ok(())
     }
@@ -235,9 +241,11 @@ impl<B: Backend> Chain<B> {
 
     /// Joint `j`'s motion `exp(xi_j^ theta)` (thesis eq. \[7\]), from the exponential the
     /// chain prepared for it: [`Twist::exp`] of the joint's twist up to rounding, in about
-    /// half the operations. [`Error::WrongCount`] when the chain has no joint `j`.
+    /// half the operations (written out about a coordinate axis: a tenth). Errors as
+    /// [`Chain::check_configuration`] does on the value (not a number, or beyond the
+    /// domain), and [`Error::WrongCount`] when the chain has no joint `j`.
     pub fn joint_motion(&self, j: usize, theta: B::Scalar) -> Result<SE3<B>> {
-        self.joint(j)?;
+        check_joint_value(self.joint(j)?, theta)?;
         Ok(self.exps[j].exp(theta))
     }
 
@@ -643,6 +651,68 @@ mod tests {
                     want.rotation().products_since_reorthonormalization()
                 );
             }
+        }
+    }
+
+    /// A joint's motion refuses a value that is not a number or is beyond the domain, as
+    /// forward kinematics does (the motion written out about a coordinate axis would
+    /// otherwise keep exact ones and zeros where the full formula gives NaN).
+    #[test]
+    fn a_joint_s_motion_refuses_what_forward_kinematics_refuses() {
+        let leg = robonova_right_leg::<B>();
+        for bad in [f64::NAN, f64::INFINITY, -f64::INFINITY, 1e300] {
+            let motion = leg.joint_motion(2, bad);
+            let mut q = [0.1; 5];
+            q[2] = bad;
+            let fk = leg.fk_space(&q);
+            assert!(motion.is_err() && fk.is_err(), "{bad}");
+            assert_eq!(
+                std::mem::discriminant(&motion.unwrap_err()),
+                std::mem::discriminant(&fk.unwrap_err())
+            );
+        }
+        assert!(leg.joint_motion(2, 0.3).is_ok());
+    }
+
+    /// The same on dual numbers (derivatives along the angles): the product with the home
+    /// pose skipped, the first joint's motion and the later ones written out, all equal to
+    /// the full products.
+    #[cfg(feature = "dual")]
+    #[test]
+    fn the_product_with_an_unrotated_home_is_the_full_product_on_dual_numbers() {
+        use crate::backend::{dual::Dual, Arrays};
+        type D = Arrays<Dual<f64>>;
+        let leg = robonova_right_leg::<D>();
+        assert!(leg.home_unrotated);
+        let full = Chain {
+            home_unrotated: false,
+            ..leg.clone()
+        };
+        let q: Vec<Dual<f64>> = [-0.3, 0.4, -0.8, 0.5, 0.2]
+            .iter()
+            .zip([0.5, -1.0, 0.25, 2.0, -0.75])
+            .map(|(&x, dx)| Dual(num_dual::Dual::new(x, dx)))
+            .collect();
+        let got = leg.fk_space(&q).unwrap().rows();
+        let want = full.fk_space(&q).unwrap().rows();
+        for (a, b) in got.as_flattened().iter().zip(want.as_flattened()) {
+            assert_eq!((a.0.re, a.0.eps), (b.0.re, b.0.eps));
+        }
+        // And against the joint motions by the full formula, product by product.
+        let by_full_formula = leg
+            .exps
+            .iter()
+            .zip(&q)
+            .fold(SE3::<D>::identity(), |g, (e, &x)| {
+                g.compose(&e.exp_in_full(x))
+            })
+            .compose(leg.home());
+        for (a, b) in got
+            .as_flattened()
+            .iter()
+            .zip(by_full_formula.rows().as_flattened())
+        {
+            assert!((a.0.re - b.0.re).abs() < 1e-12 && (a.0.eps - b.0.eps).abs() < 1e-12);
         }
     }
 

@@ -54,7 +54,9 @@ fn unit_motion<B: FieldBackend>(
 /// `[w]x^2 (w x v) = -n^2 (w x v)`. So `[w]x^2 / n^2` and the three vectors
 /// `e = v - w (w . v) / n^2`, `d = (w x v) / n^2`, `a = w (w . v) / n^2` are kept, and an
 /// exponential costs one `sin_cos` and 40 operations as the counting scalar counts them
-/// (the 9 entries of `R`, then `p = (s / n) e + (1 - c) d + theta a`) instead of 81. With `w = 0` it is the
+/// (the 9 entries of `R`, then `p = (s / n) e + (1 - c) d + theta a`) instead of 81; about
+/// a coordinate axis, written out ([`TwistExp::exp`]), 10 (`c`, `w_k s`, the half-angle
+/// coefficients and `p` without its terms in exact zeros). With `w = 0` it is the
 /// translation `v theta`. The constants need only field operations, so any
 /// [`FieldBackend`] can hold them; the exponential itself needs `sin_cos` (and `sqrt` when
 /// `|w|^2` is not exactly 1), so it is for a [`Backend`]. It equals [`Twist::exp`] up to
@@ -148,7 +150,9 @@ impl<B: Backend> TwistExp<B> {
     /// `w_k sin theta` at `(j, i)`, its negative at `(i, j)` and 0 elsewhere, and the
     /// translation is that of [`TwistExp::compose_after`]: the entries of
     /// [`TwistExp::exp_in_full`] but for the terms in exact zeros (so up to the sign of a
-    /// zero), without computing them.
+    /// zero), without computing them, for a finite `theta` (a NaN or infinite angle, which
+    /// the chain's entry points refuse, would leave those exact ones and zeros where the whole
+    /// formula gives NaN).
     #[inline]
     pub(crate) fn exp(&self, theta: B::Scalar) -> SE3<B> {
         match self.planar(theta) {
@@ -243,9 +247,9 @@ impl<B: Backend> TwistExp<B> {
         }
     }
 
-    /// `g exp(xi^ theta)`: `g.compose(&self.exp(theta))`, equal to it entry by entry for a
-    /// finite `g` (up to the sign of a zero; an infinite entry of `g` times the full
-    /// product's exact zeros would give NaN where this gives a number), and cheaper when the
+    /// `g exp(xi^ theta)`: `g.compose(&self.exp_in_full(theta))`, equal to it entry by entry
+    /// for a finite `g` and `theta` (up to the sign of a zero; an infinite entry of `g` times
+    /// the full product's exact zeros would give NaN where this gives a number), and cheaper when the
     /// axis is a coordinate axis `w = +-e_k` exactly (every joint of the Robonova model).
     /// Then `R = exp([w]x theta)` mixes only the two other coordinates `i, j` (`(i, j, k)` a
     /// cyclic order): with `c = 1 - (1 - cos theta)` and `s' = w_k sin theta` as
@@ -651,6 +655,17 @@ mod tests {
             let prepared = TwistExp::new(&twist::<B>([0.5, -2.0, 3.0], w));
             assert_eq!(prepared.written_out(), None);
             assert!(prepared.planar(0.7).is_none());
+        }
+        // A coordinate axis whose translation constants are not numbers (no chain holds
+        // one: its twists are checked finite) lacks the exact zeros the written-out
+        // translation drops.
+        let w = [1.0, 0.0, 0.0];
+        for v in [[f64::INFINITY, 0.0, 0.0], [0.0, f64::NAN, 1.0]] {
+            assert_eq!(
+                TwistExp::new(&twist::<B>(v, w)).written_out(),
+                None,
+                "{v:?}"
+            );
         }
         #[cfg(feature = "dual")]
         {

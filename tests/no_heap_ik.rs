@@ -477,10 +477,12 @@ fn clamping_judges_the_clamped_angles() {
 
 /// The stack-held closed form does not compute the second branch when the first is exact,
 /// inside the limits and reaches the target (the rule picks it whatever the second); its
-/// answer is the rule's on targets of each kind: such a first branch, a first branch outside
-/// the limits with the second inside (on the leg with its knee's range moved, since the
-/// leg's first branch, knee bent back, is the one inside), and a target out of reach (both
-/// branches least squares).
+/// answer is the rule's on targets of each kind: such a first branch (kind 0); a first branch
+/// outside the limits (kind 1: a target out of reach, whose one branch, the straightened leg,
+/// is beyond the knee's limit, and on the leg with its knee's range moved, the second branch
+/// inside and chosen, since the leg's own first branch, knee bent back, is the one inside);
+/// and a first branch inside the limits that is not exact (kind 2: a target off the leg's
+/// plane, PK1 least squares).
 #[test]
 fn the_closed_form_on_the_stack_is_the_rule_s_choice_on_each_path() {
     let leg = robonova_right_leg::<B>();

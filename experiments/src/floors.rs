@@ -111,13 +111,9 @@ pub fn walk_libm_calls(positions: &[[f64; 3]]) -> LibmCalls {
 /// `None` when the first branch is not such a branch at this target.
 pub fn closed_form_libm_calls(target: [f64; 3]) -> Option<LibmCalls> {
     let leg = robonova_right_leg::<Nalgebra<f64>>();
-    let (q, exact) = closed_form::sagittal_two_joint_first_branch(&leg, target).ok()?;
+    let first = closed_form::sagittal_two_joint_first_branch(&leg, target).ok()?;
     let t = Nalgebra::<f64>::vec3(target[0], target[1], target[2]);
-    let reaches = screwkin::ik::position_error(&leg.fk_space(&q).ok()?, &t)
-        <= screwkin::ik::reach_tolerance(Nalgebra::<f64>::norm(&t));
-    if !(exact && leg.within_limits(&q).ok()? && reaches) {
-        return None;
-    }
+    closed_form::taken_whatever_follows(&leg, &first, &t)?;
     let counted = counted_leg();
     let t = target.map(Counted::new);
     Some(

@@ -305,8 +305,19 @@ pub fn sagittal_two_joint_no_heap<B: Backend<Scalar = f64>>(
 
 /// The forward kinematics of `branch` when the branch rule picks it whatever branches follow
 /// it: it is exact, inside the limits and reaches `target` (no later branch replaces such a
-/// branch, [`choose_branch`]); `None` otherwise.
-fn taken_whatever_follows<B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
+/// branch, [`choose_branch`]); `None` otherwise. [`sagittal_two_joint_no_heap`] asks it of
+/// its first branch before computing the second.
+///
+/// ```
+/// use screwkin::ik::closed_form::{sagittal_two_joint_first_branch, taken_whatever_follows};
+/// use screwkin::prelude::*;
+/// use screwkin::robots::robonova_right_leg;
+/// let leg = robonova_right_leg::<Nalgebra<f64>>();
+/// let first = sagittal_two_joint_first_branch(&leg, [2.5, 5.0, -15.0]).unwrap();
+/// let t = Nalgebra::<f64>::vec3(2.5, 5.0, -15.0);
+/// assert!(taken_whatever_follows(&leg, &first, &t).is_some());
+/// ```
+pub fn taken_whatever_follows<B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
     chain: &Chain<B>,
     (q, exact): &(Q, bool),
     target: &B::Vec3,
@@ -643,8 +654,8 @@ mod tests {
     type B = Nalgebra<f64>;
 
     /// A branch is taken whatever follows only when it is exact, inside the limits and
-    /// reaches the target: each of the three missing, and a target a hair beyond the
-    /// tolerance, gives `None` (the closed form's answers alone could not tell: the rule
+    /// reaches the target: each of the three missing gives `None` (a target off by twice the
+    /// reach tolerance; by half of it, the branch still reaches) (the closed form's answers alone could not tell: the rule
     /// then picks the same branch after computing the second).
     #[test]
     fn a_branch_is_taken_whatever_follows_only_when_exact_inside_and_reaching() {
