@@ -184,12 +184,7 @@ pub fn two_joint_point<B: Backend>(
     Ok(branches
         .as_slice()
         .iter()
-        .map(|&(hip, knee, exact)| {
-            let mut q = vec![num_traits::Zero::zero(); chain.dof()];
-            q[leg::HIP_PITCH] = hip;
-            q[leg::KNEE] = knee;
-            (q, exact)
-        })
+        .map(|&branch| as_joint_values(chain, branch))
         .collect())
 }
 
@@ -224,11 +219,22 @@ pub fn sagittal_two_joint_first_branch<B: Backend>(
     check_lengths("the target", &target)?;
     let t = B::vec3(target[0], target[1], target[2]);
     let problem = TwoJoint::new(chain, chain.home().translation(), &t)?;
-    let (hip, knee, exact) = problem.branch(problem.knees.first())?;
+    Ok(as_joint_values(
+        chain,
+        problem.branch(problem.knees.first())?,
+    ))
+}
+
+/// A two-joint branch as the chain's joint values (the other joints at 0) with whether it is
+/// exact.
+fn as_joint_values<B: Backend>(
+    chain: &Chain<B>,
+    (hip, knee, exact): AnglePair<B::Scalar>,
+) -> (Vec<B::Scalar>, bool) {
     let mut q = vec![num_traits::Zero::zero(); chain.dof()];
     q[leg::HIP_PITCH] = hip;
     q[leg::KNEE] = knee;
-    Ok((q, exact))
+    (q, exact)
 }
 
 /// [`sagittal_two_joint`] and [`choose_branch`] without the heap: the branch the rule
