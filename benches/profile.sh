@@ -37,3 +37,8 @@ profile subproblems_and_fk "leg FK/screwkin-nalgebra" leg_fk
 profile ik_methods "IK solve/qp-limits" qp_limits
 profile thesis_timings "thesis 5/screwkin" walk
 profile ik_methods "IK solve/closed-no-heap" closed_no_heap
+# Missed in the run of 2026-12-18 09:23: SE(3)'s 32 products, and the batch fix-point's
+# parallel run (the id is a regex: its parentheses escaped). SO(3) act and 32 products are
+# not profiled: inlined whole into criterion's loop, their profile names only that loop.
+profile lie_groups "SE3 compose x32/screwkin-nalgebra" se3_compose_x32
+profile ik_batch "batch fix-point \\(no heap\\)/parallel" batch_fixpoint_parallel
