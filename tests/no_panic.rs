@@ -273,6 +273,13 @@ proptest! {
             &chain,
             target,
         )?;
+        // The whole leg, with the sole at the home orientation (its `reached` checks the sole).
+        let sole = chain.home().rotation().clone();
+        check_solution(
+            closed_form::full_leg_ik(&chain, target, &sole, limits).map(|s| s.solution),
+            &chain,
+            target,
+        )?;
     }
 }
 
@@ -392,25 +399,83 @@ proptest! {
 /// The three-joint closed form needs a virtual ankle that turns about the hip pitch's axis
 /// direction: with a prismatic ankle, or an ankle axis not parallel to the hip pitch's, it is
 /// an error (it used to report `Exact` for angles that missed the target).
+/// The three-joint methods and the whole leg rely on the virtual ankle (thesis eq. [92]):
+/// `theta_4 = -(theta_2 + theta_3)` gives the sole back its home orientation only when the hip
+/// pitch, knee and ankle pitch turn about one axis direction. Each refuses a chain where one
+/// of them is prismatic, about another axis, or about the opposite direction. (A prismatic
+/// ankle is how CI's proptest run of 2026-12-18 found the three-joint fix-point claiming
+/// `Converged` on a miss: the fix-point had no such check.)
 #[test]
-fn the_three_joint_closed_form_refuses_a_chain_without_a_parallel_ankle() {
-    use screwkin::ik::closed_form::sagittal_three_joint_ik;
+fn the_virtual_ankle_methods_refuse_a_chain_without_one() {
+    use screwkin::ik::closed_form::{full_leg_ik, sagittal_three_joint_ik};
     let leg = screwkin::robots::robonova_right_leg::<B>();
     let target = [2.5, 3.0, -16.0];
-    let ok = sagittal_three_joint_ik(&leg, target, false).unwrap();
-    assert!(ok.solution.reached);
-    let with = |ankle: Joint<B>| {
+    let o = FixPointOptions::default();
+    let sole = leg.home().rotation().clone();
+    assert!(
+        sagittal_three_joint_ik(&leg, target, false)
+            .unwrap()
+            .solution
+            .reached
+    );
+    assert!(
+        thesis::sagittal_three_joint_fixpoint(&leg, target, o, false)
+            .unwrap()
+            .reached
+    );
+    assert!(
+        full_leg_ik(&leg, target, &sole, false)
+            .unwrap()
+            .solution
+            .reached
+    );
+    assert!(thesis::step_sequence(&leg, &[target], o, false).is_ok());
+    let with = |j: usize, joint: Joint<B>| {
         let mut joints = leg.joints().to_vec();
-        joints[3] = ankle;
+        joints[j] = joint;
         Chain::new(joints, leg.home().clone()).unwrap()
     };
-    let prismatic =
-        with(Joint::prismatic("ankle", [1.0, 0.0, 0.0], [2.5, 0.0, -15.0], (-2.0, 2.0)).unwrap());
-    assert!(sagittal_three_joint_ik(&prismatic, target, false).is_err());
-    let skew =
-        with(Joint::revolute("ankle", [0.0, 1.0, 0.0], [2.5, 0.0, -15.0], (-2.0, 2.0)).unwrap());
+    let (knee, ankle) = ([2.5, 2.9, -10.0], [2.5, 0.0, -15.0]);
+    let limits = (-2.0, 2.0);
+    let flipped_knee = with(
+        2,
+        Joint::revolute("knee", [-1.0, 0.0, 0.0], knee, limits).unwrap(),
+    );
+    // Why the check: on that chain the rule leaves the sole turned by 2 theta_3 about x.
+    let turned = flipped_knee.fk_space(&[0.0, 0.3, -0.5, 0.2, 0.0]).unwrap();
+    let upright = leg.fk_space(&[0.0, 0.3, -0.5, 0.2, 0.0]).unwrap();
+    assert!(upright.rotation().max_abs_diff(&SO3::identity()) < 1e-12);
+    assert!((turned.rotation().matrix()[(1, 2)].abs() - 1.0f64.sin()).abs() < 1e-12);
+    let chains = [
+        flipped_knee,
+        with(
+            2,
+            Joint::prismatic("knee", [1.0, 0.0, 0.0], knee, limits).unwrap(),
+        ),
+        with(
+            3,
+            Joint::prismatic("ankle", [1.0, 0.0, 0.0], ankle, limits).unwrap(),
+        ),
+        with(
+            3,
+            Joint::revolute("ankle", [0.0, 1.0, 0.0], ankle, limits).unwrap(),
+        ),
+        with(
+            3,
+            Joint::revolute("ankle", [-1.0, 0.0, 0.0], ankle, limits).unwrap(),
+        ),
+    ];
+    for chain in &chains {
+        assert!(thesis::check_virtual_ankle(chain).is_err());
+        assert!(sagittal_three_joint_ik(chain, target, false).is_err());
+        assert!(thesis::sagittal_three_joint_fixpoint(chain, target, o, false).is_err());
+        assert!(thesis::step_sequence(chain, &[target], o, false).is_err());
+        assert!(full_leg_ik(chain, target, &sole, false).is_err());
+    }
+    // Too short a chain: a typed error, not a panic.
+    let short = Chain::new(leg.joints()[..3].to_vec(), leg.home().clone()).unwrap();
     assert!(matches!(
-        sagittal_three_joint_ik(&skew, target, false),
-        Err(Error::OutOfRange { .. })
+        thesis::check_virtual_ankle(&short),
+        Err(Error::WrongCount { .. })
     ));
 }

@@ -336,24 +336,14 @@ pub fn taken_whatever_follows<B: Backend<Scalar = f64>, Q: AsRef<[f64]>>(
 }
 
 /// Three joints (hip pitch, knee, ankle pitch) placing the foot at `target` with the sole
-/// at its home orientation: every branch. Errors unless the ankle pitch is a revolute joint
-/// whose axis is parallel to the hip pitch's (the virtual ankle, thesis eq. \[92\]).
+/// at its home orientation: every branch. Errors unless the hip pitch, knee and ankle pitch
+/// turn about one axis direction (the virtual ankle, [`super::thesis::check_virtual_ankle`]).
 pub fn sagittal_three_joint<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
 ) -> Result<Vec<(Vec<f64>, bool)>> {
     check_lengths("the target", &target)?;
-    // The virtual ankle keeps the sole level only if it turns about the hip pitch's axis
-    // direction: a revolute joint with a parallel axis.
-    let (hip, ankle_axis) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::ANKLE_PITCH)?);
-    let sine = B::norm(&B::cross(&hip.w, &ankle_axis.w));
-    if sine > crate::validate::default_tolerance::<f64>() {
-        return Err(Error::OutOfRange {
-            what: "the sine of the angle between the ankle pitch and hip pitch axes",
-            value: sine,
-            valid: "0 (parallel axes, as the virtual ankle needs)",
-        });
-    }
+    // ankle_target checks the virtual ankle (thesis::check_virtual_ankle).
     let (ankle, t) = ankle_target(chain, &B::vec3(target[0], target[1], target[2]))?;
     let mut out = two_joint_point(chain, &ankle, &t)?;
     for (q, _) in out.iter_mut() {
@@ -433,11 +423,12 @@ pub fn sagittal_three_joint_ik<B: Backend<Scalar = f64>>(
 /// they preserve `w_2 . x`). With `u = target - r_1` split along and across `w_1`, and
 /// `R(phi) u = u_par + cos(phi) u_perp + sin(phi) (w_1 x u_perp)`, this is
 /// `A cos(phi) + B sin(phi) = C` for `phi = -theta_1`: both roots, or the nearest angle
-/// (least squares) when `|C| > sqrt(A^2 + B^2)`.
+/// (least squares) when `|C| > sqrt(A^2 + B^2)`. Whether a root is exact is left to forward
+/// kinematics ([`full_leg`]).
 fn hip_roll_roots<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: &B::Vec3,
-) -> Result<(Vec<f64>, bool)> {
+) -> Result<Vec<f64>> {
     let (a1, w2) = (axis(chain, leg::HIP_ROLL)?, axis(chain, leg::HIP_PITCH)?.w);
     let foot = chain.home().translation();
     let u = B::sub3(target, &a1.r);
@@ -447,7 +438,7 @@ fn hip_roll_roots<B: Backend<Scalar = f64>>(
     let c = B::dot(&w2, foot) - B::dot(&w2, &a1.r) - B::dot(&w2, &B::sub3(&u, &u_perp));
     let rho = a.hypot(b);
     if rho <= f64::EPSILON * (1.0 + B::norm(&u)) {
-        return Ok((vec![0.0], c.abs() <= 1e-12 * (1.0 + c.abs())));
+        return Ok(vec![0.0]);
     }
     let base = b.atan2(a);
     let ratio = c / rho;
@@ -458,10 +449,10 @@ fn hip_roll_roots<B: Backend<Scalar = f64>>(
         } else {
             base + std::f64::consts::PI
         };
-        return Ok((vec![-phi], false));
+        return Ok(vec![-phi]);
     }
     let d = ratio.acos();
-    Ok((vec![-(base + d), -(base - d)], true))
+    Ok(vec![-(base + d), -(base - d)])
 }
 
 /// All five joints of the leg at once in closed form (beyond the thesis, which never solves
@@ -480,13 +471,18 @@ fn hip_roll_roots<B: Backend<Scalar = f64>>(
 /// Every branch (up to two hip rolls times two knees), each with whether it is exact: its
 /// forward kinematics reaches the target and the sole ([`super::reaches`]); false when a
 /// subproblem returned its least-squares answer for a real gap, for example a sole
-/// orientation that the leg's two orientation degrees of freedom cannot give.
+/// orientation that the leg's two orientation degrees of freedom cannot give. Errors unless
+/// the hip pitch, knee and ankle pitch turn about one axis direction
+/// ([`super::thesis::check_virtual_ankle`]).
 pub fn full_leg<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
     sole: &crate::lie::SO3<B>,
 ) -> Result<Vec<(Vec<f64>, bool)>> {
     check_lengths("the target", &target)?;
+    // The pitch joints keep the foot in a plane, and theta_4 below adds to theirs, only
+    // about one axis direction.
+    super::thesis::check_virtual_ankle(chain)?;
     let t = B::vec3(target[0], target[1], target[2]);
     let (a2, a5) = (axis(chain, leg::HIP_PITCH)?, axis(chain, leg::ANKLE_ROLL)?);
     let ankle = chain.joint(leg::ANKLE_PITCH)?.point.clone();
@@ -496,7 +492,7 @@ pub fn full_leg<B: Backend<Scalar = f64>>(
         w: w.clone(),
         r: origin.clone(),
     };
-    let (rolls, roll_exact) = hip_roll_roots(chain, &t)?;
+    let rolls = hip_roll_roots(chain, &t)?;
     let mut out = Vec::new();
     for theta1 in rolls {
         let e1 = chain.joint_motion(leg::HIP_ROLL, theta1)?;
@@ -513,18 +509,17 @@ pub fn full_leg<B: Backend<Scalar = f64>>(
         // The ankle point's target in the frame the hip roll leaves.
         let q = e1.inverse().act(&t);
         let ankle_target = B::sub3(&q, &r2.act(&B::sub3(&foot, &ankle)));
-        for (mut angles, exact) in two_joint_point(chain, &ankle, &ankle_target)? {
+        for (mut angles, _) in two_joint_point(chain, &ankle, &ankle_target)? {
             angles[leg::HIP_ROLL] = theta1;
             // In (-pi, pi]: the same joint position as any angle 2 pi away.
             let theta4 = s_phi.theta - angles[leg::HIP_PITCH] - angles[leg::KNEE];
             angles[leg::ANKLE_PITCH] = theta4.sin().atan2(theta4.cos());
             angles[leg::ANKLE_ROLL] = s5.theta;
-            // The subproblems' flags are set by gaps above their own 1000-eps tolerances;
-            // whether the branch is exact is what its forward kinematics says (within the
-            // reach tolerance), when they say least squares at the rounding level.
-            let flags = exact && roll_exact && !s_phi.is_least_squares && !s5.is_least_squares;
+            // Whether the branch is exact is what its forward kinematics says (within the
+            // reach tolerance), not the subproblems' flags: those are set by gaps above
+            // their own 1000-eps tolerances, and say nothing of rounding beyond them.
             let reaches = super::reaches(&chain.fk_space(&angles)?, &t, Some(sole)).2;
-            out.push((angles, flags || reaches));
+            out.push((angles, reaches));
         }
     }
     Ok(out)

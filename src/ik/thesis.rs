@@ -566,11 +566,60 @@ pub fn sagittal_two_joint_fixpoint_no_heap<B: Backend>(
     StackSolution::judged(chain, q, &t, end.status, end.passes)
 }
 
+/// Checks that the chain has the virtual ankle the three-joint methods rely on (thesis 4.3,
+/// eq. \[92\]): the hip pitch, the knee and the ankle pitch are revolute joints about one
+/// unit axis direction `w` (their points may differ). Rotations about one direction add, so
+/// only then does `theta_4 = -(theta_2 + theta_3)` give the sole back its home orientation;
+/// the Robonova legs have `w = (1, 0, 0)`. An axis direction that differs by more than
+/// [`crate::validate::default_tolerance`] (an antiparallel one too) is an
+/// [`Error::OutOfRange`] naming the joint; a prismatic joint is [`Error::NotRevolute`]; a
+/// chain with fewer than four joints, [`Error::WrongCount`].
+///
+/// ```
+/// use screwkin::prelude::*;
+/// use screwkin::chain::{Chain, Joint};
+/// use screwkin::ik::thesis::check_virtual_ankle;
+/// let leg = screwkin::robots::robonova_right_leg::<Nalgebra<f64>>();
+/// assert!(check_virtual_ankle(&leg).is_ok());
+/// let mut joints = leg.joints().to_vec();
+/// // The knee turned about -x: theta_4 = -(theta_2 + theta_3) would no longer undo it.
+/// joints[2] = Joint::revolute("knee", [-1.0, 0.0, 0.0], [2.5, 2.9, -10.0], (-1.0, 1.0)).unwrap();
+/// let flipped = Chain::new(joints, leg.home().clone()).unwrap();
+/// assert!(matches!(check_virtual_ankle(&flipped), Err(Error::OutOfRange { .. })));
+/// ```
+pub fn check_virtual_ankle<B: Backend>(chain: &Chain<B>) -> Result<()> {
+    let direction =
+        |j: usize| -> Result<B::Vec3> { Ok(RotationAxis::from_twist(&chain.joint(j)?.twist)?.w) };
+    let hip = direction(leg::HIP_PITCH)?;
+    for (j, what) in [
+        (
+            leg::KNEE,
+            "the distance between the knee's unit axis and the hip pitch's",
+        ),
+        (
+            leg::ANKLE_PITCH,
+            "the distance between the ankle pitch's unit axis and the hip pitch's",
+        ),
+    ] {
+        let distance = B::norm(&B::sub3(&direction(j)?, &hip));
+        if distance.is_nan() || distance > crate::validate::default_tolerance() {
+            return Err(Error::OutOfRange {
+                what,
+                value: distance.to_f64_lossless(),
+                valid: "0 (one axis direction, as the virtual ankle of thesis eq. [92] needs)",
+            });
+        }
+    }
+    Ok(())
+}
+
 /// The virtual ankle pitch's target (thesis 4.3, eqs. \[92\]-\[94\]): with the sole kept at
 /// its home orientation, the ankle point keeps its home offset from the foot, so a foot
 /// target `t` is an ankle target `t + (r_ankle - foot_home)`. Returns the ankle's home point
-/// and that target; an error when the chain has no ankle-pitch joint.
+/// and that target; an error when the chain has no virtual ankle ([`check_virtual_ankle`]),
+/// since the offset is kept only by one.
 pub fn ankle_target<B: Backend>(chain: &Chain<B>, target: &B::Vec3) -> Result<(B::Vec3, B::Vec3)> {
+    check_virtual_ankle(chain)?;
     let ankle = chain.joint(leg::ANKLE_PITCH)?.point.clone();
     let offset = B::sub3(&ankle, chain.home().translation());
     let t = B::add3(target, &offset);
