@@ -36,8 +36,8 @@ tests_for() {
     src/twist.rs) echo "--lib --test twist --test exact_laws --test chain" ;;
     src/subproblems.rs) echo "--test subproblems --test exact_laws --test invalid_input" ;;
     src/chain.rs) echo "--lib --test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
-    src/ik/closed_form.rs) echo "--lib --test no_heap_ik --test baselines --test full_leg --test dual_jacobians" ;;
-    src/ik/thesis.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines" ;;
+    src/ik/closed_form.rs) echo "--lib --test no_heap_ik --test baselines --test full_leg --test dual_jacobians --test no_panic" ;;
+    src/ik/thesis.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines --test no_panic" ;;
     src/backend/scalar.rs|src/backend/dual.rs) echo "--test scalar_defaults --test dual_jacobians --test field_laws --test exact_laws --test chain" ;;
     src/ik/mod.rs) echo "--test no_heap_ik --test baselines --test ik_harness --test full_leg --test thesis_algorithms" ;;
     src/ik/newton.rs) echo "--test baselines --test full_leg" ;;

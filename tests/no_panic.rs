@@ -396,9 +396,6 @@ proptest! {
     }
 }
 
-/// The three-joint closed form needs a virtual ankle that turns about the hip pitch's axis
-/// direction: with a prismatic ankle, or an ankle axis not parallel to the hip pitch's, it is
-/// an error (it used to report `Exact` for angles that missed the target).
 /// The three-joint methods and the whole leg rely on the virtual ankle (thesis eq. [92]):
 /// `theta_4 = -(theta_2 + theta_3)` gives the sole back its home orientation only when the hip
 /// pitch, knee and ankle pitch turn about one axis direction. Each refuses a chain where one
@@ -441,7 +438,8 @@ fn the_virtual_ankle_methods_refuse_a_chain_without_one() {
         2,
         Joint::revolute("knee", [-1.0, 0.0, 0.0], knee, limits).unwrap(),
     );
-    // Why the check: on that chain the rule leaves the sole turned by 2 theta_3 about x.
+    // Why the check: on that chain the rule leaves the sole turned by -2 theta_3 (1 rad)
+    // about x.
     let turned = flipped_knee.fk_space(&[0.0, 0.3, -0.5, 0.2, 0.0]).unwrap();
     let upright = leg.fk_space(&[0.0, 0.3, -0.5, 0.2, 0.0]).unwrap();
     assert!(upright.rotation().max_abs_diff(&SO3::identity()) < 1e-12);
@@ -466,11 +464,23 @@ fn the_virtual_ankle_methods_refuse_a_chain_without_one() {
         ),
     ];
     for chain in &chains {
-        assert!(thesis::check_virtual_ankle(chain).is_err());
-        assert!(sagittal_three_joint_ik(chain, target, false).is_err());
-        assert!(thesis::sagittal_three_joint_fixpoint(chain, target, o, false).is_err());
-        assert!(thesis::step_sequence(chain, &[target], o, false).is_err());
-        assert!(full_leg_ik(chain, target, &sole, false).is_err());
+        // The check's own error, from each method (an axis about another direction, or none).
+        let why = thesis::check_virtual_ankle(chain).unwrap_err();
+        assert!(
+            matches!(why, Error::OutOfRange { .. } | Error::NotRevolute),
+            "{why:?}"
+        );
+        assert_eq!(
+            sagittal_three_joint_ik(chain, target, false).unwrap_err(),
+            why
+        );
+        let fixpoint = thesis::sagittal_three_joint_fixpoint(chain, target, o, false);
+        assert_eq!(fixpoint.unwrap_err(), why);
+        assert_eq!(
+            thesis::step_sequence(chain, &[target], o, false).unwrap_err(),
+            why
+        );
+        assert_eq!(full_leg_ik(chain, target, &sole, false).unwrap_err(), why);
     }
     // Too short a chain: a typed error, not a panic.
     let short = Chain::new(leg.joints()[..3].to_vec(), leg.home().clone()).unwrap();

@@ -202,3 +202,58 @@ fn a_pass_is_least_squares_when_its_second_subproblem_is() {
         assert_eq!(pass.is_least_squares, expected, "{pass:?}");
     }
 }
+
+/// A claim of success that forward kinematics contradicts is `missed`, never `exact`: two
+/// chains on which a method's own steps are exact and its answer misses (found by review on
+/// 2026-12-18; each was reported `exact` before `IkStatus::judged`).
+#[test]
+fn a_claim_that_forward_kinematics_contradicts_is_missed() {
+    use screwkin::chain::{Chain, Joint};
+    let leg = robonova_right_leg::<B>();
+    // The lateral method with the sole 1 cm below the ankle roll's axis: its point 1 cm above
+    // the sole (eq. [53]) is then on that axis, so the second PK1 is exact at any angle and
+    // gives 0. The target is the foot below the ankle point that a hip roll of 0.3 rad
+    // reaches, so the first PK1 is exact too.
+    let low = Chain::new(
+        leg.joints().to_vec(),
+        SE3::from_translation([2.5, 0.0, -20.0]).unwrap(),
+    )
+    .unwrap();
+    let roll = 0.3f64;
+    let target = [2.5 - 19.0 * roll.sin(), 0.0, -19.0 * roll.cos() - 1.0];
+    let s = lateral(&low, target, false).unwrap();
+    // The hip roll alone moved the foot: it misses by 2 sin(0.15), its sole 0.3 rad off.
+    assert!(
+        (s.angles[0] - roll).abs() < 1e-12 && s.angles[4] == 0.0,
+        "{s:?}"
+    );
+    assert!(
+        (s.position_error - 2.0 * (roll / 2.0).sin()).abs() < 1e-12,
+        "{s:?}"
+    );
+    assert!(!s.reached);
+    assert_eq!(s.status, IkStatus::Missed);
+    // The thesis's leg, whose sole is on that axis, aimed where the same roll puts its foot
+    // with the sole level: reached, and exact (the status is kept when it is true).
+    let foot: [f64; 3] = (*leg
+        .fk_space(&[roll, 0.0, 0.0, 0.0, -roll])
+        .unwrap()
+        .translation())
+    .into();
+    let level = lateral(&leg, foot, false).unwrap();
+    assert!(
+        level.reached && level.status == IkStatus::Exact,
+        "{level:?}"
+    );
+    // PK1 alone, 10 km from its axis (in cm): a gap of 2e-7 cm is below PK1's own
+    // tolerance (1000 eps of the vectors' sizes, about 4e-7 here) but above the reach
+    // tolerance (1e-9 cm).
+    let far = Chain::<B>::new(
+        vec![Joint::revolute("far", [0.0, 0.0, 1.0], [1e6, 0.0, 0.0], (-3.0, 3.0)).unwrap()],
+        SE3::from_translation([0.0, 0.0, 0.0]).unwrap(),
+    )
+    .unwrap();
+    let s = pk1_single_joint(&far, 0, [2e-7, 0.0, 0.0], false).unwrap();
+    assert!(!s.reached && s.position_error > 1e-7, "{s:?}");
+    assert_eq!(s.status, IkStatus::Missed);
+}

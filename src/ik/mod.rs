@@ -17,21 +17,26 @@ use crate::error::Result;
 use crate::lie::{SE3, SO3};
 use num_traits::Float;
 
-/// How an IK method ended. Whether the target was reached is a separate question, answered
-/// by [`IkSolution::reached`] from forward kinematics of the returned angles: a method can
-/// converge to a point that misses the target, and a single pass can happen to land on it.
+/// How an IK method ended. Whether the target was reached is answered by
+/// [`IkSolution::reached`] from forward kinematics of the returned angles, and the status
+/// agrees with it where it claims success: `Exact` and `Converged` are reported only for an
+/// answer that reaches, a claim that forward kinematics contradicts being
+/// [`IkStatus::Missed`]. The other statuses claim nothing (a single pass can happen to land
+/// on the target).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum IkStatus {
-    /// A closed form or a subproblem whose solution meets the target exactly (to rounding).
+    /// A closed form or a subproblem whose solution meets the target exactly (to rounding),
+    /// as forward kinematics confirms.
     Exact,
     /// No angles meet the target: the method's subproblems returned their least-squares
     /// answer (the closest reachable point; PK1's and PK3's flag carried through), and for an
     /// iterative method the iteration settled there. Reported only for a result that does
     /// not reach the target (a flag set by a gap below [`reach_tolerance`] counts as exact).
     LeastSquares,
-    /// The iteration met its stopping tolerance.
+    /// The iteration met its stopping tolerance, and forward kinematics of its answer
+    /// reaches the target.
     Converged,
     /// The iteration stopped at its cap before meeting its tolerance.
     MaxIterations,
@@ -47,11 +52,18 @@ pub enum IkStatus {
     /// does, `limits`), and misses the target there. (A clamp that still reaches the target
     /// keeps the method's status.)
     Clamped,
+    /// The method would have said `Exact` or `Converged` (each of its subproblems was exact,
+    /// or its iteration met its tolerance), but forward kinematics of its answer misses the
+    /// target: the chain breaks an assumption of the method (a foot off the axis its
+    /// subproblems take it on, say), or a subproblem's own tolerance (1000 eps of its
+    /// vectors' sizes) let through a gap above [`reach_tolerance`]. Never a success
+    /// ([`IkStatus::judged`]).
+    Missed,
 }
 
 impl IkStatus {
     /// The word used in JSON and tables: `"exact"`, `"least_squares"`, `"converged"`,
-    /// `"max_iterations"`, `"stalled"`, `"single_pass"` or `"clamped"`.
+    /// `"max_iterations"`, `"stalled"`, `"single_pass"`, `"clamped"` or `"missed"`.
     pub fn as_str(&self) -> &'static str {
         match self {
             IkStatus::Exact => "exact",
@@ -61,11 +73,12 @@ impl IkStatus {
             IkStatus::Stalled => "stalled",
             IkStatus::SinglePass => "single_pass",
             IkStatus::Clamped => "clamped",
+            IkStatus::Missed => "missed",
         }
     }
 
     /// Every status, in the order of the documentation.
-    pub const ALL: [IkStatus; 7] = [
+    pub const ALL: [IkStatus; 8] = [
         IkStatus::Exact,
         IkStatus::LeastSquares,
         IkStatus::Converged,
@@ -73,6 +86,7 @@ impl IkStatus {
         IkStatus::Stalled,
         IkStatus::SinglePass,
         IkStatus::Clamped,
+        IkStatus::Missed,
     ];
 
     /// Whether the status claims that the target was met (`exact` or `converged`).
@@ -80,13 +94,32 @@ impl IkStatus {
         matches!(self, IkStatus::Exact | IkStatus::Converged)
     }
 
+    /// The status once forward kinematics has judged the answer: a claim of success
+    /// (`Exact`, `Converged`) that does not reach the target is [`IkStatus::Missed`]; every
+    /// other status is kept. So a miss is never reported as a success, whatever the method
+    /// believed.
+    ///
+    /// ```
+    /// use screwkin::ik::IkStatus;
+    /// assert_eq!(IkStatus::Exact.judged(false), IkStatus::Missed);
+    /// assert_eq!(IkStatus::Converged.judged(true), IkStatus::Converged);
+    /// assert_eq!(IkStatus::LeastSquares.judged(false), IkStatus::LeastSquares);
+    /// ```
+    pub fn judged(self, reached: bool) -> Self {
+        if self.claims_success() && !reached {
+            IkStatus::Missed
+        } else {
+            self
+        }
+    }
+
     /// The status after clamping to the limits: [`IkStatus::Clamped`] when joints were
-    /// clamped and the result misses the target, the status itself otherwise.
+    /// clamped and the result misses the target, the status [`IkStatus::judged`] otherwise.
     pub fn after_clamping(self, clamped: &[usize], reached: bool) -> Self {
         if !clamped.is_empty() && !reached {
             IkStatus::Clamped
         } else {
-            self
+            self.judged(reached)
         }
     }
 }
@@ -220,12 +253,13 @@ pub fn clamp_to_limits<B: Backend>(
 /// The status a method reports once forward kinematics has judged its answer. A subproblem's
 /// least-squares flag is set when its point misses its circle by more than its own tolerance
 /// (1000 eps); a result that reaches the target within `reach_tolerance` all the same is
-/// exact (one pass) or converged (an iteration). Every other status is kept.
+/// exact (one pass) or converged (an iteration). A claim of success that misses is
+/// [`IkStatus::Missed`] ([`IkStatus::judged`]). Every other status is kept.
 fn final_status(status: IkStatus, reached: bool, iterations: usize) -> IkStatus {
     match status {
         IkStatus::LeastSquares if reached && iterations > 1 => IkStatus::Converged,
         IkStatus::LeastSquares if reached => IkStatus::Exact,
-        other => other,
+        other => other.judged(reached),
     }
 }
 

@@ -91,7 +91,8 @@ impl<B: Backend<Scalar = f64>> Task<B> {
 
 /// The solution an iterative method ends with at `q`: the pose and its errors, with the
 /// status the loop ended on; a loop that ended otherwise but whose last iterate meets the
-/// tolerance counts as converged.
+/// tolerance counts as converged, and a convergence that does not reach the target is
+/// [`IkStatus::Missed`] ([`IkStatus::judged`]).
 pub(crate) fn finish_iterative<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     task: &Task<B>,
@@ -104,13 +105,14 @@ pub(crate) fn finish_iterative<B: Backend<Scalar = f64>>(
     let pose = chain.fk_space(&q)?;
     let position_error = task.position_error(&pose);
     let met = position_error <= tolerance && task.orientation_error(&pose) <= tolerance;
-    let status = if met { IkStatus::Converged } else { status };
     if residuals.is_empty() {
         residuals.push(position_error);
     }
     let orientation = task.orientation.as_ref().map(|(r, _)| r);
     let (position_error, orientation_error, reached) =
         super::reaches(&pose, &task.position, orientation);
+    // Met a tolerance looser than the reach tolerance, and missed: not a success.
+    let status = if met { IkStatus::Converged } else { status }.judged(reached);
     Ok(IkSolution {
         angles: q,
         end_effector: pose,

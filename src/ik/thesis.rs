@@ -572,8 +572,10 @@ pub fn sagittal_two_joint_fixpoint_no_heap<B: Backend>(
 /// only then does `theta_4 = -(theta_2 + theta_3)` give the sole back its home orientation;
 /// the Robonova legs have `w = (1, 0, 0)`. An axis direction that differs by more than
 /// [`crate::validate::default_tolerance`] (an antiparallel one too) is an
-/// [`Error::OutOfRange`] naming the joint; a prismatic joint is [`Error::NotRevolute`]; a
-/// chain with fewer than four joints, [`Error::WrongCount`].
+/// [`Error::OutOfRange`] naming the joint. A prismatic joint is [`Error::NotRevolute`], and a
+/// twist whose axis [`RotationAxis::from_twist`] refuses is its error. A chain that ends before
+/// a joint asked for is [`Error::WrongCount`]; the joints are read in the order hip pitch,
+/// knee, ankle pitch, so the first of these errors met is the one returned.
 ///
 /// ```
 /// use screwkin::prelude::*;
