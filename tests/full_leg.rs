@@ -112,3 +112,18 @@ fn an_unreachable_sole_or_target_is_least_squares_never_exact() {
     )
     .is_err());
 }
+
+/// A target on the hip roll's axis, to within rounding of its distance from the hip: every
+/// hip roll leaves it where it is, and the closed form answers the roll 0 on every branch
+/// (`hip_roll_roots`' degenerate case). The threshold is `eps (1 + |u|)`, `u` the target
+/// seen from the hip: here `u = (6 eps, 5.5, 0)` (three ulps of 2.5 off the axis), inside
+/// `eps (1 + 5.5)` and outside `eps * 5.5`, the threshold without its 1.
+#[test]
+fn a_target_on_the_hip_rolls_axis_keeps_the_roll_at_zero() {
+    let leg = robonova_right_leg::<B>();
+    let x = f64::from_bits(2.5f64.to_bits() + 3);
+    assert_eq!(x - 2.5, 6.0 * f64::EPSILON);
+    let branches = full_leg(&leg, [x, 5.5, 0.0], &SO3::identity()).unwrap();
+    assert!(!branches.is_empty());
+    assert!(branches.iter().all(|(q, _)| q[0] == 0.0), "{branches:?}");
+}

@@ -482,6 +482,16 @@ fn the_virtual_ankle_methods_refuse_a_chain_without_one() {
         );
         assert_eq!(full_leg_ik(chain, target, &sole, false).unwrap_err(), why);
     }
+    // The tolerance is inclusive: a knee axis (1, 2^-26, 0), of norm 1 in f64, is exactly
+    // sqrt(eps) = 2^-26 from the hip pitch's and accepted; twice that is refused.
+    let tilted = |y: f64| {
+        with(
+            2,
+            Joint::revolute("knee", [1.0, y, 0.0], knee, limits).unwrap(),
+        )
+    };
+    assert!(thesis::check_virtual_ankle(&tilted(f64::EPSILON.sqrt())).is_ok());
+    assert!(thesis::check_virtual_ankle(&tilted(2.0 * f64::EPSILON.sqrt())).is_err());
     // Too short a chain: a typed error, not a panic.
     let short = Chain::new(leg.joints()[..3].to_vec(), leg.home().clone()).unwrap();
     assert!(matches!(

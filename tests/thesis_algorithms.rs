@@ -257,3 +257,28 @@ fn a_claim_that_forward_kinematics_contradicts_is_missed() {
     assert!(!s.reached && s.position_error > 1e-7, "{s:?}");
     assert_eq!(s.status, IkStatus::Missed);
 }
+
+/// The status words, as the README's table of the command line's fields gives them, one per
+/// status in `IkStatus::ALL`'s order; only `exact` and `converged` claim success.
+#[test]
+fn the_status_words_are_the_documented_ones() {
+    let words: Vec<&str> = IkStatus::ALL.iter().map(|s| s.as_str()).collect();
+    assert_eq!(
+        words,
+        [
+            "exact",
+            "least_squares",
+            "converged",
+            "max_iterations",
+            "stalled",
+            "single_pass",
+            "clamped",
+            "missed"
+        ]
+    );
+    let claims: Vec<bool> = IkStatus::ALL.iter().map(|s| s.claims_success()).collect();
+    assert_eq!(
+        claims,
+        [true, false, true, false, false, false, false, false]
+    );
+}
