@@ -190,3 +190,52 @@ fn branches_that_both_reach_are_chosen_in_order() {
         "only {seen} targets with two distinct reaching branches"
     );
 }
+
+/// An iteration stopped by a tolerance looser than the reach tolerance meets its tolerance
+/// and misses the target: `missed`, not `converged` (`IkStatus::judged`). With the default
+/// tolerance (1e-10, below the reach tolerance) the same solves converge and reach.
+#[test]
+fn a_loose_tolerance_met_short_of_the_target_is_missed() {
+    use screwkin::ik::IkStatus;
+    let leg = robonova_right_leg::<B>();
+    let two = leg.subchain(&[1, 2]).unwrap();
+    let task = Task::<B>::position(sagittal_target(0.4, -0.9));
+    let loose = IterationOptions {
+        tolerance: 1e-2,
+        ..IterationOptions::default()
+    };
+    let solves = |it: IterationOptions| {
+        [
+            newton::solve(&two, &task, &[0.0, -0.3], NewtonStep::PseudoInverse, it).unwrap(),
+            newton::solve(
+                &two,
+                &task,
+                &[0.0, -0.3],
+                NewtonStep::Damped(DEFAULT_DLS_DAMPING),
+                it,
+            )
+            .unwrap(),
+            qp::solve(
+                &two,
+                &task,
+                &[0.0, -0.3],
+                QpOptions {
+                    iterations: it,
+                    ..QpOptions::default()
+                },
+            )
+            .unwrap()
+            .solution,
+        ]
+    };
+    for s in solves(loose) {
+        assert!(
+            !s.reached && s.position_error > 1e-9 && s.position_error <= 1e-2,
+            "{s:?}"
+        );
+        assert_eq!(s.status, IkStatus::Missed, "{s:?}");
+    }
+    for s in solves(IterationOptions::default()) {
+        assert!(s.reached && s.status == IkStatus::Converged, "{s:?}");
+    }
+}
