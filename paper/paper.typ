@@ -268,17 +268,18 @@ for it (#method("fixpoint").reachable targets), and reachable within the limits 
 exact branches lies within the joint limits (#method("fixpoint").reachable_within_limits). A trial
 succeeds when forward kinematics of the returned angles is within $10^(-6)$ cm of the target
 (the comparison's setting), whatever the method reports; each method's own claim is checked
-against the same forward kinematics (`claimed but missed`).
+against the same forward kinematics, and a claim of success that it contradicts is reported
+as `missed`, not as a success (the last column).
 
 #figure(
   text(size: 7pt, table(
     columns: 10,
     inset: 2.5pt,
     stroke: 0.3pt + gray,
-    table.header[method][success, reachable][success, reachable within limits][limit violations][median error (cm)][max error, reachable (cm)][median iterations][max iterations][median time (µs)][claimed but missed],
+    table.header[method][success, reachable][success, reachable within limits][limit violations][median error (cm)][max error, reachable (cm)][median iterations][max iterations][median time (µs)][missed],
     ..comparison.map(r => (r.method, pct(r.success_rate_reachable), pct(r.success_rate_within_limits),
       r.limit_violations, sci(r.position_error_median_cm), sci(r.position_error_max_reachable_cm),
-      r.iterations_median, r.iterations_max, time-of(r.method), r.claimed_but_missed)).flatten()
+      r.iterations_median, r.iterations_max, time-of(r.method), r.missed)).flatten()
   )),
   caption: [The methods on the sagittal problem (`ik_comparison.csv`; times per solve from
   `ik_comparison_times.csv`, which the `reproduce` run that wrote it measured). Only

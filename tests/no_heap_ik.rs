@@ -154,10 +154,13 @@ proptest! {
         let tol = reach_tolerance(nalgebra::Vector3::from(target).norm());
         prop_assert_eq!(s.reached, e <= tol);
         prop_assert_eq!(s.iterations, 1);
-        // Reached: exact. Missed: least squares when the branch says so; a branch that
-        // claims exactness and misses keeps its claim (as every closed form's status does),
-        // and `reached` tells.
-        let expected = if s.reached || *exact { IkStatus::Exact } else { IkStatus::LeastSquares };
+        // Reached: exact. Not reached: least squares when the branch says so, and missed
+        // when the branch claims exactness (IkStatus::judged).
+        let expected = match (s.reached, *exact) {
+            (true, _) => IkStatus::Exact,
+            (false, true) => IkStatus::Missed,
+            (false, false) => IkStatus::LeastSquares,
+        };
         prop_assert_eq!(s.status, expected);
     }
 

@@ -250,6 +250,7 @@ proptest! {
         if let Ok(steps) = thesis::step_sequence(&chain, &positions, o, limits) {
             for s in steps {
                 prop_assert!(finite_solution(&s.solution));
+                prop_assert!(!s.solution.status.claims_success() || s.solution.reached, "{s:?}");
                 prop_assert!(s.absolute_angles.iter().all(|x| finite(*x)));
             }
         }
@@ -273,6 +274,13 @@ proptest! {
             &chain,
             target,
         )?;
+        if let Ok(pose) = SE3::<B>::from_translation(target) {
+            check_solution(
+                closed_form::six_joint_leg_ik(&chain, &pose, limits).map(|s| s.solution),
+                &chain,
+                target,
+            )?;
+        }
         // The whole leg, with the sole at the home orientation (its `reached` checks the sole).
         let sole = chain.home().rotation().clone();
         check_solution(

@@ -258,8 +258,9 @@ fn a_claim_that_forward_kinematics_contradicts_is_missed() {
     assert_eq!(s.status, IkStatus::Missed);
 }
 
-/// The status words, as the README's table of the command line's fields gives them, one per
-/// status in `IkStatus::ALL`'s order; only `exact` and `converged` claim success.
+/// The status words (the list in the README's table of the command line's fields, copied
+/// here), one per status in `IkStatus::ALL`'s order; only `exact` and `converged` claim
+/// success.
 #[test]
 fn the_status_words_are_the_documented_ones() {
     let words: Vec<&str> = IkStatus::ALL.iter().map(|s| s.as_str()).collect();

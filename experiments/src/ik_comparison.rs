@@ -121,6 +121,9 @@ pub fn solve_all(
      -> Result<Trial, ExperimentError> {
         let g = chain.fk_space(q)?;
         let (position_error, _, reached) = reaches(&g, &tv, None);
+        // Every status is judged by the forward kinematics above: a claim that misses is
+        // `missed` (the closed form's row takes its status from its branch's flag).
+        let status = status.judged(reached);
         Ok(Trial {
             method,
             target,
@@ -389,7 +392,7 @@ pub fn convergence_csv(rows: &[Convergence]) -> String {
 pub fn markdown(summary_csv: &str, conv: &[Convergence]) -> String {
     let mut s =
         String::from("# IK methods compared on the sagittal problem (hip pitch and knee)\n\n");
-    s.push_str("Targets: a 1 cm grid, y in [-16, 16] cm, z in [-26, 2] cm (x = 2.5), and 200 random targets in the same box. Success: position error below 1e-6 cm. `reached`: the trials whose returned angles reach the target by forward kinematics (within 1e-9 times the target's distance from the origin, at least 1e-9 cm), whatever the method said; then the number of trials of each status the method reported (`missed`: the method would have said `exact` or `converged`, and forward kinematics says it missed); `claimed_but_missed`: the trials whose status is `exact` or `converged` that did not reach the target (zero by construction since `IkStatus::judged`, counted again here from the trials as a check). Times per solve are measured by `screwkin reproduce` into `ik_comparison_times.csv` (not committed: they change from run to run).\n\n");
+    s.push_str("Targets: a 1 cm grid, y in [-16, 16] cm, z in [-26, 2] cm (x = 2.5), and 200 random targets in the same box. Success: position error below 1e-6 cm. `reached`: the trials whose returned angles reach the target by forward kinematics (within 1e-9 times the target's distance from the origin, at least 1e-9 cm), whatever the method said; then the number of trials of each status the method reported (`missed`: the method would have said `exact` or `converged`, and forward kinematics says it missed); `claimed_but_missed`: the trials whose status is `exact` or `converged` that did not reach the target (zero by construction: every trial's status is `IkStatus::judged` by that forward kinematics; counted again here from the trials as a check). Times per solve are measured by `screwkin reproduce` into `ik_comparison_times.csv` (not committed: they change from run to run).\n\n");
     let rows: Vec<Vec<&str>> = summary_csv
         .lines()
         .map(|l| l.split(',').collect())
@@ -415,9 +418,10 @@ pub fn markdown(summary_csv: &str, conv: &[Convergence]) -> String {
     let unreach: Vec<&Convergence> = conv.iter().filter(|c| !c.reachable).collect();
     let count = |v: &[&Convergence], st: IkStatus| v.iter().filter(|c| c.status == st).count();
     let unreach_ends = format!(
-        "{} least squares (the orientation settles at the closest point), {} converged, {} stalled, {} at the {}-pass cap",
+        "{} least squares (the orientation settles at the closest point), {} converged, {} missed, {} stalled, {} at the {}-pass cap",
         count(&unreach, IkStatus::LeastSquares),
         count(&unreach, IkStatus::Converged),
+        count(&unreach, IkStatus::Missed),
         count(&unreach, IkStatus::Stalled),
         count(&unreach, IkStatus::MaxIterations),
         FixPointOptions::<f64>::default().max_iterations

@@ -471,7 +471,11 @@ fn hip_roll_roots<B: Backend<Scalar = f64>>(
 /// Every branch (up to two hip rolls times two knees), each with whether it is exact: its
 /// forward kinematics reaches the target and the sole ([`super::reaches`]); false when a
 /// subproblem returned its least-squares answer for a real gap, for example a sole
-/// orientation that the leg's two orientation degrees of freedom cannot give. Errors unless
+/// orientation that the leg's two orientation degrees of freedom cannot give. The
+/// subproblems' own flags are not consulted, so a branch that misses is never exact and its
+/// solution ([`full_leg_ik`]) is `least_squares`, never `missed`: with the pitch joints
+/// checked, the decomposition holds for any hip and ankle roll axes, and a miss with every
+/// subproblem exact could only be rounding beyond the reach tolerance. Errors unless
 /// the hip pitch, knee and ankle pitch turn about one axis direction
 /// ([`super::thesis::check_virtual_ankle`]).
 pub fn full_leg<B: Backend<Scalar = f64>>(

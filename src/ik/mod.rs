@@ -18,11 +18,17 @@ use crate::lie::{SE3, SO3};
 use num_traits::Float;
 
 /// How an IK method ended. Whether the target was reached is answered by
-/// [`IkSolution::reached`] from forward kinematics of the returned angles, and the status
-/// agrees with it where it claims success: `Exact` and `Converged` are reported only for an
-/// answer that reaches, a claim that forward kinematics contradicts being
-/// [`IkStatus::Missed`]. The other statuses claim nothing (a single pass can happen to land
-/// on the target).
+/// [`IkSolution::reached`] from forward kinematics of the returned angles, and the status of
+/// an [`IkSolution`] or a [`StackSolution`] agrees with it where it claims success: `Exact`
+/// and `Converged` are reported only with `reached`, a claim that forward kinematics
+/// contradicts being [`IkStatus::Missed`] ([`IkStatus::judged`]). The other statuses claim
+/// nothing (a single pass can happen to land on the target). `Missed` and `LeastSquares`
+/// describe the method's answer: when clamping to the limits changes it and the clamped
+/// angles happen to reach, they are kept, beside `reached`; when the clamped angles miss,
+/// the status is `Clamped`, whatever the method's was. (The intermediate results of the
+/// thesis's fix-point, [`thesis::two_joint_fixpoint`] and its kin, report the iteration's own
+/// ending, `Converged` when it met its tolerance: they have no forward kinematics of a final
+/// answer to judge.)
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
