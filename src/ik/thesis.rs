@@ -590,9 +590,7 @@ pub fn sagittal_two_joint_fixpoint_no_heap<B: Backend>(
 /// assert!(matches!(check_virtual_ankle(&flipped), Err(Error::OutOfRange { .. })));
 /// ```
 pub fn check_virtual_ankle<B: Backend>(chain: &Chain<B>) -> Result<()> {
-    let direction =
-        |j: usize| -> Result<B::Vec3> { Ok(RotationAxis::from_twist(&chain.joint(j)?.twist)?.w) };
-    let hip = direction(leg::HIP_PITCH)?;
+    let hip = axis(chain, leg::HIP_PITCH)?.w;
     for (j, what) in [
         (
             leg::KNEE,
@@ -603,7 +601,7 @@ pub fn check_virtual_ankle<B: Backend>(chain: &Chain<B>) -> Result<()> {
             "the distance between the ankle pitch's unit axis and the hip pitch's",
         ),
     ] {
-        let distance = B::norm(&B::sub3(&direction(j)?, &hip));
+        let distance = B::norm(&B::sub3(&axis(chain, j)?.w, &hip));
         if distance.is_nan() || distance > crate::validate::default_tolerance() {
             return Err(Error::OutOfRange {
                 what,
