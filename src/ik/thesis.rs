@@ -163,6 +163,7 @@ impl<'a, B: Backend> PassGeometry<'a, B> {
     }
 
     /// One pass towards `desired` (the body of [`two_joint_pass`]).
+    #[inline(always)]
     fn pass(&self, chain: &Chain<B>, p_b: &B::Vec3, desired: &SE3<B>) -> Result<TwoJointPass<B>> {
         let (a, b) = (self.a, self.b);
         let motion = desired.compose(&self.home_inverse);

@@ -103,7 +103,7 @@ impl<B: FieldBackend> SE3<B> {
     }
 
     /// `(R1, p1)(R2, p2) = (R1 R2, R1 p2 + p1)`.
-    #[inline]
+    #[inline(always)]
     pub fn compose(&self, o: &Self) -> Self {
         Self::from_parts(
             self.rotation.compose(&o.rotation),
@@ -271,6 +271,7 @@ impl<B: Backend> LieGroup for SE3<B> {
     }
 
     /// [`SE3::compose`].
+    #[inline(always)]
     fn compose(&self, o: &Self) -> Self {
         SE3::compose(self, o)
     }
