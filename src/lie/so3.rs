@@ -557,22 +557,46 @@ pub const ASIN_OVER_X_SERIES: [f64; 9] = [
 /// identity); else `asin(s) / s` for `c >` [`LOG_ASIN_COS`] and `acos(c) / s` below it
 /// (one inverse trigonometric function, cheaper than `atan2`). 1 at `s = 0`.
 pub fn theta_over_sin_from_sq<T: Real>(s_sq: T, c: T) -> T {
-    // The series is that of a small angle: c > 0 (a small sine with c < 0 is an angle near pi,
-    // for which acos(c) / s below is right).
-    if c > T::zero() && s_sq < T::lit(LOG_SERIES_SIN_SQ) {
-        ASIN_OVER_X_SERIES
+    match angle_from_sine_or_cosine(s_sq, c) {
+        Some(AngleAndSine { theta, inv_sin, .. }) => theta * inv_sin,
+        None => ASIN_OVER_X_SERIES
             .iter()
             .rev()
-            .fold(T::zero(), |acc, &a| acc * s_sq + T::lit(a))
-    } else {
-        let s = s_sq.sqrt();
-        let theta = if c > T::lit(LOG_ASIN_COS) {
-            s.asin()
-        } else {
-            c.acos()
-        };
-        theta / s
+            .fold(T::zero(), |acc, &a| acc * s_sq + T::lit(a)),
     }
+}
+
+/// An angle `theta` with its sine `s` and `1 / s`, from [`angle_from_sine_or_cosine`].
+#[derive(Clone, Copy, Debug)]
+struct AngleAndSine<T> {
+    theta: T,
+    sin: T,
+    inv_sin: T,
+}
+
+/// The branch of [`theta_over_sin_from_sq`], in one place for it and [`SO3::log_with_cos`]:
+/// `None` below [`LOG_SERIES_SIN_SQ`] with `c > 0` (the series' branch, a small angle: a small
+/// sine with `c < 0` is an angle near pi, for which `acos(c)` is right); else the angle by
+/// `asin(s)` for `c >` [`LOG_ASIN_COS`] or `acos(c)` below it, with `s` and `1 / s`. The
+/// reciprocal is taken before the inverse function, so that the division overlaps its call
+/// and only products follow it (the logarithm was 1.3x nalgebra's with `theta / s` after it).
+#[inline]
+fn angle_from_sine_or_cosine<T: Real>(s_sq: T, c: T) -> Option<AngleAndSine<T>> {
+    if c > T::zero() && s_sq < T::lit(LOG_SERIES_SIN_SQ) {
+        return None;
+    }
+    let sin = s_sq.sqrt();
+    let inv_sin = sin.recip();
+    let theta = if c > T::lit(LOG_ASIN_COS) {
+        sin.asin()
+    } else {
+        c.acos()
+    };
+    Some(AngleAndSine {
+        theta,
+        sin,
+        inv_sin,
+    })
 }
 
 /// The SO(3) left Jacobian `J_l(phi) = I + (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3
@@ -604,20 +628,36 @@ impl<B: Backend> SO3<B> {
     pub(crate) fn log_with_cos(&self) -> (SO3Tangent<B>, Option<CosAndThetaSin<B>>) {
         let r = B::mat3_to_rows(&self.r);
         let (one, half) = (B::Scalar::one(), B::Scalar::lit(0.5));
-        let c = ((r[0][0] + r[1][1] + r[2][2] - one) * half)
-            .max(-one)
-            .min(one);
+        // The cosine as computed, and clamped to [-1, 1] against rounding. Where the angle
+        // comes from the skew part (c >= -1/2) the unclamped one gives the same angle (it is
+        // compared with 0 and LOG_ASIN_COS, and its acos taken only below LOG_ASIN_COS, where
+        // the two are equal) without the clamp's latency before the call.
+        let c_unclamped = (r[0][0] + r[1][1] + r[2][2] - one) * half;
+        let c = c_unclamped.max(-one).min(one);
         let skew_part = B::scale3(
             &B::vec3(r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]),
             half,
         );
         if c >= B::Scalar::lit(LOG_SYMMETRIC_BRANCH_COS) {
-            // skew_part = sin(theta) w, so phi = skew_part * theta / sin(theta); theta / s is
-            // accurate for every angle of this branch (theta <= 2 pi / 3).
+            // skew_part = sin(theta) w, so phi = theta (skew_part / sin(theta)); dividing by s
+            // is accurate for every angle of this branch (theta <= 2 pi / 3).
             let s_sq = B::dot(&skew_part, &skew_part);
-            let theta_over_sin = theta_over_sin_from_sq(s_sq, c);
-            let phi = SO3Tangent(B::scale3(&skew_part, theta_over_sin));
-            return (phi, Some((c, theta_over_sin * s_sq)));
+            return match angle_from_sine_or_cosine(s_sq, c_unclamped) {
+                // phi = theta w, the axis w = skew_part / s formed while the angle is.
+                Some(AngleAndSine {
+                    theta,
+                    sin,
+                    inv_sin,
+                }) => {
+                    let axis = B::scale3(&skew_part, inv_sin);
+                    (SO3Tangent(B::scale3(&axis, theta)), Some((c, theta * sin)))
+                }
+                None => {
+                    let theta_over_sin = theta_over_sin_from_sq(s_sq, c);
+                    let phi = SO3Tangent(B::scale3(&skew_part, theta_over_sin));
+                    (phi, Some((c, theta_over_sin * s_sq)))
+                }
+            };
         }
         let sym = |i: usize, j: usize| {
             let d = if i == j { c } else { B::Scalar::zero() };
