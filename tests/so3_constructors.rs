@@ -286,3 +286,24 @@ fn log_at_and_near_the_identity() {
         }
     }
 }
+
+/// `theta_over_sin_from_sq` itself, on every branch: the series (theta below about 0.1),
+/// `asin(s) / s` (below pi / 4) and `acos(c) / s` (from pi / 4 to 2 pi / 3), each within a few
+/// ulp of `theta / sin(theta)` (the logarithm no longer goes through its last two: it forms
+/// the axis `skew / s` itself, so they need their own test).
+#[test]
+fn theta_over_sin_on_each_branch() {
+    use screwkin::lie::so3::{theta_over_sin_from_sq, LOG_ASIN_COS, LOG_SERIES_SIN_SQ};
+    for theta in [0.05f64, 0.09, 0.2, 0.5, 0.7, 0.9, 1.2, 1.5, 2.0, 2.09] {
+        let (s, c) = theta.sin_cos();
+        let got = theta_over_sin_from_sq(s * s, c);
+        let want = theta / s;
+        assert!(
+            (got - want).abs() <= 8.0 * f64::EPSILON * want,
+            "theta {theta}: {got} against {want}"
+        );
+    }
+    // The branches are the ones named: the three sample angles of each side of the switches.
+    assert!(0.09f64.sin().powi(2) < LOG_SERIES_SIN_SQ && 0.2f64.sin().powi(2) > LOG_SERIES_SIN_SQ);
+    assert!(0.7f64.cos() > LOG_ASIN_COS && 0.9f64.cos() < LOG_ASIN_COS);
+}
