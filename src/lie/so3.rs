@@ -719,9 +719,10 @@ impl<B: Backend> LieGroup for SO3<B> {
     /// 2017, Sec. 3.2.3.3).
     ///
     /// With `cos = (tr R - 1)/2`: for `cos >= -1/2` the rotation vector is the skew part
-    /// `(R - R^T)^∨ / 2 = sin(theta) w`, scaled by `theta / sin(theta)`
-    /// ([`theta_over_sin_from_sq`]: the angle from `asin` below `pi / 4` and from `acos`
-    /// above, each where it is accurate). Above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`])
+    /// `(R - R^T)^∨ / 2 = sin(theta) w`, scaled by `theta / sin(theta)`: near the identity by
+    /// the series of [`theta_over_sin_from_sq`], else as the axis `w` (the skew part over
+    /// `sin(theta)`) times the angle, from `asin` below `pi / 4` and from `acos` above, each
+    /// where it is accurate (the same branches as [`theta_over_sin_from_sq`]). Above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`])
     /// it is read from the symmetric part `(R + R^T)/2 - cos I = (1 - cos) w w^T`, whose
     /// column of largest diagonal is accurate up to `theta = pi`; the skew part then only
     /// gives the sign, and the angle is `atan2(|sin|, cos)`. **At `theta = pi`**, where `w` and `-w` are the same rotation, the
