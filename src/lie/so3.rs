@@ -559,11 +559,17 @@ pub const ASIN_OVER_X_SERIES: [f64; 9] = [
 pub fn theta_over_sin_from_sq<T: Real>(s_sq: T, c: T) -> T {
     match angle_from_sine_or_cosine(s_sq, c) {
         Some(AngleAndSine { theta, inv_sin, .. }) => theta * inv_sin,
-        None => ASIN_OVER_X_SERIES
-            .iter()
-            .rev()
-            .fold(T::zero(), |acc, &a| acc * s_sq + T::lit(a)),
+        None => asin_over_sin_series(s_sq),
     }
+}
+
+/// The series branch of [`theta_over_sin_from_sq`]: `asin(s) / s` from [`ASIN_OVER_X_SERIES`]
+/// in powers of `s^2`.
+fn asin_over_sin_series<T: Real>(s_sq: T) -> T {
+    ASIN_OVER_X_SERIES
+        .iter()
+        .rev()
+        .fold(T::zero(), |acc, &a| acc * s_sq + T::lit(a))
 }
 
 /// An angle `theta` with its sine `s` and `1 / s`, from [`angle_from_sine_or_cosine`].
@@ -653,7 +659,7 @@ impl<B: Backend> SO3<B> {
                     (SO3Tangent(B::scale3(&axis, theta)), Some((c, theta * sin)))
                 }
                 None => {
-                    let theta_over_sin = theta_over_sin_from_sq(s_sq, c);
+                    let theta_over_sin = asin_over_sin_series(s_sq);
                     let phi = SO3Tangent(B::scale3(&skew_part, theta_over_sin));
                     (phi, Some((c, theta_over_sin * s_sq)))
                 }
