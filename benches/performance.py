@@ -70,10 +70,13 @@ ROUND_DIRS = _round_dirs()
 middle = statistics.median
 
 
-def in_rounds(group, ours_name, peer_name):
+def in_rounds(group, ours_name, peer_name, peer_group=None):
     """(our figure, peer figure, [ratio of each round]) over the rounds in which both were
-    measured, the figures the medians over those rounds; None when no round has both."""
-    pairs = [(median_ns(group, ours_name, d), median_ns(group, peer_name, d)) for d in ROUND_DIRS]
+    measured, the figures the medians over those rounds; None when no round has both. The
+    peer's bench is in `peer_group` when given, else in `group`."""
+    peer_group = group if peer_group is None else peer_group
+    pairs = [(median_ns(group, ours_name, d), median_ns(peer_group, peer_name, d))
+             for d in ROUND_DIRS]
     pairs = [(a, b) for a, b in pairs if a is not None and b is not None]
     if not pairs:
         return None
@@ -210,7 +213,9 @@ for group in ["SO3", "SE3"]:
 # inside Newton and DLS, on the 6 x n spatial Jacobian), 5 to 1280 joints. The goal is that
 # faer is put to work where it wins: the Newton and DLS steps take faer's solve from the
 # crossover constants of src/backend/dense.rs (read from there) and nalgebra's below; a row is
-# met when the library the step takes at that size is the faster one in this run.
+# met when the library the step takes at that size is the faster one: by the median of the
+# rounds' same-run ratios (benches/performance.sh runs these solves in every round, faer's and
+# nalgebra's back to back), by one run when there are no rounds.
 DENSE_RS = (ROOT / "src" / "backend" / "dense.rs").read_text()
 
 
@@ -233,10 +238,16 @@ for what, label, const in [("pinv", "SVD pseudo-inverse solve", "FAER_PSEUDO_INV
             add("faer dense", f"{label}, 6 x {n} Jacobian, faer", fmt(ours), "ns",
                 "nalgebra DMatrix", fmt(peer), None, goal_text, "no")
             continue
-        r = ours / peer
+        found = in_rounds(f"{prefix} {what} faer", name, name, f"{prefix} {what} nalgebra")
+        if found is None:
+            r, spread = ours / peer, "one run"
+        else:
+            ours, peer, ratios = found
+            r = middle(ratios)
+            spread = f"{min(ratios):.3g} to {max(ratios):.3g} over {len(ratios)} rounds"
         met = (r <= 1.0) == (takes == "faer")
         add("faer dense", f"{label}, 6 x {n} Jacobian, faer", fmt(ours), "ns", "nalgebra DMatrix",
-            fmt(peer), r, goal_text, "yes" if met else "no", "one run")
+            fmt(peer), r, goal_text, "yes" if met else "no", spread)
 
 # 3. The subproblems against ik-geo, the leg's FK against the k crate.
 for pk in ["PK1", "PK2", "PK3"]:

@@ -7,7 +7,8 @@
 #
 # The benches whose goals are ratios against a peer in the same run (the Lie groups against
 # nalgebra, the subproblems and the leg's FK against ik-geo and the k crate, and since
-# 2026-12-18 the batch speed-ups and the IK methods' ratios) run ROUNDS times (default 4),
+# 2026-12-18 the batch speed-ups, the IK methods' ratios and faer's dense solves beside
+# nalgebra's) run ROUNDS times (default 4),
 # one after the other; in the first two, each group's members (screwkin and its peers doing
 # the same job) run back to back, in the reverse order on even rounds. Each round's criterion
 # results are kept under target/performance/rounds/<k>, and the report takes, for each of their ratios, the median of
@@ -15,7 +16,7 @@
 # between benches a few seconds apart, one run's ratio moves by tens of percent (2026-12-17,
 # leg FK against the k crate: 0.285, 0.469 and 0.284 in three runs of a minute each).
 #
-# Usage: bash benches/performance.sh   (about 28 minutes on 2 cores with 4 rounds, 2026-12-18;
+# Usage: bash benches/performance.sh   (about 38 minutes on 2 cores with 4 rounds, 2026-12-18;
 # needs python3, and cmake for the peers member's ik-geo). WARM and MEASURE (seconds, default 1 and 3) set criterion's
 # warm-up and measurement time per bench; ROUNDS the number of rounds.
 set -euo pipefail
@@ -42,10 +43,15 @@ for round in $(seq 1 "$rounds"); do
     # their members run one after the other within their group, in one order.
     cargo bench --bench ik_batch -- "${times[@]}"
     cargo bench -p screwkin-experiments --bench ik_methods -- "${times[@]}"
+    # faer's dense solves beside nalgebra's (the scaling bench's pinv and dls groups, 5 to 1280
+    # columns): the crossover constants' rows, whose one-run ratio near the crossover moved
+    # between 0.96 and 1.44 from run to run (2026-12-16 to 12-18, 6 x 80 SVD).
+    cargo bench --bench scaling -- "${times[@]}" '^(scaling|crossover) (pinv|dls) (nalgebra|faer)/'
     mkdir -p "target/performance/rounds/$round"
     cp -r target/criterion/. "target/performance/rounds/$round/"
 done
-cargo bench --bench scaling -- "${times[@]}"
+# The rest of the scaling bench once (its dense solves ran in the rounds).
+cargo bench --bench scaling -- "${times[@]}" '^scaling (fk|space jacobian|newton|dls|qp)/'
 cargo bench -p screwkin-experiments --bench thesis_timings -- "${times[@]}"
 mkdir -p target/performance
 cargo run --release -q -p screwkin-experiments --example performance_facts >target/performance/facts.csv

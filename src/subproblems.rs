@@ -391,6 +391,24 @@ pub fn pk2<B: Backend>(
     })
 }
 
+/// `x` wrapped into `(-pi, pi]` by one turn at most, for `x` in `[-2 pi, 2 pi]` ([`pk3`]'s
+/// angles: `theta0` in `[-pi, pi]` plus `pi`, or plus or minus `phi` in `[0, pi]`). On that
+/// interval it equals `x - 2 pi floor((x + pi) / (2 pi))` (then `+ 2 pi` at `-pi`) to the
+/// bit: each sum or difference with `2 pi` is exact (Sterbenz's lemma), and the floor's
+/// quotient lies on the same side of each whole number as `x` does of `pi` or `-pi`
+/// (checked in this module's tests). The floor, a libm call, took 1% of the closed form's time
+/// (perf, 2026-12-18).
+fn wrap_by_one_turn<T: Real>(x: T) -> T {
+    let (pi, tau) = (T::PI(), T::TAU());
+    if x > pi {
+        x - tau
+    } else if x <= -pi {
+        x + tau
+    } else {
+        x
+    }
+}
+
 /// The solution of [`pk3`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pk3<T> {
@@ -456,21 +474,12 @@ pub fn pk3<B: Backend>(
     let delta_sq = delta * delta - axial * axial;
     let cos_phi = (nu * nu + nv * nv - delta_sq) / (two * nu * nv);
     let cos_tol = tol * (B::Scalar::one() + size) / (nu * nv).max(B::Scalar::EPSILON);
-    let wrap = |x: B::Scalar| {
-        let (pi, tau) = (B::Scalar::PI(), B::Scalar::TAU());
-        let y = x - tau * ((x + pi) / tau).floor();
-        if y <= -pi {
-            y + tau
-        } else {
-            y
-        }
-    };
     if cos_phi > B::Scalar::one() + cos_tol || cos_phi < -B::Scalar::one() - cos_tol {
         // Too close (cos > 1) -> nearest approach theta0; too far (cos < -1) -> farthest.
         let theta = if cos_phi > B::Scalar::one() {
             theta0
         } else {
-            wrap(theta0 + B::Scalar::PI())
+            wrap_by_one_turn(theta0 + B::Scalar::PI())
         };
         return Ok(Pk3 {
             solutions: Solutions::one(theta),
@@ -480,13 +489,57 @@ pub fn pk3<B: Backend>(
     }
     let phi = cos_phi.max(-B::Scalar::one()).min(B::Scalar::one()).acos();
     let solutions = if phi <= cos_tol.sqrt() || (B::Scalar::PI() - phi) <= cos_tol.sqrt() {
-        Solutions::one(wrap(theta0 + phi))
+        Solutions::one(wrap_by_one_turn(theta0 + phi))
     } else {
-        Solutions::two(wrap(theta0 + phi), wrap(theta0 - phi))
+        Solutions::two(
+            wrap_by_one_turn(theta0 + phi),
+            wrap_by_one_turn(theta0 - phi),
+        )
     };
     Ok(Pk3 {
         solutions,
         is_least_squares: false,
         case: RotationCase::Regular,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap_by_one_turn;
+    use std::f64::consts::{PI, TAU};
+
+    /// The formula `wrap_by_one_turn` replaced, in `pk3` until 2026-12-18.
+    fn by_floor(x: f64) -> f64 {
+        let y = x - TAU * ((x + PI) / TAU).floor();
+        if y <= -PI {
+            y + TAU
+        } else {
+            y
+        }
+    }
+
+    #[test]
+    fn wrap_by_one_turn_is_the_floor_formula() {
+        // The neighbourhoods, 64 ulp either side, of the points where either formula turns
+        // (-2 pi, -pi, pi, 2 pi) and of 0, then an even grid over [-2 pi, 2 pi].
+        let mut xs = vec![];
+        for centre in [-TAU, -PI, 0.0, PI, TAU] {
+            let (mut up, mut down) = (centre, centre);
+            for _ in 0..64 {
+                xs.extend([up, down]);
+                (up, down) = (up.next_up(), down.next_down());
+            }
+        }
+        let n = 1_000_000;
+        xs.extend((0..=n).map(|i| -TAU + 2.0 * TAU * f64::from(i) / f64::from(n)));
+        for x in xs.into_iter().filter(|x| (-TAU..=TAU).contains(x)) {
+            let (ours, floor) = (wrap_by_one_turn(x), by_floor(x));
+            assert_eq!(
+                ours.to_bits(),
+                floor.to_bits(),
+                "x = {x:e}: {ours:e} against {floor:e}"
+            );
+            assert!(-PI < ours && ours <= PI, "x = {x:e}: {ours:e}");
+        }
+    }
 }
