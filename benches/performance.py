@@ -12,7 +12,8 @@ facts that `cargo run --release -p screwkin-experiments --example performance_fa
 
 Every ratio is screwkin's median over the peer's median in the same run. For the benches that
 benches/performance.sh runs in rounds (target/performance/rounds/<k>: the Lie groups, the
-subproblems and the leg's FK, the batch API, the IK methods), the ratio is the median of the
+subproblems and the leg's FK, the batch API, the IK methods, faer's and nalgebra's dense
+solves), the ratio is the median of the
 rounds' same-run ratios, its range over the rounds is reported beside it, and the figures are the medians over the rounds
 of each side's criterion median (so figure / peer figure need not be the ratio). The rounds
 are used only when the last one holds the same results as target/criterion (a `cargo bench`

@@ -43,9 +43,11 @@ for round in $(seq 1 "$rounds"); do
     # their members run one after the other within their group, in one order.
     cargo bench --bench ik_batch -- "${times[@]}"
     cargo bench -p screwkin-experiments --bench ik_methods -- "${times[@]}"
-    # faer's dense solves beside nalgebra's (the scaling bench's pinv and dls groups, 5 to 1280
-    # columns): the crossover constants' rows, whose one-run ratio near the crossover moved
-    # between 0.96 and 1.44 from run to run (2026-12-16 to 12-18, 6 x 80 SVD).
+    # faer's dense solves beside nalgebra's (the scaling bench's groups `scaling pinv faer` /
+    # `nalgebra`, `scaling dls faer` / `nalgebra` and `crossover ...`, 5 to 1280 columns; not
+    # the IK groups such as `scaling dls`): the crossover constants' rows, whose one-run ratio
+    # near the crossover moved between 0.96 and 1.44 from run to run (2026-12-16 to 12-18,
+    # 6 x 80 SVD).
     cargo bench --bench scaling -- "${times[@]}" '^(scaling|crossover) (pinv|dls) (nalgebra|faer)/'
     mkdir -p "target/performance/rounds/$round"
     cp -r target/criterion/. "target/performance/rounds/$round/"

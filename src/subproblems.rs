@@ -391,13 +391,18 @@ pub fn pk2<B: Backend>(
     })
 }
 
-/// `x` wrapped into `(-pi, pi]` by one turn at most, for `x` in `[-2 pi, 2 pi]` ([`pk3`]'s
-/// angles: `theta0` in `[-pi, pi]` plus `pi`, or plus or minus `phi` in `[0, pi]`). On that
-/// interval it equals `x - 2 pi floor((x + pi) / (2 pi))` (then `+ 2 pi` at `-pi`) to the
-/// bit: each sum or difference with `2 pi` is exact (Sterbenz's lemma), and the floor's
-/// quotient lies on the same side of each whole number as `x` does of `pi` or `-pi`
-/// (checked in this module's tests). The floor, a libm call, took 1% of the closed form's time
-/// (perf, 2026-12-18).
+/// `x` wrapped into `(-pi, pi]` by one turn at most, for `x` in `[-2 pi, 2 pi]`: [`pk3`]'s
+/// angles, `theta0` in `(-pi, pi]` ([`signed_angle`]) plus `pi`, or plus or minus `phi` in
+/// `[0, pi]` (`acos`); with the scalar's constants `pi + pi` is `2 pi` exactly, so the rounded
+/// sums stay in the interval. There it gives, to the bit, what `pk3` computed before,
+/// `y = x - 2 pi floor((x + pi) / (2 pi))`, then `y + 2 pi` where `y <= -pi` (this module's
+/// tests compare the two on f64 and f32): the floor is -1, 0 or 1; the difference with `2 pi`
+/// on either branch here is exact (Sterbenz's lemma); and where the quotient rounds to 1 with
+/// `x` not above `pi` (at `pi`, and at the float just below it) the old formula's last step
+/// gave `x` back. On a dual number the derivative is `x`'s in both (the floor is a constant),
+/// but for the sign of a zero derivative at those two points. The floor is a libm call on
+/// baseline x86-64: 1% of the closed form's time (perf, 2026-12-18), and PK3 went from 72
+/// to 63 ns without it (ik-geo's subproblem 3: 72 ns; by hand, alternating builds).
 fn wrap_by_one_turn<T: Real>(x: T) -> T {
     let (pi, tau) = (T::PI(), T::TAU());
     if x > pi {
@@ -506,40 +511,48 @@ pub fn pk3<B: Backend>(
 #[cfg(test)]
 mod tests {
     use super::wrap_by_one_turn;
-    use std::f64::consts::{PI, TAU};
 
-    /// The formula `wrap_by_one_turn` replaced, in `pk3` until 2026-12-18.
-    fn by_floor(x: f64) -> f64 {
-        let y = x - TAU * ((x + PI) / TAU).floor();
-        if y <= -PI {
-            y + TAU
-        } else {
-            y
-        }
-    }
-
-    #[test]
-    fn wrap_by_one_turn_is_the_floor_formula() {
-        // The neighbourhoods, 64 ulp either side, of the points where either formula turns
-        // (-2 pi, -pi, pi, 2 pi) and of 0, then an even grid over [-2 pi, 2 pi].
-        let mut xs = vec![];
-        for centre in [-TAU, -PI, 0.0, PI, TAU] {
-            let (mut up, mut down) = (centre, centre);
-            for _ in 0..64 {
-                xs.extend([up, down]);
-                (up, down) = (up.next_up(), down.next_down());
+    /// [`wrap_by_one_turn`] against the formula it replaced in `pk3` (2026-12-18), bit for
+    /// bit, and inside `(-pi, pi]`: on `-0`, on every float within 64 ulp of the points
+    /// where either turns (`-2 pi`, `-pi`, `pi`, `2 pi`) and of 0, and on an even grid over
+    /// `[-2 pi, 2 pi]`.
+    macro_rules! agrees_with_the_floor_formula {
+        ($name:ident, $t:ident) => {
+            #[test]
+            fn $name() {
+                use std::$t::consts::{PI, TAU};
+                let by_floor = |x: $t| {
+                    let y = x - TAU * ((x + PI) / TAU).floor();
+                    if y <= -PI {
+                        y + TAU
+                    } else {
+                        y
+                    }
+                };
+                let mut xs = vec![-0.0];
+                for centre in [-TAU, -PI, 0.0, PI, TAU] {
+                    xs.push(centre);
+                    let (mut up, mut down) = (centre, centre);
+                    for _ in 0..64 {
+                        (up, down) = (up.next_up(), down.next_down());
+                        xs.extend([up, down]);
+                    }
+                }
+                let n = 1_000_000u32;
+                xs.extend((0..=n).map(|i| -TAU + 2.0 * TAU * (i as $t) / (n as $t)));
+                for x in xs.into_iter().filter(|x| (-TAU..=TAU).contains(x)) {
+                    let (ours, floor) = (wrap_by_one_turn(x), by_floor(x));
+                    assert_eq!(
+                        ours.to_bits(),
+                        floor.to_bits(),
+                        "x = {x:e}: {ours:e} against {floor:e}"
+                    );
+                    assert!(-PI < ours && ours <= PI, "x = {x:e}: {ours:e}");
+                }
             }
-        }
-        let n = 1_000_000;
-        xs.extend((0..=n).map(|i| -TAU + 2.0 * TAU * f64::from(i) / f64::from(n)));
-        for x in xs.into_iter().filter(|x| (-TAU..=TAU).contains(x)) {
-            let (ours, floor) = (wrap_by_one_turn(x), by_floor(x));
-            assert_eq!(
-                ours.to_bits(),
-                floor.to_bits(),
-                "x = {x:e}: {ours:e} against {floor:e}"
-            );
-            assert!(-PI < ours && ours <= PI, "x = {x:e}: {ours:e}");
-        }
+        };
     }
+
+    agrees_with_the_floor_formula!(wrap_by_one_turn_is_the_floor_formula_f64, f64);
+    agrees_with_the_floor_formula!(wrap_by_one_turn_is_the_floor_formula_f32, f32);
 }
