@@ -34,7 +34,8 @@ tests_for() {
   case "$1" in
     src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test field_laws --test log_near_pi --test nalgebra_conversions --test law_suite_bites --test coefficients --test matrix_defaults --test so3_constructors --test invalid_input" ;;
     src/twist.rs) echo "--lib --test twist --test exact_laws --test chain" ;;
-    src/subproblems.rs) echo "--test subproblems --test exact_laws --test invalid_input" ;;
+    # subproblems.rs: its unit tests (--lib) check wrap_by_one_turn against the formula it replaced.
+    src/subproblems.rs) echo "--lib --test subproblems --test exact_laws --test invalid_input" ;;
     src/chain.rs) echo "--lib --test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
     src/ik/closed_form.rs) echo "--lib --test no_heap_ik --test baselines --test full_leg --test dual_jacobians --test no_panic" ;;
     src/ik/thesis.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines --test no_panic" ;;
