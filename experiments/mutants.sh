@@ -71,6 +71,22 @@ files=("$@")
 if [ ${#files[@]} -eq 0 ]; then
   files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/subproblems.rs src/chain.rs)
 fi
+# Every exclusion of .cargo/mutants.toml names one mutant by file, line and column: after an
+# edit moves the code, an exclusion may name a line where no such mutant is, and its mutant
+# runs again (2026-12-18: two of them had gone stale). So each must match at least one of
+# the mutants cargo-mutants would generate without the config.
+stale=$(cargo mutants --no-config --list 2>/dev/null | python3 -c '
+import re, sys, tomllib
+names = sys.stdin.read().splitlines()
+for pattern in tomllib.load(open(".cargo/mutants.toml", "rb")).get("exclude_re", []):
+    if not any(re.search(pattern, name) for name in names):
+        print(pattern)
+')
+if [ -n "$stale" ]; then
+  echo "experiments/mutants.sh: exclusions in .cargo/mutants.toml that match no mutant (update their line:column):" >&2
+  echo "$stale" >&2
+  exit 1
+fi
 # A mutant that fails a proptest makes proptest save its seed beside the test
 # (tests/*.proptest-regressions, and proptest-regressions/ for the library's unit tests):
 # those are the mutants' failures, not the code's, so the

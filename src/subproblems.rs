@@ -202,6 +202,12 @@ pub fn pk1_atan2_arguments<B: FieldBackend>(
 /// let s = pk1(&hip, &B::vec3(2.5, 0.0, -19.0), &B::vec3(-16.5, 0.0, 0.0)).unwrap();
 /// assert!((s.theta.to_degrees() - 90.0).abs() < 1e-12 && !s.is_least_squares);
 /// ```
+///
+/// Always inlined: called out of line, its result passed through memory, and reading it
+/// back right after the call stalled (fields stored one by one, then loaded 16 bytes at a
+/// time); inlined, PK1's bench went from 50 to 40 ns and the thesis's walk from 64 to 61 us
+/// (by hand, alternating builds, 2026-12-18).
+#[inline(always)]
 pub fn pk1<B: Backend>(axis: &RotationAxis<B>, p: &B::Vec3, k: &B::Vec3) -> Result<Pk1<B::Scalar>> {
     check_point::<B>("the point p", p)?;
     check_point::<B>("the target point k", k)?;

@@ -18,7 +18,7 @@ fn to_matrix(rows: &[Vec<f64>]) -> Option<DMatrix<f64>> {
 /// The least-squares solution `x = A⁺ b` of `A x = b` by the SVD pseudo-inverse, with
 /// singular values below `rcond` times the largest treated as zero. `None` for empty or
 /// ragged input, a wrong length of `b`, a negative or non-finite `rcond` (as
-/// [`faer_dense::pseudo_inverse_solve`]), or a non-finite result.
+/// `faer_dense::pseudo_inverse_solve`), or a non-finite result.
 pub fn pseudo_inverse_solve(a: &[Vec<f64>], b: &[f64], rcond: f64) -> Option<Vec<f64>> {
     let m = to_matrix(a)?;
     if b.len() != m.nrows() || !(rcond >= 0.0 && rcond.is_finite()) {

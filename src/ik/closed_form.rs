@@ -152,6 +152,10 @@ impl<'a, B: Backend> TwoJoint<'a, B> {
     }
 
     /// The branch of knee angle `t3`: `(hip pitch, knee, exact)`, the hip pitch by PK1.
+    /// Out of line: with [`pk1`] inlined into it, and it into the stack-held entry point,
+    /// that entry point took 392 to 400 ns against 361 to 364 (by hand, 2026-12-18); out
+    /// of line, the same as before PK1 was inlined.
+    #[inline(never)]
     fn branch(&self, t3: B::Scalar) -> Result<AnglePair<B::Scalar>> {
         let moved = self.chain.joint_motion(leg::KNEE, t3)?.act(self.tool);
         let s = pk1(&self.hip, &moved, self.target)?;
