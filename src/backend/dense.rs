@@ -57,7 +57,7 @@ pub fn damped_least_squares(a: &[Vec<f64>], b: &[f64], lambda: f64) -> Option<Ve
 /// 2026-12-18 (13:50, 14:45, one run each; 16:18, the median of 4 rounds): 1.06 / 0.981 /
 /// 0.657, 1.06 / 0.959 / 0.651, 1.09 / 0.993 (0.986 to 1.01 over the rounds) / 0.676
 /// nalgebra's time, and 0.35 to 0.42 at 320 to 1280. At 80 columns the two are within about
-/// 2% of each other: the edge. 160 until 2026-12-18, from the runs of 2026-12-16 on a 2.6 GHz
+/// 4% of each other: the edge. 160 until 2026-12-18, from the runs of 2026-12-16 on a 2.6 GHz
 /// machine, where faer's took 1.2x to 1.31x at 80 columns and 0.85x to 0.95x at 160: the
 /// edge moves with the machine.
 pub const FAER_PSEUDO_INVERSE_FROM_COLUMNS: usize = 80;
