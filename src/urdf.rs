@@ -35,10 +35,13 @@ use crate::lie::{SE3, SO3};
 use crate::validate::{check_lengths, MAX_ANGLE, MAX_LENGTH};
 use std::collections::HashMap;
 
+/// An [`Error::Urdf`] on one line: each control character of the element (a name in the file
+/// may hold a newline) and of the problem (urdf-rs's messages span lines) written as a space.
 fn urdf_error(element: impl Into<String>, problem: impl Into<String>) -> Error {
+    let one_line = |s: String| s.replace(|c: char| c.is_control(), " ");
     Error::Urdf {
-        element: element.into(),
-        problem: problem.into().replace(['\n', '\r'], " "),
+        element: one_line(element.into()),
+        problem: one_line(problem.into()),
     }
 }
 

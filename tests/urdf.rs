@@ -364,6 +364,16 @@ fn malformed_urdf_is_an_error_naming_the_element() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("joint \"j1\"") && e.contains("limits"), "{e}");
+    // A name holding a newline (or another control character) is named on one line.
+    let named = unordered.replace("name=\"j1\"", "name=\"j\n\t1\"");
+    assert_ne!(named, unordered);
+    let e = chain_from_str::<B>(&two(&named, ""), "a", "b")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("joint \"j  1\"") && !e.chars().any(char::is_control),
+        "{e:?}"
+    );
     let e = chain_from_file::<B>(std::path::Path::new("/nonexistent.urdf"), "a", "b")
         .unwrap_err()
         .to_string();
