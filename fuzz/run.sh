@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the command line and the public constructors for a bounded time each and writes
+# Fuzzes the command line, the public constructors and the URDF reader for a bounded time each and writes
 # experiments/out/robustness.md (executions, coverage, crashes). Crashes found are copied
 # to fuzz/regressions/<target>/, which experiments/tests/fuzz_regressions.rs replays.
 # Usage: bash fuzz/run.sh [SECONDS_PER_TARGET]   (default 120; needs the nightly toolchain)
@@ -9,7 +9,7 @@ seconds="${1:-120}"
 command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked
 report=../experiments/out/robustness.md
 rows=""
-for target in cli constructors; do
+for target in cli constructors urdf; do
   mkdir -p "corpus/$target" "regressions/$target"
   [ -d "seeds/$target" ] && cp -n seeds/"$target"/* "corpus/$target/" 2>/dev/null || true
   cp -n regressions/"$target"/* "corpus/$target/" 2>/dev/null || true
@@ -32,14 +32,16 @@ for target in cli constructors; do
   rm -f "$log"
 done
 {
-  echo "# Robustness: fuzzing the command line and the public constructors"
+  echo "# Robustness: fuzzing the command line, the public constructors and the URDF reader"
   echo
   echo "Measured by \`bash fuzz/run.sh $seconds\` (cargo-fuzz, libFuzzer, nightly toolchain): each"
   echo "target runs for the time given, from the seeds in \`fuzz/seeds/\` and every input kept in"
   echo "\`fuzz/regressions/\`. A crash is a panic, an exit code other than 0, 1 or 2 (\`cli\`: the"
   echo "command line in process, arguments split on NUL, \`reproduce\` and \`plot\` left out), or a"
   echo "non-finite number in an \`Ok\` (\`constructors\`: SO(3)/SE(3)/twist constructors, PK1, PK3,"
-  echo "a chain of up to five joints and the thesis's IK methods on it, on arbitrary bit patterns)."
+  echo "a chain of up to five joints and the thesis's IK methods on it, on arbitrary bit patterns;"
+  echo "\`urdf\`: a URDF file and the chain between two of its links, from the example robots: also"
+  echo "an error message of more than one line, or a built chain whose pose at 0.1 is not finite)."
   echo "Crashes are copied to \`fuzz/regressions/<target>/\` and replayed by"
   echo "\`experiments/tests/fuzz_regressions.rs\` in \`cargo test\`. The counts change from run to run"
   echo "(they are measured, not compared in CI)."

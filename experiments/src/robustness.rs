@@ -1,7 +1,8 @@
 //! The bodies of the fuzz targets (`fuzz/`, cargo-fuzz), here so that the regression test
 //! (`tests/fuzz_regressions.rs`) replays every input kept in `fuzz/regressions/` through the
 //! same code. Each panics on what counts as a crash: a panic inside, an exit code other than
-//! 0, 1 or 2, or a non-finite number in an `Ok`.
+//! 0, 1 or 2, a non-finite number in an `Ok`, or (URDF) an error message of more than one
+//! line.
 
 use screwkin::chain::{Chain, Joint};
 use screwkin::ik::thesis::{self, FixPointOptions};
@@ -42,6 +43,35 @@ pub fn numbers(data: &[u8]) -> Vec<f64> {
             f64::from_le_bytes(b)
         })
         .collect()
+}
+
+/// Reads the input as a URDF file and the chain between two of its links: the first line
+/// names the base and tip links (`BASE TIP`), the rest is the XML (lossily UTF-8). Panics on
+/// a chain whose forward kinematics at 0.1 rad (or length unit) a joint is not finite, and on
+/// an error message that is not one line free of control characters. Returns whether a chain
+/// was built.
+pub fn fuzz_urdf(data: &[u8]) -> bool {
+    let text = String::from_utf8_lossy(data);
+    let (names, xml) = text.split_once('\n').unwrap_or((&text, ""));
+    let mut names = names.split_whitespace();
+    let (base, tip) = (names.next().unwrap_or(""), names.next().unwrap_or(""));
+    match screwkin::urdf::chain_from_str::<B>(xml, base, tip) {
+        Ok(chain) => match chain.fk_space(&vec![0.1; chain.dof()]) {
+            Ok(g) => {
+                assert!(finite(&g), "{base} -> {tip}: a non-finite pose");
+                true
+            }
+            Err(e) => panic!("{base} -> {tip}: a chain built from the file fails at 0.1: {e}"),
+        },
+        Err(e) => {
+            let message = e.to_string();
+            assert!(
+                !message.is_empty() && !message.chars().any(char::is_control),
+                "not one line: {message:?}"
+            );
+            false
+        }
+    }
 }
 
 fn finite(g: &SE3<B>) -> bool {

@@ -2,12 +2,12 @@
 //! the issues measured) replayed through the fuzz targets' bodies: none may panic, and the
 //! command line inputs must end with a clear error or an honest answer.
 
-use screwkin_experiments::robustness::{fuzz_cli, fuzz_constructors};
+use screwkin_experiments::robustness::{fuzz_cli, fuzz_constructors, fuzz_urdf};
 use std::path::Path;
 
 fn inputs(dir: &str) -> Vec<(String, Vec<u8>)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../fuzz/regressions")
+        .join("../fuzz")
         .join(dir);
     let mut out: Vec<(String, Vec<u8>)> = std::fs::read_dir(&root)
         .unwrap_or_else(|e| panic!("{}: {e}", root.display()))
@@ -22,7 +22,7 @@ fn inputs(dir: &str) -> Vec<(String, Vec<u8>)> {
 
 #[test]
 fn the_kept_command_lines_replay_without_a_crash() {
-    let cases = inputs("cli");
+    let cases = inputs("regressions/cli");
     assert!(cases.len() >= 6, "{} inputs", cases.len());
     for (name, data) in cases {
         let code = fuzz_cli(&data);
@@ -36,7 +36,7 @@ fn the_kept_command_lines_replay_without_a_crash() {
 
 #[test]
 fn the_kept_numbers_replay_without_a_crash() {
-    for (_, data) in inputs("constructors") {
+    for (_, data) in inputs("regressions/constructors") {
         fuzz_constructors(&data);
     }
     // And a few bit patterns by hand: all NaN, all infinite, all huge, all zero.
@@ -44,4 +44,25 @@ fn the_kept_numbers_replay_without_a_crash() {
         let data: Vec<u8> = (0..80).flat_map(|_| pattern.to_le_bytes()).collect();
         fuzz_constructors(&data);
     }
+}
+
+#[test]
+fn the_urdf_seeds_build_chains_and_the_kept_files_replay_without_a_crash() {
+    let seeds = inputs("seeds/urdf");
+    assert!(seeds.len() >= 3, "{} seeds", seeds.len());
+    for (name, data) in seeds {
+        assert!(fuzz_urdf(&data), "{name}: the example robot built no chain");
+    }
+    for (_, data) in inputs("regressions/urdf") {
+        fuzz_urdf(&data);
+    }
+    // A tip that is no link, a file cut short, no names, nothing: errors, each on one line.
+    let leg =
+        std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/humanoid_leg6.urdf"))
+            .unwrap();
+    let named = |names: &str, xml: &[u8]| [names.as_bytes(), b"\n", xml].concat();
+    assert!(!fuzz_urdf(&named("pelvis nowhere", &leg)));
+    assert!(!fuzz_urdf(&named("pelvis foot", &leg[..leg.len() / 2])));
+    assert!(!fuzz_urdf(&named("", &leg)));
+    assert!(!fuzz_urdf(b""));
 }
