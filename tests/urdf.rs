@@ -402,7 +402,7 @@ proptest! {
                 let g = chain.fk_space(&vec![0.1; chain.dof()]).unwrap();
                 prop_assert!(g.rows().iter().flatten().all(|x| x.is_finite()));
             }
-            Err(e) => prop_assert!(!e.to_string().contains('\n')),
+            Err(e) => prop_assert!(!e.to_string().chars().any(char::is_control)),
         }
     }
 }

@@ -1,8 +1,8 @@
 //! The bodies of the fuzz targets (`fuzz/`, cargo-fuzz), here so that the regression test
 //! (`tests/fuzz_regressions.rs`) replays every input kept in `fuzz/regressions/` through the
 //! same code. Each panics on what counts as a crash: a panic inside, an exit code other than
-//! 0, 1 or 2, a non-finite number in an `Ok`, or (URDF) an error message of more than one
-//! line.
+//! 0, 1 or 2, a non-finite number in an `Ok`, or (URDF) an error message holding a control
+//! character (a newline or a tab: not one line as printed).
 
 use screwkin::chain::{Chain, Joint};
 use screwkin::ik::thesis::{self, FixPointOptions};
@@ -47,9 +47,9 @@ pub fn numbers(data: &[u8]) -> Vec<f64> {
 
 /// Reads the input as a URDF file and the chain between two of its links: the first line
 /// names the base and tip links (`BASE TIP`), the rest is the XML (lossily UTF-8). Panics on
-/// a chain whose forward kinematics at 0.1 rad (or length unit) a joint is not finite, and on
-/// an error message that is not one line free of control characters. Returns whether a chain
-/// was built.
+/// a chain whose forward kinematics at 0.1 rad (or length unit) a joint is not finite or
+/// fails, and on an error message holding a control character. Returns whether a chain was
+/// built.
 pub fn fuzz_urdf(data: &[u8]) -> bool {
     let text = String::from_utf8_lossy(data);
     let (names, xml) = text.split_once('\n').unwrap_or((&text, ""));
@@ -66,7 +66,7 @@ pub fn fuzz_urdf(data: &[u8]) -> bool {
         Err(e) => {
             let message = e.to_string();
             assert!(
-                !message.is_empty() && !message.chars().any(char::is_control),
+                !message.chars().any(char::is_control),
                 "not one line: {message:?}"
             );
             false

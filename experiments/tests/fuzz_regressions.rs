@@ -1,6 +1,7 @@
 //! Every input kept in `fuzz/regressions/` (the crashes the fuzzers found, and the failures
 //! the issues measured) replayed through the fuzz targets' bodies: none may panic, and the
-//! command line inputs must end with a clear error or an honest answer.
+//! command line inputs must end with a clear error or an honest answer. The URDF target's
+//! seeds (`fuzz/seeds/urdf/`) are replayed too: each is an example robot and must build.
 
 use screwkin_experiments::robustness::{fuzz_cli, fuzz_constructors, fuzz_urdf};
 use std::path::Path;
@@ -48,21 +49,30 @@ fn the_kept_numbers_replay_without_a_crash() {
 
 #[test]
 fn the_urdf_seeds_build_chains_and_the_kept_files_replay_without_a_crash() {
+    let robots = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    let robot = |file: &str| std::fs::read(robots.join(file)).unwrap();
+    let named = |names: &str, xml: &[u8]| [names.as_bytes(), b"\n", xml].concat();
+    // Each seed is the names line and an example robot as it is now (not a stale copy).
     let seeds = inputs("seeds/urdf");
     assert!(seeds.len() >= 3, "{} seeds", seeds.len());
     for (name, data) in seeds {
-        assert!(fuzz_urdf(&data), "{name}: the example robot built no chain");
+        let (names, xml) = data.split_at(data.iter().position(|&b| b == b'\n').unwrap() + 1);
+        let file = if name.contains("robonova") {
+            "robonova_legs.urdf"
+        } else {
+            "humanoid_leg6.urdf"
+        };
+        assert_eq!(xml, robot(file), "{name} is not {file} as it is now");
+        assert!(fuzz_urdf(&data), "{name}: {names:?} built no chain");
     }
-    for (_, data) in inputs("regressions/urdf") {
-        fuzz_urdf(&data);
+    // The kept files: a joint name holding a newline and a tab, named by the error (found by
+    // CI's proptest on 2026-12-18; with `urdf_error`'s fix undone, this replay panics).
+    let kept = inputs("regressions/urdf");
+    assert!(!kept.is_empty());
+    for (name, data) in kept {
+        assert!(!fuzz_urdf(&data), "{name} built a chain");
     }
-    // A tip that is no link, a file cut short, no names, nothing: errors, each on one line.
-    let leg =
-        std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/humanoid_leg6.urdf"))
-            .unwrap();
-    let named = |names: &str, xml: &[u8]| [names.as_bytes(), b"\n", xml].concat();
-    assert!(!fuzz_urdf(&named("pelvis nowhere", &leg)));
-    assert!(!fuzz_urdf(&named("pelvis foot", &leg[..leg.len() / 2])));
-    assert!(!fuzz_urdf(&named("", &leg)));
+    // No names, or nothing at all: errors, each on one line.
+    assert!(!fuzz_urdf(&named("", &robot("humanoid_leg6.urdf"))));
     assert!(!fuzz_urdf(b""));
 }

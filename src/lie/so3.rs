@@ -583,9 +583,9 @@ struct AngleAndSine<T> {
 /// The branch of [`theta_over_sin_from_sq`], in one place for it and [`SO3::log_with_cos`]:
 /// `None` below [`LOG_SERIES_SIN_SQ`] with `c > 0` (the series' branch, a small angle: a small
 /// sine with `c < 0` is an angle near pi, for which `acos(c)` is right); else the angle by
-/// `asin(s)` for `c >` [`LOG_ASIN_COS`] or `acos(c)` below it, with `s` and `1 / s`. The
-/// reciprocal is taken before the inverse function, so that the division overlaps its call
-/// and only products follow it (the logarithm was 1.3x nalgebra's with `theta / s` after it).
+/// `asin(s)` for `c >` [`LOG_ASIN_COS`] or `acos(c)` below it, with `s` and `1 / s`, written
+/// so that only products follow the call (1.3x nalgebra's with `theta / s`), though the
+/// compiler moves the division after it (perf, 2026-12-18; pinned before it, slower).
 #[inline]
 fn angle_from_sine_or_cosine<T: Real>(s_sq: T, c: T) -> Option<AngleAndSine<T>> {
     if c > T::zero() && s_sq < T::lit(LOG_SERIES_SIN_SQ) {
