@@ -41,7 +41,7 @@ done
   echo "non-finite number in an \`Ok\` (\`constructors\`: SO(3)/SE(3)/twist constructors, PK1, PK3,"
   echo "a chain of up to five joints and the thesis's IK methods on it, on arbitrary bit patterns;"
   echo "\`urdf\`: a URDF file and the chain between two of its links, from the example robots: also"
-  echo "an error message of more than one line, or a built chain whose pose at 0.1 is not finite)."
+  echo "an error message holding a control character, or a built chain whose pose at 0.1 is not finite)."
   echo "Crashes are copied to \`fuzz/regressions/<target>/\` and replayed by"
   echo "\`experiments/tests/fuzz_regressions.rs\` in \`cargo test\`. The counts change from run to run"
   echo "(they are measured, not compared in CI)."
