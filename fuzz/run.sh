@@ -12,6 +12,12 @@ rows=""
 for target in cli constructors urdf; do
   mkdir -p "corpus/$target" "regressions/$target"
   [ -d "seeds/$target" ] && cp -n seeds/"$target"/* "corpus/$target/" 2>/dev/null || true
+  # The URDF seeds are written from the example robots, as fuzz_urdf reads its input.
+  if [ -f "seeds/$target.txt" ]; then
+    grep -v '^#' "seeds/$target.txt" | while read -r file base tip; do
+      { echo "$base $tip"; cat "../experiments/robots/$file"; } >"corpus/$target/seed_${base}_${tip}"
+    done
+  fi
   cp -n regressions/"$target"/* "corpus/$target/" 2>/dev/null || true
   log="$(mktemp)"
   set +e

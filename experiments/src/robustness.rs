@@ -51,6 +51,7 @@ pub fn numbers(data: &[u8]) -> Vec<f64> {
 /// fails, and on an error message holding a control character. Returns whether a chain was
 /// built.
 pub fn fuzz_urdf(data: &[u8]) -> bool {
+    // The input's format is written by `urdf_input` (and by fuzz/run.sh for the seeds).
     let text = String::from_utf8_lossy(data);
     let (names, xml) = text.split_once('\n').unwrap_or((&text, ""));
     let mut names = names.split_whitespace();
@@ -72,6 +73,11 @@ pub fn fuzz_urdf(data: &[u8]) -> bool {
             false
         }
     }
+}
+
+/// The input [`fuzz_urdf`] reads: the line `BASE TIP`, then the file.
+pub fn urdf_input(base: &str, tip: &str, xml: &[u8]) -> Vec<u8> {
+    [format!("{base} {tip}\n").as_bytes(), xml].concat()
 }
 
 fn finite(g: &SE3<B>) -> bool {

@@ -1,9 +1,9 @@
 //! Every input kept in `fuzz/regressions/` (the crashes the fuzzers found, and the failures
 //! the issues measured) replayed through the fuzz targets' bodies: none may panic, and the
 //! command line inputs must end with a clear error or an honest answer. The URDF target's
-//! seeds (`fuzz/seeds/urdf/`) are replayed too: each is an example robot and must build.
+//! seeds (`fuzz/seeds/urdf.txt`) are replayed too: each is an example robot and must build.
 
-use screwkin_experiments::robustness::{fuzz_cli, fuzz_constructors, fuzz_urdf};
+use screwkin_experiments::robustness::{fuzz_cli, fuzz_constructors, fuzz_urdf, urdf_input};
 use std::path::Path;
 
 fn inputs(dir: &str) -> Vec<(String, Vec<u8>)> {
@@ -49,21 +49,24 @@ fn the_kept_numbers_replay_without_a_crash() {
 
 #[test]
 fn the_urdf_seeds_build_chains_and_the_kept_files_replay_without_a_crash() {
-    let robots = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
-    let robot = |file: &str| std::fs::read(robots.join(file)).unwrap();
-    let named = |names: &str, xml: &[u8]| [names.as_bytes(), b"\n", xml].concat();
-    // Each seed is the names line and an example robot as it is now (not a stale copy).
-    let seeds = inputs("seeds/urdf");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let robot = |file: &str| std::fs::read(root.join("robots").join(file)).unwrap();
+    // The seeds, written from the example robots as fuzz/run.sh writes them.
+    let list = std::fs::read_to_string(root.join("../fuzz/seeds/urdf.txt")).unwrap();
+    let seeds: Vec<Vec<&str>> = list
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| l.split_whitespace().collect())
+        .collect();
     assert!(seeds.len() >= 3, "{} seeds", seeds.len());
-    for (name, data) in seeds {
-        let (names, xml) = data.split_at(data.iter().position(|&b| b == b'\n').unwrap() + 1);
-        let file = if name.contains("robonova") {
-            "robonova_legs.urdf"
-        } else {
-            "humanoid_leg6.urdf"
+    for seed in seeds {
+        let [file, base, tip] = seed[..] else {
+            panic!("a seed line is `FILE BASE TIP`: {seed:?}")
         };
-        assert_eq!(xml, robot(file), "{name} is not {file} as it is now");
-        assert!(fuzz_urdf(&data), "{name}: {names:?} built no chain");
+        assert!(
+            fuzz_urdf(&urdf_input(base, tip, &robot(file))),
+            "{file} {base} -> {tip} built no chain"
+        );
     }
     // The kept files: a joint name holding a newline and a tab, named by the error (found by
     // CI's proptest on 2026-12-18; with `urdf_error`'s fix undone, this replay panics).
@@ -73,6 +76,10 @@ fn the_urdf_seeds_build_chains_and_the_kept_files_replay_without_a_crash() {
         assert!(!fuzz_urdf(&data), "{name} built a chain");
     }
     // No names, or nothing at all: errors, each on one line.
-    assert!(!fuzz_urdf(&named("", &robot("humanoid_leg6.urdf"))));
+    assert!(!fuzz_urdf(&urdf_input(
+        "",
+        "",
+        &robot("humanoid_leg6.urdf")
+    )));
     assert!(!fuzz_urdf(b""));
 }
