@@ -6,7 +6,9 @@ facts that `cargo run --release -p screwkin-experiments --example performance_fa
 
 - experiments/out/performance.csv: goal, what, figure, unit, peer, peer figure, ratio,
   ratio_range (over the rounds, or "one run"), goal (as text), met (yes / no / "reported"
-  for figures without a goal);
+  for figures without a goal), every_round (for a goal judged on rounds: "met" when every
+  round's ratio meets it, "missed" when none does, "split" when the rounds disagree, so that
+  the verdict is the noise's; empty otherwise);
 - experiments/out/performance.md: the same as a Markdown table, with the machine's clock and
   the date of the run.
 
@@ -104,7 +106,8 @@ def clock_ghz():
 rows = []
 
 
-def add(goal, what, figure, unit, peer, peer_figure, ratio, goal_text, met, spread=""):
+def add(goal, what, figure, unit, peer, peer_figure, ratio, goal_text, met, spread="",
+        every_round=""):
     rows.append(
         {
             "goal": goal,
@@ -117,6 +120,7 @@ def add(goal, what, figure, unit, peer, peer_figure, ratio, goal_text, met, spre
             "ratio_range": spread,
             "goal_text": goal_text,
             "met": met,
+            "every_round": every_round,
         }
     )
 
@@ -143,6 +147,14 @@ def ratio_row(goal, what, ours, peer_name, peer, bound, direction="at most"):
             "yes" if r <= bound else "no", spread)
 
 
+def agreement(verdicts):
+    """Whether the rounds agree on a goal: "met" when every round's ratio meets it, "missed"
+    when none does, "split" otherwise."""
+    if all(verdicts):
+        return "met"
+    return "split" if any(verdicts) else "missed"
+
+
 def rounds_row(goal, what, group, ours_name, peer_label, peer_name, bound, direction="at most"):
     """A ratio goal screwkin / peer at most `bound` (or a speed-up peer / screwkin at least
     `bound`, direction "speed-up") from the rounds: met when the median of the rounds' ratios
@@ -159,10 +171,10 @@ def rounds_row(goal, what, group, ours_name, peer_label, peer_name, bound, direc
     spread = f"{min(ratios):.3g} to {max(ratios):.3g} over {len(ratios)} rounds"
     if direction == "speed-up":
         add(goal, what, fmt(ours), "ns", peer_label, fmt(peer), r, f"speed-up at least {bound}x",
-            "yes" if r >= bound else "no", spread)
+            "yes" if r >= bound else "no", spread, agreement([x >= bound for x in ratios]))
     else:
         add(goal, what, fmt(ours), "ns", peer_label, fmt(peer), r, f"ratio at most {bound}",
-            "yes" if r <= bound else "no", spread)
+            "yes" if r <= bound else "no", spread, agreement([x <= bound for x in ratios]))
 
 
 def rounds_report(goal, what, group, ours_name, peer_label, peer_name, goal_text, speed_up=False,
@@ -240,15 +252,17 @@ for what, label, const in [("pinv", "SVD pseudo-inverse solve", "FAER_PSEUDO_INV
                 "nalgebra DMatrix", fmt(peer), None, goal_text, "no")
             continue
         found = in_rounds(f"{prefix} {what} faer", name, name, f"{prefix} {what} nalgebra")
+        every = ""
         if found is None:
             r, spread = ours / peer, "one run"
         else:
             ours, peer, ratios = found
             r = middle(ratios)
             spread = f"{min(ratios):.3g} to {max(ratios):.3g} over {len(ratios)} rounds"
+            every = agreement([(x <= 1.0) == (takes == "faer") for x in ratios])
         met = (r <= 1.0) == (takes == "faer")
         add("faer dense", f"{label}, 6 x {n} Jacobian, faer", fmt(ours), "ns", "nalgebra DMatrix",
-            fmt(peer), r, goal_text, "yes" if met else "no", spread)
+            fmt(peer), r, goal_text, "yes" if met else "no", spread, every)
 
 # 3. The subproblems against ik-geo, the leg's FK against the k crate.
 for pk in ["PK1", "PK2", "PK3"]:
@@ -412,7 +426,7 @@ if not any(r["figure"] != "not measured" and r["unit"] == "ns" for r in rows):
     sys.exit("benches/performance.py: no criterion results in target/criterion; run `bash benches/performance.sh`")
 OUT.mkdir(parents=True, exist_ok=True)
 fields = ["goal", "what", "figure", "unit", "peer", "peer_figure", "ratio", "ratio_range",
-          "goal_text", "met"]
+          "goal_text", "met", "every_round"]
 with (OUT / "performance.csv").open("w", newline="") as out:
     w = csv.DictWriter(out, fieldnames=fields, lineterminator="\n")
     w.writeheader()
@@ -420,6 +434,8 @@ with (OUT / "performance.csv").open("w", newline="") as out:
 
 timed = [r for r in rows if r["met"] in ("yes", "no")]
 met = sum(r["met"] == "yes" for r in timed)
+in_rounds_rows = [r for r in timed if r["every_round"]]
+agreed = {k: sum(r["every_round"] == k for r in in_rounds_rows) for k in ("met", "missed", "split")}
 lines = [
     "# Performance (issue 12)",
     "",
@@ -434,16 +450,21 @@ lines = [
        "one run. " if ROUND_DIRS else "Every row is of one run. ")
     + "Regenerate: `bash benches/performance.sh`.",
     "",
-    f"Goals met: {met} of {len(timed)}.",
+    f"Goals met: {met} of {len(timed)}."
+    + (f" Of the {len(in_rounds_rows)} goals judged on the rounds' median, {agreed['met']} were met in "
+       f"every round, {agreed['missed']} missed in every round, and {agreed['split']} split (some "
+       "rounds met the goal and some did not: the median's verdict there is within the run's "
+       "noise; see the A/A rows)." if in_rounds_rows else ""),
     "",
-    "| what | figure | unit | peer | peer figure | ratio | ratio's range | goal | met |",
-    "|---|---:|---|---|---:|---:|---|---|---|",
+    "| what | figure | unit | peer | peer figure | ratio | ratio's range | goal | met | every round |",
+    "|---|---:|---|---|---:|---:|---|---|---|---|",
 ]
 for r in rows:
     cell = {k: str(v).replace("|", "\\|") for k, v in r.items()}
     lines.append(
         f"| {cell['what']} | {cell['figure']} | {cell['unit']} | {cell['peer']} | {cell['peer_figure']} | "
-        f"{cell['ratio']} | {cell['ratio_range']} | {cell['goal_text']} | {cell['met']} |"
+        f"{cell['ratio']} | {cell['ratio_range']} | {cell['goal_text']} | {cell['met']} | "
+        f"{cell['every_round']} |"
     )
 (OUT / "performance.md").write_text("\n".join(lines) + "\n")
 print("\n".join(lines))
