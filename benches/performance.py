@@ -158,7 +158,8 @@ def agreement(verdicts):
 def rounds_row(goal, what, group, ours_name, peer_label, peer_name, bound, direction="at most"):
     """A ratio goal screwkin / peer at most `bound` (or a speed-up peer / screwkin at least
     `bound`, direction "speed-up") from the rounds: met when the median of the rounds' ratios
-    is; from the last run alone when there are no rounds."""
+    is, with `every_round` saying whether the rounds agree ([`agreement`]); from the last run
+    alone when there are no rounds (then `every_round` is empty)."""
     found = in_rounds(group, ours_name, peer_name)
     if found is None:
         ratio_row(goal, what, median_ns(group, ours_name), peer_label, median_ns(group, peer_name),
