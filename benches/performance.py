@@ -238,6 +238,12 @@ def crossover(name):
     return int(m.group(1)) if m else None
 
 
+def step_takes_the_faster(ratio, takes):
+    """A dense-solve row's goal, for one ratio faer / nalgebra: at most 1 exactly where the
+    step takes faer's (`takes`, "faer" or "nalgebra")."""
+    return (ratio <= 1.0) == (takes == "faer")
+
+
 for what, label, const in [("pinv", "SVD pseudo-inverse solve", "FAER_PSEUDO_INVERSE_FROM_COLUMNS"),
                            ("dls", "damped least-squares solve", "FAER_DAMPED_FROM_COLUMNS")]:
     start = crossover(const)
@@ -260,8 +266,8 @@ for what, label, const in [("pinv", "SVD pseudo-inverse solve", "FAER_PSEUDO_INV
             ours, peer, ratios = found
             r = middle(ratios)
             spread = f"{min(ratios):.3g} to {max(ratios):.3g} over {len(ratios)} rounds"
-            every = agreement([(x <= 1.0) == (takes == "faer") for x in ratios])
-        met = (r <= 1.0) == (takes == "faer")
+            every = agreement([step_takes_the_faster(x, takes) for x in ratios])
+        met = step_takes_the_faster(r, takes)
         add("faer dense", f"{label}, 6 x {n} Jacobian, faer", fmt(ours), "ns", "nalgebra DMatrix",
             fmt(peer), r, goal_text, "yes" if met else "no", spread, every)
 
