@@ -298,8 +298,32 @@ impl<B: Backend> LieGroup for SE3<B> {
     }
 
     /// `log(R, p) = (J_l⁻¹(phi) p, phi)` with `phi = log(R)` in `[0, pi]` (Solà Appendix D; Lynch & Park 2017, Sec. 3.3.3.2).
+    ///
+    /// Where the rotation's logarithm has the unit axis `a` and the angle `theta` apart (an
+    /// angle between the series' branch and `2 pi / 3`), with `phi = theta a`:
+    /// `J_l⁻¹ p = p - (theta / 2) a x p + (1 - theta (1 + cos) / (2 sin)) a x (a x p)`,
+    /// Solà eq. 146's coefficient times `theta^2`. It needs no division: `1 / sin` is the
+    /// logarithm's (it made the axis), and the cross products wait for the axis only, not
+    /// for the angle. Elsewhere, `J_l⁻¹(phi) p` with the coefficient of eq. 146 from `|phi|^2`.
     fn log(&self) -> Twist<B> {
-        let (phi, cos) = self.rotation.log_with_cos();
+        let (phi, cos) = match self.rotation.log_parts() {
+            so3::LogParts::Axis {
+                axis,
+                theta,
+                cos,
+                inv_sin,
+            } => {
+                let half = B::Scalar::lit(0.5);
+                let k = B::Scalar::one() - theta * ((B::Scalar::one() + cos) * (inv_sin * half));
+                let v =
+                    so3::apply_quadratic_in_skew::<B>(&axis, -(theta * half), k, &self.translation);
+                return Twist {
+                    v,
+                    w: B::scale3(&axis, theta),
+                };
+            }
+            so3::LogParts::Vector(phi, cos) => (phi, cos),
+        };
         let phi = phi.0;
         let theta_sq = B::dot(&phi, &phi);
         // Below 2 pi / 3 the logarithm has cos(theta) and theta sin(theta) already.

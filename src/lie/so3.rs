@@ -558,7 +558,7 @@ pub const ASIN_OVER_X_SERIES: [f64; 9] = [
 /// (one inverse trigonometric function, cheaper than `atan2`). 1 at `s = 0`.
 pub fn theta_over_sin_from_sq<T: Real>(s_sq: T, c: T) -> T {
     match angle_from_sine_or_cosine(s_sq, c) {
-        Some(AngleAndSine { theta, inv_sin, .. }) => theta * inv_sin,
+        Some(AngleAndSine { theta, inv_sin }) => theta * inv_sin,
         None => asin_over_sin_series(s_sq),
     }
 }
@@ -572,15 +572,14 @@ fn asin_over_sin_series<T: Real>(s_sq: T) -> T {
         .fold(T::zero(), |acc, &a| acc * s_sq + T::lit(a))
 }
 
-/// An angle `theta` with its sine `s` and `1 / s`, from [`angle_from_sine_or_cosine`].
+/// An angle `theta` with `1 / sin(theta)`, from [`angle_from_sine_or_cosine`].
 #[derive(Clone, Copy, Debug)]
 struct AngleAndSine<T> {
     theta: T,
-    sin: T,
     inv_sin: T,
 }
 
-/// The branch of [`theta_over_sin_from_sq`], in one place for it and [`SO3::log_with_cos`]:
+/// The branch of [`theta_over_sin_from_sq`], in one place for it and [`SO3::log_parts`]:
 /// `None` below [`LOG_SERIES_SIN_SQ`] with `c > 0` (the series' branch, a small angle: a small
 /// sine with `c < 0` is an angle near pi, for which `acos(c)` is right); else the angle by
 /// `asin(s)` for `c >` [`LOG_ASIN_COS`] or `acos(c)` below it, with `s` and `1 / s`, written
@@ -598,11 +597,7 @@ fn angle_from_sine_or_cosine<T: Real>(s_sq: T, c: T) -> Option<AngleAndSine<T>> 
     } else {
         c.acos()
     };
-    Some(AngleAndSine {
-        theta,
-        sin,
-        inv_sin,
-    })
+    Some(AngleAndSine { theta, inv_sin })
 }
 
 /// The SO(3) left Jacobian `J_l(phi) = I + (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3
@@ -622,16 +617,34 @@ pub fn left_jacobian_inverse<B: Backend>(phi: &B::Vec3) -> B::Mat3 {
     )
 }
 
-/// `(cos(theta), theta sin(theta))`, as [`SO3::log_with_cos`] returns them.
+/// `(cos(theta), theta sin(theta))`, as [`LogParts::Vector`] holds them.
 type CosAndThetaSin<B> = (<B as FieldBackend>::Scalar, <B as FieldBackend>::Scalar);
 
-// The logarithm with what it learnt on the way, for the SE(3) logarithm.
+/// The logarithm of a rotation with what it learnt on the way, for the SE(3) logarithm
+/// ([`SO3::log_parts`]).
+pub(crate) enum LogParts<B: FieldBackend> {
+    /// An angle `theta` with `cos(theta) >= -1/2` outside the series' branch: the unit axis
+    /// (the skew part over `sin(theta)`), `theta`, `cos(theta)` and `1 / sin(theta)`; the
+    /// rotation vector is `theta axis`.
+    Axis {
+        axis: B::Vec3,
+        theta: B::Scalar,
+        cos: B::Scalar,
+        inv_sin: B::Scalar,
+    },
+    /// The rotation vector, and for an angle below `2 pi / 3` also `cos(theta)` and
+    /// `theta sin(theta)`.
+    Vector(SO3Tangent<B>, Option<CosAndThetaSin<B>>),
+}
+
 impl<B: Backend> SO3<B> {
-    /// [`LieGroup::log`], and for an angle below `2 pi / 3` (where the axis comes from the
-    /// skew part) also `cos(theta)` and `theta sin(theta)`, from which the inverse Jacobian's
-    /// coefficient needs no trigonometric function.
+    /// [`LieGroup::log`] with what it learnt on the way ([`LogParts`]): the axis and the
+    /// angle apart where the axis comes from the skew part outside the series' branch;
+    /// elsewhere the rotation vector, and below `2 pi / 3` also `cos(theta)` and
+    /// `theta sin(theta)`, from which the inverse Jacobian's coefficient needs no
+    /// trigonometric function.
     #[inline]
-    pub(crate) fn log_with_cos(&self) -> (SO3Tangent<B>, Option<CosAndThetaSin<B>>) {
+    pub(crate) fn log_parts(&self) -> LogParts<B> {
         let r = B::mat3_to_rows(&self.r);
         let (one, half) = (B::Scalar::one(), B::Scalar::lit(0.5));
         // The cosine as computed, and clamped to [-1, 1] against rounding. Where the angle
@@ -650,18 +663,16 @@ impl<B: Backend> SO3<B> {
             let s_sq = B::dot(&skew_part, &skew_part);
             return match angle_from_sine_or_cosine(s_sq, c_unclamped) {
                 // phi = theta w, the axis w = skew_part / s formed while the angle is.
-                Some(AngleAndSine {
+                Some(AngleAndSine { theta, inv_sin }) => LogParts::Axis {
+                    axis: B::scale3(&skew_part, inv_sin),
                     theta,
-                    sin,
+                    cos: c,
                     inv_sin,
-                }) => {
-                    let axis = B::scale3(&skew_part, inv_sin);
-                    (SO3Tangent(B::scale3(&axis, theta)), Some((c, theta * sin)))
-                }
+                },
                 None => {
                     let theta_over_sin = asin_over_sin_series(s_sq);
                     let phi = SO3Tangent(B::scale3(&skew_part, theta_over_sin));
-                    (phi, Some((c, theta_over_sin * s_sq)))
+                    LogParts::Vector(phi, Some((c, theta_over_sin * s_sq)))
                 }
             };
         }
@@ -680,7 +691,7 @@ impl<B: Backend> SO3<B> {
             w = B::scale3(&w, -one);
         }
         let theta = s.abs().atan2(c);
-        (SO3Tangent(B::scale3(&w, theta)), None)
+        LogParts::Vector(SO3Tangent(B::scale3(&w, theta)), None)
     }
 }
 
@@ -738,7 +749,10 @@ impl<B: Backend> LieGroup for SO3<B> {
     /// the rounding of the matrix entries rather than by the rotation (for example a matrix
     /// built from the `f64` constant `PI`, whose sine is `1.2e-16`).
     fn log(&self) -> SO3Tangent<B> {
-        self.log_with_cos().0
+        match self.log_parts() {
+            LogParts::Axis { axis, theta, .. } => SO3Tangent(B::scale3(&axis, theta)),
+            LogParts::Vector(phi, _) => phi,
+        }
     }
 
     fn hat(tau: &SO3Tangent<B>) -> Mat3<B> {
