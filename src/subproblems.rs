@@ -331,20 +331,25 @@ pub fn pk2<B: Backend>(
         });
     }
     let (w1, w2) = (&axis1.w, &axis2.w);
-    let (uh, vh) = (B::scale3(&u, one / nu), B::scale3(&v, one / nv));
     let a = B::dot(w1, w2);
     let n = B::cross(w1, w2);
     let s2 = B::dot(&n, &n);
-    let (h1, h2) = (B::dot(w1, &vh), B::dot(w2, &uh));
-    let alpha = (a * h2 - h1) / (a * a - one);
-    let beta = (a * h1 - h2) / (a * a - one);
+    // The reciprocals of the axes' quantities (`a^2 - 1 = -s2` for unit axes) are taken
+    // while the points' part is computed, not after it.
+    let (inv_a2_minus_1, inv_s2) = (one / (a * a - one), one / s2);
+    let (h1, h2) = (B::dot(w1, &v) * (one / nv), B::dot(w2, &u) * (one / nu));
+    let alpha = (a * h2 - h1) * inv_a2_minus_1;
+    let beta = (a * h1 - h2) * inv_a2_minus_1;
     let gamma_sq =
-        (one - alpha * alpha - beta * beta - B::Scalar::lit(2.0) * alpha * beta * a) / s2;
+        (one - alpha * alpha - beta * beta - B::Scalar::lit(2.0) * alpha * beta * a) * inv_s2;
     let radius_mismatch = (nu - nv).abs() > tol;
     let unit_tol = tolerance::<B::Scalar>(one);
+    // The angles from u and v themselves: an angle between two vectors does not depend on
+    // their lengths (both atan2 arguments scale alike), so u / |u| and v / |v| are not formed.
+    let (up2, vp1) = (project::<B>(w2, &u), project::<B>(w1, &v));
     let angles = |c: &B::Vec3| {
-        let t2 = signed_angle::<B>(w2, &project::<B>(w2, &uh), &project::<B>(w2, c));
-        let t1 = signed_angle::<B>(w1, &project::<B>(w1, c), &project::<B>(w1, &vh));
+        let t2 = signed_angle::<B>(w2, &up2, &project::<B>(w2, c));
+        let t1 = signed_angle::<B>(w1, &project::<B>(w1, c), &vp1);
         (t1, t2)
     };
     let base = B::add3(&B::scale3(w1, alpha), &B::scale3(w2, beta));
@@ -388,8 +393,8 @@ pub fn pk2<B: Backend>(
     }
     let x = |phi: B::Scalar| B::add3(&B::scale3(w1, phi.cos()), &B::scale3(&e2, phi.sin()));
     let (c1, c2) = (x(best.1), x(best.2));
-    let t2 = signed_angle::<B>(w2, &project::<B>(w2, &uh), &project::<B>(w2, &c2));
-    let t1 = signed_angle::<B>(w1, &project::<B>(w1, &c1), &project::<B>(w1, &vh));
+    let t2 = signed_angle::<B>(w2, &up2, &project::<B>(w2, &c2));
+    let t1 = signed_angle::<B>(w1, &project::<B>(w1, &c1), &vp1);
     Ok(Pk2 {
         solutions: Solutions::one((t1, t2)),
         is_least_squares: true,
