@@ -88,6 +88,19 @@ pub fn sin_and_one_minus_cos<T: Real>(theta: T) -> (T, T) {
     (two_s * c, two_s * s)
 }
 
+/// `[1 / theta, 1 / theta^2, 1 / theta^3]` from one division, `1 / (theta theta)`: the
+/// coefficients below multiply by them instead of dividing, so that their one division
+/// depends on `theta` only and runs while `sin_cos` does, and only products follow the
+/// call (`benches/HISTORY.md`, 2026-12-21). A product by a rounded reciprocal is within a
+/// few ulp of the quotient (`tests/coefficients.rs` checks every coefficient against
+/// 50-digit values to 8 eps).
+#[inline]
+fn reciprocal_powers<T: Real>(theta: T) -> [T; 3] {
+    let inv_sq = T::one() / (theta * theta);
+    let inv = theta * inv_sq;
+    [inv, inv_sq, inv * inv_sq]
+}
+
 /// `sin(theta) / theta` (1 at `theta = 0`).
 pub fn sin_over_theta<T: Real>(theta: T) -> T {
     sin_over_theta_impl(theta * theta, || theta)
@@ -105,7 +118,7 @@ fn sin_over_theta_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
         factorial_series(theta_sq, 1)
     } else {
         let theta = theta();
-        sin_and_one_minus_cos(theta).0 / theta
+        sin_and_one_minus_cos(theta).0 * reciprocal_powers(theta)[0]
     }
 }
 
@@ -126,7 +139,7 @@ fn one_minus_cos_over_theta_sq_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -
         factorial_series(theta_sq, 2)
     } else {
         let theta = theta();
-        sin_and_one_minus_cos(theta).1 / (theta * theta)
+        sin_and_one_minus_cos(theta).1 * reciprocal_powers(theta)[1]
     }
 }
 
@@ -147,7 +160,7 @@ fn theta_minus_sin_over_theta_cubed_impl<T: Real>(theta_sq: T, theta: impl FnOnc
         factorial_series(theta_sq, 3)
     } else {
         let theta = theta();
-        (theta - sin_and_one_minus_cos(theta).0) / (theta * theta * theta)
+        (theta - sin_and_one_minus_cos(theta).0) * reciprocal_powers(theta)[2]
     }
 }
 
@@ -177,12 +190,8 @@ pub fn exp_coefficients_from_sq<T: Real>(theta_sq: T) -> [T; 3] {
     } else {
         let theta = theta_sq.sqrt();
         let (sin, one_minus_cos) = sin_and_one_minus_cos(theta);
-        let theta_sq = theta * theta;
-        [
-            sin / theta,
-            one_minus_cos / theta_sq,
-            (theta - sin) / (theta_sq * theta),
-        ]
+        let [inv, inv_sq, inv_cubed] = reciprocal_powers(theta);
+        [sin * inv, one_minus_cos * inv_sq, (theta - sin) * inv_cubed]
     }
 }
 
