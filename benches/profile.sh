@@ -5,7 +5,7 @@
 # symbols (self time) into experiments/out/profiles/<id>.txt. Run after
 # benches/performance.sh (which builds the binaries); needs Debian's `perf` (linux-perf).
 #
-# Usage: bash benches/profile.sh   (about 2 minutes)
+# Usage: bash benches/profile.sh   (about 3 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v perf >/dev/null || { echo "benches/profile.sh: perf is needed (apt-get install linux-perf)" >&2; exit 1; }
@@ -42,3 +42,27 @@ profile ik_methods "IK solve/closed-no-heap" closed_no_heap
 # not profiled: inlined whole into criterion's loop, their profile names only that loop.
 profile lie_groups "SE3 compose x32/screwkin-nalgebra" se3_compose_x32
 profile ik_batch "batch fix-point \\(no heap\\)/parallel" batch_fixpoint_parallel
+# Missed in the run of 2026-12-21 19:30: the batch closed form's parallel run, and faer's
+# Cholesky (damped least squares) at 320 columns, beside nalgebra's that the step takes
+# there.
+profile ik_batch "batch closed form \\(no heap\\)/parallel" batch_closed_form_parallel
+profile scaling "crossover dls faer/n0320" dls_faer_320
+profile scaling "crossover dls nalgebra/n0320" dls_nalgebra_320
+# PK1 by part (peers/benches/pk1_parts.rs): criterion's medians, not a perf profile.
+cargo bench -q -p screwkin-peers --bench pk1_parts --no-run 2>/dev/null
+rm -rf "target/criterion/PK1 parts"
+"$(binary pk1_parts)" --bench --warm-up-time 1 --measurement-time 3 >/dev/null 2>&1
+python3 - "$out/pk1_parts.txt" <<'PY'
+import datetime, glob, json, os, sys
+rows = []
+for d in glob.glob("target/criterion/PK1 parts/*/new"):
+    name = json.load(open(os.path.join(d, "benchmark.json")))["function_id"]
+    median = json.load(open(os.path.join(d, "estimates.json")))["median"]["point_estimate"]
+    rows.append((median, name))
+with open(sys.argv[1], "w") as f:
+    day = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
+    f.write(f"# PK1's time by part (peers/benches/pk1_parts.rs), {day}: criterion medians, ns, one run\n")
+    for median, name in sorted(rows):
+        f.write(f"{median:8.2f} {name}\n")
+PY
+echo "wrote $out/pk1_parts.txt"
