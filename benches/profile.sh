@@ -49,9 +49,10 @@ profile ik_batch "batch closed form \\(no heap\\)/parallel" batch_closed_form_pa
 profile scaling "crossover dls faer/n0320" dls_faer_320
 profile scaling "crossover dls nalgebra/n0320" dls_nalgebra_320
 # PK1 by part (peers/benches/pk1_parts.rs): criterion's medians, not a perf profile.
-cargo bench -q -p screwkin-peers --bench pk1_parts --no-run 2>/dev/null
+command -v cmake >/dev/null || { echo "benches/profile.sh: cmake is needed for the peers member (ik-geo's nlopt)" >&2; exit 1; }
+cargo bench -q -p screwkin-peers --bench pk1_parts --no-run
 rm -rf "target/criterion/PK1 parts"
-"$(binary pk1_parts)" --bench --warm-up-time 1 --measurement-time 3 >/dev/null 2>&1
+"$(binary pk1_parts)" --bench --warm-up-time 1 --measurement-time 3 >/dev/null
 python3 - "$out/pk1_parts.txt" <<'PY'
 import datetime, glob, json, os, sys
 rows = []

@@ -334,18 +334,20 @@ pub fn pk2<B: Backend>(
     let a = B::dot(w1, w2);
     let n = B::cross(w1, w2);
     let s2 = B::dot(&n, &n);
-    // The reciprocals of the axes' quantities (`a^2 - 1 = -s2` for unit axes) are taken
-    // while the points' part is computed, not after it.
-    let (inv_a2_minus_1, inv_s2) = (one / (a * a - one), one / s2);
+    // (w1.w2)^2 - 1 = -|w1 x w2|^2 for unit axes (Lagrange's identity): the cross product's
+    // square is the accurate one near parallel axes, and one reciprocal serves the three
+    // quotients.
+    let inv_s2 = one / s2;
     let (h1, h2) = (B::dot(w1, &v) * (one / nv), B::dot(w2, &u) * (one / nu));
-    let alpha = (a * h2 - h1) * inv_a2_minus_1;
-    let beta = (a * h1 - h2) * inv_a2_minus_1;
+    let alpha = (h1 - a * h2) * inv_s2;
+    let beta = (h2 - a * h1) * inv_s2;
     let gamma_sq =
         (one - alpha * alpha - beta * beta - B::Scalar::lit(2.0) * alpha * beta * a) * inv_s2;
     let radius_mismatch = (nu - nv).abs() > tol;
     let unit_tol = tolerance::<B::Scalar>(one);
     // The angles from u and v themselves: an angle between two vectors does not depend on
-    // their lengths (both atan2 arguments scale alike), so u / |u| and v / |v| are not formed.
+    // their lengths (both atan2 arguments scale alike), so u / |u| and v / |v| are not
+    // formed; c is a unit direction (the circles are of unit radius).
     let (up2, vp1) = (project::<B>(w2, &u), project::<B>(w1, &v));
     let angles = |c: &B::Vec3| {
         let t2 = signed_angle::<B>(w2, &up2, &project::<B>(w2, c));

@@ -1,11 +1,14 @@
 //! Where PK1's time goes, beside ik-geo's subproblem 1 (issue 12's PK1 goal, not met): in
 //! one run, screwkin's `pk1`, ik-geo's `subproblem1`, `atan2` alone, and reduced copies of
-//! `pk1`'s arithmetic, each adding one part of what `pk1` computes, plus two reorderings of
-//! it that were tried. Not a goal row: `benches/profile.sh` runs it and writes the medians
-//! to `experiments/out/profiles/pk1_parts.txt`.
+//! `pk1`'s arithmetic, each adding one part of what `pk1` computes, plus two variants of its
+//! least-squares test that were tried (each changes the test a little: see their docs). Not
+//! a goal row: `benches/profile.sh` runs it and writes the medians to
+//! `experiments/out/profiles/pk1_parts.txt`.
 //!
-//! The reduced copies are written here on nalgebra's types; they are not the library's code,
-//! and before any timing each is checked to give `pk1`'s angle on the bench's problem.
+//! The reduced copies are written here on nalgebra's types; they are not the library's code.
+//! Before any timing, every member is checked against `pk1` on the bench's problem (an axis
+//! through a point off the origin) and on a least-squares one: the angle, and the flag and
+//! the gaps where the member returns them.
 //! Run: `cargo bench -p screwkin-peers --bench pk1_parts`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -27,7 +30,8 @@ fn tolerance(size: f64) -> f64 {
 }
 
 /// `atan2(w . (p x k), p . k - (w . p)(w . k))`: the angle of an axis through the origin,
-/// from arguments that need no projection (ik-geo's arithmetic, about).
+/// from arguments that need no projection (ik-geo's `atan2` arguments, without its
+/// least-squares flag).
 #[inline(never)]
 fn unprojected(w: &V, p: &V, k: &V) -> f64 {
     w.dot(&p.cross(k)).atan2(p.dot(k) - w.dot(p) * w.dot(k))
@@ -41,7 +45,8 @@ fn projected(w: &V, r: &V, p: &V, k: &V) -> f64 {
     w.dot(&up.cross(&vp)).atan2(up.dot(&vp))
 }
 
-/// [`projected`], returning four values as `pk1` returns four fields (no norms).
+/// [`projected`], returning four values, as `pk1`'s angle, flag and two gaps (placeholders
+/// here: no norms).
 #[inline(never)]
 fn projected_four_outputs(w: &V, r: &V, p: &V, k: &V) -> (f64, bool, f64, f64) {
     let (u, v) = (p - r, k - r);
@@ -78,7 +83,7 @@ fn with_norms(w: &V, r: &V, p: &V, k: &V) -> (f64, bool, f64, f64) {
 }
 
 /// Tried: [`with_norms`] with the tolerance's size from the largest components of `u` and
-/// `v` (two square roots fewer).
+/// `v`, doubled (two square roots fewer; a tolerance 1.15 to 2 times pk1's).
 #[inline(never)]
 fn tried_size_without_roots(w: &V, r: &V, p: &V, k: &V) -> (f64, bool, f64, f64) {
     let (u, v) = (p - r, k - r);
@@ -92,7 +97,8 @@ fn tried_size_without_roots(w: &V, r: &V, p: &V, k: &V) -> (f64, bool, f64, f64)
 }
 
 /// Tried: [`with_norms`] deciding the flag from `|u| - |v|` and the axial gap, before the
-/// projections (reachable exactly when both vanish, since `|u|^2 = |u'|^2 + (w . u)^2`).
+/// projections (reachable exactly when both vanish, since `|u|^2 = |u'|^2 + (w . u)^2`; the
+/// tolerance then applies to `|u| - |v|`, not to `|u'| - |v'|`).
 #[inline(never)]
 fn tried_flag_first(w: &V, r: &V, p: &V, k: &V) -> (f64, bool, f64, f64) {
     let (u, v) = (p - r, k - r);
@@ -105,29 +111,63 @@ fn tried_flag_first(w: &V, r: &V, p: &V, k: &V) -> (f64, bool, f64, f64) {
     (theta, off, up.norm() - vp.norm(), axial_gap)
 }
 
+/// Checks every member against `pk1` on the problem `p -> k` about the axis `w` through `r`:
+/// the angle, and the flag and the gaps where the member returns them.
+fn check_against_pk1(w: [f64; 3], r: [f64; 3], p: V, k: V) {
+    let axis = RotationAxis::<B>::new(w, r).unwrap();
+    let s = pk1(&axis, &p, &k).unwrap();
+    let (wv, rv) = (V::from(w), V::from(r));
+    let (p0, k0): ([f64; 3], [f64; 3]) = ((p - rv).into(), (k - rv).into());
+    let near = |a: f64, b: f64, what: &str| {
+        assert!((a - b).abs() < 1e-12, "{what}: {a} against pk1's {b}")
+    };
+    let full = |name: &str, (t, off, radius, axial): (f64, bool, f64, f64)| {
+        near(t, s.theta, name);
+        assert_eq!(off, s.is_least_squares, "{name}: the flag");
+        near(radius, s.radius_gap, name);
+        near(axial, s.axial_gap, name);
+    };
+    let (t, off) = ik_geo::subproblems::subproblem1(&ik_vec(p0), &ik_vec(k0), &ik_vec(w));
+    near(t, s.theta, "ik-geo");
+    assert_eq!(off, s.is_least_squares, "ik-geo: the flag");
+    near(
+        unprojected(&wv, &(p - rv), &(k - rv)),
+        s.theta,
+        "unprojected",
+    );
+    near(projected(&wv, &rv, &p, &k), s.theta, "projected");
+    near(
+        projected_four_outputs(&wv, &rv, &p, &k).0,
+        s.theta,
+        "four outputs",
+    );
+    let (t, off) = with_norms_two_outputs(&wv, &rv, &p, &k);
+    near(t, s.theta, "norms, two outputs");
+    assert_eq!(off, s.is_least_squares, "norms, two outputs: the flag");
+    full("norms", with_norms(&wv, &rv, &p, &k));
+    full(
+        "size without roots",
+        tried_size_without_roots(&wv, &rv, &p, &k),
+    );
+    full("flag first", tried_flag_first(&wv, &rv, &p, &k));
+}
+
 fn all(c: &mut Criterion) {
-    // The problem of `subproblems_and_fk`'s PK1 group: a unit axis through the origin.
+    // The problem of `subproblems_and_fk`'s PK1 group (a unit axis through the origin),
+    // timed as there; checked first about an axis through a point off the origin too, and
+    // with a target off the circle (least squares).
     let w = [0.0, 0.6, 0.8];
     let p = [1.0, -2.0, 0.5];
     let x = Twist::<B>::revolute(w, [0.0; 3]).unwrap();
     let k: [f64; 3] = x.exp(0.7).act(&V::from(p)).into();
+    let r = V::new(0.3, -1.2, 2.5);
+    check_against_pk1(w, r.into(), V::from(p) + r, V::from(k) + r);
+    let off_circle = V::from(k) * 1.3 + V::from(w) * 0.4;
+    check_against_pk1(w, r.into(), V::from(p) + r, off_circle + r);
+    check_against_pk1(w, [0.0; 3], V::from(p), V::from(k));
     let axis = RotationAxis::<B>::new(w, [0.0; 3]).unwrap();
     let (wv, pv, kv, rv) = (V::from(w), V::from(p), V::from(k), V::zeros());
-    let theta = pk1(&axis, &pv, &kv).unwrap().theta;
-    let agree = [
-        ik_geo::subproblems::subproblem1(&ik_vec(p), &ik_vec(k), &ik_vec(w)).0,
-        unprojected(&wv, &pv, &kv),
-        projected(&wv, &rv, &pv, &kv),
-        with_norms(&wv, &rv, &pv, &kv).0,
-        tried_size_without_roots(&wv, &rv, &pv, &kv).0,
-        tried_flag_first(&wv, &rv, &pv, &kv).0,
-    ];
-    for (i, t) in agree.iter().enumerate() {
-        assert!(
-            (t - theta).abs() < 1e-12 && (theta - 0.7).abs() < 1e-12,
-            "member {i}: angle {t}, pk1's {theta}, expected 0.7"
-        );
-    }
+    assert!((pk1(&axis, &pv, &kv).unwrap().theta - 0.7).abs() < 1e-12);
     let points = (wv, rv, pv, kv);
     let group = "PK1 parts";
     let members = vec![

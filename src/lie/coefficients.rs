@@ -89,11 +89,13 @@ pub fn sin_and_one_minus_cos<T: Real>(theta: T) -> (T, T) {
 }
 
 /// `[1 / theta, 1 / theta^2, 1 / theta^3]` from one division, `1 / (theta theta)`: the
-/// coefficients below multiply by them instead of dividing, so that their one division
-/// depends on `theta` only and runs while `sin_cos` does, and only products follow the
-/// call (`benches/HISTORY.md`, 2026-12-21). A product by a rounded reciprocal is within a
-/// few ulp of the quotient (`tests/coefficients.rs` checks every coefficient against
-/// 50-digit values to 8 eps).
+/// coefficients below multiply by them instead of dividing: one division instead of three,
+/// depending on `theta` only, so that it can run while `sin_cos` does (whether the compiler
+/// keeps it before the call was not checked) and only products need follow the call. The
+/// SE(3) exponential's ratio to its peer went from 1.84 to 1.69 between two runs
+/// (`benches/HISTORY.md`, 2026-12-21). A product by the rounded reciprocals is within about
+/// 4 ulp of the quotient, against half an ulp before (`tests/coefficients.rs` checks every
+/// coefficient against 50-digit values to 8 eps).
 #[inline]
 fn reciprocal_powers<T: Real>(theta: T) -> [T; 3] {
     let inv_sq = T::one() / (theta * theta);

@@ -13,8 +13,8 @@ use super::LieGroup;
 use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::error::{Error, Result};
 use crate::lie::coefficients::{
-    exp_coefficients_from_sq, inverse_jacobian_coefficient_from_cos,
-    inverse_jacobian_coefficient_from_sq, se3_q_coefficient_4_from_sq, se3_q_coefficient_5_from_sq,
+    exp_coefficients_from_sq, in_series_branch, inverse_jacobian_coefficient_from_sq,
+    se3_q_coefficient_4_from_sq, se3_q_coefficient_5_from_sq,
     theta_minus_sin_over_theta_cubed_from_sq,
 };
 use crate::validate;
@@ -301,12 +301,15 @@ impl<B: Backend> LieGroup for SE3<B> {
     ///
     /// Where the rotation's logarithm has the unit axis `a` and the angle `theta` apart (an
     /// angle between the series' branch and `2 pi / 3`), with `phi = theta a`:
-    /// `J_l⁻¹ p = p - (theta / 2) a x p + (1 - theta (1 + cos) / (2 sin)) a x (a x p)`,
-    /// Solà eq. 146's coefficient times `theta^2`. It needs no division: `1 / sin` is the
-    /// logarithm's (it made the axis), and the cross products wait for the axis only, not
-    /// for the angle. Elsewhere, `J_l⁻¹(phi) p` with the coefficient of eq. 146 from `|phi|^2`.
+    /// `J_l⁻¹ p = p - (theta / 2) a x p + k a x (a x p)`, with `k` Solà eq. 146's coefficient
+    /// times `theta^2`: `1 - theta (1 + cos) / (2 sin)` from the logarithm's own `1 / sin`
+    /// (no division; the cross products wait for the axis only, not for the angle), except
+    /// below [`SERIES_THRESHOLD`](crate::lie::coefficients::SERIES_THRESHOLD), where that
+    /// difference from 1 cancels (`k` is about `theta^2 / 12`) and `k` is `theta^2` times
+    /// the coefficient's series. Elsewhere (the series' branch of the logarithm, angles
+    /// above `2 pi / 3`), `J_l⁻¹(phi) p` with the coefficient of eq. 146 from `|phi|^2`.
     fn log(&self) -> Twist<B> {
-        let (phi, cos) = match self.rotation.log_parts() {
+        let phi = match self.rotation.log_parts() {
             so3::LogParts::Axis {
                 axis,
                 theta,
@@ -314,7 +317,12 @@ impl<B: Backend> LieGroup for SE3<B> {
                 inv_sin,
             } => {
                 let half = B::Scalar::lit(0.5);
-                let k = B::Scalar::one() - theta * ((B::Scalar::one() + cos) * (inv_sin * half));
+                let theta_sq = theta * theta;
+                let k = if in_series_branch(theta_sq) {
+                    theta_sq * inverse_jacobian_coefficient_from_sq(theta_sq)
+                } else {
+                    B::Scalar::one() - theta * ((B::Scalar::one() + cos) * (inv_sin * half))
+                };
                 let v =
                     so3::apply_quadratic_in_skew::<B>(&axis, -(theta * half), k, &self.translation);
                 return Twist {
@@ -322,15 +330,9 @@ impl<B: Backend> LieGroup for SE3<B> {
                     w: B::scale3(&axis, theta),
                 };
             }
-            so3::LogParts::Vector(phi, cos) => (phi, cos),
+            so3::LogParts::Vector(phi) => phi.0,
         };
-        let phi = phi.0;
-        let theta_sq = B::dot(&phi, &phi);
-        // Below 2 pi / 3 the logarithm has cos(theta) and theta sin(theta) already.
-        let coefficient = match cos {
-            Some((c, theta_sin)) => inverse_jacobian_coefficient_from_cos(theta_sq, c, theta_sin),
-            None => inverse_jacobian_coefficient_from_sq(theta_sq),
-        };
+        let coefficient = inverse_jacobian_coefficient_from_sq(B::dot(&phi, &phi));
         // J_l^-1 p by two cross products, without forming J_l^-1.
         let v = so3::apply_quadratic_in_skew::<B>(
             &phi,

@@ -558,7 +558,7 @@ pub const ASIN_OVER_X_SERIES: [f64; 9] = [
 /// (one inverse trigonometric function, cheaper than `atan2`). 1 at `s = 0`.
 pub fn theta_over_sin_from_sq<T: Real>(s_sq: T, c: T) -> T {
     match angle_from_sine_or_cosine(s_sq, c) {
-        Some(AngleAndSine { theta, inv_sin }) => theta * inv_sin,
+        Some(AngleAndInvSin { theta, inv_sin }) => theta * inv_sin,
         None => asin_over_sin_series(s_sq),
     }
 }
@@ -574,7 +574,7 @@ fn asin_over_sin_series<T: Real>(s_sq: T) -> T {
 
 /// An angle `theta` with `1 / sin(theta)`, from [`angle_from_sine_or_cosine`].
 #[derive(Clone, Copy, Debug)]
-struct AngleAndSine<T> {
+struct AngleAndInvSin<T> {
     theta: T,
     inv_sin: T,
 }
@@ -582,11 +582,11 @@ struct AngleAndSine<T> {
 /// The branch of [`theta_over_sin_from_sq`], in one place for it and [`SO3::log_parts`]:
 /// `None` below [`LOG_SERIES_SIN_SQ`] with `c > 0` (the series' branch, a small angle: a small
 /// sine with `c < 0` is an angle near pi, for which `acos(c)` is right); else the angle by
-/// `asin(s)` for `c >` [`LOG_ASIN_COS`] or `acos(c)` below it, with `s` and `1 / s`, written
+/// `asin(s)` for `c >` [`LOG_ASIN_COS`] or `acos(c)` below it, with `1 / s`, written
 /// so that only products follow the call (1.3x nalgebra's with `theta / s`), though the
 /// compiler moves the division after it (perf, 2026-12-18; pinned before it, slower).
 #[inline]
-fn angle_from_sine_or_cosine<T: Real>(s_sq: T, c: T) -> Option<AngleAndSine<T>> {
+fn angle_from_sine_or_cosine<T: Real>(s_sq: T, c: T) -> Option<AngleAndInvSin<T>> {
     if c > T::zero() && s_sq < T::lit(LOG_SERIES_SIN_SQ) {
         return None;
     }
@@ -597,7 +597,7 @@ fn angle_from_sine_or_cosine<T: Real>(s_sq: T, c: T) -> Option<AngleAndSine<T>> 
     } else {
         c.acos()
     };
-    Some(AngleAndSine { theta, inv_sin })
+    Some(AngleAndInvSin { theta, inv_sin })
 }
 
 /// The SO(3) left Jacobian `J_l(phi) = I + (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3
@@ -617,9 +617,6 @@ pub fn left_jacobian_inverse<B: Backend>(phi: &B::Vec3) -> B::Mat3 {
     )
 }
 
-/// `(cos(theta), theta sin(theta))`, as [`LogParts::Vector`] holds them.
-type CosAndThetaSin<B> = (<B as FieldBackend>::Scalar, <B as FieldBackend>::Scalar);
-
 /// The logarithm of a rotation with what it learnt on the way, for the SE(3) logarithm
 /// ([`SO3::log_parts`]).
 pub(crate) enum LogParts<B: FieldBackend> {
@@ -632,17 +629,16 @@ pub(crate) enum LogParts<B: FieldBackend> {
         cos: B::Scalar,
         inv_sin: B::Scalar,
     },
-    /// The rotation vector, and for an angle below `2 pi / 3` also `cos(theta)` and
-    /// `theta sin(theta)`.
-    Vector(SO3Tangent<B>, Option<CosAndThetaSin<B>>),
+    /// The rotation vector (the series' branch near the identity, and angles above
+    /// `2 pi / 3`).
+    Vector(SO3Tangent<B>),
 }
 
 impl<B: Backend> SO3<B> {
     /// [`LieGroup::log`] with what it learnt on the way ([`LogParts`]): the axis and the
-    /// angle apart where the axis comes from the skew part outside the series' branch;
-    /// elsewhere the rotation vector, and below `2 pi / 3` also `cos(theta)` and
-    /// `theta sin(theta)`, from which the inverse Jacobian's coefficient needs no
-    /// trigonometric function.
+    /// angle apart where the axis comes from the skew part outside the series' branch, with
+    /// `cos(theta)` and `1 / sin(theta)`, from which the SE(3) logarithm's inverse Jacobian
+    /// needs no trigonometric function and no division; elsewhere the rotation vector.
     #[inline]
     pub(crate) fn log_parts(&self) -> LogParts<B> {
         let r = B::mat3_to_rows(&self.r);
@@ -663,7 +659,7 @@ impl<B: Backend> SO3<B> {
             let s_sq = B::dot(&skew_part, &skew_part);
             return match angle_from_sine_or_cosine(s_sq, c_unclamped) {
                 // phi = theta w, the axis w = skew_part / s formed while the angle is.
-                Some(AngleAndSine { theta, inv_sin }) => LogParts::Axis {
+                Some(AngleAndInvSin { theta, inv_sin }) => LogParts::Axis {
                     axis: B::scale3(&skew_part, inv_sin),
                     theta,
                     cos: c,
@@ -672,7 +668,7 @@ impl<B: Backend> SO3<B> {
                 None => {
                     let theta_over_sin = asin_over_sin_series(s_sq);
                     let phi = SO3Tangent(B::scale3(&skew_part, theta_over_sin));
-                    LogParts::Vector(phi, Some((c, theta_over_sin * s_sq)))
+                    LogParts::Vector(phi)
                 }
             };
         }
@@ -691,7 +687,7 @@ impl<B: Backend> SO3<B> {
             w = B::scale3(&w, -one);
         }
         let theta = s.abs().atan2(c);
-        LogParts::Vector(SO3Tangent(B::scale3(&w, theta)), None)
+        LogParts::Vector(SO3Tangent(B::scale3(&w, theta)))
     }
 }
 
@@ -751,7 +747,7 @@ impl<B: Backend> LieGroup for SO3<B> {
     fn log(&self) -> SO3Tangent<B> {
         match self.log_parts() {
             LogParts::Axis { axis, theta, .. } => SO3Tangent(B::scale3(&axis, theta)),
-            LogParts::Vector(phi, _) => phi,
+            LogParts::Vector(phi) => phi,
         }
     }
 

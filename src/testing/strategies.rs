@@ -4,7 +4,7 @@
 use crate::backend::Field;
 use crate::backend::{Backend, Real};
 use crate::lie::coefficients::SERIES_THRESHOLD;
-use crate::lie::so3::LOG_SYMMETRIC_BRANCH_COS;
+use crate::lie::so3::{LOG_ASIN_COS, LOG_SERIES_SIN_SQ, LOG_SYMMETRIC_BRANCH_COS};
 use crate::lie::{LieGroup, SO3Tangent, TangentVector, SE3, SO3};
 use crate::twist::Twist;
 use proptest::prelude::*;
@@ -104,6 +104,10 @@ fn threshold_angles<T: Real>() -> Vec<T> {
     vec![
         T::lit(SERIES_THRESHOLD),
         T::lit(LOG_SYMMETRIC_BRANCH_COS.acos()),
+        // The logarithm's switches from its series to the axis and angle (where the SE(3)
+        // logarithm changes formula too), and from asin to acos.
+        T::lit(LOG_SERIES_SIN_SQ.sqrt().asin()),
+        T::lit(LOG_ASIN_COS.acos()),
     ]
 }
 
