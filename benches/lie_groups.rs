@@ -27,6 +27,9 @@ use paired::{member, Member};
 
 const PHI: [f64; 3] = [0.3, -1.1, 0.8];
 const PHI2: [f64; 3] = [-0.4, 0.2, 1.3];
+/// A rotation vector of 2.47 rad, above `EXP_SERIES_THRESHOLD` (a quarter turn), where the
+/// exponential's coefficients take `sqrt` and `sin_cos` (PHI's 1.39 rad takes their series).
+const PHI_LARGE: [f64; 3] = [0.5, -1.9, 1.5];
 const RHO: [f64; 3] = [2.5, 0.4, -19.0];
 const RHO2: [f64; 3] = [1.0, 2.0, 3.0];
 const POINT: [f64; 3] = [1.0, -2.0, 0.5];
@@ -37,8 +40,10 @@ fn so3_members<B: Backend<Scalar = f64>>() -> Vec<Member<'static>> {
     let g = SO3::<B>::exp(&tau);
     let h = SO3::<B>::exp(&SO3Tangent::new(PHI2[0], PHI2[1], PHI2[2]));
     let p = B::vec3(POINT[0], POINT[1], POINT[2]);
+    let large = SO3Tangent::<B>::new(PHI_LARGE[0], PHI_LARGE[1], PHI_LARGE[2]);
     vec![
         member("SO3 exp", &name, tau, SO3::<B>::exp),
+        member("SO3 exp 2.47 rad", &name, large, SO3::<B>::exp),
         member("SO3 log", &name, g.clone(), |g| g.log()),
         member("SO3 compose", &name, (g.clone(), h.clone()), |(g, h)| {
             g.compose(h)
@@ -63,9 +68,18 @@ fn se3_members<B: Backend<Scalar = f64>>() -> Vec<Member<'static>> {
     let h = SE3::<B>::exp(&Twist::from_vw_array([
         RHO2[0], RHO2[1], RHO2[2], PHI2[0], PHI2[1], PHI2[2],
     ]));
+    let large = Twist::<B>::from_vw_array([
+        RHO[0],
+        RHO[1],
+        RHO[2],
+        PHI_LARGE[0],
+        PHI_LARGE[1],
+        PHI_LARGE[2],
+    ]);
     let p = B::vec3(POINT[0], POINT[1], POINT[2]);
     vec![
         member("SE3 exp", &name, xi, SE3::<B>::exp),
+        member("SE3 exp 2.47 rad", &name, large, SE3::<B>::exp),
         member("SE3 log", &name, g.clone(), |g| g.log()),
         member("SE3 compose", &name, (g.clone(), h.clone()), |(g, h)| {
             g.compose(h)
@@ -86,6 +100,7 @@ fn nalgebra_members() -> Vec<Member<'static>> {
     let q2 = UnitQuaternion::from_scaled_axis(phi2);
     let r = Rotation3::from_scaled_axis(phi);
     let r2 = Rotation3::from_scaled_axis(phi2);
+    let large = Vector3::from(PHI_LARGE);
     let p = Point3::from(POINT);
     let t = Vector3::from(RHO);
     let iso = Isometry3::new(t, phi);
@@ -95,6 +110,9 @@ fn nalgebra_members() -> Vec<Member<'static>> {
             UnitQuaternion::from_scaled_axis(*v)
         }),
         member("SO3 exp", "nalgebra-Rotation3", phi, |v| {
+            Rotation3::from_scaled_axis(*v)
+        }),
+        member("SO3 exp 2.47 rad", "nalgebra-Rotation3", large, |v| {
             Rotation3::from_scaled_axis(*v)
         }),
         member("SO3 log", "nalgebra-UnitQuaternion", q, |q| q.scaled_axis()),
@@ -121,6 +139,12 @@ fn nalgebra_members() -> Vec<Member<'static>> {
         member("SE3 exp", "nalgebra-Isometry3-new", (t, phi), |(t, w)| {
             Isometry3::new(*t, *w)
         }),
+        member(
+            "SE3 exp 2.47 rad",
+            "nalgebra-Isometry3-new",
+            (t, large),
+            |(t, w)| Isometry3::new(*t, *w),
+        ),
         member("SE3 log", "nalgebra-Isometry3-parts", iso, |i| {
             (i.translation.vector, i.rotation.scaled_axis())
         }),

@@ -217,6 +217,14 @@ for group, peer in [("SO3", "nalgebra-Rotation3"), ("SE3", "nalgebra-Isometry3")
     rounds_row("lie", f"{g}: 32 successive products (nalgebra backend)", g, "screwkin-nalgebra",
                peer, peer, 1.0)
 
+# The exponentials at 2.47 rad, above EXP_SERIES_THRESHOLD (the figures above are at 1.39 rad,
+# where the coefficients take their series): reported beside the goal's rows.
+for group, peer in [("SO3", "nalgebra-Rotation3"), ("SE3", "nalgebra-Isometry3-new")]:
+    g = f"{group} exp 2.47 rad"
+    rounds_report("lie", f"{g} (nalgebra backend; above the exponential's series, a quarter turn)",
+                  g, "screwkin-nalgebra", peer, peer,
+                  "reported: the goal's row above is at 1.39 rad")
+
 # 2. The faer backend against the nalgebra backend.
 for group in ["SO3", "SE3"]:
     for op in ["exp", "log", "compose", "act"]:

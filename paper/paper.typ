@@ -390,7 +390,9 @@ point on the axis is fixed, PK1 exact or least squares, PK2, the Cayley rotation
 joint, the series' rounding, the fix-point, the non-recursive error) names its numerical tests
 and its machine proofs: sympy @sympy reduces each identity to 0 modulo its hypotheses, Z3
 @z3 proves the polynomial lemmas over all reals, and Gappa @gappa bounds the rounding error of
-each series branch from scripts generated from the Rust constants. Each script also checks a
+the series branches below 0.5 rad from scripts generated from the Rust constants (not the
+exponential's three coefficients, whose series reach a quarter turn: those are checked at
+20,000 sampled angles, which is not a proof). Each script also checks a
 wrong claim and requires it to fail where the tool can state one (the sympy and Z3 scripts,
 and a wrong series coefficient in the Gappa and series checks of the lemma series_rounding).
 A test that CI runs fails when a named test or proof is missing.

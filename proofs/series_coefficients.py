@@ -10,6 +10,13 @@
 2. 1/t^2 - (1 + cos t)/(2 t sin t) == 1/t^2 - cot(t/2)/(2t) (the form evaluated at pi).
 3. The last coefficient of Q in Solà (eq. 180), -(c4 - 3 c5)/2, equals Barfoot & Furgale's
    (2t - 3 sin t + t cos t)/(2 t^5).
+4. The exponential's three coefficients below EXP_SERIES_THRESHOLD (pi/2, read from the Rust
+   source), as the Rust code evaluates them: the first EXP_TERMS terms of the factorial
+   series, each coefficient 1/(2k+n)! rounded once from the exactly rounded factorial, by
+   Estrin's scheme in f64 in the order of `exp_series` (Python floats are IEEE doubles, and
+   neither program fuses a multiply and an add). The first omitted term at the threshold is
+   below 1e-17 of the value, and at 20,000 seeded random angles of [0, pi/2) and at the
+   threshold's edges the error against 50-digit values is below 2 eps.
 
 Usage: python3 proofs/series_coefficients.py   (needs sympy; exits non-zero on a mismatch)
 """
@@ -78,5 +85,62 @@ check("(1 + cos)/(2 t sin) = cot(t/2)/(2t)", sp.simplify((jinv - cot_form).rewri
 barfoot = (2 * t - 3 * sp.sin(t) + t * sp.cos(t)) / (2 * t**5)
 sola = -(closed[4] - 3 * closed[5]) / 2
 check("Solà's last Q coefficient equals Barfoot's", sp.simplify(barfoot - sola) == 0)
+
+# 4. The exponential's series below EXP_SERIES_THRESHOLD, evaluated as in f64.
+import math
+import random
+
+import mpmath
+
+mpmath.mp.dps = 50
+check("EXP_SERIES_THRESHOLD is a quarter turn",
+      "pub const EXP_SERIES_THRESHOLD: f64 = core::f64::consts::FRAC_PI_2;" in source)
+exp_terms = int(re.search(r"const EXP_TERMS: usize = (\d+);", source).group(1))
+check("EXP_TERMS is 11 (the Estrin scheme below is written for 11)", exp_terms == 11)
+
+
+def series_coefficients(n):
+    return [(1.0 if k % 2 == 0 else -1.0) / float(sp.factorial(2 * k + n)) for k in range(exp_terms)]
+
+
+def estrin(c, x):
+    x2 = x * x
+    x4 = x2 * x2
+    x8 = x4 * x4
+    low = (c[0] + c[1] * x) + (c[2] + c[3] * x) * x2
+    middle = (c[4] + c[5] * x) + (c[6] + c[7] * x) * x2
+    high = (c[8] + c[9] * x) + c[10] * x2
+    return (low + middle * x4) + high * x8
+
+
+def reference(n, x):
+    if x == 0:
+        return mpmath.mpf(1) / mpmath.factorial(n)
+    u = mpmath.sqrt(mpmath.mpf(x))
+    return {1: mpmath.sin(u) / u, 2: (1 - mpmath.cos(u)) / u**2, 3: (u - mpmath.sin(u)) / u**3}[n]
+
+
+edge = (math.pi / 2) ** 2
+for n in (1, 2, 3):
+    omitted = mpmath.mpf(edge) ** exp_terms / mpmath.factorial(2 * exp_terms + n)
+    check(f"exp series n={n}: the first omitted term at pi/2 is below 1e-17 of the value",
+          omitted / reference(n, edge) < mpmath.mpf("1e-17"))
+rng = random.Random(20261222)
+angles = [rng.uniform(0.0, math.pi / 2) for _ in range(20000)]
+angles += [0.0, 1e-8, 0.5, math.pi / 2 - 1e-12, math.nextafter(math.pi / 2, 0.0)]
+for n in (1, 2, 3):
+    c = series_coefficients(n)
+    worst = max(
+        abs((mpmath.mpf(estrin(c, a * a)) - reference(n, a * a)) / reference(n, a * a))
+        for a in angles
+        if a * a < edge
+    ) / mpmath.mpf(2) ** -52
+    print(f"     exp series n={n}: largest error {float(worst):.3f} eps")
+    check(f"exp series n={n}: within 2 eps of 50-digit values on [0, pi/2)", worst < 2)
+# Control: two terms fewer (to x^8) are not within 2 eps near the threshold.
+short = series_coefficients(1)[:-2] + [0.0, 0.0]
+a = math.nextafter(math.pi / 2, 0.0)
+check("control: nine terms of sin(t)/t miss 2 eps at pi/2",
+      abs((estrin(short, a * a) - reference(1, a * a)) / reference(1, a * a)) > 2 * 2.0**-52)
 
 sys.exit(1 if failures else 0)

@@ -1,22 +1,27 @@
 //! The scalar coefficients of the SO(3)/SE(3) formulas (`lie::coefficients`): both branches
-//! against 50-digit values, continuity across the series switch, the value at pi, the
-//! branch switch itself, and the `theta` and `theta^2` forms agreeing.
+//! against 50-digit values, continuity across the series switches, the value at pi, the
+//! branch switches themselves, and the `theta` and `theta^2` forms agreeing.
 
 use screwkin::backend::Real;
 use screwkin::lie::coefficients::*;
 
 /// Reference values from a 50-digit mpmath evaluation of the closed forms at
 /// theta = 0.3 (series branch) and 1.7 (closed-form branch), printed to 17 digits.
+/// (The exponential's three take their series at both 0.3 and 1.5, and their closed form at
+/// 1.7: [`EXP_SERIES_THRESHOLD`].)
 #[test]
 #[allow(clippy::excessive_precision, clippy::type_complexity)]
 fn both_branches_match_50_digit_values() {
-    let cases: [(fn(f64) -> f64, f64, f64); 12] = [
+    let cases: [(fn(f64) -> f64, f64, f64); 15] = [
         (sin_over_theta, 0.3, 0.98506735553779858),
         (sin_over_theta, 1.7, 0.5833322414426286),
         (one_minus_cos_over_theta_sq, 0.3, 0.49626123193771089),
         (one_minus_cos_over_theta_sq, 1.7, 0.39060363124412619),
         (theta_minus_sin_over_theta_cubed, 0.3, 0.16591827180223796),
         (theta_minus_sin_over_theta_cubed, 1.7, 0.14417569500255066),
+        (sin_over_theta, 1.5, 0.66499665773603629),
+        (one_minus_cos_over_theta_sq, 1.5, 0.4130056881476876),
+        (theta_minus_sin_over_theta_cubed, 1.5, 0.14889037433953943),
         (se3_q_coefficient_4, 0.3, -0.041541867358767857),
         (se3_q_coefficient_4, 1.7, -0.037853414794420004),
         (se3_q_coefficient_5, 0.3, -0.0083154984936523067),
@@ -118,7 +123,7 @@ fn the_theta_and_theta_squared_forms_agree() {
         ),
     ];
     for (f, g) in pairs {
-        for theta in [0.0, 1e-8, 0.1, 0.3, 0.49, 0.5, 0.7, 1.7, 3.0] {
+        for theta in [0.0, 1e-8, 0.1, 0.3, 0.49, 0.5, 0.7, 1.2, 1.5, 1.7, 3.0] {
             let (a, b) = (f(theta), g(theta * theta));
             assert!(
                 (a - b).abs() <= 4.0 * f64::EPSILON * a.abs().max(1e-300),
@@ -129,4 +134,105 @@ fn the_theta_and_theta_squared_forms_agree() {
     assert_eq!(sin_over_theta(0.0_f64), 1.0);
     assert_eq!(one_minus_cos_over_theta_sq(0.0_f64), 0.5);
     assert!((one_minus_cos(1e-8_f64) - 5e-17).abs() < 1e-30);
+}
+
+/// Below [`EXP_SERIES_THRESHOLD`] the exponential's three coefficients are their Taylor
+/// polynomials, within 2 eps of 50-digit mpmath values (printed to 17 digits) up to the
+/// threshold's last `f64` (`proofs/series_coefficients.py` checks the same at 20,000 angles,
+/// emulating the evaluation), and both in [`exp_coefficients_from_sq`] and one by one.
+#[test]
+#[allow(clippy::excessive_precision)]
+fn the_exponential_series_is_within_2_eps_up_to_a_quarter_turn() {
+    let last = EXP_SERIES_THRESHOLD.next_down();
+    let cases: [(f64, [f64; 3]); 4] = [
+        (
+            0.9,
+            [
+                0.87036323291942598,
+                0.46714818732016734,
+                0.16004539145749878,
+            ],
+        ),
+        (
+            1.2,
+            [
+                0.77669923830602197,
+                0.44280711494675446,
+                0.15506997339859586,
+            ],
+        ),
+        (
+            1.5,
+            [0.66499665773603629, 0.4130056881476876, 0.14889037433953943],
+        ),
+        (
+            last,
+            [
+                0.63661977236758146,
+                0.40528473456935112,
+                0.14727245910375518,
+            ],
+        ),
+    ];
+    for (theta, expected) in cases {
+        assert!(in_exp_series_branch(theta * theta), "{theta}");
+        let one_by_one = [
+            sin_over_theta(theta),
+            one_minus_cos_over_theta_sq(theta),
+            theta_minus_sin_over_theta_cubed(theta),
+        ];
+        for (got, want) in exp_coefficients_from_sq(theta * theta)
+            .into_iter()
+            .zip(one_by_one)
+            .zip(expected)
+        {
+            for g in [got.0, got.1] {
+                let rel = ((g - want) / want).abs();
+                assert!(rel < 2.0 * f64::EPSILON, "{theta}: {g} vs {want}: {rel:e}");
+            }
+        }
+    }
+}
+
+/// The exponential's coefficients are continuous across [`EXP_SERIES_THRESHOLD`]: one ulp
+/// either side of it (and at it, the closed form) they agree to a few ulp of their value, in
+/// `f64` and `f32`.
+#[test]
+fn the_exponential_coefficients_are_continuous_across_a_quarter_turn() {
+    let t = EXP_SERIES_THRESHOLD;
+    for f in [
+        sin_over_theta,
+        one_minus_cos_over_theta_sq,
+        theta_minus_sin_over_theta_cubed,
+    ] {
+        for side in [t.next_down_ulp(), t.next_up_ulp()] {
+            let jump = ((f(side) - f(t)) / f(t)).abs();
+            assert!(jump < 6.0 * f64::EPSILON, "jump {jump:e}");
+        }
+    }
+    let t = EXP_SERIES_THRESHOLD as f32;
+    for f in [
+        sin_over_theta::<f32> as fn(f32) -> f32,
+        one_minus_cos_over_theta_sq::<f32>,
+        theta_minus_sin_over_theta_cubed::<f32>,
+    ] {
+        let jump = ((f(t.next_down_ulp()) - f(t)) / f(t)).abs();
+        assert!(jump < 6.0 * f32::EPSILON, "f32: jump {jump:e}");
+    }
+}
+
+/// The exponential's switch is at `theta^2 = EXP_SERIES_THRESHOLD^2` exactly, and for an
+/// angle it is the test `theta < EXP_SERIES_THRESHOLD`: the square of the last angle below
+/// the threshold rounds below the threshold's square (f64 and f32).
+#[test]
+fn the_exponential_series_ends_at_a_quarter_turn() {
+    let t = EXP_SERIES_THRESHOLD;
+    assert!(in_exp_series_branch(t.next_down() * t.next_down()));
+    assert!(in_exp_series_branch(0.0_f64));
+    assert!(in_exp_series_branch(2.4_f64));
+    assert!(!in_exp_series_branch(t * t));
+    assert!(!in_exp_series_branch(2.5_f64));
+    let t = EXP_SERIES_THRESHOLD as f32;
+    assert!(in_exp_series_branch(t.next_down() * t.next_down()));
+    assert!(!in_exp_series_branch(t * t));
 }

@@ -12,7 +12,7 @@ use screwkin::backend::dual::Dual;
 use screwkin::backend::Field;
 use screwkin::backend::{Arrays, Nalgebra, Real};
 use screwkin::chain::{Chain, Joint};
-use screwkin::lie::coefficients::SERIES_THRESHOLD;
+use screwkin::lie::coefficients::{EXP_SERIES_THRESHOLD, SERIES_THRESHOLD};
 use screwkin::lie::so3::{LOG_ASIN_COS, LOG_SERIES_SIN_SQ};
 use screwkin::lie::{LieGroup, SO3Tangent, SquareMatrix, TangentVector, Twist, SE3, SO3};
 use screwkin::robots::robonova_right_leg;
@@ -45,6 +45,7 @@ impl Prec for f64 {
     const TOL: f64 = 1e-13;
     fn edges() -> Vec<f64> {
         let t = SERIES_THRESHOLD;
+        let quarter = EXP_SERIES_THRESHOLD;
         let pi = std::f64::consts::PI;
         let sin_edge = LOG_SERIES_SIN_SQ.sqrt().asin();
         let cos_edge = LOG_ASIN_COS.acos();
@@ -55,6 +56,9 @@ impl Prec for f64 {
             t.next_down(),
             t,
             t.next_up(),
+            quarter.next_down(),
+            quarter,
+            quarter.next_up(),
             sin_edge.next_down(),
             sin_edge,
             sin_edge.next_up(),
@@ -83,6 +87,7 @@ impl Prec for f32 {
     const TOL: f64 = 64.0 * f32::EPSILON as f64;
     fn edges() -> Vec<f64> {
         let t = SERIES_THRESHOLD as f32;
+        let quarter = EXP_SERIES_THRESHOLD as f32;
         let pi = std::f32::consts::PI;
         let sin_edge = (LOG_SERIES_SIN_SQ as f32).sqrt().asin();
         let cos_edge = (LOG_ASIN_COS as f32).acos();
@@ -93,6 +98,9 @@ impl Prec for f32 {
             t.next_down(),
             t,
             t.next_up(),
+            quarter.next_down(),
+            quarter,
+            quarter.next_up(),
             sin_edge.next_down(),
             sin_edge,
             sin_edge.next_up(),
@@ -491,14 +499,16 @@ fn chain_jacobians_are_the_derivatives_of_forward_kinematics() {
     }
 }
 
-/// The derivatives are finite at the identity and continuous across the series switch: the
-/// derivative of exp's matrix one ulp either side of the threshold agrees to 1e-14.
+/// The derivatives are finite at the identity and continuous across the series switches:
+/// the derivative of exp's matrix one ulp either side of each threshold agrees to 1e-14
+/// (the input `(t, 0, 0)`, whose squared norm is `t^2` rounded, so that `t` and the `f64`
+/// below it fall on the two sides, `tests/coefficients.rs`).
 #[test]
 fn derivatives_are_finite_at_zero_and_continuous_across_the_switch() {
     let d_exp = |t: f64| {
         let r = SO3::<Arrays<Dual<f64>>>::exp(&SO3Tangent([
-            Dual::<f64>::new(t * 0.6, 0.3),
-            Dual::<f64>::new(t * 0.8, -0.2),
+            Dual::<f64>::new(t, 0.3),
+            Dual::<f64>::new(0.0, -0.2),
             Dual::<f64>::new(0.0, 1.0),
         ]));
         r.rows().map(|row| row.map(|x| x.derivative()))
@@ -506,15 +516,19 @@ fn derivatives_are_finite_at_zero_and_continuous_across_the_switch() {
     for t in [0.0, 1e-300, 1e-12] {
         assert!(d_exp(t).iter().flatten().all(|x| x.is_finite()), "{t}");
     }
-    let (below, above) = (d_exp(SERIES_THRESHOLD.next_down()), d_exp(SERIES_THRESHOLD));
-    for i in 0..3 {
-        for j in 0..3 {
-            assert!(
-                (below[i][j] - above[i][j]).abs() < 1e-14,
-                "{i} {j}: {} {}",
-                below[i][j],
-                above[i][j]
-            );
+    // The exponential's switch (its coefficients' series end at a quarter turn; the input's
+    // norm is t), and the other coefficients' switch.
+    for t in [EXP_SERIES_THRESHOLD, SERIES_THRESHOLD] {
+        let (below, above) = (d_exp(t.next_down()), d_exp(t));
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!(
+                    (below[i][j] - above[i][j]).abs() < 1e-14,
+                    "{t}: {i} {j}: {} {}",
+                    below[i][j],
+                    above[i][j]
+                );
+            }
         }
     }
     // log at the identity, along a direction: the derivative is the direction.

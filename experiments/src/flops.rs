@@ -536,20 +536,22 @@ mod tests {
 
     #[test]
     fn the_counted_exponential_is_the_f64_one() {
-        let phi = [0.3, -1.1, 0.8];
-        let (r, t) = count(|| {
-            SO3::<C>::exp(&SO3Tangent::new(
-                phi[0].into(),
-                phi[1].into(),
-                phi[2].into(),
-            ))
-        });
-        let expected = SO3::<Arrays<f64>>::exp(&SO3Tangent::new(phi[0], phi[1], phi[2]));
-        let rows = r.rows().map(|row| row.map(Counted::value));
-        assert_eq!(rows, expected.rows());
-        // Above the series threshold: one square root, and the sine and cosine of theta / 2
-        // (one `sin_cos`).
-        assert_eq!((t.sqrt, t.elementary), (1, 2));
+        // 1.39 rad, below a quarter turn (the coefficients' series: no square root and no
+        // `sin_cos`), and 2.47 rad above it: one square root, and the sine and cosine of
+        // theta / 2 (one `sin_cos`).
+        for (phi, calls) in [([0.3, -1.1, 0.8], (0, 0)), ([0.5, -1.9, 1.5], (1, 2))] {
+            let (r, t) = count(|| {
+                SO3::<C>::exp(&SO3Tangent::new(
+                    phi[0].into(),
+                    phi[1].into(),
+                    phi[2].into(),
+                ))
+            });
+            let expected = SO3::<Arrays<f64>>::exp(&SO3Tangent::new(phi[0], phi[1], phi[2]));
+            let rows = r.rows().map(|row| row.map(Counted::value));
+            assert_eq!(rows, expected.rows());
+            assert_eq!((t.sqrt, t.elementary), calls, "{phi:?}");
+        }
     }
 
     #[test]

@@ -4,8 +4,11 @@ Rust constants themselves (SERIES_THRESHOLD, TERMS, INVERSE_JACOBIAN_SERIES are 
 source, so that the proofs cannot drift from the code).
 
 For each series, over every double theta^2 in [0, SERIES_THRESHOLD^2]:
-- the factorial series sum_k (-1)^k t^k / (2k+n)! (n = 1..5: sin t/t, (1-cos t)/t^2,
-  (t - sin t)/t^3 and the two Q coefficients), evaluated as the Rust code does (the first term
+- the factorial series sum_k (-1)^k t^k / (2k+n)! (n = 4, 5: the two Q coefficients; the
+  exponential's three, n = 1..3, have been evaluated otherwise since 2026-12-22, below
+  EXP_SERIES_THRESHOLD, and are checked numerically by proofs/series_coefficients.py, not
+  here: Gappa did not prove that evaluation's bound within ten minutes, without hints),
+  evaluated as the Rust code does (the first term
   1/n! by successive divisions, each next term -term * t / ((m+1)(m+2)) rounded at each
   operation, summed from the smallest term up, in IEEE binary64 round-to-nearest), is within
   the printed bound of the exact truncated series (exact coefficients 1/(2k+n)!);
@@ -95,7 +98,7 @@ def factorial_series(n):
     return "\n".join(lines) + "\n", remainder
 
 
-for n in range(1, 6):
+for n in (4, 5):
     text, rem = factorial_series(n)
     run(f"factorial_series_{n}", text, rem)
 

@@ -13,12 +13,17 @@
 //! input). So the two branches meet within a few ulp, and the formulas are continuous across
 //! the threshold to working precision (the tests step one ulp either side of it).
 //!
+//! The three coefficients of the exponential keep their series further, up to
+//! [`EXP_SERIES_THRESHOLD`] (a quarter turn), as polynomials with precomputed coefficients:
+//! there they are as accurate as the closed forms and need neither `sqrt` nor `sin_cos`.
+//!
 //! Notation follows Solà, Deray & Atchuthan (2018), "A micro Lie theory for state estimation
 //! in robotics", Appendices B (SO(3)) and D (SE(3)).
 
 use crate::backend::Real;
 
-/// Below this angle (radians) every coefficient is summed from its Taylor series.
+/// Below this angle (radians) every coefficient is summed from its Taylor series (the
+/// exponential's three, further: [`EXP_SERIES_THRESHOLD`]).
 ///
 /// One threshold for all coefficients and both scalar types keeps the branch structure
 /// simple to test: at `theta = 0.5` twelve terms of each series are exact to below
@@ -42,6 +47,92 @@ fn factorial_series<T: Real>(theta_sq: T, n: u32) -> T {
         terms[k] = -terms[k - 1] * theta_sq / T::lit((m + 1.0) * (m + 2.0));
     }
     terms.iter().rev().fold(T::zero(), |acc, &x| acc + x)
+}
+
+/// Below this angle (radians), a quarter turn, the three coefficients of the exponential
+/// ([`sin_over_theta`], [`one_minus_cos_over_theta_sq`],
+/// [`theta_minus_sin_over_theta_cubed`] and their `_from_sq` forms, and
+/// [`exp_coefficients_from_sq`]) are their Taylor polynomials of degree 10 in `theta^2`,
+/// with no square root, no `sin_cos` and no division; the other coefficients switch at
+/// [`SERIES_THRESHOLD`].
+///
+/// Why a quarter turn: there the first term left out is below `1.3e-18` of the value, and
+/// the sum of the terms' magnitudes is at most 2.3 times the value (`sinh(theta) / sin(theta)`
+/// for `sin(theta)/theta`, less for the other two), so rounding adds little: against 50-digit
+/// values at 20,000 angles of `[0, pi/2)` the largest errors were 1.54, 1.19 and 1.82 eps
+/// (`proofs/series_coefficients.py`, which checks 2 eps; the closed forms above the
+/// threshold are within about 4 ulp). Towards `pi`, `sin(theta)/theta` falls to 0 and its series cancels without bound.
+pub const EXP_SERIES_THRESHOLD: f64 = core::f64::consts::FRAC_PI_2;
+
+/// Number of Taylor terms of the exponential's coefficients below [`EXP_SERIES_THRESHOLD`].
+const EXP_TERMS: usize = 11;
+
+/// `1 / n!`, rounded once from the exact factorial (rounded once to `f64`).
+const fn inverse_factorial(n: u32) -> f64 {
+    let mut factorial: u128 = 1;
+    let mut i = 2;
+    while i <= n {
+        factorial *= i as u128;
+        i += 1;
+    }
+    1.0 / (factorial as f64)
+}
+
+/// `(-1)^k / (2k + n)!` for `k = 0..EXP_TERMS`: the Taylor coefficients, in powers of
+/// `theta^2`, of `sin(theta)/theta` (`n = 1`), `(1 - cos(theta))/theta^2` (2) and
+/// `(theta - sin(theta))/theta^3` (3).
+const fn exp_series_coefficients(n: u32) -> [f64; EXP_TERMS] {
+    let mut c = [0.0; EXP_TERMS];
+    let mut k = 0;
+    while k < EXP_TERMS {
+        let magnitude = inverse_factorial(2 * k as u32 + n);
+        c[k] = if k % 2 == 0 { magnitude } else { -magnitude };
+        k += 1;
+    }
+    c
+}
+
+/// The Taylor coefficients of the exponential's three coefficients, in the order of
+/// [`exp_coefficients_from_sq`].
+const EXP_SERIES: [[f64; EXP_TERMS]; 3] = [
+    exp_series_coefficients(1),
+    exp_series_coefficients(2),
+    exp_series_coefficients(3),
+];
+
+/// The powers `[x, x^2, x^4, x^8]` of `x = theta^2` that [`exp_series`] combines.
+#[inline]
+fn estrin_powers<T: Real>(theta_sq: T) -> [T; 4] {
+    let x2 = theta_sq * theta_sq;
+    let x4 = x2 * x2;
+    [theta_sq, x2, x4, x4 * x4]
+}
+
+/// `sum_k c[k] x^k` for the 11 coefficients `c`, by Estrin's scheme (pairs, then pairs of
+/// pairs, with the powers of [`estrin_powers`]): the same terms as Horner's rule, in a chain
+/// of five dependent steps instead of twenty, so that the three coefficients are ready
+/// sooner (the SO(3) exponential took 12.8 to 13.0 ns by Estrin, 22.5 to 23.7 by Horner and
+/// 25 to 35 by `sin_cos`, by hand on 2026-12-22, `benches/HISTORY.md`).
+#[inline]
+fn exp_series<T: Real>(c: &[f64; EXP_TERMS], [x, x2, x4, x8]: [T; 4]) -> T {
+    let l = |i: usize| T::lit(c[i]);
+    let low = (l(0) + l(1) * x) + (l(2) + l(3) * x) * x2;
+    let middle = (l(4) + l(5) * x) + (l(6) + l(7) * x) * x2;
+    let high = (l(8) + l(9) * x) + l(10) * x2;
+    (low + middle * x4) + high * x8
+}
+
+/// Whether the exponential's coefficients take their series branch at this `theta^2`:
+/// `theta^2 < EXP_SERIES_THRESHOLD^2` (the same test as `|theta| < EXP_SERIES_THRESHOLD`,
+/// `tests/coefficients.rs`).
+///
+/// ```
+/// use screwkin::lie::coefficients::{in_exp_series_branch, EXP_SERIES_THRESHOLD};
+/// assert!(in_exp_series_branch(EXP_SERIES_THRESHOLD.next_down().powi(2)));
+/// assert!(!in_exp_series_branch(EXP_SERIES_THRESHOLD * EXP_SERIES_THRESHOLD));
+/// ```
+pub fn in_exp_series_branch<T: Real>(theta_sq: T) -> bool {
+    theta_sq < T::lit(EXP_SERIES_THRESHOLD * EXP_SERIES_THRESHOLD)
 }
 
 /// Whether the coefficients of this module take their series branch at this `theta^2`:
@@ -90,10 +181,12 @@ pub fn sin_and_one_minus_cos<T: Real>(theta: T) -> (T, T) {
 
 /// `[1 / theta, 1 / theta^2, 1 / theta^3]` from one division, `1 / (theta theta)`: the
 /// coefficients below multiply by them instead of dividing: one division instead of three,
-/// depending on `theta` only, so that it can run while `sin_cos` does (whether the compiler
-/// keeps it before the call was not checked) and only products need follow the call. The
+/// depending on `theta` only. It could run while `sin_cos` does, but the compiler places it
+/// after the call (in each of the four `sincos` calls of the `lie_groups` bench's optimised
+/// build, no `divsd` comes between the `sqrtsd` and the call; `objdump -d`, 2026-12-22). The
 /// SE(3) exponential's ratio to its peer went from 1.84 to 1.69 between two runs
-/// (`benches/HISTORY.md`, 2026-12-21). A product by the rounded reciprocals is within about
+/// (`benches/HISTORY.md`, 2026-12-21), when every angle from [`SERIES_THRESHOLD`] on took
+/// this branch (since then, from [`EXP_SERIES_THRESHOLD`] on). A product by the rounded reciprocals is within about
 /// 4 ulp of the quotient, against half an ulp before (`tests/coefficients.rs` checks every
 /// coefficient against 50-digit values to 8 eps).
 #[inline]
@@ -116,8 +209,8 @@ pub fn sin_over_theta_from_sq<T: Real>(theta_sq: T) -> T {
 }
 
 fn sin_over_theta_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
-    if in_series_branch(theta_sq) {
-        factorial_series(theta_sq, 1)
+    if in_exp_series_branch(theta_sq) {
+        exp_series(&EXP_SERIES[0], estrin_powers(theta_sq))
     } else {
         let theta = theta();
         sin_and_one_minus_cos(theta).0 * reciprocal_powers(theta)[0]
@@ -137,8 +230,8 @@ pub fn one_minus_cos_over_theta_sq_from_sq<T: Real>(theta_sq: T) -> T {
 }
 
 fn one_minus_cos_over_theta_sq_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
-    if in_series_branch(theta_sq) {
-        factorial_series(theta_sq, 2)
+    if in_exp_series_branch(theta_sq) {
+        exp_series(&EXP_SERIES[1], estrin_powers(theta_sq))
     } else {
         let theta = theta();
         sin_and_one_minus_cos(theta).1 * reciprocal_powers(theta)[1]
@@ -158,8 +251,8 @@ pub fn theta_minus_sin_over_theta_cubed_from_sq<T: Real>(theta_sq: T) -> T {
 }
 
 fn theta_minus_sin_over_theta_cubed_impl<T: Real>(theta_sq: T, theta: impl FnOnce() -> T) -> T {
-    if in_series_branch(theta_sq) {
-        factorial_series(theta_sq, 3)
+    if in_exp_series_branch(theta_sq) {
+        exp_series(&EXP_SERIES[2], estrin_powers(theta_sq))
     } else {
         let theta = theta();
         (theta - sin_and_one_minus_cos(theta).0) * reciprocal_powers(theta)[2]
@@ -168,14 +261,15 @@ fn theta_minus_sin_over_theta_cubed_impl<T: Real>(theta_sq: T, theta: impl FnOnc
 
 /// The three coefficients of the SO(3) and SE(3) exponentials, `[sin(theta)/theta,
 /// (1 - cos(theta))/theta^2, (theta - sin(theta))/theta^3]` (Solà et al. 2018, eqs. 132 and
-/// 174), from `theta^2`, with one square root and one `sin_cos` of the half angle
-/// ([`sin_and_one_minus_cos`]): bit for bit [`sin_over_theta_from_sq`],
+/// 174), from `theta^2`: below [`EXP_SERIES_THRESHOLD`] their Taylor polynomials, sharing the
+/// powers of `theta^2`; above it with one square root and one `sin_cos` of the half angle
+/// ([`sin_and_one_minus_cos`]). Bit for bit [`sin_over_theta_from_sq`],
 /// [`one_minus_cos_over_theta_sq_from_sq`] and [`theta_minus_sin_over_theta_cubed_from_sq`],
-/// which evaluated one by one take three square roots and three `sin_cos`.
+/// which evaluated one by one take three square roots and three `sin_cos` above it.
 ///
 /// ```
 /// use screwkin::lie::coefficients::*;
-/// for t2 in [0.0, 0.01, 0.25, 0.3, 2.0, 9.0] {
+/// for t2 in [0.0, 0.01, 0.25, 0.3, 2.0, 2.5, 9.0] {
 ///     let [a, b, c] = exp_coefficients_from_sq(t2);
 ///     assert_eq!(a, sin_over_theta_from_sq(t2));
 ///     assert_eq!(b, one_minus_cos_over_theta_sq_from_sq(t2));
@@ -183,11 +277,12 @@ fn theta_minus_sin_over_theta_cubed_impl<T: Real>(theta_sq: T, theta: impl FnOnc
 /// }
 /// ```
 pub fn exp_coefficients_from_sq<T: Real>(theta_sq: T) -> [T; 3] {
-    if in_series_branch(theta_sq) {
+    if in_exp_series_branch(theta_sq) {
+        let powers = estrin_powers(theta_sq);
         [
-            factorial_series(theta_sq, 1),
-            factorial_series(theta_sq, 2),
-            factorial_series(theta_sq, 3),
+            exp_series(&EXP_SERIES[0], powers),
+            exp_series(&EXP_SERIES[1], powers),
+            exp_series(&EXP_SERIES[2], powers),
         ]
     } else {
         let theta = theta_sq.sqrt();

@@ -3,7 +3,7 @@
 
 use crate::backend::Field;
 use crate::backend::{Backend, Real};
-use crate::lie::coefficients::SERIES_THRESHOLD;
+use crate::lie::coefficients::{EXP_SERIES_THRESHOLD, SERIES_THRESHOLD};
 use crate::lie::so3::{LOG_ASIN_COS, LOG_SERIES_SIN_SQ, LOG_SYMMETRIC_BRANCH_COS};
 use crate::lie::{LieGroup, SO3Tangent, TangentVector, SE3, SO3};
 use crate::twist::Twist;
@@ -103,6 +103,8 @@ pub fn revolute_twist<B: Backend>() -> impl Strategy<Value = Twist<B>> {
 fn threshold_angles<T: Real>() -> Vec<T> {
     vec![
         T::lit(SERIES_THRESHOLD),
+        // The exponential's coefficients' switch from their series.
+        T::lit(EXP_SERIES_THRESHOLD),
         T::lit(LOG_SYMMETRIC_BRANCH_COS.acos()),
         // The logarithm's switches from its series to the axis and angle (where the SE(3)
         // logarithm changes formula too), and from asin to acos.
