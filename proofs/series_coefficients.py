@@ -12,11 +12,16 @@
    (2t - 3 sin t + t cos t)/(2 t^5).
 4. The exponential's three coefficients below EXP_SERIES_THRESHOLD (pi/2, read from the Rust
    source), as the Rust code evaluates them: the first EXP_TERMS terms of the factorial
-   series, each coefficient 1/(2k+n)! rounded once from the exactly rounded factorial, by
-   Estrin's scheme in f64 in the order of `exp_series` (Python floats are IEEE doubles, and
-   neither program fuses a multiply and an add). The first omitted term at the threshold is
-   below 1e-17 of the value, and at 20,000 seeded random angles of [0, pi/2) and at the
-   threshold's edges the error against 50-digit values is below 2 eps.
+   series, each coefficient 1/(2k+n)! (the factorial rounded to a double, then the quotient),
+   by the expressions of `exp_series` and `estrin_powers` read from the Rust source and
+   evaluated here in f64 (Python floats are IEEE doubles, and neither program fuses a
+   multiply and an add). The first omitted term at the threshold is below 1.3e-18 of the
+   value, and at 20,000 seeded random angles of [0, pi/2) and at the threshold's edges the
+   error against 50-digit values is below 2 eps. The same evaluation at 68 angles is
+   committed bit for bit in proofs/reference/exp_series_bits.txt, which
+   tests/coefficients.rs compares with the Rust results: so the evaluation checked here is
+   the one the library performs. `--write` rewrites that file; without it, a file that
+   differs from this evaluation fails.
 
 Usage: python3 proofs/series_coefficients.py   (needs sympy; exits non-zero on a mismatch)
 """
@@ -89,6 +94,7 @@ check("Solà's last Q coefficient equals Barfoot's", sp.simplify(barfoot - sola)
 # 4. The exponential's series below EXP_SERIES_THRESHOLD, evaluated as in f64.
 import math
 import random
+import struct
 
 import mpmath
 
@@ -96,21 +102,49 @@ mpmath.mp.dps = 50
 check("EXP_SERIES_THRESHOLD is a quarter turn",
       "pub const EXP_SERIES_THRESHOLD: f64 = core::f64::consts::FRAC_PI_2;" in source)
 exp_terms = int(re.search(r"const EXP_TERMS: usize = (\d+);", source).group(1))
-check("EXP_TERMS is 11 (the Estrin scheme below is written for 11)", exp_terms == 11)
+# The coefficients as the Rust const fns compute them: these lines, verbatim.
+check("the Rust coefficients are (-1)^k / (2k + n)!, as computed here",
+      "let magnitude = inverse_factorial(2 * k as u32 + n);" in source
+      and "c[k] = if k % 2 == 0 { magnitude } else { -magnitude };" in source
+      and "1.0 / (factorial as f64)" in source
+      and "exp_series_coefficients(1),\n    exp_series_coefficients(2),\n    exp_series_coefficients(3)," in source)
 
 
 def series_coefficients(n):
     return [(1.0 if k % 2 == 0 else -1.0) / float(sp.factorial(2 * k + n)) for k in range(exp_terms)]
 
 
-def estrin(c, x):
-    x2 = x * x
-    x4 = x2 * x2
-    x8 = x4 * x4
-    low = (c[0] + c[1] * x) + (c[2] + c[3] * x) * x2
-    middle = (c[4] + c[5] * x) + (c[6] + c[7] * x) * x2
-    high = (c[8] + c[9] * x) + c[10] * x2
-    return (low + middle * x4) + high * x8
+# The evaluation: the bodies of `estrin_powers` and `exp_series`, read from the Rust source and
+# evaluated as Python expressions (the same operations in the same order).
+powers_body = re.search(r"fn estrin_powers<T: Real>\(theta_sq: T\) -> \[T; 4\] \{\n(.*?)\n\}", source, re.S).group(1)
+series_body = re.search(r"fn exp_series<T: Real>\(c: &\[f64; EXP_TERMS\], \[x, x2, x4, x8\]: \[T; 4\]\) -> T \{\n(.*?)\n\}", source, re.S).group(1)
+
+
+def rust_lines(body):
+    """(name, expression) of each `let name = expression;`, and the final expression."""
+    lets = re.findall(r"let (\w+) = (.*?);", body)
+    last = body.strip().splitlines()[-1].strip()
+    return lets, last
+
+
+def estrin(c, theta_sq):
+    lets, last = rust_lines(powers_body)
+    env = {"theta_sq": theta_sq}
+    for name, expr in lets:
+        env[name] = eval(expr, {}, env)
+    x, x2, x4, x8 = eval(last, {}, env)
+    lets, last = rust_lines(series_body)
+    env = {"x": x, "x2": x2, "x4": x4, "x8": x8, "l": lambda i: c[i]}
+    for name, expr in lets:
+        if name == "l":
+            continue
+        env[name] = eval(expr, {}, env)
+    return eval(last, {}, env)
+
+
+check("the Rust evaluation was read (powers: x2, x4; series: low, middle, high)",
+      [n for n, _ in rust_lines(powers_body)[0]] == ["x2", "x4"]
+      and [n for n, _ in rust_lines(series_body)[0] if n != "l"] == ["low", "middle", "high"])
 
 
 def reference(n, x):
@@ -123,24 +157,41 @@ def reference(n, x):
 edge = (math.pi / 2) ** 2
 for n in (1, 2, 3):
     omitted = mpmath.mpf(edge) ** exp_terms / mpmath.factorial(2 * exp_terms + n)
-    check(f"exp series n={n}: the first omitted term at pi/2 is below 1e-17 of the value",
-          omitted / reference(n, edge) < mpmath.mpf("1e-17"))
+    check(f"exp series n={n}: the first omitted term at pi/2 is below 1.3e-18 of the value",
+          omitted / reference(n, edge) < mpmath.mpf("1.3e-18"))
 rng = random.Random(20261222)
 angles = [rng.uniform(0.0, math.pi / 2) for _ in range(20000)]
 angles += [0.0, 1e-8, 0.5, math.pi / 2 - 1e-12, math.nextafter(math.pi / 2, 0.0)]
+coefficients = {n: series_coefficients(n) for n in (1, 2, 3)}
 for n in (1, 2, 3):
-    c = series_coefficients(n)
     worst = max(
-        abs((mpmath.mpf(estrin(c, a * a)) - reference(n, a * a)) / reference(n, a * a))
+        abs((mpmath.mpf(estrin(coefficients[n], a * a)) - reference(n, a * a)) / reference(n, a * a))
         for a in angles
         if a * a < edge
     ) / mpmath.mpf(2) ** -52
     print(f"     exp series n={n}: largest error {float(worst):.3f} eps")
     check(f"exp series n={n}: within 2 eps of 50-digit values on [0, pi/2)", worst < 2)
 # Control: two terms fewer (to x^8) are not within 2 eps near the threshold.
-short = series_coefficients(1)[:-2] + [0.0, 0.0]
+short = coefficients[1][:-2] + [0.0, 0.0]
 a = math.nextafter(math.pi / 2, 0.0)
 check("control: nine terms of sin(t)/t miss 2 eps at pi/2",
       abs((estrin(short, a * a) - reference(1, a * a)) / reference(1, a * a)) > 2 * 2.0**-52)
+
+# The bits: theta^2 and the three coefficients as hexadecimal f64 bit patterns.
+def bits(v):
+    return struct.unpack("<Q", struct.pack("<d", v))[0]
+
+
+bits_path = ROOT / "proofs/reference/exp_series_bits.txt"
+rows = ["# theta^2 sin(t)/t (1-cos t)/t^2 (t-sin t)/t^3: f64 bit patterns (hex), written by"
+        " proofs/series_coefficients.py --write; read by tests/coefficients.rs"]
+for a in angles[:64] + angles[-4:]:
+    x = a * a
+    rows.append(" ".join(f"{bits(v):016x}" for v in [x] + [estrin(coefficients[n], x) for n in (1, 2, 3)]))
+text = "\n".join(rows) + "\n"
+if "--write" in sys.argv:
+    bits_path.write_text(text)
+check("proofs/reference/exp_series_bits.txt holds this evaluation (68 angles)",
+      bits_path.exists() and bits_path.read_text() == text)
 
 sys.exit(1 if failures else 0)

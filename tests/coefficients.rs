@@ -44,13 +44,12 @@ fn both_branches_match_50_digit_values() {
 /// A coefficient with `theta^k` in its denominator multiplies, in every formula that
 /// uses it, a matrix of size `theta^(k-2)` times the input; so the jump across the
 /// threshold, weighted by `theta^(k-2)`, is the jump of the formula's value. It must be a
-/// few ulp. (`sin/theta` and `(1 - cos)/theta^2` have no cancellation and are checked
-/// relative to their value.)
+/// few ulp. (The exponential's three do not switch here but at a quarter turn: the next
+/// tests.)
 #[test]
 #[allow(clippy::type_complexity)]
 fn every_coefficient_is_continuous_across_the_series_threshold() {
-    let weighted: [(fn(f64) -> f64, i32); 4] = [
-        (theta_minus_sin_over_theta_cubed, 3),
+    let weighted: [(fn(f64) -> f64, i32); 3] = [
         (se3_q_coefficient_4, 4),
         (se3_q_coefficient_5, 5),
         (inverse_jacobian_coefficient, 2),
@@ -62,10 +61,6 @@ fn every_coefficient_is_continuous_across_the_series_threshold() {
             let jump = (f(side) - f(t)).abs() * w;
             assert!(jump < 8.0 * f64::EPSILON, "k = {k}: jump {jump:e}");
         }
-    }
-    for f in [sin_over_theta, one_minus_cos_over_theta_sq] {
-        let (below, at) = (f(t.next_down_ulp()), f(t));
-        assert!(((below - at) / at).abs() < 4.0 * f64::EPSILON);
     }
     let t = SERIES_THRESHOLD as f32;
     for (f, k) in [
@@ -138,13 +133,18 @@ fn the_theta_and_theta_squared_forms_agree() {
 
 /// Below [`EXP_SERIES_THRESHOLD`] the exponential's three coefficients are their Taylor
 /// polynomials, within 2 eps of 50-digit mpmath values (printed to 17 digits) up to the
-/// threshold's last `f64` (`proofs/series_coefficients.py` checks the same at 20,000 angles,
-/// emulating the evaluation), and both in [`exp_coefficients_from_sq`] and one by one.
+/// threshold's last `f64`, both in [`exp_coefficients_from_sq`] and one by one. At 0.6 rad
+/// the closed form of `(theta - sin theta)/theta^3` is about 8.7 eps off (emulated in Python
+/// on glibc's `sin` and `cos`): so this fails if the series ends at 0.5 again.
 #[test]
 #[allow(clippy::excessive_precision)]
 fn the_exponential_series_is_within_2_eps_up_to_a_quarter_turn() {
     let last = EXP_SERIES_THRESHOLD.next_down();
-    let cases: [(f64, [f64; 3]); 4] = [
+    let cases: [(f64, [f64; 3]); 5] = [
+        (
+            0.6,
+            [0.9410707889917256, 0.48517884747311584, 0.16369225280076224],
+        ),
         (
             0.9,
             [
@@ -235,4 +235,32 @@ fn the_exponential_series_ends_at_a_quarter_turn() {
     let t = EXP_SERIES_THRESHOLD as f32;
     assert!(in_exp_series_branch(t.next_down() * t.next_down()));
     assert!(!in_exp_series_branch(t * t));
+}
+
+/// Below [`EXP_SERIES_THRESHOLD`] the three coefficients are, bit for bit, the evaluation
+/// that `proofs/series_coefficients.py` checks against 50-digit values at 20,000 angles
+/// (within 2 eps): it reads the Rust expressions, evaluates them in Python's doubles at 68
+/// angles and commits the bits (`proofs/reference/exp_series_bits.txt`). A changed
+/// coefficient, term or order of operations changes bits here.
+#[test]
+fn the_exponential_series_is_bit_for_bit_the_evaluation_checked_against_50_digits() {
+    let text = include_str!("../proofs/reference/exp_series_bits.txt");
+    let mut rows = 0;
+    for line in text.lines().filter(|l| !l.starts_with('#')) {
+        let v: Vec<f64> = line
+            .split_whitespace()
+            .map(|h| f64::from_bits(u64::from_str_radix(h, 16).unwrap()))
+            .collect();
+        let (theta_sq, expected) = (v[0], [v[1], v[2], v[3]]);
+        assert!(in_exp_series_branch(theta_sq));
+        let one_by_one = [
+            sin_over_theta_from_sq(theta_sq),
+            one_minus_cos_over_theta_sq_from_sq(theta_sq),
+            theta_minus_sin_over_theta_cubed_from_sq(theta_sq),
+        ];
+        assert_eq!(exp_coefficients_from_sq(theta_sq), expected, "{theta_sq}");
+        assert_eq!(one_by_one, expected, "{theta_sq}");
+        rows += 1;
+    }
+    assert_eq!(rows, 68);
 }

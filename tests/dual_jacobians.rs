@@ -499,8 +499,8 @@ fn chain_jacobians_are_the_derivatives_of_forward_kinematics() {
     }
 }
 
-/// The derivatives are finite at the identity and continuous across the series switches:
-/// the derivative of exp's matrix one ulp either side of each threshold agrees to 1e-14
+/// The derivatives are finite at the identity and continuous across the exponential's series
+/// switch: the derivative of exp's matrix one ulp either side of the threshold agrees to 1e-14
 /// (the input `(t, 0, 0)`, whose squared norm is `t^2` rounded, so that `t` and the `f64`
 /// below it fall on the two sides, `tests/coefficients.rs`).
 #[test]
@@ -516,19 +516,19 @@ fn derivatives_are_finite_at_zero_and_continuous_across_the_switch() {
     for t in [0.0, 1e-300, 1e-12] {
         assert!(d_exp(t).iter().flatten().all(|x| x.is_finite()), "{t}");
     }
-    // The exponential's switch (its coefficients' series end at a quarter turn; the input's
-    // norm is t), and the other coefficients' switch.
-    for t in [EXP_SERIES_THRESHOLD, SERIES_THRESHOLD] {
-        let (below, above) = (d_exp(t.next_down()), d_exp(t));
-        for i in 0..3 {
-            for j in 0..3 {
-                assert!(
-                    (below[i][j] - above[i][j]).abs() < 1e-14,
-                    "{t}: {i} {j}: {} {}",
-                    below[i][j],
-                    above[i][j]
-                );
-            }
+    // The exponential's switch: its coefficients' series end at a quarter turn (the input's
+    // norm is t). (At SERIES_THRESHOLD the exponential no longer switches; the Q and
+    // inverse-Jacobian coefficients do, and the edges of the Jacobian checks above include it.)
+    let t = EXP_SERIES_THRESHOLD;
+    let (below, above) = (d_exp(t.next_down()), d_exp(t));
+    for i in 0..3 {
+        for j in 0..3 {
+            assert!(
+                (below[i][j] - above[i][j]).abs() < 1e-14,
+                "{i} {j}: {} {}",
+                below[i][j],
+                above[i][j]
+            );
         }
     }
     // log at the identity, along a direction: the derivative is the direction.

@@ -57,17 +57,19 @@ fn factorial_series<T: Real>(theta_sq: T, n: u32) -> T {
 /// [`SERIES_THRESHOLD`].
 ///
 /// Why a quarter turn: there the first term left out is below `1.3e-18` of the value, and
-/// the sum of the terms' magnitudes is at most 2.3 times the value (`sinh(theta) / sin(theta)`
+/// the sum of the terms' magnitudes is at most about 2.3 times the value (`sinh(theta) / sin(theta)`
 /// for `sin(theta)/theta`, less for the other two), so rounding adds little: against 50-digit
 /// values at 20,000 angles of `[0, pi/2)` the largest errors were 1.54, 1.19 and 1.82 eps
-/// (`proofs/series_coefficients.py`, which checks 2 eps; the closed forms above the
-/// threshold are within about 4 ulp). Towards `pi`, `sin(theta)/theta` falls to 0 and its series cancels without bound.
+/// (`proofs/series_coefficients.py`, which checks 2 eps, on an evaluation that
+/// `tests/coefficients.rs` shows to be this one bit for bit; a sample, not a proof: the
+/// closed forms above the threshold are within about 4 ulp). Towards `pi`, `sin(theta)/theta` falls to 0 and its series cancels without bound.
 pub const EXP_SERIES_THRESHOLD: f64 = core::f64::consts::FRAC_PI_2;
 
 /// Number of Taylor terms of the exponential's coefficients below [`EXP_SERIES_THRESHOLD`].
 const EXP_TERMS: usize = 11;
 
-/// `1 / n!`, rounded once from the exact factorial (rounded once to `f64`).
+/// `1 / n!`: the exact factorial rounded to `f64`, then the quotient rounded (two roundings,
+/// within an ulp of `1 / n!`).
 const fn inverse_factorial(n: u32) -> f64 {
     let mut factorial: u128 = 1;
     let mut i = 2;
@@ -110,9 +112,11 @@ fn estrin_powers<T: Real>(theta_sq: T) -> [T; 4] {
 
 /// `sum_k c[k] x^k` for the 11 coefficients `c`, by Estrin's scheme (pairs, then pairs of
 /// pairs, with the powers of [`estrin_powers`]): the same terms as Horner's rule, in a chain
-/// of five dependent steps instead of twenty, so that the three coefficients are ready
-/// sooner (the SO(3) exponential took 12.8 to 13.0 ns by Estrin, 22.5 to 23.7 by Horner and
-/// 25 to 35 by `sin_cos`, by hand on 2026-12-22, `benches/HISTORY.md`).
+/// of seven dependent operations instead of twenty (no fused multiply-add on baseline
+/// x86-64), so that the three coefficients are ready sooner: the SO(3) exponential took
+/// 12.8 to 13.0 ns this way, 22.5 to 23.7 by Horner and 25 to 35 by `sin_cos`, by hand
+/// (`benches/HISTORY.md`, 2026-12-22). Horner's rule is the more accurate (at most 0.94, 0.51
+/// and 0.80 eps on the same 20,000 angles, by an emulation like the script's) but slower.
 #[inline]
 fn exp_series<T: Real>(c: &[f64; EXP_TERMS], [x, x2, x4, x8]: [T; 4]) -> T {
     let l = |i: usize| T::lit(c[i]);
