@@ -57,12 +57,13 @@ fn factorial_series<T: Real>(theta_sq: T, n: u32) -> T {
 /// [`SERIES_THRESHOLD`].
 ///
 /// Why a quarter turn: there the first term left out is below `1.3e-18` of the value, and
-/// the sum of the terms' magnitudes is at most about 2.3 times the value (`sinh(theta) / sin(theta)`
-/// for `sin(theta)/theta`, less for the other two), so rounding adds little: against 50-digit
-/// values at 20,000 angles of `[0, pi/2)` the largest errors were 1.54, 1.19 and 1.82 eps
-/// (`proofs/series_coefficients.py`, which checks 2 eps, on an evaluation that
-/// `tests/coefficients.rs` shows to be this one bit for bit; a sample, not a proof: the
-/// closed forms above the threshold are within about 4 ulp). Towards `pi`, `sin(theta)/theta` falls to 0 and its series cancels without bound.
+/// the sum of the terms' magnitudes is at most about 2.3 times the value
+/// (`sinh(theta) / sin(theta)` for `sin(theta)/theta`, less for the other two), so rounding
+/// adds little. Against 50-digit values at 20,000 angles of `[0, pi/2)` the largest errors
+/// were 1.54, 1.19 and 1.82 eps (`proofs/series_coefficients.py`, which checks 2 eps, on an
+/// evaluation that `tests/coefficients.rs` shows to be this one bit for bit): a sample, not
+/// a proof. The closed forms above the threshold are within about 4 ulp. Towards `pi`,
+/// `sin(theta)/theta` falls to 0 and its series cancels without bound.
 pub const EXP_SERIES_THRESHOLD: f64 = core::f64::consts::FRAC_PI_2;
 
 /// Number of Taylor terms of the exponential's coefficients below [`EXP_SERIES_THRESHOLD`].
@@ -190,9 +191,9 @@ pub fn sin_and_one_minus_cos<T: Real>(theta: T) -> (T, T) {
 /// build, no `divsd` comes between the `sqrtsd` and the call; `objdump -d`, 2026-12-22). The
 /// SE(3) exponential's ratio to its peer went from 1.84 to 1.69 between two runs
 /// (`benches/HISTORY.md`, 2026-12-21), when every angle from [`SERIES_THRESHOLD`] on took
-/// this branch (since then, from [`EXP_SERIES_THRESHOLD`] on). A product by the rounded reciprocals is within about
-/// 4 ulp of the quotient, against half an ulp before (`tests/coefficients.rs` checks every
-/// coefficient against 50-digit values to 8 eps).
+/// this branch (since then, from [`EXP_SERIES_THRESHOLD`] on). A product by the rounded
+/// reciprocals is within about 4 ulp of the quotient, against half an ulp before
+/// (`tests/coefficients.rs` checks every coefficient against 50-digit values to 8 eps).
 #[inline]
 fn reciprocal_powers<T: Real>(theta: T) -> [T; 3] {
     let inv_sq = T::one() / (theta * theta);
