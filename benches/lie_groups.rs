@@ -43,8 +43,11 @@ fn so3_members<B: Backend<Scalar = f64>>() -> Vec<Member<'static>> {
     let large = SO3Tangent::<B>::new(PHI_LARGE[0], PHI_LARGE[1], PHI_LARGE[2]);
     vec![
         member("SO3 exp", &name, tau, SO3::<B>::exp),
-        member("SO3 exp 2.47 rad", &name, large, SO3::<B>::exp),
+        member("SO3 exp 2.47 rad", &name, large.clone(), SO3::<B>::exp),
         member("SO3 log", &name, g.clone(), |g| g.log()),
+        member("SO3 log 2.47 rad", &name, SO3::<B>::exp(&large), |g| {
+            g.log()
+        }),
         member("SO3 compose", &name, (g.clone(), h.clone()), |(g, h)| {
             g.compose(h)
         }),
@@ -79,8 +82,11 @@ fn se3_members<B: Backend<Scalar = f64>>() -> Vec<Member<'static>> {
     let p = B::vec3(POINT[0], POINT[1], POINT[2]);
     vec![
         member("SE3 exp", &name, xi, SE3::<B>::exp),
-        member("SE3 exp 2.47 rad", &name, large, SE3::<B>::exp),
+        member("SE3 exp 2.47 rad", &name, large.clone(), SE3::<B>::exp),
         member("SE3 log", &name, g.clone(), |g| g.log()),
+        member("SE3 log 2.47 rad", &name, SE3::<B>::exp(&large), |g| {
+            g.log()
+        }),
         member("SE3 compose", &name, (g.clone(), h.clone()), |(g, h)| {
             g.compose(h)
         }),
@@ -118,6 +124,12 @@ fn nalgebra_members() -> Vec<Member<'static>> {
         member("SO3 log", "nalgebra-UnitQuaternion", q, |q| q.scaled_axis()),
         member("SO3 log", "nalgebra-Rotation3", r, |r| r.scaled_axis()),
         member(
+            "SO3 log 2.47 rad",
+            "nalgebra-Rotation3",
+            Rotation3::from_scaled_axis(large),
+            |r| r.scaled_axis(),
+        ),
+        member(
             "SO3 compose",
             "nalgebra-UnitQuaternion",
             (q, q2),
@@ -148,6 +160,12 @@ fn nalgebra_members() -> Vec<Member<'static>> {
         member("SE3 log", "nalgebra-Isometry3-parts", iso, |i| {
             (i.translation.vector, i.rotation.scaled_axis())
         }),
+        member(
+            "SE3 log 2.47 rad",
+            "nalgebra-Isometry3-parts",
+            Isometry3::new(t, large),
+            |i| (i.translation.vector, i.rotation.scaled_axis()),
+        ),
         member(
             "SE3 compose",
             "nalgebra-Isometry3",

@@ -224,6 +224,13 @@ for group, peer in [("SO3", "nalgebra-Rotation3"), ("SE3", "nalgebra-Isometry3-n
     rounds_report("lie", f"{g} (nalgebra backend; above the exponential's series, a quarter turn)",
                   g, "screwkin-nalgebra", peer, peer,
                   "reported: the goal's row above is at 1.39 rad")
+# The logarithms at 2.47 rad, above 2 pi / 3 (LOG_SYMMETRIC_BRANCH_COS), where the axis is read
+# from the symmetric part (the goal's rows are at 1.39 rad, read from the skew part).
+for group, peer in [("SO3", "nalgebra-Rotation3"), ("SE3", "nalgebra-Isometry3-parts")]:
+    g = f"{group} log 2.47 rad"
+    rounds_report("lie", f"{g} (nalgebra backend; above 2 pi / 3, the symmetric part's axis)",
+                  g, "screwkin-nalgebra", peer, peer,
+                  "reported: the goal's row above is at 1.39 rad")
 
 # 2. The faer backend against the nalgebra backend.
 for group in ["SO3", "SE3"]:

@@ -639,7 +639,7 @@ impl<B: Backend> SO3<B> {
     /// angle apart where the axis comes from the skew part outside the series' branch, with
     /// `cos(theta)` and `1 / sin(theta)`, from which the SE(3) logarithm's inverse Jacobian
     /// needs no trigonometric function and no division; elsewhere the rotation vector.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn log_parts(&self) -> LogParts<B> {
         let r = B::mat3_to_rows(&self.r);
         let (one, half) = (B::Scalar::one(), B::Scalar::lit(0.5));
@@ -672,23 +672,49 @@ impl<B: Backend> SO3<B> {
                 }
             };
         }
-        let sym = |i: usize, j: usize| {
-            let d = if i == j { c } else { B::Scalar::zero() };
-            (r[i][j] + r[j][i]) * half - d
-        };
-        let k = (0..3)
-            .reduce(|best, i| if sym(i, i) > sym(best, best) { i } else { best })
-            .unwrap_or(0);
-        let col = B::vec3(sym(0, k), sym(1, k), sym(2, k));
-        let mut w = B::scale3(&col, one / B::norm(&col));
-        let s = B::dot(&w, &skew_part);
-        // Within rounding of pi the sign of s is noise: keep the canonical axis.
-        if s < -B::Scalar::lit(LOG_PI_SIN_TOLERANCE_EPS) * B::Scalar::EPSILON {
-            w = B::scale3(&w, -one);
-        }
-        let theta = s.abs().atan2(c);
-        LogParts::Vector(SO3Tangent(B::scale3(&w, theta)))
+        LogParts::Vector(log_from_symmetric_part::<B>(&self.r, c))
     }
+}
+
+/// The rotation vector of a rotation above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`]), for
+/// [`SO3::log_parts`]: the axis from the column of largest diagonal of the symmetric part
+/// `(R + R^T)/2 - cos I = (1 - cos) w w^T`, its sign from the skew part `sin(theta) w`, and
+/// the angle `atan2(|sin|, cos)`; `m` is `R` and `c` its clamped cosine.
+///
+/// Out of line (`#[inline(never)]`, reading `R` again), so that [`SO3::log_parts`], which
+/// is `#[inline(always)]`, brings only the branch of the angles up to `2 pi / 3` into its
+/// caller (perf, 2026-12-22: SO(3) log 14.4 to 11.7 ns against `Rotation3`'s 10.2-10.6).
+#[inline(never)]
+fn log_from_symmetric_part<B: Backend>(m: &B::Mat3, c: B::Scalar) -> SO3Tangent<B> {
+    let r = B::mat3_to_rows(m);
+    let (one, half) = (B::Scalar::one(), B::Scalar::lit(0.5));
+    let skew_part = B::scale3(
+        &B::vec3(r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]),
+        half,
+    );
+    let sym = |i: usize, j: usize| {
+        let d = if i == j { c } else { B::Scalar::zero() };
+        (r[i][j] + r[j][i]) * half - d
+    };
+    // The first column of largest diagonal, each read with constant indices, so that the
+    // entries stay in registers (indexed by the column's number they were stored and
+    // reloaded: 65.8 ns against 35.2 at 2.47 rad, perf, 2026-12-22).
+    let (d0, d1, d2) = (sym(0, 0), sym(1, 1), sym(2, 2));
+    let col = if d1 > d0 && d1 >= d2 {
+        B::vec3(sym(0, 1), d1, sym(2, 1))
+    } else if d2 > d0 && d2 > d1 {
+        B::vec3(sym(0, 2), sym(1, 2), d2)
+    } else {
+        B::vec3(d0, sym(1, 0), sym(2, 0))
+    };
+    let mut w = B::scale3(&col, one / B::norm(&col));
+    let s = B::dot(&w, &skew_part);
+    // Within rounding of pi the sign of s is noise: keep the canonical axis.
+    if s < -B::Scalar::lit(LOG_PI_SIN_TOLERANCE_EPS) * B::Scalar::EPSILON {
+        w = B::scale3(&w, -one);
+    }
+    let theta = s.abs().atan2(c);
+    SO3Tangent(B::scale3(&w, theta))
 }
 
 impl<B: Backend> LieGroup for SO3<B> {
@@ -744,6 +770,7 @@ impl<B: Backend> LieGroup for SO3<B> {
     /// [`LOG_PI_SIN_TOLERANCE_EPS`] ulp of 1, where the sign of the skew part is decided by
     /// the rounding of the matrix entries rather than by the rotation (for example a matrix
     /// built from the `f64` constant `PI`, whose sine is `1.2e-16`).
+    #[inline(always)]
     fn log(&self) -> SO3Tangent<B> {
         match self.log_parts() {
             LogParts::Axis { axis, theta, .. } => SO3Tangent(B::scale3(&axis, theta)),
