@@ -28,7 +28,9 @@ use paired::{member, Member};
 const PHI: [f64; 3] = [0.3, -1.1, 0.8];
 const PHI2: [f64; 3] = [-0.4, 0.2, 1.3];
 /// A rotation vector of 2.47 rad, above `EXP_SERIES_THRESHOLD` (a quarter turn), where the
-/// exponential's coefficients take `sqrt` and `sin_cos` (PHI's 1.39 rad takes their series).
+/// exponential's coefficients take `sqrt` and `sin_cos` (PHI's 1.39 rad takes their series),
+/// and above `2 pi / 3` (`LOG_SYMMETRIC_BRANCH_COS`), where the logarithm reads the axis
+/// from the symmetric part (PHI's from the skew part).
 const PHI_LARGE: [f64; 3] = [0.5, -1.9, 1.5];
 const RHO: [f64; 3] = [2.5, 0.4, -19.0];
 const RHO2: [f64; 3] = [1.0, 2.0, 3.0];

@@ -103,11 +103,34 @@ fn the_axis_at_exactly_pi_is_canonical() {
             [[-1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, -1.0, 0.0]],
             [0.0, h, -h],
         ),
+        // The first and last diagonals tied (d0 = d2 > d1), of opposite signs: the first
+        // column, x, is chosen; the last would give the opposite axis.
+        (
+            [[0.0, 0.0, -1.0], [0.0, -1.0, 0.0], [-1.0, 0.0, 0.0]],
+            [h, 0.0, -h],
+        ),
     ] {
         let phi = R::from_matrix(rows).unwrap().log().to_array();
         for i in 0..3 {
             assert!((phi[i] - pi * axis[i]).abs() < 1e-12, "{rows:?}: {phi:?}");
         }
+    }
+}
+
+/// At pi with the three diagonals tied bit for bit (`R = 2 w w^T - I` from one rounded
+/// `1/sqrt(3)`, not projected) and a zero skew part: the first component of the returned
+/// axis is the positive one; the second or third column would give `-w`.
+#[test]
+fn the_axis_at_exactly_pi_on_a_three_way_tie() {
+    let t = 1.0 / 3f64.sqrt();
+    let w = [t, -t, -t];
+    let rows: [[f64; 3]; 3] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| 2.0 * w[i] * w[j] - if i == j { 1.0 } else { 0.0 })
+    });
+    assert!(rows[0][0] == rows[1][1] && rows[1][1] == rows[2][2]);
+    let phi = SO3::<B>::from_matrix_exact(rows).unwrap().log().to_array();
+    for i in 0..3 {
+        assert!((phi[i] - PI * w[i]).abs() < 1e-12, "{phi:?}");
     }
 }
 

@@ -683,7 +683,9 @@ impl<B: Backend> SO3<B> {
 ///
 /// Out of line (`#[inline(never)]`, reading `R` again), so that [`SO3::log_parts`], which
 /// is `#[inline(always)]`, brings only the branch of the angles up to `2 pi / 3` into its
-/// caller (perf, 2026-12-22: SO(3) log 14.4 to 11.7 ns against `Rotation3`'s 10.2-10.6).
+/// caller, with the matrix in registers. Out of line alone gained nothing (tried twice on
+/// 2026-12-18, `benches/HISTORY.md`); with the inlining, SO(3) log at 1.39 rad went from
+/// 14.4 to 11.7 ns against `Rotation3`'s 10.2-10.6 (by hand, 2026-12-22).
 #[inline(never)]
 fn log_from_symmetric_part<B: Backend>(m: &B::Mat3, c: B::Scalar) -> SO3Tangent<B> {
     let r = B::mat3_to_rows(m);
@@ -696,16 +698,22 @@ fn log_from_symmetric_part<B: Backend>(m: &B::Mat3, c: B::Scalar) -> SO3Tangent<
         let d = if i == j { c } else { B::Scalar::zero() };
         (r[i][j] + r[j][i]) * half - d
     };
-    // The first column of largest diagonal, each read with constant indices, so that the
-    // entries stay in registers (indexed by the column's number they were stored and
-    // reloaded: 65.8 ns against 35.2 at 2.47 rad, perf, 2026-12-22).
+    // The first column of largest diagonal (a later one only when strictly larger), each
+    // read with constant indices so that the entries stay in registers: chosen by the
+    // column's number, as before 2026-12-22, they went through the stack (by hand, with the
+    // branch already out of line: 66-67 ns at 2.47 rad before, 39-41 after).
     let (d0, d1, d2) = (sym(0, 0), sym(1, 1), sym(2, 2));
-    let col = if d1 > d0 && d1 >= d2 {
-        B::vec3(sym(0, 1), d1, sym(2, 1))
-    } else if d2 > d0 && d2 > d1 {
-        B::vec3(sym(0, 2), sym(1, 2), d2)
+    let column = |k: usize| B::vec3(sym(0, k), sym(1, k), sym(2, k));
+    let col = if d1 > d0 {
+        if d2 > d1 {
+            column(2)
+        } else {
+            column(1)
+        }
+    } else if d2 > d0 {
+        column(2)
     } else {
-        B::vec3(d0, sym(1, 0), sym(2, 0))
+        column(0)
     };
     let mut w = B::scale3(&col, one / B::norm(&col));
     let s = B::dot(&w, &skew_part);
