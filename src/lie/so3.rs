@@ -649,10 +649,7 @@ impl<B: Backend> SO3<B> {
         // the two are equal) without the clamp's latency before the call.
         let c_unclamped = (r[0][0] + r[1][1] + r[2][2] - one) * half;
         let c = c_unclamped.max(-one).min(one);
-        let skew_part = B::scale3(
-            &B::vec3(r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]),
-            half,
-        );
+        let skew_part = skew_part_of_rows::<B>(&r);
         if c >= B::Scalar::lit(LOG_SYMMETRIC_BRANCH_COS) {
             // skew_part = sin(theta) w, so phi = theta (skew_part / sin(theta)); dividing by s
             // is accurate for every angle of this branch (theta <= 2 pi / 3).
@@ -676,6 +673,16 @@ impl<B: Backend> SO3<B> {
     }
 }
 
+/// The skew part `(R - R^T)^∨ / 2 = sin(theta) w` of the rotation with rows `r`, for the
+/// logarithm's two branches ([`SO3::log_parts`], [`log_from_symmetric_part`]).
+#[inline(always)]
+fn skew_part_of_rows<B: Backend>(r: &[[B::Scalar; 3]; 3]) -> B::Vec3 {
+    B::scale3(
+        &B::vec3(r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]),
+        B::Scalar::lit(0.5),
+    )
+}
+
 /// The rotation vector of a rotation above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`]), for
 /// [`SO3::log_parts`]: the axis from the column of largest diagonal of the symmetric part
 /// `(R + R^T)/2 - cos I = (1 - cos) w w^T`, its sign from the skew part `sin(theta) w`, and
@@ -690,10 +697,7 @@ impl<B: Backend> SO3<B> {
 fn log_from_symmetric_part<B: Backend>(m: &B::Mat3, c: B::Scalar) -> SO3Tangent<B> {
     let r = B::mat3_to_rows(m);
     let (one, half) = (B::Scalar::one(), B::Scalar::lit(0.5));
-    let skew_part = B::scale3(
-        &B::vec3(r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]),
-        half,
-    );
+    let skew_part = skew_part_of_rows::<B>(&r);
     let sym = |i: usize, j: usize| {
         let d = if i == j { c } else { B::Scalar::zero() };
         (r[i][j] + r[j][i]) * half - d
