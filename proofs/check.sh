@@ -16,6 +16,7 @@ for script in \
     proofs/sympy/rodrigues.py \
     proofs/sympy/point_on_axis.py \
     proofs/sympy/pk1.py \
+    proofs/sympy/pk2.py \
     proofs/sympy/virtual_joint.py \
     proofs/sympy/nonrecursive.py \
     proofs/z3/polynomial_lemmas.py \

@@ -153,9 +153,15 @@ fn project<B: FieldBackend>(w: &B::Vec3, x: &B::Vec3) -> B::Vec3 {
 /// negative (or `-0`) sine that rounds to nothing beside `c < 0`, the same angle as `pi`.
 fn signed_angle<B: Backend>(w: &B::Vec3, a: &B::Vec3, b: &B::Vec3) -> B::Scalar {
     let (s, c) = atan2_arguments::<B>(w, a, b);
-    let theta = s.atan2(c);
-    if theta == -B::Scalar::PI() {
-        B::Scalar::PI()
+    wrap_minus_pi(s.atan2(c))
+}
+
+/// An angle from `atan2` in `[-pi, pi]` into `(-pi, pi]`: `-pi` (a negative or `-0` sine
+/// beside a negative cosine) is the same angle as `pi`.
+#[inline(always)]
+fn wrap_minus_pi<T: Real>(theta: T) -> T {
+    if theta == -T::PI() {
+        T::PI()
     } else {
         theta
     }
@@ -267,21 +273,27 @@ pub struct Pk2<T> {
 /// pass farther apart than the subproblems' tolerance).
 pub fn intersection<B: Backend>(a: &RotationAxis<B>, b: &RotationAxis<B>) -> Result<B::Vec3> {
     let n = B::cross(&a.w, &b.w);
-    let s = B::norm(&n);
+    let s2 = B::dot(&n, &n);
     let d = B::sub3(&b.r, &a.r);
     let size = B::norm(&a.r) + B::norm(&b.r);
-    if s <= B::Scalar::lit(TOLERANCE_EPS) * B::Scalar::EPSILON {
+    // The tests on the squares: |w1 x w2| <= limit as |w1 x w2|^2 <= limit^2, and the
+    // distance |d . n| / |n| > tol as (d . n)^2 > tol^2 |n|^2, so that no square root or
+    // division stands before the answer (they differ from the tests on the roots only where
+    // a rounding decides, at the tolerances themselves); the roots are taken for the errors.
+    let limit = B::Scalar::lit(TOLERANCE_EPS) * B::Scalar::EPSILON;
+    if s2 <= limit * limit {
         return Err(Error::ParallelAxes {
-            sine: s.to_f64_lossless(),
+            sine: s2.sqrt().to_f64_lossless(),
         });
     }
-    let distance = (B::dot(&d, &n) / s).abs();
-    if distance > tolerance(size) {
+    let dn = B::dot(&d, &n);
+    let tol = tolerance(size);
+    if dn * dn > tol * tol * s2 {
         return Err(Error::AxesDoNotIntersect {
-            distance: distance.to_f64_lossless(),
+            distance: (dn / s2.sqrt()).abs().to_f64_lossless(),
         });
     }
-    let t = B::dot(&B::cross(&d, &b.w), &n) / (s * s);
+    let t = B::dot(&B::cross(&d, &b.w), &n) / s2;
     Ok(B::add3(&a.r, &B::scale3(&a.w, t)))
 }
 
@@ -294,7 +306,9 @@ pub fn intersection<B: Backend>(a: &RotationAxis<B>, b: &RotationAxis<B>) -> Res
 /// `alpha = ((w1.w2) w2.u - w1.v) / ((w1.w2)^2 - 1)`,
 /// `beta = ((w1.w2) w1.v - w2.u) / ((w1.w2)^2 - 1)`,
 /// `gamma^2 = (|u|^2 - alpha^2 - beta^2 - 2 alpha beta w1.w2) / |w1 x w2|^2`;
-/// then `theta2 = PK1(w2, p -> c)` and `theta1 = PK1(w1, c -> k)`.
+/// then `theta2 = PK1(w2, p -> c)` and `theta1 = PK1(w1, c -> k)`, whose `atan2` arguments
+/// are formed from four dot products of `u` and `v` with `w1`, `w2` and `w1 x w2`, shared by
+/// the two solutions (`proofs/lemmas/pk2.md`, part 2).
 ///
 /// Least squares, when `|u| != |v|` or the circles do not meet: the problem is solved for the
 /// directions `u/|u|`, `v/|v|` (the distance `|exp exp p - k|` depends only on the angle
@@ -338,40 +352,44 @@ pub fn pk2<B: Backend>(
     // square is the accurate one near parallel axes, and one reciprocal serves the three
     // quotients.
     let inv_s2 = one / s2;
-    let (h1, h2) = (B::dot(w1, &v) * (one / nv), B::dot(w2, &u) * (one / nu));
+    let (u1, u2) = (B::dot(w1, &u), B::dot(w2, &u));
+    let (v1, v2) = (B::dot(w1, &v), B::dot(w2, &v));
+    let (h1, h2) = (v1 * (one / nv), u2 * (one / nu));
     let alpha = (h1 - a * h2) * inv_s2;
     let beta = (h2 - a * h1) * inv_s2;
     let gamma_sq =
         (one - alpha * alpha - beta * beta - B::Scalar::lit(2.0) * alpha * beta * a) * inv_s2;
     let radius_mismatch = (nu - nv).abs() > tol;
     let unit_tol = tolerance::<B::Scalar>(one);
-    // The angles from u and v themselves: an angle between two vectors does not depend on
-    // their lengths (both atan2 arguments scale alike), so u / |u| and v / |v| are not
-    // formed; c is a unit direction (the circles are of unit radius).
-    let (up2, vp1) = (project::<B>(w2, &u), project::<B>(w1, &v));
-    let angles = |c: &B::Vec3| {
-        let t2 = signed_angle::<B>(w2, &up2, &project::<B>(w2, c));
-        let t1 = signed_angle::<B>(w1, &project::<B>(w1, c), &vp1);
+    // The angles of c = alpha w1 + beta w2 + g (w1 x w2), g = +-sqrt(gamma^2), from four dot
+    // products (proofs/lemmas/pk2.md, part 2): PK1's arguments for theta2 (u to c about w2)
+    // are (alpha y2 - g x2, alpha x2 + g y2) and for theta1 (c to v about w1)
+    // (beta y1 - g x1, beta x1 + g y1), with x2 = w1.u - (w1.w2) w2.u, y2 = (w1 x w2).u,
+    // x1 = w2.v - (w1.w2) w1.v, y1 = (w1 x w2).v. An angle between two vectors does not
+    // depend on their lengths, so u and v are not normalised (both arguments scale alike).
+    let (x2, y2) = (u1 - a * u2, B::dot(&n, &u));
+    let (x1, y1) = (v2 - a * v1, B::dot(&n, &v));
+    let angles = |g: B::Scalar| {
+        let t2 = wrap_minus_pi((alpha * y2 - g * x2).atan2(alpha * x2 + g * y2));
+        let t1 = wrap_minus_pi((beta * y1 - g * x1).atan2(beta * x1 + g * y1));
         (t1, t2)
     };
-    let base = B::add3(&B::scale3(w1, alpha), &B::scale3(w2, beta));
     if gamma_sq > unit_tol {
         let g = gamma_sq.sqrt();
-        let c_plus = B::add3(&base, &B::scale3(&n, g));
-        let c_minus = B::sub3(&base, &B::scale3(&n, g));
         return Ok(Pk2 {
-            solutions: Solutions::two(angles(&c_plus), angles(&c_minus)),
+            solutions: Solutions::two(angles(g), angles(-g)),
             is_least_squares: radius_mismatch,
             case: Pk2Case::TwoSolutions,
         });
     }
     if gamma_sq >= -unit_tol {
         return Ok(Pk2 {
-            solutions: Solutions::one(angles(&base)),
+            solutions: Solutions::one(angles(zero)),
             is_least_squares: radius_mismatch,
             case: Pk2Case::OneSolution,
         });
     }
+    let (up2, vp1) = (project::<B>(w2, &u), project::<B>(w1, &v));
     // The circles do not meet: work on the great circle through w1 and w2, parametrised
     // x(phi) = cos(phi) w1 + sin(phi) e2 with e2 = (w2 - a w1) / |w1 x w2|.
     let sin12 = s2.sqrt();

@@ -81,7 +81,7 @@ pub fn check_lengths<T: Real>(what: &'static str, values: &[T]) -> Result<()> {
 fn all_finite_within<T: Real>(values: &[T], limit: T) -> bool {
     values
         .iter()
-        .fold(true, |ok, x| ok & x.is_finite() & (x.abs() <= limit))
+        .fold(true, |ok, x| ok & x.is_finite_within(limit))
 }
 
 /// Checks that every value is a finite length within `limit`.

@@ -117,6 +117,15 @@ pub trait Real:
 
     /// The next representable value towards -infinity.
     fn next_down_ulp(self) -> Self;
+
+    /// Whether `self` is finite with magnitude at most the finite `limit`. The default asks
+    /// both of [`num_traits::Float::is_finite`] (which on a dual number covers the
+    /// derivative too) and of the magnitude; a primitive float needs only `|self| <= limit`,
+    /// false for NaN and for either infinity.
+    #[inline]
+    fn is_finite_within(self, limit: Self) -> bool {
+        self.is_finite() && self.abs() <= limit
+    }
 }
 
 macro_rules! impl_real {
@@ -176,6 +185,11 @@ macro_rules! impl_real {
             #[inline]
             fn next_down_ulp(self) -> Self {
                 <$t>::next_down(self)
+            }
+
+            #[inline]
+            fn is_finite_within(self, limit: Self) -> bool {
+                self.abs() <= limit
             }
         }
     };
