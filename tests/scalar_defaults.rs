@@ -255,3 +255,42 @@ fn the_defaults_are_false_and_change_no_result() {
         assert_ne!(pose_entries(&fk_float), pose_entries(float.home()));
     }
 }
+
+/// `Real::is_finite_within` at its default (on `Plain`, and on the dual numbers, which keep
+/// it to cover the derivative) and `f64`'s own (`|x| <= limit` alone) agree on values, and
+/// the default rejects a finite value whose derivative is not finite.
+#[test]
+fn is_finite_within_rejects_what_is_not_a_finite_value_within_the_limit() {
+    use screwkin::backend::dual::Dual;
+    let limit = 10.0;
+    for (x, within) in [
+        (1.0, true),
+        (-10.0, true),
+        (10.0, true),
+        (10.000000000000002, false),
+        (-20.0, false),
+        (f64::INFINITY, false),
+        (f64::NEG_INFINITY, false),
+        (f64::NAN, false),
+    ] {
+        assert_eq!(Real::is_finite_within(x, limit), within, "f64 {x}");
+        assert_eq!(
+            Real::is_finite_within(Plain(x), Plain(limit)),
+            within,
+            "Plain {x}"
+        );
+        let d = Dual::<f64>::new(x, 3.0);
+        assert_eq!(
+            d.is_finite_within(Dual::<f64>::new(limit, 0.0)),
+            within,
+            "dual {x}"
+        );
+    }
+    for eps in [f64::NAN, f64::INFINITY] {
+        let d = Dual::<f64>::new(1.0, eps);
+        assert!(
+            !d.is_finite_within(Dual::<f64>::new(limit, 0.0)),
+            "derivative {eps}"
+        );
+    }
+}

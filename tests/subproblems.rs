@@ -178,6 +178,11 @@ fn degenerate_cases_are_named() {
     assert!(
         matches!(pk2(&a1, &skew, &V::x(), &V::y()), Err(Error::AxesDoNotIntersect { distance }) if (distance - 2.0).abs() < 1e-12)
     );
+    // Skew axes at 53.13 deg (|w1 x w2| = 0.8): the distance is |d . n| / |n| = 1.6 / 0.8.
+    let oblique = RotationAxis::<B>::new([0.6, 0.8, 0.0], [0.0, 0.0, 2.0]).unwrap();
+    assert!(
+        matches!(pk2(&a1, &oblique, &V::x(), &V::y()), Err(Error::AxesDoNotIntersect { distance }) if (distance - 2.0).abs() < 1e-12)
+    );
 
     let s = pk3(&axis, &on_axis, &V::new(4.0, 5.0, 5.0), 5.0).unwrap();
     assert!(s.case == RotationCase::PointOnAxis && !s.is_least_squares);
@@ -660,4 +665,25 @@ fn pk1_half_turn_is_pi_not_minus_pi() {
     )
     .unwrap();
     assert!((s.theta + PI - 1e-9).abs() < 1e-15, "{s:?}");
+}
+
+/// The axes' intersection tells parallel axes at its tolerance, `|w1 x w2| <= 1000 eps`
+/// (about 2.2e-13): axes at a sine of 1e-12 meet (here at `(1, 2, 3)`, the point both are
+/// given through: where else they would meet is ill-conditioned, about eps / sine), at 1e-13
+/// they are parallel, and the error gives the sine.
+#[test]
+fn intersection_tells_parallel_axes_at_its_tolerance() {
+    use screwkin::subproblems::intersection;
+    let at = V::new(1.0, 2.0, 3.0);
+    let a = RotationAxis::<B>::new([1.0, 0.0, 0.0], at.into()).unwrap();
+    let b = |sine: f64| {
+        let w = V::new((1.0 - sine * sine).sqrt(), sine, 0.0);
+        RotationAxis::<B>::new(w.into(), at.into()).unwrap()
+    };
+    let r = intersection(&a, &b(1e-12)).unwrap();
+    assert_eq!(r, at);
+    assert!(matches!(
+        intersection(&a, &b(1e-13)),
+        Err(Error::ParallelAxes { sine }) if (sine - 1e-13).abs() < 1e-16
+    ));
 }
