@@ -329,7 +329,6 @@ pub fn pk2<B: Backend>(
     let (nu, nv) = (B::norm(&u), B::norm(&v));
     let tol = tolerance(nu + nv);
     let zero = B::Scalar::zero();
-    let one = B::Scalar::one();
     if nu <= tol {
         return Ok(Pk2 {
             solutions: Solutions::one((zero, zero)),
@@ -345,6 +344,44 @@ pub fn pk2<B: Backend>(
         });
     }
     let (w1, w2) = (&axis1.w, &axis2.w);
+    if (nu - nv).abs() > tol {
+        return Ok(pk2_of_directions::<B>(w1, w2, &u, &v, nu, nv));
+    }
+    Ok(pk2_on_circles::<B>(w1, w2, &u, &v, nu, nv, false))
+}
+
+/// [`pk2`] where `|u| != |v|` (beyond the tolerance): least squares, solved for the
+/// directions. Out of line and cold, so that the branch to it is a branch: computed in line,
+/// the choice between the two scalings became a select whose operands waited for the
+/// points' norms: by hand, PK2 took 131 ns so against 127 before, and 115 with this branch
+/// (ik-geo's subproblem 2: 125; `benches/HISTORY.md`, 2026-12-22).
+#[cold]
+#[inline(never)]
+fn pk2_of_directions<B: Backend>(
+    w1: &B::Vec3,
+    w2: &B::Vec3,
+    u: &B::Vec3,
+    v: &B::Vec3,
+    nu: B::Scalar,
+    nv: B::Scalar,
+) -> Pk2<B::Scalar> {
+    pk2_on_circles::<B>(w1, w2, u, v, nu, nv, true)
+}
+
+/// [`pk2`]'s solution from the axes `w1`, `w2` through the origin and the points `u`, `v`
+/// (relative to the axes' intersection) with norms `nu`, `nv` (both above the tolerance);
+/// `directions`: `|u| != |v|`, solve for `u / |u|` and `v / |v|` (least squares).
+#[inline(always)]
+fn pk2_on_circles<B: Backend>(
+    w1: &B::Vec3,
+    w2: &B::Vec3,
+    u: &B::Vec3,
+    v: &B::Vec3,
+    nu: B::Scalar,
+    nv: B::Scalar,
+    directions: bool,
+) -> Pk2<B::Scalar> {
+    let (zero, one) = (B::Scalar::zero(), B::Scalar::one());
     let a = B::dot(w1, w2);
     let n = B::cross(w1, w2);
     let s2 = B::dot(&n, &n);
@@ -352,44 +389,56 @@ pub fn pk2<B: Backend>(
     // square is the accurate one near parallel axes, and one reciprocal serves the three
     // quotients.
     let inv_s2 = one / s2;
-    let (u1, u2) = (B::dot(w1, &u), B::dot(w2, &u));
-    let (v1, v2) = (B::dot(w1, &v), B::dot(w2, &v));
-    let (h1, h2) = (v1 * (one / nv), u2 * (one / nu));
+    let (u1, u2) = (B::dot(w1, u), B::dot(w2, u));
+    let (v1, v2) = (B::dot(w1, v), B::dot(w2, v));
+    // (alpha, beta, gamma) up to a common positive factor, which changes no angle. Where
+    // |u| = |v| (to the tolerance), those of z itself (w1.z = w1.v, w2.z = w2.u, |z|^2 =
+    // |u|^2), so that no square root or division of the points' norms stands before the
+    // angles (its latency did: perf, 2026-12-22); where |u| != |v|, those of the directions
+    // (w1.v / |v|, w2.u / |u|, |z| = 1), least squares. The circles touch where gamma^2 is
+    // within TOLERANCE_EPS eps (1 + 1) |z|^2 of 0.
+    let radius_mismatch = directions;
+    let (h1, h2, z_sq) = if directions {
+        (v1 * (one / nv), u2 * (one / nu), one)
+    } else {
+        (v1, u2, B::dot(u, u))
+    };
     let alpha = (h1 - a * h2) * inv_s2;
     let beta = (h2 - a * h1) * inv_s2;
     let gamma_sq =
-        (one - alpha * alpha - beta * beta - B::Scalar::lit(2.0) * alpha * beta * a) * inv_s2;
-    let radius_mismatch = (nu - nv).abs() > tol;
-    let unit_tol = tolerance::<B::Scalar>(one);
+        (z_sq - alpha * alpha - beta * beta - B::Scalar::lit(2.0) * alpha * beta * a) * inv_s2;
+    let gamma_sq_tol = tolerance::<B::Scalar>(one) * z_sq;
     // The angles of c = alpha w1 + beta w2 + g (w1 x w2), g = +-sqrt(gamma^2), from four dot
     // products (proofs/lemmas/pk2.md, part 2): PK1's arguments for theta2 (u to c about w2)
     // are (alpha y2 - g x2, alpha x2 + g y2) and for theta1 (c to v about w1)
     // (beta y1 - g x1, beta x1 + g y1), with x2 = w1.u - (w1.w2) w2.u, y2 = (w1 x w2).u,
     // x1 = w2.v - (w1.w2) w1.v, y1 = (w1 x w2).v. An angle between two vectors does not
     // depend on their lengths, so u and v are not normalised (both arguments scale alike).
-    let (x2, y2) = (u1 - a * u2, B::dot(&n, &u));
-    let (x1, y1) = (v2 - a * v1, B::dot(&n, &v));
+    let (x2, y2) = (u1 - a * u2, B::dot(&n, u));
+    let (x1, y1) = (v2 - a * v1, B::dot(&n, v));
     let angles = |g: B::Scalar| {
         let t2 = wrap_minus_pi((alpha * y2 - g * x2).atan2(alpha * x2 + g * y2));
         let t1 = wrap_minus_pi((beta * y1 - g * x1).atan2(beta * x1 + g * y1));
         (t1, t2)
     };
-    if gamma_sq > unit_tol {
+    if gamma_sq > gamma_sq_tol {
         let g = gamma_sq.sqrt();
-        return Ok(Pk2 {
+        return Pk2 {
             solutions: Solutions::two(angles(g), angles(-g)),
             is_least_squares: radius_mismatch,
             case: Pk2Case::TwoSolutions,
-        });
+        };
     }
-    if gamma_sq >= -unit_tol {
-        return Ok(Pk2 {
+    if gamma_sq >= -gamma_sq_tol {
+        return Pk2 {
             solutions: Solutions::one(angles(zero)),
             is_least_squares: radius_mismatch,
             case: Pk2Case::OneSolution,
-        });
+        };
     }
-    let (up2, vp1) = (project::<B>(w2, &u), project::<B>(w1, &v));
+    let (up2, vp1) = (project::<B>(w2, u), project::<B>(w1, v));
+    // The directions' cosines about the axes (h1, h2 above where |u| != |v|).
+    let (h1, h2) = (v1 * (one / nv), u2 * (one / nu));
     // The circles do not meet: work on the great circle through w1 and w2, parametrised
     // x(phi) = cos(phi) w1 + sin(phi) e2 with e2 = (w2 - a w1) / |w1 x w2|.
     let sin12 = s2.sqrt();
@@ -415,11 +464,11 @@ pub fn pk2<B: Backend>(
     let (c1, c2) = (x(best.1), x(best.2));
     let t2 = signed_angle::<B>(w2, &up2, &project::<B>(w2, &c2));
     let t1 = signed_angle::<B>(w1, &project::<B>(w1, &c1), &vp1);
-    Ok(Pk2 {
+    Pk2 {
         solutions: Solutions::one((t1, t2)),
         is_least_squares: true,
         case: Pk2Case::OneSolution,
-    })
+    }
 }
 
 /// `x` wrapped into `(-pi, pi]` by one turn at most, for `x` in `[-2 pi, 2 pi]`: [`pk3`]'s

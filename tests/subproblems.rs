@@ -491,6 +491,29 @@ fn pk2_tangent_circles_give_one_exact_solution() {
     assert!((rot(&z, t1, &rot(&x, t2, &p)) - k).norm() < 1e-12);
 }
 
+/// PK2 with tangent circles where the touching point `c = (1, 1, 0)` lies on neither axis,
+/// so that both angles are determined: about `w2 = y`, `p = (0, 1, 1)` turns by +90 deg to
+/// `c`; about `w1 = x`, `c` turns by +90 deg to `k = (1, 0, 1)` (worked by hand: `Rot_y(90)`
+/// maps `(x, y, z)` to `(z, y, -x)` and `Rot_x(90)` maps it to `(x, -z, y)`). With `w1 . w2 =
+/// 0`, `alpha = w1 . v / |v|` and `beta = w2 . u / |u|` are both `1 / sqrt(2)`, so
+/// `gamma^2 = 1 - alpha^2 - beta^2` is zero up to rounding: one solution.
+#[test]
+fn pk2_tangent_circles_off_the_axes_give_both_angles() {
+    let x = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    let y = RotationAxis::<B>::new([0.0, 1.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    let (p, k) = (Vector3::new(0.0, 1.0, 1.0), Vector3::new(1.0, 0.0, 1.0));
+    let s = pk2(&x, &y, &p, &k).unwrap();
+    assert_eq!(s.case, Pk2Case::OneSolution, "{s:?}");
+    assert!(!s.is_least_squares, "{s:?}");
+    let (t1, t2) = s.solutions.first();
+    assert!(
+        (t1 - PI / 2.0).abs() < 1e-12 && (t2 - PI / 2.0).abs() < 1e-12,
+        "{s:?}"
+    );
+    assert!((rot(&y, t2, &p) - Vector3::new(1.0, 1.0, 0.0)).norm() < 1e-12);
+    assert!((rot(&x, t1, &rot(&y, t2, &p)) - k).norm() < 1e-12);
+}
+
 /// PK3 with `delta = 0` (k on the circle of p): exact; for k opposite p the angle is pi,
 /// returned as pi (the range is (-pi, pi]), not -pi or beyond.
 #[test]
@@ -586,14 +609,21 @@ fn pk2_and_pk3_at_the_tolerance_itself() {
     let eps = f64::EPSILON;
     let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
     let x = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
-    // PK2, axes z and x, p = (0, 1, 0), k = (0, sqrt(2000 eps), 1) normalised: gamma^2 equals
-    // the unit tolerance 2 * 1000 eps exactly, so the circles touch (one solution).
+    // PK2, axes z and x, p = (0, 1, 0), k = (0, sqrt(2000 eps), c) with c = 1 - 1000 eps
+    // (exact in f64; |k| = 1 to the last bit): alpha = w1 . k = c, beta = 0, and gamma^2 =
+    // |u|^2 - c^2 = 1 - (1 - 2000 eps) = 2000 eps exactly (c^2 rounds to 1 - 2000 eps), the
+    // tolerance 1000 eps (1 + 1) |u|^2 itself: the circles touch (one solution). One ulp
+    // below c, gamma^2 is 2001 eps: two solutions; one ulp above, 1999 eps: one.
     let p = Vector3::new(0.0, 1.0, 0.0);
     let g = (2.0 * TOLERANCE_EPS * eps).sqrt();
-    let touch = pk2(&z, &x, &p, &Vector3::new(0.0, g, 1.0)).unwrap();
+    let c = 1.0 - TOLERANCE_EPS * eps;
+    let touch = pk2(&z, &x, &p, &Vector3::new(0.0, g, c)).unwrap();
     assert_eq!(touch.case, Pk2Case::OneSolution, "{touch:?}");
-    let cross = pk2(&z, &x, &p, &Vector3::new(0.0, 2.0 * g, 1.0)).unwrap();
+    assert!(!touch.is_least_squares, "{touch:?}");
+    let cross = pk2(&z, &x, &p, &Vector3::new(0.0, g, c.next_down())).unwrap();
     assert_eq!(cross.case, Pk2Case::TwoSolutions, "{cross:?}");
+    let within = pk2(&z, &x, &p, &Vector3::new(0.0, g, c.next_up())).unwrap();
+    assert_eq!(within.case, Pk2Case::OneSolution, "{within:?}");
     // PK3 with p = k at the origin, on the axis: |d - delta| = delta; the tolerance is
     // 1000 eps (1 + delta), whose fixed point delta = 1000 eps (1 + delta) is exact.
     let origin = Vector3::zeros();
