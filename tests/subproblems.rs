@@ -613,17 +613,23 @@ fn pk2_and_pk3_at_the_tolerance_itself() {
     // (exact in f64; |k| = 1 to the last bit): alpha = w1 . k = c, beta = 0, and gamma^2 =
     // |u|^2 - c^2 = 1 - (1 - 2000 eps) = 2000 eps exactly (c^2 rounds to 1 - 2000 eps), the
     // tolerance 1000 eps (1 + 1) |u|^2 itself: the circles touch (one solution). One ulp
-    // below c, gamma^2 is 2001 eps: two solutions; one ulp above, 1999 eps: one.
-    let p = Vector3::new(0.0, 1.0, 0.0);
+    // below c, gamma^2 is 2001 eps: two solutions; one ulp above, 1999 eps: one. Scaled by
+    // 8 or 1/8 (powers of 2: every operation scales exactly), gamma^2 and its tolerance both
+    // scale by the square, so the decisions stay (a tolerance not scaled with |u|^2, or
+    // divided by it, would flip them).
     let g = (2.0 * TOLERANCE_EPS * eps).sqrt();
     let c = 1.0 - TOLERANCE_EPS * eps;
-    let touch = pk2(&z, &x, &p, &Vector3::new(0.0, g, c)).unwrap();
-    assert_eq!(touch.case, Pk2Case::OneSolution, "{touch:?}");
-    assert!(!touch.is_least_squares, "{touch:?}");
-    let cross = pk2(&z, &x, &p, &Vector3::new(0.0, g, c.next_down())).unwrap();
-    assert_eq!(cross.case, Pk2Case::TwoSolutions, "{cross:?}");
-    let within = pk2(&z, &x, &p, &Vector3::new(0.0, g, c.next_up())).unwrap();
-    assert_eq!(within.case, Pk2Case::OneSolution, "{within:?}");
+    for scale in [1.0, 8.0, 0.125] {
+        let p = Vector3::new(0.0, scale, 0.0);
+        let k = |c: f64| Vector3::new(0.0, scale * g, scale * c);
+        let touch = pk2(&z, &x, &p, &k(c)).unwrap();
+        assert_eq!(touch.case, Pk2Case::OneSolution, "{scale}: {touch:?}");
+        assert!(!touch.is_least_squares, "{scale}: {touch:?}");
+        let cross = pk2(&z, &x, &p, &k(c.next_down())).unwrap();
+        assert_eq!(cross.case, Pk2Case::TwoSolutions, "{scale}: {cross:?}");
+        let within = pk2(&z, &x, &p, &k(c.next_up())).unwrap();
+        assert_eq!(within.case, Pk2Case::OneSolution, "{scale}: {within:?}");
+    }
     // PK3 with p = k at the origin, on the axis: |d - delta| = delta; the tolerance is
     // 1000 eps (1 + delta), whose fixed point delta = 1000 eps (1 + delta) is exact.
     let origin = Vector3::zeros();
