@@ -345,16 +345,32 @@ pub fn pk2<B: Backend>(
     }
     let (w1, w2) = (&axis1.w, &axis2.w);
     if (nu - nv).abs() > tol {
-        return Ok(pk2_of_directions::<B>(w1, w2, &u, &v, nu, nv));
+        return Ok(pk2_of_directions::<B>(w1, w2, &u, &v, nu, nv, true));
     }
-    Ok(pk2_on_circles::<B>(w1, w2, &u, &v, nu, nv, false))
+    // z's own form only where |u|^2 and |v|^2 agree to rounding (see pk2_on_circles).
+    let uu = B::dot(&u, &u);
+    if (uu - B::dot(&v, &v)).abs() > B::Scalar::lit(SAME_RADIUS_EPS) * B::Scalar::EPSILON * uu {
+        return Ok(pk2_of_directions::<B>(w1, w2, &u, &v, nu, nv, false));
+    }
+    Ok(pk2_on_circles::<B>(w1, w2, &u, &v, nu, nv, false, false))
 }
 
-/// [`pk2`] where `|u| != |v|` (beyond the tolerance): least squares, solved for the
-/// directions. Out of line and cold, so that the branch to it is a branch: computed in line,
-/// the choice between the two scalings became a select whose operands waited for the
-/// points' norms: by hand, PK2 took 131 ns so against 127 before, and 115 with this branch
-/// (ik-geo's subproblem 2: 125; `benches/HISTORY.md`, 2026-12-22).
+/// [`pk2`] takes the form of `z` itself (no normalisation) only where `||u|^2 - |v|^2|` is
+/// within `SAME_RADIUS_EPS eps |u|^2`, radii equal to rounding. There the two forms' `gamma^2`
+/// differ by about `2 (|v| / |u| - 1) |u|^2` (in the simplest geometry; `benches/HISTORY.md`,
+/// 2026-12-22, fifth session), at most about `SAME_RADIUS_EPS eps |u|^2`, under 1% of the
+/// touch tolerance `TOLERANCE_EPS eps (1 + 1) |u|^2`. Beyond it, though still within the
+/// radius tolerance (whose floor, `TOLERANCE_EPS eps`, is absolute), the difference grew
+/// to many touch tolerances at small `|u|`: the directions' form is used there, as it was
+/// for every input before.
+const SAME_RADIUS_EPS: f64 = 16.0;
+
+/// [`pk2`] where `|u|` and `|v|` differ by more than rounding: solved for the directions
+/// (least squares when `radius_mismatch`, `|u| != |v|` beyond the tolerance). Out of line and
+/// cold, so that the branch to it is a branch: computed in line, the choice between the two
+/// forms became a select whose operands waited for the points' norms: by hand, PK2 took 131
+/// ns against 127 before, and 115 with this branch (ik-geo's subproblem 2: 125;
+/// `benches/HISTORY.md`, 2026-12-22).
 #[cold]
 #[inline(never)]
 fn pk2_of_directions<B: Backend>(
@@ -364,13 +380,17 @@ fn pk2_of_directions<B: Backend>(
     v: &B::Vec3,
     nu: B::Scalar,
     nv: B::Scalar,
+    radius_mismatch: bool,
 ) -> Pk2<B::Scalar> {
-    pk2_on_circles::<B>(w1, w2, u, v, nu, nv, true)
+    pk2_on_circles::<B>(w1, w2, u, v, nu, nv, true, radius_mismatch)
 }
 
 /// [`pk2`]'s solution from the axes `w1`, `w2` through the origin and the points `u`, `v`
 /// (relative to the axes' intersection) with norms `nu`, `nv` (both above the tolerance);
-/// `directions`: `|u| != |v|`, solve for `u / |u|` and `v / |v|` (least squares).
+/// `directions`: solve for `u / |u|` and `v / |v|` (where `|u|` and `|v|` differ by more than
+/// rounding); `radius_mismatch`: `|u| != |v|` beyond the tolerance, every answer least
+/// squares.
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn pk2_on_circles<B: Backend>(
     w1: &B::Vec3,
@@ -380,6 +400,7 @@ fn pk2_on_circles<B: Backend>(
     nu: B::Scalar,
     nv: B::Scalar,
     directions: bool,
+    radius_mismatch: bool,
 ) -> Pk2<B::Scalar> {
     let (zero, one) = (B::Scalar::zero(), B::Scalar::one());
     let a = B::dot(w1, w2);
@@ -392,12 +413,11 @@ fn pk2_on_circles<B: Backend>(
     let (u1, u2) = (B::dot(w1, u), B::dot(w2, u));
     let (v1, v2) = (B::dot(w1, v), B::dot(w2, v));
     // (alpha, beta, gamma) up to a common positive factor, which changes no angle. Where
-    // |u| = |v| (to the tolerance), those of z itself (w1.z = w1.v, w2.z = w2.u, |z|^2 =
-    // |u|^2), so that no square root or division of the points' norms stands before the
-    // angles (its latency did: perf, 2026-12-22); where |u| != |v|, those of the directions
-    // (w1.v / |v|, w2.u / |u|, |z| = 1), least squares. The circles touch where gamma^2 is
-    // within TOLERANCE_EPS eps (1 + 1) |z|^2 of 0.
-    let radius_mismatch = directions;
+    // |u| = |v| to rounding (SAME_RADIUS_EPS), those of z itself (w1.z = w1.v, w2.z = w2.u,
+    // |z|^2 = |u|^2), so that no square root or division of the points' norms stands before
+    // the angles (its latency did: perf, 2026-12-22); otherwise those of the directions
+    // (w1.v / |v|, w2.u / |u|, |z| = 1). The circles touch where gamma^2 is within
+    // TOLERANCE_EPS eps (1 + 1) |z|^2 of 0.
     let (h1, h2, z_sq) = if directions {
         (v1 * (one / nv), u2 * (one / nu), one)
     } else {

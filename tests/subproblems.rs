@@ -495,8 +495,8 @@ fn pk2_tangent_circles_give_one_exact_solution() {
 /// so that both angles are determined: about `w2 = y`, `p = (0, 1, 1)` turns by +90 deg to
 /// `c`; about `w1 = x`, `c` turns by +90 deg to `k = (1, 0, 1)` (worked by hand: `Rot_y(90)`
 /// maps `(x, y, z)` to `(z, y, -x)` and `Rot_x(90)` maps it to `(x, -z, y)`). With `w1 . w2 =
-/// 0`, `alpha = w1 . v / |v|` and `beta = w2 . u / |u|` are both `1 / sqrt(2)`, so
-/// `gamma^2 = 1 - alpha^2 - beta^2` is zero up to rounding: one solution.
+/// 0` and `|u| = |v|`, `alpha = w1 . v` and `beta = w2 . u` (of `z` itself) are both 1, so
+/// `gamma^2 = |u|^2 - alpha^2 - beta^2 = 2 - 1 - 1` is exactly zero: one solution.
 #[test]
 fn pk2_tangent_circles_off_the_axes_give_both_angles() {
     let x = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
@@ -557,6 +557,51 @@ fn pk2_radius_mismatch_at_the_tolerance() {
     );
     let beyond = Vector3::new(0.0, 0.0, (3.5 - h).next_down());
     assert!(pk2(&z, &x, &p, &beyond).unwrap().is_least_squares);
+}
+
+/// PK2 with `|u|` and `|v|` unequal but within the radius tolerance: exact, one solution, and
+/// the foot of the rotations as near `k` as the mismatch allows (the residual is `||u| -
+/// |v||`). In both cases the intermediate point's `gamma^2` is 0 for the directions, but
+/// not for `z`'s own form taken with unequal radii (6cda4bf did so within the whole radius
+/// tolerance): there it was `|u|^2 - |v|^2` times a cosine, 14h here, two solutions with a
+/// residual of about 3.5e-6, in the first case, and in the second two solutions 4.5e-4 rad
+/// off, each flagged exact.
+#[test]
+fn pk2_radii_unequal_within_the_tolerance() {
+    use screwkin::subproblems::TOLERANCE_EPS;
+    let eps = f64::EPSILON;
+    let check = |w1: &RotationAxis<B>, w2: &RotationAxis<B>, p: V, k: V, t2_expected: f64| {
+        let s = pk2(w1, w2, &p, &k).unwrap();
+        assert!(!s.is_least_squares, "{s:?}");
+        assert_eq!(s.case, Pk2Case::OneSolution, "{s:?}");
+        let (t1, t2) = s.solutions.first();
+        assert!((t2 - t2_expected).abs() < 1e-12, "{s:?}");
+        let gap = p.norm() - k.norm();
+        let residual = (rot(w1, t1, &rot(w2, t2, &p)) - k).norm();
+        assert!(
+            residual <= 1.01 * gap + 4.0 * eps * p.norm(),
+            "{residual:e} {gap:e}"
+        );
+        let tol = TOLERANCE_EPS * eps * (1.0 + p.norm() + k.norm());
+        assert!(gap <= tol, "the case is within the radius tolerance");
+    };
+    // k on the first axis (z), |u| - |v| = 2h, the radius tolerance itself: theta2 takes p
+    // to (0, 0, |u|) about x, +90 deg.
+    let z = RotationAxis::<B>::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
+    let x = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    let h = TOLERANCE_EPS * eps * 4.0;
+    let (p, k) = (V::new(0.0, 3.5 + h, 0.0), V::new(0.0, 0.0, 3.5 - h));
+    check(&z, &x, p, k, PI / 2.0);
+    // Tangent circles off the axes (as pk2_tangent_circles_off_the_axes_give_both_angles) at
+    // |u| = 1e-6, |v| = |u| (1 - 1e-7): 1e-13 apart, within the tolerance 2.2e-13 (whose
+    // floor TOLERANCE_EPS eps is absolute).
+    let y = RotationAxis::<B>::new([0.0, 1.0, 0.0], [0.0, 0.0, 0.0]).unwrap();
+    let s = 1e-6 / 2f64.sqrt();
+    let (p, k) = (
+        V::new(0.0, s, s),
+        V::new(1.0, 0.0, 1.0) * (s * (1.0 - 1e-7)),
+    );
+    check(&x, &y, p, k, PI / 2.0);
 }
 
 /// PK3 with `p` on the axis decides exactness with `TOLERANCE_EPS eps (1 + |u| + |v| +
