@@ -347,9 +347,13 @@ pub fn pk2<B: Backend>(
     if (nu - nv).abs() > tol {
         return Ok(pk2_of_directions::<B>(w1, w2, &u, &v, nu, nv, true));
     }
-    // z's own form only where |u|^2 and |v|^2 agree to rounding (see pk2_on_circles).
+    // z's own form only where |u|^2 and |v|^2 agree to rounding (see SAME_RADIUS_EPS), and
+    // only on plain floats: on dual numbers the two forms' derivatives differ along a change
+    // of |v| (the directions' is the least-squares answer's, which |v| does not move).
     let uu = B::dot(&u, &u);
-    if (uu - B::dot(&v, &v)).abs() > B::Scalar::lit(SAME_RADIUS_EPS) * B::Scalar::EPSILON * uu {
+    if !B::Scalar::IS_PLAIN
+        || (uu - B::dot(&v, &v)).abs() > B::Scalar::lit(SAME_RADIUS_EPS) * B::Scalar::EPSILON * uu
+    {
         return Ok(pk2_of_directions::<B>(w1, w2, &u, &v, nu, nv, false));
     }
     Ok(pk2_on_circles::<B>(w1, w2, &u, &v, nu, nv, false, false))

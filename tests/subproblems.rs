@@ -768,3 +768,42 @@ fn intersection_tells_parallel_axes_at_its_tolerance() {
         Err(Error::ParallelAxes { sine }) if (sine - 1e-13).abs() < 1e-16
     ));
 }
+
+/// PK2 on dual numbers: the derivatives of its angles along two motions of the target, from
+/// the definition. Turning `k` about the first axis by `e` turns `theta1` by `e` and leaves
+/// `theta2`; stretching `k` away from the intersection (`|v|` grows, `|u|` does not) leaves
+/// both, since the answer where `|u| != |v|` is that of the directions, which do not move.
+/// (The form of `z` itself, which plain floats take where the radii are equal to rounding,
+/// has the same values there but not these derivatives: stretching moves its angles.)
+#[test]
+fn pk2_derivatives_along_the_target_on_dual_numbers() {
+    use screwkin::backend::dual::Dual;
+    use screwkin::backend::Arrays;
+    type D = Arrays<Dual<f64>>;
+    let c = |x: f64| Dual::<f64>::new(x, 0.0);
+    let (w1, w2) = ([1.0, 0.0, 0.0], [0.0, 0.6, 0.8]);
+    let a1 = RotationAxis::<B>::new(w1, [0.0; 3]).unwrap();
+    let a2 = RotationAxis::<B>::new(w2, [0.0; 3]).unwrap();
+    let d1 = RotationAxis::<D>::new(w1.map(c), [c(0.0); 3]).unwrap();
+    let d2 = RotationAxis::<D>::new(w2.map(c), [c(0.0); 3]).unwrap();
+    let p = V::new(0.3, -0.7, 1.2);
+    let k = rot(&a1, 0.4, &rot(&a2, -1.1, &p));
+    let plain = pk2(&a1, &a2, &p, &k).unwrap();
+    assert_eq!(plain.case, Pk2Case::TwoSolutions, "{plain:?}");
+    let pd = [c(p.x), c(p.y), c(p.z)];
+    let turn = V::new(w1[0], w1[1], w1[2]).cross(&k);
+    for (motion, dk, expected) in [("turn", turn, (1.0, 0.0)), ("stretch", k, (0.0, 0.0))] {
+        let kd = [0, 1, 2].map(|i| Dual::<f64>::new(k[i], dk[i]));
+        let s = pk2(&d1, &d2, &pd, &kd).unwrap();
+        assert_eq!(s.solutions.len(), 2, "{motion}: {s:?}");
+        for (i, (t1, t2)) in s.solutions.as_slice().iter().enumerate() {
+            let (v1, v2) = plain.solutions.as_slice()[i];
+            assert!((t1.value() - v1).abs() < 1e-12 && (t2.value() - v2).abs() < 1e-12);
+            let (e1, e2) = (t1.derivative(), t2.derivative());
+            assert!(
+                (e1 - expected.0).abs() < 1e-9 && (e2 - expected.1).abs() < 1e-9,
+                "{motion}, solution {i}: d theta1 = {e1}, d theta2 = {e2}, expected {expected:?}"
+            );
+        }
+    }
+}

@@ -126,6 +126,13 @@ pub trait Real:
     fn is_finite_within(self, limit: Self) -> bool {
         self.is_finite() && self.abs() <= limit
     }
+
+    /// `true` for `f64` and `f32`, whose value is all a number holds; `false`, the default,
+    /// for a scalar that carries more, such as a dual number's derivative. Only where it is
+    /// `true` may code take a faster branch whose results agree with the other branch's in
+    /// value but not in their derivatives ([`crate::subproblems::pk2`]'s form of the
+    /// intermediate point where the radii are equal to rounding).
+    const IS_PLAIN: bool = false;
 }
 
 macro_rules! impl_real {
@@ -191,6 +198,8 @@ macro_rules! impl_real {
             fn is_finite_within(self, limit: Self) -> bool {
                 self.abs() <= limit
             }
+
+            const IS_PLAIN: bool = true;
         }
     };
 }
