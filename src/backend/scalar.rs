@@ -118,13 +118,13 @@ pub trait Real:
     /// The next representable value towards -infinity.
     fn next_down_ulp(self) -> Self;
 
-    /// Whether `self` is finite with magnitude at most the finite `limit`. The default asks
-    /// both of [`num_traits::Float::is_finite`] (which on a dual number covers the
-    /// derivative too) and of the magnitude; a primitive float needs only `|self| <= limit`,
-    /// false for NaN and for either infinity.
+    /// Whether `self` is finite with magnitude at most the finite `limit`. A plain float
+    /// ([`Real::IS_PLAIN`]) needs only `|self| <= limit`, false for NaN and for either
+    /// infinity; any other scalar is asked [`num_traits::Float::is_finite`] too (which on a
+    /// dual number covers the derivative).
     #[inline]
     fn is_finite_within(self, limit: Self) -> bool {
-        self.is_finite() && self.abs() <= limit
+        (Self::IS_PLAIN || self.is_finite()) && self.abs() <= limit
     }
 
     /// `true` for `f64` and `f32`, whose value is all a number holds; `false`, the default,
@@ -192,11 +192,6 @@ macro_rules! impl_real {
             #[inline]
             fn next_down_ulp(self) -> Self {
                 <$t>::next_down(self)
-            }
-
-            #[inline]
-            fn is_finite_within(self, limit: Self) -> bool {
-                self.abs() <= limit
             }
 
             const IS_PLAIN: bool = true;
