@@ -45,6 +45,16 @@ fn projected(w: &V, r: &V, p: &V, k: &V) -> f64 {
     w.dot(&up.cross(&vp)).atan2(up.dot(&vp))
 }
 
+/// Tried: [`projected`] with the sine as the thesis prints it, `w . (u x v')`, in the order
+/// `(w x u) . v'` (equal by the triple product's cyclic rule): `w x u` is formed while `v'`
+/// is, so one dot product follows the projections instead of a cross and a dot product.
+#[inline(never)]
+fn tried_thesis_sine(w: &V, r: &V, p: &V, k: &V) -> f64 {
+    let (u, v) = (p - r, k - r);
+    let (up, vp) = (u - w * w.dot(&u), v - w * w.dot(&v));
+    w.cross(&u).dot(&vp).atan2(up.dot(&vp))
+}
+
 /// [`projected`], returning four values, as `pk1`'s angle, flag and two gaps (placeholders
 /// here: no norms).
 #[inline(never)]
@@ -137,6 +147,11 @@ fn check_against_pk1(w: [f64; 3], r: [f64; 3], p: V, k: V) {
     );
     near(projected(&wv, &rv, &p, &k), s.theta, "projected");
     near(
+        tried_thesis_sine(&wv, &rv, &p, &k),
+        s.theta,
+        "the thesis's sine",
+    );
+    near(
         projected_four_outputs(&wv, &rv, &p, &k).0,
         s.theta,
         "four outputs",
@@ -184,6 +199,12 @@ fn all(c: &mut Criterion) {
         member(group, "projected", points, |(w, r, p, k)| {
             projected(w, r, p, k)
         }),
+        member(
+            group,
+            "tried: projected, the thesis's sine (w x u) . v'",
+            points,
+            |(w, r, p, k)| tried_thesis_sine(w, r, p, k),
+        ),
         member(group, "projected, four outputs", points, |(w, r, p, k)| {
             projected_four_outputs(w, r, p, k)
         }),
