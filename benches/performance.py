@@ -396,6 +396,19 @@ if k_first and k_all:
                   scale=k_all / k_first)
 else:
     add("floor", "Clarabel alone", None, "ns", "DLS", None, None, "reported", "no")
+# The same first QP at the loosest settings tried (floors::loosest_settings), once for each QP
+# of the solve: what Clarabel's settings alone could bring its share down to.
+k_loose, n_qps = fact_int("first QP interior-point iterations at the loosest settings"), fact_int("qp-limits QPs")
+if k_loose and n_qps:
+    rounds_report("floor", f"Clarabel alone at its loosest settings tried, {k_loose} interior-point "
+                  f"iterations{calls_note('first QP interior-point iterations at the loosest settings')}, "
+                  f"once for each of the solve's {n_qps} QPs, against DLS",
+                  "IK solve", "clarabel-first-qp-alone-loosest", "DLS", "dls",
+                  "reported: a floor under the QP / DLS ratio at any of Clarabel's settings as "
+                  "loose as these (above 5: the goal is below it)", scale=n_qps)
+else:
+    add("floor", "Clarabel alone at its loosest settings", None, "ns", "DLS", None, None,
+        "reported", "no")
 
 # 8. Scaling exponents (benches/scaling.py writes scaling.csv).
 scaling = OUT / "scaling.csv"
@@ -412,17 +425,21 @@ else:
 
 # 9. The limit: operations at one per cycle.
 ghz = clock_ghz()
-for what, group, name in [("PK1", "PK1", "screwkin-nalgebra"), ("leg FK", "leg FK", "screwkin-nalgebra")]:
+# The walk (the thesis's method, one run): its operations at one per cycle beside the goal's
+# 8.9 us (a limit the issue itself names, not a floor: a CPU may do more than one a cycle).
+for what, group, name in [("PK1", "PK1", "screwkin-nalgebra"), ("leg FK", "leg FK", "screwkin-nalgebra"),
+                          ("walk", "thesis 5", "screwkin")]:
+    label = "the thesis's walk (8 positions, its method)" if what == "walk" else what
     r = f.get(f"{what} flops")
     timed_in_rounds = [m for m in (median_ns(group, name, d) for d in ROUND_DIRS) if m is not None]
     t = middle(timed_in_rounds) if timed_in_rounds else median_ns(group, name)
     if r is None or ghz is None:
-        add("limit", f"{what}: floating-point operations", None, "", "", None, None, "reported", "no")
+        add("limit", f"{label}: floating-point operations", None, "", "", None, None, "reported", "no")
         continue
     ops = int(r["value"])
     elementary = int(f[f"{what} elementary"]["value"])
     limit_ns = ops / ghz
-    add("limit", f"{what}: + - * / sqrt counted by the counting scalar ({elementary} "
+    add("limit", f"{label}: + - * / sqrt counted by the counting scalar ({elementary} "
         "libm calls besides, not counted)",
         str(ops), "operations", f"time of one operation per cycle at {ghz:.2f} GHz (clock as "
         "/proc/cpuinfo reports it)", f"{limit_ns:.4g}",

@@ -10,7 +10,10 @@ use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::prelude::*;
 use screwkin::robots::robonova_right_leg;
-use screwkin_experiments::floors::{closed_form_libm_calls, first_step_qp, fixpoint_libm_calls};
+use screwkin_experiments::floors::{
+    closed_form_libm_calls, first_step_qp, first_step_qp_with, fixpoint_libm_calls,
+    loosest_settings,
+};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -136,6 +139,20 @@ fn all(c: &mut Criterion) {
         b.iter(|| {
             first.0.solve();
             black_box(first.0.solution.status)
+        })
+    });
+    // The same QP at the loosest settings tried (floors::loosest_settings): how far Clarabel's
+    // settings alone bring its time down; benches/performance.py multiplies it by the QPs of
+    // the solve.
+    let mut loosest = first_step_qp_with(&two, &task, loosest_settings().unwrap()).unwrap();
+    eprintln!(
+        "ik_methods: clarabel-first-qp-alone-loosest takes {} interior-point iterations",
+        loosest.1
+    );
+    g.bench_function("clarabel-first-qp-alone-loosest", |b| {
+        b.iter(|| {
+            loosest.0.solve();
+            black_box(loosest.0.solution.status)
         })
     });
     g.finish();

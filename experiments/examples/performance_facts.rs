@@ -20,7 +20,8 @@ use screwkin::robots::robonova_right_leg;
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
 use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};
 use screwkin_experiments::floors::{
-    closed_form_libm_calls, first_step_qp, fixpoint_libm_calls, walk_libm_calls,
+    closed_form_libm_calls, first_step_qp, first_step_qp_with, fixpoint_libm_calls,
+    loosest_settings, walk_libm_calls,
 };
 use screwkin_experiments::flops::{count, Counted, LibmCalls, Tally};
 use std::hint::black_box;
@@ -224,6 +225,27 @@ fn main() {
         )
     };
     libm_row("walk", &walk_libm_calls(&data.walk));
+    // The operations of the walk by the thesis's method, counted as PK1's and the FK's are.
+    let counted_walk: Vec<[Counted; 3]> = data.walk.iter().map(|h| h.map(Counted::new)).collect();
+    let counted_leg = robonova_right_leg::<C>();
+    let (counted, t) = count(|| {
+        thesis::step_sequence(
+            &counted_leg,
+            &counted_walk,
+            FixPointOptions::default(),
+            false,
+        )
+        .unwrap()
+    });
+    assert_eq!(
+        counted
+            .iter()
+            .map(|s| s.solution.iterations)
+            .collect::<Vec<_>>(),
+        passes,
+        "the walk on the counting scalar makes the same passes"
+    );
+    tally_rows("walk", t);
     let bench_target = data.target("4.2.3").unwrap();
     libm_row(
         "closed-no-heap",
@@ -241,12 +263,40 @@ fn main() {
         "iterations",
         "Clarabel's, over the solve's QPs",
     );
-    let (_, first) = first_step_qp(&two, &task).unwrap();
+    let (first_solver, first) = first_step_qp(&two, &task).unwrap();
     row(
         "first QP interior-point iterations",
         first,
         "iterations",
         "Clarabel's, on the first step's QP (benches/ik_methods.rs times it alone)",
+    );
+    let (loose_solver, loose) = first_step_qp_with(&two, &task, loosest_settings().unwrap())
+        .expect("Clarabel solves the first QP at its loosest settings");
+    let step = |x: &[f64]| {
+        x.iter()
+            .map(|v| format!("{v:.4}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let (dq, dq_loose) = (&first_solver.solution.x, &loose_solver.solution.x);
+    let norm = |x: &[f64]| x.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let turn = (dq.iter().zip(dq_loose).map(|(a, b)| a * b).sum::<f64>()
+        / (norm(dq) * norm(dq_loose)))
+    .clamp(-1.0, 1.0)
+    .acos()
+    .to_degrees();
+    row(
+        "first QP interior-point iterations at the loosest settings",
+        loose,
+        "iterations",
+        &format!(
+            "on the first step's QP at floors::loosest_settings (tolerances 1e-1; no \
+             equilibration or refinement); its step (rad) {} against {} at the baseline's \
+             settings: {:.3} of its length; turned by {turn:.1} deg",
+            step(dq_loose),
+            step(dq),
+            norm(dq_loose) / norm(dq)
+        ),
     );
 
     // Heap allocations per call.

@@ -1,5 +1,8 @@
-//! Floors under the times of the performance report (issue 12): the part of a method's time
-//! that no implementation of it can remove, measured alone.
+//! Floors under the times of the performance report (issue 12): a part of a method's time
+//! measured alone, which an implementation that makes the same calls cannot remove (the
+//! same libm calls; Clarabel's iterations on the same QPs). A floor is of the method as this
+//! library computes it: another formulation (say, angles kept as cosine and sine between
+//! passes, with fewer `atan2` and `sin_cos` calls) may lie under it.
 //!
 //! - The calls to libm a method makes: [`crate::flops::trace`] records them and
 //!   [`crate::flops::LibmCalls::replay`] makes them again alone (`benches/performance.sh`
@@ -8,12 +11,14 @@
 //!   builds the QP of its first step on a Clarabel solver with the baseline's settings;
 //!   `benches/ik_methods.rs` times Clarabel solving it, and `benches/performance.py`
 //!   multiplies that time per interior-point iteration by the iterations of a whole solve
-//!   ([`screwkin::ik::qp::QpSolution::interior_point_iterations`]).
+//!   ([`screwkin::ik::qp::QpSolution::interior_point_iterations`]). The same QP at
+//!   [`loosest_settings`] bounds what Clarabel's settings alone could gain: the report
+//!   multiplies its time by the number of QPs of the solve.
 
 use crate::flops::{trace, Counted, LibmCalls};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
 use screwkin::backend::Arrays;
 use screwkin::chain::Chain;
@@ -35,6 +40,49 @@ use screwkin::robots::robonova_right_leg;
 pub fn first_step_qp(
     chain: &Chain<Nalgebra<f64>>,
     task: &Task<Nalgebra<f64>>,
+) -> Option<(DefaultSolver<f64>, u32)> {
+    first_step_qp_with(chain, task, baseline_settings()?)
+}
+
+/// Clarabel's settings in the QP baseline (`src/ik/qp.rs`): its defaults (tolerances 1e-8)
+/// but for no printing and no presolve.
+pub fn baseline_settings() -> Option<DefaultSettings<f64>> {
+    DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .build()
+        .ok()
+}
+
+/// The loosest of Clarabel's settings tried under the floor (2026-12-22): the baseline's, with
+/// the gap and feasibility tolerances at 1e-1 (`tol_gap_abs`, `tol_gap_rel`, `tol_feas`; the
+/// defaults are 1e-8), `tol_ktratio` at 1 (default 1e-6), and neither equilibration nor
+/// iterative refinement. On the baseline's first QP it stops after fewer interior-point
+/// iterations than at the defaults, with a less accurate step (`performance_facts` reports
+/// both counts and both steps): a bound on how far Clarabel's settings alone bring its time
+/// down, not settings for the baseline.
+pub fn loosest_settings() -> Option<DefaultSettings<f64>> {
+    DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .tol_gap_abs(1e-1)
+        .tol_gap_rel(1e-1)
+        .tol_feas(1e-1)
+        .tol_ktratio(1.0)
+        .equilibrate_enable(false)
+        .iterative_refinement_enable(false)
+        .build()
+        .ok()
+}
+
+/// [`first_step_qp`] on a solver with `settings` (presolve must stay off, as the baseline's
+/// data updating needs it): the solver, ready to solve again, and its interior-point
+/// iterations. `None` as for [`first_step_qp`], or when Clarabel does not solve it or only
+/// almost does.
+pub fn first_step_qp_with(
+    chain: &Chain<Nalgebra<f64>>,
+    task: &Task<Nalgebra<f64>>,
+    settings: DefaultSettings<f64>,
 ) -> Option<(DefaultSolver<f64>, u32)> {
     let opts = QpOptions::default();
     let n = chain.dof();
@@ -77,11 +125,6 @@ pub fn first_step_qp(
         SupportedConeT::NonnegativeConeT(2 * n),
         SupportedConeT::SecondOrderConeT(n + 1),
     ];
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .presolve_enable(false)
-        .build()
-        .ok()?;
     let mut solver = DefaultSolver::new(&pm, &lin, &a, &b, &cones, settings).ok()?;
     solver.solve();
     if solver.solution.status != SolverStatus::Solved {
@@ -199,6 +242,30 @@ mod tests {
                     baseline.solution.angles
                 );
             }
+        }
+    }
+
+    /// The loosest settings make Clarabel stop sooner on the same first QP, with a step that
+    /// is still inside the trust region (radius 0.5) and points the baseline's way (within 30
+    /// degrees of it); the baseline's settings are those of `src/ik/qp.rs` (the test above).
+    #[test]
+    fn the_loosest_settings_take_fewer_iterations_to_a_nearby_step() {
+        let leg = robonova_right_leg::<Nalgebra<f64>>();
+        let two = leg.subchain(&[1, 2]).unwrap();
+        for target in [[2.5, 5.0, -15.0], [2.5, -3.0, -17.0], [2.5, 1.0, -18.5]] {
+            let task = Task::position(target);
+            let (base, k_base) = first_step_qp(&two, &task).unwrap();
+            let (loose, k_loose) =
+                first_step_qp_with(&two, &task, loosest_settings().unwrap()).unwrap();
+            assert!(k_loose < k_base, "{target:?}: {k_loose} against {k_base}");
+            let (a, b) = (&base.solution.x, &loose.solution.x);
+            let norm = |x: &[f64]| x.iter().map(|v| v * v).sum::<f64>().sqrt();
+            assert!(norm(b) <= QpOptions::default().trust_radius * (1.0 + 1e-6));
+            let cos = a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>() / (norm(a) * norm(b));
+            assert!(
+                cos > 30f64.to_radians().cos(),
+                "{target:?}: {a:?} against {b:?}"
+            );
         }
     }
 }
