@@ -1,9 +1,10 @@
 //! The facts of the performance report that are not timings (`benches/performance.sh` runs
 //! this and `benches/performance.py` reads its output): the rounding drift of long products
-//! of rotations under three policies, the floating-point operations of PK1 and of the leg's
-//! forward kinematics (counted by running the library's code on a counting scalar,
-//! `screwkin_experiments::flops`), and the heap allocations per call of the hot paths
-//! (counted by a counting global allocator).
+//! of rotations under three policies, the floating-point operations of PK1, of the leg's
+//! forward kinematics and of the thesis's walk (counted by running the library's code on a
+//! counting scalar, `screwkin_experiments::flops`), the floors' counts (libm calls, QPs and
+//! Clarabel's iterations), and the heap allocations per call of the hot paths (counted by a
+//! counting global allocator).
 //!
 //! Output: CSV on standard output, `fact,value,unit,note`.
 //! Run: `cargo run --release -p screwkin-experiments --example performance_facts`.
