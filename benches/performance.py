@@ -396,16 +396,17 @@ if k_first and k_all:
                   scale=k_all / k_first)
 else:
     add("floor", "Clarabel alone", None, "ns", "DLS", None, None, "reported", "no")
-# The same first QP at the loosest settings tried (floors::loosest_settings), once for each QP
-# of the solve: what Clarabel's settings alone could bring its share down to.
+# The same first QP at the report's loosest settings (floors::loosest_settings), once for each
+# QP of the solve: an estimate (not a floor) of what looser settings leave of Clarabel's share.
 k_loose, n_qps = fact_int("first QP interior-point iterations at the loosest settings"), fact_int("qp-limits QPs")
 if k_loose and n_qps:
-    rounds_report("floor", f"Clarabel alone at its loosest settings tried, {k_loose} interior-point "
+    rounds_report("floor", f"Clarabel alone at the report's loosest settings, {k_loose} interior-point "
                   f"iterations{calls_note('first QP interior-point iterations at the loosest settings')}, "
                   f"once for each of the solve's {n_qps} QPs, against DLS",
                   "IK solve", "clarabel-first-qp-alone-loosest", "DLS", "dls",
-                  "reported: a floor under the QP / DLS ratio at any of Clarabel's settings as "
-                  "loose as these (above 5: the goal is below it)", scale=n_qps)
+                  "reported: an estimate, not a floor, of Clarabel's share at these settings "
+                  "(the later QPs, and a solve on another path, may take fewer iterations)",
+                  scale=n_qps)
 else:
     add("floor", "Clarabel alone at its loosest settings", None, "ns", "DLS", None, None,
         "reported", "no")

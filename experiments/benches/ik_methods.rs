@@ -141,9 +141,9 @@ fn all(c: &mut Criterion) {
             black_box(first.0.solution.status)
         })
     });
-    // The same QP at the loosest settings tried (floors::loosest_settings): how far Clarabel's
-    // settings alone bring its time down; benches/performance.py multiplies it by the QPs of
-    // the solve.
+    // The same QP at the report's loosest settings (floors::loosest_settings), for an estimate
+    // of how far Clarabel's settings alone bring its time down: benches/performance.py
+    // multiplies it by the QPs of the solve.
     let mut loosest = first_step_qp_with(&two, &task, loosest_settings().unwrap()).unwrap();
     eprintln!(
         "ik_methods: clarabel-first-qp-alone-loosest takes {} interior-point iterations",

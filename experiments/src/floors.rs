@@ -12,8 +12,9 @@
 //!   `benches/ik_methods.rs` times Clarabel solving it, and `benches/performance.py`
 //!   multiplies that time per interior-point iteration by the iterations of a whole solve
 //!   ([`screwkin::ik::qp::QpSolution::interior_point_iterations`]). The same QP at
-//!   [`loosest_settings`] bounds what Clarabel's settings alone could gain: the report
-//!   multiplies its time by the number of QPs of the solve.
+//!   [`loosest_settings`], times the number of QPs of the solve, estimates what looser
+//!   settings leave of Clarabel's share: an estimate, not a floor (the later QPs at those
+//!   settings, and a solve that takes another path, may need fewer iterations).
 
 use crate::flops::{trace, Counted, LibmCalls};
 use clarabel::algebra::CscMatrix;
@@ -54,13 +55,13 @@ pub fn baseline_settings() -> Option<DefaultSettings<f64>> {
         .ok()
 }
 
-/// The loosest of Clarabel's settings tried under the floor (2026-12-22): the baseline's, with
+/// The loosest of Clarabel's settings the report times (2026-12-22): the baseline's, with
 /// the gap and feasibility tolerances at 1e-1 (`tol_gap_abs`, `tol_gap_rel`, `tol_feas`; the
 /// defaults are 1e-8), `tol_ktratio` at 1 (default 1e-6), and neither equilibration nor
 /// iterative refinement. On the baseline's first QP it stops after fewer interior-point
 /// iterations than at the defaults, with a less accurate step (`performance_facts` reports
-/// both counts and both steps): a bound on how far Clarabel's settings alone bring its time
-/// down, not settings for the baseline.
+/// both counts and both steps): for an estimate of how far Clarabel's settings alone bring
+/// its time down, not settings for the baseline.
 pub fn loosest_settings() -> Option<DefaultSettings<f64>> {
     DefaultSettingsBuilder::default()
         .verbose(false)
