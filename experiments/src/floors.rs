@@ -18,13 +18,11 @@
 
 use crate::flops::{trace, Counted, LibmCalls};
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
-};
+use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use screwkin::backend::Arrays;
 use screwkin::chain::Chain;
 use screwkin::ik::closed_form;
-use screwkin::ik::qp::QpOptions;
+use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::prelude::*;
@@ -42,17 +40,7 @@ pub fn first_step_qp(
     chain: &Chain<Nalgebra<f64>>,
     task: &Task<Nalgebra<f64>>,
 ) -> Option<(DefaultSolver<f64>, u32)> {
-    first_step_qp_with(chain, task, baseline_settings()?)
-}
-
-/// Clarabel's settings in the QP baseline (`src/ik/qp.rs`): its defaults (tolerances 1e-8)
-/// but for no printing and no presolve.
-pub fn baseline_settings() -> Option<DefaultSettings<f64>> {
-    DefaultSettingsBuilder::default()
-        .verbose(false)
-        .presolve_enable(false)
-        .build()
-        .ok()
+    first_step_qp_with(chain, task, qp::clarabel_settings().ok()?)
 }
 
 /// The loosest of Clarabel's settings the report times (2026-12-22): the baseline's, with
@@ -63,17 +51,15 @@ pub fn baseline_settings() -> Option<DefaultSettings<f64>> {
 /// both counts and both steps): for an estimate of how far Clarabel's settings alone bring
 /// its time down, not settings for the baseline.
 pub fn loosest_settings() -> Option<DefaultSettings<f64>> {
-    DefaultSettingsBuilder::default()
-        .verbose(false)
-        .presolve_enable(false)
-        .tol_gap_abs(1e-1)
-        .tol_gap_rel(1e-1)
-        .tol_feas(1e-1)
-        .tol_ktratio(1.0)
-        .equilibrate_enable(false)
-        .iterative_refinement_enable(false)
-        .build()
-        .ok()
+    Some(DefaultSettings {
+        tol_gap_abs: 1e-1,
+        tol_gap_rel: 1e-1,
+        tol_feas: 1e-1,
+        tol_ktratio: 1.0,
+        equilibrate_enable: false,
+        iterative_refinement_enable: false,
+        ..qp::clarabel_settings().ok()?
+    })
 }
 
 /// [`first_step_qp`] on a solver with `settings` (presolve must stay off, as the baseline's
@@ -182,7 +168,6 @@ pub fn fixpoint_libm_calls(target: [f64; 3]) -> LibmCalls {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use screwkin::ik::qp;
 
     /// On 4.2.3's target the stack-held closed form computes its first branch alone: PK3
     /// (one `atan2`, one `acos`), the knee's motion (one `sin_cos`), PK1 (one `atan2`), and

@@ -32,7 +32,7 @@ use crate::chain::Chain;
 use crate::error::{Error, Result};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
 
 /// The QP baseline's options.
@@ -225,13 +225,7 @@ impl StepSolver {
                     .map_err(|e| failed("update of b", &e))?;
             }
             None => {
-                // Clarabel's defaults (tolerances 1e-8), but for two: no printing, and no
-                // presolve, which data updating needs.
-                let settings = DefaultSettingsBuilder::default()
-                    .verbose(false)
-                    .presolve_enable(false)
-                    .build()
-                    .map_err(|e| failed("settings", &e))?;
+                let settings = clarabel_settings()?;
                 let pm = self.p_matrix(n);
                 let solver =
                     DefaultSolver::new(&pm, &self.q, &self.a, &self.b, &self.cones, settings)
@@ -259,6 +253,24 @@ impl StepSolver {
             }),
         }
     }
+}
+
+/// Clarabel's settings for every QP of the baseline: its defaults (tolerances 1e-8) but for
+/// two, no printing and no presolve (which the baseline's data updating, `update_P`,
+/// `update_q` and `update_b` on one solver, needs).
+///
+/// ```
+/// let s = screwkin::ik::qp::clarabel_settings().unwrap();
+/// assert!(!s.verbose && !s.presolve_enable && s.tol_gap_abs == 1e-8);
+/// ```
+pub fn clarabel_settings() -> Result<DefaultSettings<f64>> {
+    DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .build()
+        .map_err(|e| Error::SolverFailed {
+            status: format!("settings: {e}"),
+        })
 }
 
 /// The SQP baseline from `q0` towards `task`.
