@@ -2,8 +2,11 @@
 # Mutation testing of the library's core with cargo-mutants (install: cargo install
 # cargo-mutants --locked). For each file, the mutants are run against the tests that cover it
 # (test filters keep the run well under an hour here), and experiments/out/mutants.csv gets a
-# row: file, mutants, caught, missed, unviable, timeouts, excluded. Mutants listed in
-# .cargo/mutants.toml (exclude_re, each with its one-line reason) are not generated.
+# row: file, scope, mutants, caught, missed, unviable, timeouts, excluded. The scope is `full`
+# for a run over the whole file and `since <rev>` for a `--since` run; a run replaces the row
+# of the same file and scope, or adds one (the `full` rows first, by file; then the partial
+# runs' rows in the order they were added). Mutants listed in .cargo/mutants.toml
+# (exclude_re, each with its one-line reason) are not generated.
 #
 #   bash experiments/mutants.sh                  # every file of the core
 #   bash experiments/mutants.sh src/twist.rs     # one file
@@ -13,7 +16,7 @@
 #                                                # from the outcomes already on disk
 #   bash experiments/mutants.sh --since 605de6d FILES   # only the mutants of lines changed
 #                                                # since that commit (cargo-mutants --in-diff);
-#                                                # rows in experiments/out/mutants_since_<rev>.csv
+#                                                # rows of scope `since 605de6d`
 #   bash experiments/mutants.sh --recheck --since 605de6d FILES   # of those, the ones missed
 #
 # The missed mutants of each file are listed in mutants.out/<file>/missed.txt: each is a
@@ -33,12 +36,14 @@ command -v cargo-mutants >/dev/null || { echo "cargo-mutants is not installed: c
 tests_for() {
   case "$1" in
     src/lie/*) echo "--test lie_group_laws --test dual_jacobians --test exact_laws --test field_laws --test log_near_pi --test nalgebra_conversions --test law_suite_bites --test coefficients --test matrix_defaults --test so3_constructors --test invalid_input" ;;
-    src/twist.rs) echo "--lib --test twist --test exact_laws --test chain" ;;
+    src/twist.rs|src/twist/exp.rs) echo "--lib --test twist --test exact_laws --test chain" ;;
     # subproblems.rs: its unit tests (--lib) check wrap_by_one_turn against the formula it replaced.
     src/subproblems.rs) echo "--lib --test subproblems --test exact_laws --test invalid_input" ;;
     src/chain.rs) echo "--lib --test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
-    src/ik/closed_form.rs) echo "--lib --test no_heap_ik --test baselines --test full_leg --test dual_jacobians --test no_panic" ;;
-    src/ik/thesis.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines --test no_panic" ;;
+    src/robonova/closed_form.rs) echo "--lib --test no_heap_ik --test baselines --test full_leg --test dual_jacobians --test no_panic" ;;
+    src/ik/closed_form.rs) echo "--lib --test no_heap_ik --test baselines --test urdf --test no_panic" ;;
+    src/robonova/thesis_ik.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines --test no_panic" ;;
+    src/ik/solver.rs|src/ik/method.rs|src/ik/task.rs) echo "--test baselines --test full_leg --test urdf --test ik_harness --test no_panic --test batch" ;;
     src/backend/scalar.rs|src/backend/dual.rs) echo "--test scalar_defaults --test dual_jacobians --test field_laws --test exact_laws --test chain" ;;
     src/ik/mod.rs) echo "--test no_heap_ik --test baselines --test ik_harness --test full_leg --test thesis_algorithms" ;;
     src/ik/newton.rs) echo "--test baselines --test full_leg" ;;
@@ -69,7 +74,7 @@ while [ $# -gt 0 ]; do
 done
 files=("$@")
 if [ ${#files[@]} -eq 0 ]; then
-  files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/subproblems.rs src/chain.rs)
+  files=(src/lie/coefficients.rs src/lie/matrix.rs src/lie/mod.rs src/lie/so3.rs src/lie/se3_tangent.rs src/lie/se3.rs src/lie/convert.rs src/twist.rs src/twist/exp.rs src/subproblems.rs src/chain.rs)
 fi
 # Every exclusion of .cargo/mutants.toml names one mutant by file, line and column: after an
 # edit moves the code, an exclusion may name a line where no such mutant is, and its mutant
@@ -85,6 +90,17 @@ for pattern in tomllib.load(open(".cargo/mutants.toml", "rb")).get("exclude_re",
 if [ -n "$stale" ]; then
   echo "experiments/mutants.sh: exclusions in .cargo/mutants.toml that match no mutant (update their line:column):" >&2
   echo "$stale" >&2
+  exit 1
+fi
+# The one table of results (its header checked before the long build below).
+out=experiments/out/mutants.csv
+scope=full
+[ -z "$since" ] || scope="since $since"
+header="file,scope,mutants,caught,missed,unviable,timeouts,excluded"
+if [ ! -f "$out" ]; then
+  echo "$header" > "$out"
+elif [ "$(head -1 "$out")" != "$header" ]; then
+  echo "experiments/mutants.sh: $out does not start with the header $header" >&2
   exit 1
 fi
 # A mutant that fails a proptest makes proptest save its seed beside the test
@@ -109,10 +125,6 @@ trap restore_regressions EXIT
 # (With the flags cargo-mutants builds with, --cap-lints=warn, so that nothing is rebuilt.)
 CARGO_ENCODED_RUSTFLAGS="--cap-lints=warn" cargo test --package screwkin --profile mutants -q \
   $(all_filters | sed 's/^/--test /; s/^--test --lib$/--lib/') >/dev/null
-out=experiments/out/mutants.csv
-[ -z "$since" ] || out="experiments/out/mutants_since_$since.csv"
-header="file,mutants,caught,missed,unviable,timeouts,excluded"
-[ -f "$out" ] && [ "$(head -1 "$out")" = "$header" ] || echo "$header" > "$out"
 for f in "${files[@]}"; do
   dir="mutants.out/$(echo "$f" | tr '/' '_')"
   diff_args=()
@@ -146,9 +158,9 @@ for f in "${files[@]}"; do
   # The mutants .cargo/mutants.toml excludes: listed without the configuration, not with it.
   comm -23 <(cargo mutants --list --no-config --file "$f" "${diff_args[@]}" 2>/dev/null | sort) \
     <(cargo mutants --list --file "$f" "${diff_args[@]}" 2>/dev/null | sort) > "$dir/excluded.txt"
-  python3 - "$f" "$dir" "$out" "$recheck" <<'PY'
+  python3 - "$f" "$dir" "$out" "$recheck" "$scope" <<'PY'
 import json, re, sys, pathlib
-f, d, out, recheck = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4] == "true"
+f, d, out, recheck, scope = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4] == "true", sys.argv[5]
 excluded_names = [l for l in (d / "excluded.txt").read_text().splitlines() if l]
 excluded = len(excluded_names)
 
@@ -195,9 +207,21 @@ if recheck:
     missed = still
 total = sum(v for k, v in counts.items() if k != "Excluded")
 (d / ("recheck/missed.txt" if recheck else "missed.txt")).write_text("\n".join(missed) + ("\n" if missed else ""))
-rows = [l for l in pathlib.Path(out).read_text().splitlines() if not l.startswith(f + ",")]
-rows.append(f'{f},{total},{counts["CaughtMutant"]},{counts["MissedMutant"]},{counts["Unviable"]},{counts["Timeout"]},{excluded}')
-pathlib.Path(out).write_text("\n".join([rows[0]] + sorted(rows[1:])) + "\n")
-print(f'{f}: {total} mutants, {counts["CaughtMutant"]} caught, {counts["MissedMutant"]} missed, {counts["Unviable"]} unviable, {counts["Timeout"]} timeouts, {excluded} excluded')
+# One row per file and scope: replaced where it stands, else the full runs' rows kept sorted by
+# file at the top and a partial run's row put after the last of its scope (or at the end).
+header, *rows = pathlib.Path(out).read_text().splitlines()
+row = f'{f},{scope},{total},{counts["CaughtMutant"]},{counts["MissedMutant"]},{counts["Unviable"]},{counts["Timeout"]},{excluded}'
+key = lambda r: tuple(r.split(",", 2)[:2])
+if any(key(r) == (f, scope) for r in rows):
+    rows = [row if key(r) == (f, scope) else r for r in rows]
+elif scope == "full":
+    rows.append(row)
+else:
+    last = max((i for i, r in enumerate(rows) if key(r)[1] == scope), default=len(rows) - 1)
+    rows.insert(last + 1, row)
+full_rows = sorted(r for r in rows if key(r)[1] == "full")
+rows = full_rows + [r for r in rows if key(r)[1] != "full"]
+pathlib.Path(out).write_text("\n".join([header] + rows) + "\n")
+print(f'{f} ({scope}): {total} mutants, {counts["CaughtMutant"]} caught, {counts["MissedMutant"]} missed, {counts["Unviable"]} unviable, {counts["Timeout"]} timeouts, {excluded} excluded')
 PY
 done

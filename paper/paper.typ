@@ -13,7 +13,9 @@
 #let convergence-rows = read-csv("fixpoint_convergence.csv")
 #let timings = read-csv("timings.csv")
 #let peers = read-csv("se3_peer_agreement.csv")
-#let mutants = read-csv("mutants.csv")
+// mutants.csv: one row per file and scope; the table is of the last full run of each file.
+#let mutants = read-csv("mutants.csv").filter(r => r.scope == "full")
+#let mutants-partial = read-csv("mutants.csv").filter(r => r.scope != "full")
 #let proofs = read-csv("proofs.csv")
 #let walk = read-csv("biped_walk.csv")
 
@@ -382,7 +384,7 @@ and counted apart. The tolerance decisions are tested at the tolerance itself, t
     ..mutants.map(r => (raw(r.file), r.mutants, r.caught, r.missed, r.unviable, r.timeouts, r.excluded)).flatten(),
     [*all*], [#sum(mutants, "mutants")], [#sum(mutants, "caught")], [#sum(mutants, "missed")], [#sum(mutants, "unviable")], [#sum(mutants, "timeouts")], [#sum(mutants, "excluded")],
   )),
-  caption: [Mutation scores (`mutants.csv`).],
+  caption: [Mutation scores of the last full run of each file of the core (`mutants.csv`, scope `full`). Code changed since was mutated line by line (`--since`): #sum(mutants-partial, "mutants") mutants in #mutants-partial.len() rows, #sum(mutants-partial, "missed") missed.],
 )
 
 *Machine proofs.* Each lemma of `proofs/lemmas/` (Rodrigues and the twist exponential, a
