@@ -9,12 +9,12 @@
 //! Run: `cargo bench --bench ik_batch`, then `python3 benches/ratios.py serial`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use screwkin::ik::batch::{solve_batch, solve_batch_serial, threads};
-use screwkin::ik::closed_form::{sagittal_two_joint, sagittal_two_joint_no_heap};
-use screwkin::ik::thesis::{
+use screwkin::ik::batch::{map_batch, threads};
+use screwkin::prelude::*;
+use screwkin::robonova::closed_form::{sagittal_two_joint, sagittal_two_joint_no_heap};
+use screwkin::robonova::thesis_ik::{
     sagittal_two_joint_fixpoint, sagittal_two_joint_fixpoint_no_heap, FixPointOptions,
 };
-use screwkin::prelude::*;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -28,12 +28,12 @@ fn targets() -> Vec<[f64; 3]> {
 }
 
 fn batches(c: &mut Criterion) {
-    let leg = screwkin::robots::robonova_right_leg::<B>();
+    let leg = screwkin::robonova::model::robonova_right_leg::<B>();
     let t = targets();
     eprintln!("ik_batch: {} targets, {} threads", t.len(), threads());
     let closed = |x: &[f64; 3]| sagittal_two_joint(&leg, *x).map(|b| b.len()).unwrap_or(0);
     let fixpoint = |x: &[f64; 3]| {
-        sagittal_two_joint_fixpoint(&leg, *x, FixPointOptions::default(), false)
+        sagittal_two_joint_fixpoint(&leg, *x, FixPointOptions::default(), Limits::Ignore)
             .map(|s| s.iterations)
             .unwrap_or(0)
     };
@@ -91,9 +91,9 @@ fn pair<R: Send>(
         g.sample_size(n);
     }
     g.bench_function("serial", |b| {
-        b.iter(|| solve_batch_serial(black_box(t), solve))
+        b.iter(|| black_box(t).iter().map(solve).collect::<Vec<_>>())
     });
-    g.bench_function("parallel", |b| b.iter(|| solve_batch(black_box(t), solve)));
+    g.bench_function("parallel", |b| b.iter(|| map_batch(black_box(t), solve)));
     g.finish();
 }
 

@@ -18,8 +18,6 @@
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use screwkin::backend::dense::{self, faer_dense};
 use screwkin::chain::{Chain, Joint};
-use screwkin::ik::newton::{self, IterationOptions, NewtonStep};
-use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::prelude::*;
 use std::hint::black_box;
@@ -139,52 +137,32 @@ fn scaling(c: &mut Criterion) {
                 b.iter(|| solve(black_box(&jac), &rhs, parameter).unwrap())
             });
         }
-        let opts = IterationOptions::default();
+        // The limits ignored, as the chains' are not the point here.
+        let opts = IkOptions::default();
+        let dls = Dls { damping: 1e-3 };
         c.benchmark_group("scaling newton")
             .bench_function(&name, |b| {
-                b.iter(|| {
-                    newton::solve(&ch, &task, black_box(&q0), NewtonStep::PseudoInverse, opts)
-                        .unwrap()
-                })
+                b.iter(|| Newton.solve(&ch, &task, black_box(&q0), &opts).unwrap())
             });
         c.benchmark_group("scaling dls").bench_function(&name, |b| {
-            b.iter(|| {
-                newton::solve(&ch, &task, black_box(&q0), NewtonStep::Damped(1e-3), opts).unwrap()
-            })
+            b.iter(|| dls.solve(&ch, &task, black_box(&q0), &opts).unwrap())
         });
-        let qopts = QpOptions {
-            limits: false,
-            ..QpOptions::default()
-        };
+        let qp = ClarabelQp::default();
         let mut g = c.benchmark_group("scaling qp");
         g.sample_size(10);
         g.bench_function(&name, |b| {
             b.iter_batched(
                 || q0.clone(),
-                |q0| qp::solve(&ch, &task, &q0, qopts).unwrap(),
+                |q0| qp.solve(&ch, &task, &q0, &opts).unwrap(),
                 BatchSize::SmallInput,
             )
         });
         g.finish();
         // Every solve reaches the target (checked once here, by forward kinematics).
-        for (what, angles) in [
-            (
-                "newton",
-                newton::solve(&ch, &task, &q0, NewtonStep::PseudoInverse, opts)
-                    .unwrap()
-                    .angles,
-            ),
-            (
-                "dls",
-                newton::solve(&ch, &task, &q0, NewtonStep::Damped(1e-3), opts)
-                    .unwrap()
-                    .angles,
-            ),
-            (
-                "qp",
-                qp::solve(&ch, &task, &q0, qopts).unwrap().solution.angles,
-            ),
-        ] {
+        let solvers: [(&str, &dyn IkSolver<B>); 3] =
+            [("newton", &Newton), ("dls", &dls), ("qp", &qp)];
+        for (what, solver) in solvers {
+            let angles = solver.solve(&ch, &task, &q0, &opts).unwrap().angles;
             let reached = B::to_array3(ch.fk_space(&angles).unwrap().translation());
             let e = (0..3)
                 .map(|i| (reached[i] - tp[i]).powi(2))

@@ -6,7 +6,7 @@
    (t - sin t)/t^3 (n=3), and minus it for (1 - t^2/2 - cos t)/t^4 (n=4) and
    (t - sin t - t^3/6)/t^5 (n=5); and the table INVERSE_JACOBIAN_SERIES, read from the Rust
    source, against the series of 1/t^2 - (1 + cos t)/(2 t sin t); and the table
-   ASIN_OVER_X_SERIES of src/lie/so3.rs against the series of asin(s)/s.
+   ASIN_OVER_X_SERIES of src/lie/coefficients.rs against the series of asin(s)/s.
 2. 1/t^2 - (1 + cos t)/(2 t sin t) == 1/t^2 - cot(t/2)/(2t) (the form evaluated at pi).
 3. The last coefficient of Q in Solà (eq. 180), -(c4 - 3 c5)/2, equals Barfoot & Furgale's
    (2t - 3 sin t + t cos t)/(2 t^5).
@@ -71,7 +71,7 @@ check("control: a table with a wrong coefficient is not the Taylor series", wron
 check("control: sin(t)/t's series is not 1 - t^2/3! + t^4/4!",
       sp.simplify(sp.series(closed[1], t, 0, 6).removeO() - (1 - t**2 / 6 + t**4 / 24)) != 0)
 
-so3_source = (ROOT / "src/lie/so3.rs").read_text()
+so3_source = source  # ASIN_OVER_X_SERIES lives in src/lie/coefficients.rs too
 table = re.search(r"ASIN_OVER_X_SERIES: \[f64; 9\] = \[(.*?)\];", so3_source, re.S).group(1)
 asin_table = [sp.Rational(a) / sp.Rational(b) for a, b in re.findall(r"([\d.]+)\s*/\s*([\d.]+)", table)]
 x = sp.symbols("x", positive=True)

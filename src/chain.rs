@@ -40,6 +40,12 @@ pub struct Joint<B: FieldBackend> {
     pub upper: B::Scalar,
 }
 
+/// A joint on f64 with the nalgebra backend, the common case.
+pub type JointF64 = Joint<crate::backend::NalgebraF64>;
+
+/// A chain on f64 with the nalgebra backend, the common case.
+pub type ChainF64 = Chain<crate::backend::NalgebraF64>;
+
 impl<B: Backend> Joint<B> {
     /// A revolute joint about the unit `axis` through `point`, with limits in radians
     /// (checked: see [`Twist::revolute`]; limits finite and ordered).
@@ -159,7 +165,7 @@ impl<B: Backend> Chain<B> {
             let ok = j.lower.is_finite() && j.upper.is_finite() && j.lower <= j.upper;
             if !ok {
                 return Err(Error::InvalidLimits {
-                    joint: i + 1,
+                    joint: i,
                     lower: j.lower.to_f64_lossless(),
                     upper: j.upper.to_f64_lossless(),
                 });
@@ -217,7 +223,7 @@ impl<B: Backend> Chain<B> {
                 JointKind::Prismatic => ("length units", |x| x),
             };
             return Err(Error::JointLimit {
-                joint: i + 1,
+                joint: i,
                 name: j.name.clone(),
                 value: show(q[i].to_f64_lossless()),
                 lower: show(j.lower.to_f64_lossless()),
@@ -592,7 +598,7 @@ mod tests {
     use super::*;
     use crate::backend::Nalgebra;
     use crate::lie::{LieGroup, SO3Tangent};
-    use crate::robots::robonova_right_leg;
+    use crate::robonova::model::robonova_right_leg;
     use proptest::prelude::*;
 
     type B = Nalgebra<f64>;

@@ -88,7 +88,7 @@ pub enum Error {
     /// A joint angle outside its limits.
     #[error("joint {joint} ({name}) at {} {unit} is outside its limits [{lower:.4}, {upper:.4}] {unit}", Fixed4(*.value))]
     JointLimit {
-        /// The joint's number, from 1.
+        /// The joint's index in the chain, from 0 (as everywhere in the library).
         joint: usize,
         /// The joint's name.
         name: String,
@@ -105,7 +105,7 @@ pub enum Error {
     /// Joint limits with the lower limit above the upper one, or not finite.
     #[error("joint {joint} has invalid limits [{}, {}]; they must be finite with lower <= upper", Readable(*.lower), Readable(*.upper))]
     InvalidLimits {
-        /// The joint's number, from 1.
+        /// The joint's index in the chain, from 0.
         joint: usize,
         /// The lower limit.
         lower: f64,

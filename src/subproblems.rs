@@ -211,8 +211,8 @@ pub fn pk1_atan2_arguments<B: FieldBackend>(
 ///
 /// Always inlined: called out of line, its result passed through memory, and reading it
 /// back right after the call stalled (fields stored one by one, then loaded 16 bytes at a
-/// time); inlined, PK1's bench went from 50 to 40 ns and the thesis's walk from 64 to 61 us
-/// (by hand, alternating builds, 2026-12-18).
+/// time); inlined, PK1 and the thesis's walk are faster (`benches/lie_groups.rs`,
+/// `thesis_timings`).
 #[inline(always)]
 pub fn pk1<B: Backend>(axis: &RotationAxis<B>, p: &B::Vec3, k: &B::Vec3) -> Result<Pk1<B::Scalar>> {
     check_point::<B>("the point p", p)?;
@@ -361,8 +361,8 @@ pub fn pk2<B: Backend>(
 
 /// [`pk2`] takes the form of `z` itself (no normalisation) only where `||u|^2 - |v|^2|` is
 /// within `SAME_RADIUS_EPS eps |u|^2`, radii equal to rounding. There the two forms' `gamma^2`
-/// differ by about `2 (|v| / |u| - 1) |u|^2` (in the simplest geometry; `benches/HISTORY.md`,
-/// 2026-12-22, fifth session), at most about `SAME_RADIUS_EPS eps |u|^2`, under 1% of the
+/// differ by about `2 (|v| / |u| - 1) |u|^2` (in the simplest geometry), at most about
+/// `SAME_RADIUS_EPS eps |u|^2`, under 1% of the
 /// touch tolerance `TOLERANCE_EPS eps (1 + 1) |u|^2`. Beyond it, though still within the
 /// radius tolerance (whose floor, `TOLERANCE_EPS eps`, is absolute), the difference grew
 /// to many touch tolerances at small `|u|`: the directions' form is used there, as it was
@@ -372,9 +372,7 @@ const SAME_RADIUS_EPS: f64 = 16.0;
 /// [`pk2`] where `|u|` and `|v|` differ by more than rounding: solved for the directions
 /// (least squares when `radius_mismatch`, `|u| != |v|` beyond the tolerance). Out of line and
 /// cold, so that the branch to it is a branch: computed in line, the choice between the two
-/// forms became a select whose operands waited for the points' norms: by hand, PK2 took 131
-/// ns against 127 before, and 115 with this branch (ik-geo's subproblem 2: 125;
-/// `benches/HISTORY.md`, 2026-12-22).
+/// forms became a select whose operands waited for the points' norms, and PK2 was slower.
 #[cold]
 #[inline(never)]
 fn pk2_of_directions<B: Backend>(
@@ -419,7 +417,7 @@ fn pk2_on_circles<B: Backend>(
     // (alpha, beta, gamma) up to a common positive factor, which changes no angle. Where
     // |u| = |v| to rounding (SAME_RADIUS_EPS), those of z itself (w1.z = w1.v, w2.z = w2.u,
     // |z|^2 = |u|^2), so that no square root or division of the points' norms stands before
-    // the angles (its latency did: perf, 2026-12-22); otherwise those of the directions
+    // the angles (its latency did, in the profile); otherwise those of the directions
     // (w1.v / |v|, w2.u / |u|, |z| = 1). The circles touch where gamma^2 is within
     // TOLERANCE_EPS eps (1 + 1) |z|^2 of 0.
     let (h1, h2, z_sq) = if directions {
@@ -505,8 +503,7 @@ fn pk2_on_circles<B: Backend>(
 /// `x` not above `pi` (at `pi`, and at the float just below it) the old formula's last step
 /// gave `x` back. On a dual number the derivative is `x`'s in both (the floor is a constant),
 /// but for the sign of a zero derivative at those two points. The floor is a libm call on
-/// baseline x86-64: 1% of the closed form's time (perf, 2026-12-18), and PK3 went from 72
-/// to 63 ns without it (ik-geo's subproblem 3: 72 ns; by hand, alternating builds).
+/// baseline x86-64, which PK3 no longer makes.
 fn wrap_by_one_turn<T: Real>(x: T) -> T {
     let (pi, tau) = (T::PI(), T::TAU());
     if x > pi {
@@ -616,7 +613,7 @@ pub fn pk3<B: Backend>(
 mod tests {
     use super::wrap_by_one_turn;
 
-    /// [`wrap_by_one_turn`] against the formula it replaced in `pk3` (2026-12-18), bit for
+    /// [`wrap_by_one_turn`] against the formula it replaced in `pk3`, bit for
     /// bit, and inside `(-pi, pi]`: on `-0`, on every float within 64 ulp of the points
     /// where either turns (`-2 pi`, `-pi`, `pi`, `2 pi`) and of 0, and on an even grid over
     /// `[-2 pi, 2 pi]`.

@@ -391,12 +391,14 @@ pub fn chain_from_str<B: Backend>(xml: &str, base: &str, tip: &str) -> Result<Ch
     chain_from_robot(&parse(xml, "document")?, base, tip)
 }
 
-/// The serial chain from `base` to `tip` of a URDF file ([`chain_from_robot`]).
+/// The serial chain from `base` to `tip` of a URDF file ([`chain_from_robot`]); the path
+/// as a `&str`, a `String` or a `Path`.
 pub fn chain_from_file<B: Backend>(
-    path: &std::path::Path,
+    path: impl AsRef<std::path::Path>,
     base: &str,
     tip: &str,
 ) -> Result<Chain<B>> {
+    let path = path.as_ref();
     let xml = std::fs::read_to_string(path)
         .map_err(|e| urdf_error(format!("file {}", path.display()), e.to_string()))?;
     let robot = parse(&xml, &format!("file {}", path.display()))?;

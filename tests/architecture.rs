@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The modules in the order data flows; a module may use only those before it (and itself).
-const LAYERS: [&str; 24] = [
+const LAYERS: [&str; 29] = [
     "error",
     "backend",
     "validate",
@@ -18,19 +18,24 @@ const LAYERS: [&str; 24] = [
     "lie::se3_tangent",
     "lie::se3",
     "lie::convert",
+    "twist::exp",
     "twist",
     "subproblems",
     "chain",
-    "robots",
     "urdf",
     "ik",
     "ik::task",
-    "ik::thesis",
-    "ik::closed_form",
     "ik::newton",
+    "ik::solver",
     "ik::qp",
+    "ik::method",
+    "ik::closed_form",
     "ik::batch",
-    "gait",
+    "robonova",
+    "robonova::model",
+    "robonova::thesis_ik",
+    "robonova::closed_form",
+    "robonova::gait",
     "testing",
 ];
 

@@ -2,13 +2,11 @@
 //! other and the thesis's fix-point, on random reachable and unreachable sagittal targets.
 
 use proptest::prelude::*;
-use screwkin::ik::closed_form;
-use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
-use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
-use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::closed_form;
+use screwkin::robonova::model::robonova_right_leg;
+use screwkin::robonova::thesis_ik::{self, FixPointOptions};
 
 type B = Nalgebra<f64>;
 
@@ -43,20 +41,23 @@ proptest! {
         let target = sagittal_target(t2, t3);
         let task = Task::<B>::position(target);
         let q0 = [0.0, 0.0];
-        let fix = thesis::sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+        let fix = thesis_ik::sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), Limits::Ignore).unwrap();
         prop_assert!(fix.position_error < 1e-6, "fix-point {}", fix.position_error);
-        let n = newton::solve(&two, &task, &q0, NewtonStep::PseudoInverse, IterationOptions::default()).unwrap();
+        let n = Newton.solve(&two, &task, &q0, &IkOptions::default()).unwrap();
         prop_assert!(n.position_error < 1e-6, "newton {}", n.position_error);
-        let d = newton::solve(&two, &task, &q0, NewtonStep::Damped(DEFAULT_DLS_DAMPING), IterationOptions::default()).unwrap();
+        let d = Dls::default().solve(&two, &task, &q0, &IkOptions::default()).unwrap();
         prop_assert!(d.position_error < 1e-6, "dls {}", d.position_error);
-        let q = qp::solve(&two, &task, &q0, QpOptions::default()).unwrap();
-        prop_assert!(q.solution.position_error < 1e-6, "qp {} ({})", q.solution.position_error, q.solver_status);
-        prop_assert!(within_limits(&two, &q.solution.angles));
+        let q = ClarabelQp::default().solve(&two, &task, &q0, &IkOptions::within_limits()).unwrap();
+        let report = q.solver.clone().unwrap();
+        prop_assert!(q.position_error < 1e-6, "qp {} ({})", q.position_error, report.status);
+        prop_assert!(within_limits(&two, &q.angles));
         // One QP per step (a retry after a failed QP is a step too), at most Clarabel's cap
         // of 200 iterations each, and some iterations in all.
-        prop_assert_eq!(q.qp_solves, q.solution.iterations);
-        prop_assert!(q.interior_point_iterations >= 1);
-        prop_assert!(q.interior_point_iterations <= 200 * q.qp_solves);
+        prop_assert_eq!(report.solves, q.iterations);
+        prop_assert!(report.iterations >= 1);
+        prop_assert!(report.iterations <= 200 * report.solves);
+        prop_assert_eq!(q.limits, LimitHandling::Enforced);
+        prop_assert!(q.within_limits && q.limit_violations.is_empty());
         let branches = closed_form::sagittal_two_joint(&leg, target).unwrap();
         for (b, exact) in &branches {
             prop_assert!(*exact);
@@ -67,8 +68,8 @@ proptest! {
         let inside: Vec<&Vec<f64>> = branches.iter().map(|(b, _)| b).filter(|b| within_limits(&leg, b)).collect();
         if inside.len() == 1 {
             for (k, j) in [1usize, 2].iter().enumerate() {
-                prop_assert!((q.solution.angles[k] - inside[0][*j]).to_degrees().abs() < 1e-6,
-                    "qp {:?} vs closed form {:?}", q.solution.angles, inside[0]);
+                prop_assert!((q.angles[k] - inside[0][*j]).to_degrees().abs() < 1e-6,
+                    "qp {:?} vs closed form {:?}", q.angles, inside[0]);
             }
         }
     }
@@ -80,12 +81,12 @@ proptest! {
         let target = [2.5, y, z];
         let task = Task::<B>::position(target);
         let caps = IterationOptions { max_iterations: 50, ..IterationOptions::default() };
-        let n = newton::solve(&two, &task, &[0.0, 0.0], NewtonStep::Damped(DEFAULT_DLS_DAMPING), caps).unwrap();
+        let n = Dls::default().solve(&two, &task, &[0.0, 0.0], &IkOptions { iterations: caps, ..IkOptions::default() }).unwrap();
         prop_assert!(n.iterations <= 50 && n.position_error.is_finite());
-        let q = qp::solve(&two, &task, &[0.0, 0.0], QpOptions { iterations: caps, ..QpOptions::default() }).unwrap();
-        prop_assert!(q.solution.iterations <= 50);
-        prop_assert!(within_limits(&two, &q.solution.angles), "{:?}", q.solution.angles);
-        let f = thesis::sagittal_two_joint_fixpoint(&leg, target, FixPointOptions { max_iterations: 50, ..FixPointOptions::default() }, false).unwrap();
+        let q = ClarabelQp::default().solve(&two, &task, &[0.0, 0.0], &IkOptions { iterations: caps, limits: Limits::Respect }).unwrap();
+        prop_assert!(q.iterations <= 50);
+        prop_assert!(within_limits(&two, &q.angles), "{:?}", q.angles);
+        let f = thesis_ik::sagittal_two_joint_fixpoint(&leg, target, FixPointOptions { max_iterations: 50, ..FixPointOptions::default() }, Limits::Ignore).unwrap();
         prop_assert!(f.iterations <= 50);
         prop_assert!(closed_form::sagittal_two_joint(&leg, target).is_ok());
     }
@@ -98,20 +99,22 @@ fn the_qp_respects_limits_that_the_unconstrained_methods_break() {
     // Reachable only with the knee bent forward beyond its 30 deg limit.
     let target = sagittal_target(-0.3, 1.0);
     let task = Task::<B>::position(target);
-    let free = qp::solve(
-        &two,
-        &task,
-        &[0.0, 0.0],
-        QpOptions {
-            limits: false,
-            ..QpOptions::default()
-        },
-    )
-    .unwrap();
-    let limited = qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default()).unwrap();
-    assert!(within_limits(&two, &limited.solution.angles));
-    assert!(limited.solution.position_error > free.solution.position_error);
-    assert!(limited.solution.angles[1] <= 30f64.to_radians() + 1e-12);
+    let qp = ClarabelQp::default();
+    let free = qp
+        .solve(&two, &task, &[0.0, 0.0], &IkOptions::default())
+        .unwrap();
+    let limited = qp
+        .solve(&two, &task, &[0.0, 0.0], &IkOptions::within_limits())
+        .unwrap();
+    // Each answer says what it did with the limits, and whether it is within them.
+    assert_eq!(free.limits, LimitHandling::Ignored);
+    assert!(!free.within_limits && free.limit_violations == vec![1]);
+    assert!(free.reached && !free.solved());
+    assert_eq!(limited.limits, LimitHandling::Enforced);
+    assert!(limited.within_limits && !limited.reached);
+    assert!(within_limits(&two, &limited.angles));
+    assert!(limited.position_error > free.position_error);
+    assert!(limited.angles[1] <= 30f64.to_radians() + 1e-12);
 }
 
 #[test]
@@ -133,17 +136,11 @@ fn bad_input_is_an_error() {
     let leg = robonova_right_leg::<B>();
     let task = Task::<B>::position([2.5, 0.5, -17.5]);
     assert!(matches!(
-        newton::solve(
-            &leg,
-            &task,
-            &[0.0; 3],
-            NewtonStep::PseudoInverse,
-            IterationOptions::default()
-        ),
+        Newton.solve(&leg, &task, &[0.0; 3], &IkOptions::default()),
         Err(Error::WrongCount { .. })
     ));
     assert!(matches!(
-        qp::solve(&leg, &task, &[f64::NAN; 5], QpOptions::default()),
+        ClarabelQp::default().solve(&leg, &task, &[f64::NAN; 5], &IkOptions::default()),
         Err(Error::NonFinite { .. })
     ));
 }
@@ -171,9 +168,9 @@ fn branches_that_both_reach_are_chosen_in_order() {
             continue;
         }
         seen += 1;
-        let forward = closed_form::choose_branch(&leg, target, &exact).unwrap();
+        let forward = screwkin::ik::closed_form::choose_branch(&leg, target, &exact).unwrap();
         let reversed: Vec<_> = exact.iter().rev().cloned().collect();
-        let backward = closed_form::choose_branch(&leg, target, &reversed).unwrap();
+        let backward = screwkin::ik::closed_form::choose_branch(&leg, target, &reversed).unwrap();
         assert_eq!(forward, &exact[0]);
         assert_eq!(backward, &reversed[0]);
         // A missing branch placed first loses to a reaching one.
@@ -181,7 +178,7 @@ fn branches_that_both_reach_are_chosen_in_order() {
         off.0[1] += 0.1;
         let with_miss = vec![off, exact[1].clone()];
         assert_eq!(
-            closed_form::choose_branch(&leg, target, &with_miss).unwrap(),
+            screwkin::ik::closed_form::choose_branch(&leg, target, &with_miss).unwrap(),
             &exact[1]
         );
     }
@@ -204,28 +201,27 @@ fn a_loose_tolerance_met_short_of_the_target_is_missed() {
         tolerance: 1e-2,
         ..IterationOptions::default()
     };
-    let solves = |it: IterationOptions| {
+    let solves = |iterations: IterationOptions| {
+        let it = IkOptions {
+            iterations,
+            ..IkOptions::default()
+        };
         [
-            newton::solve(&two, &task, &[0.0, -0.3], NewtonStep::PseudoInverse, it).unwrap(),
-            newton::solve(
-                &two,
-                &task,
-                &[0.0, -0.3],
-                NewtonStep::Damped(DEFAULT_DLS_DAMPING),
-                it,
-            )
-            .unwrap(),
-            qp::solve(
-                &two,
-                &task,
-                &[0.0, -0.3],
-                QpOptions {
-                    iterations: it,
-                    ..QpOptions::default()
-                },
-            )
-            .unwrap()
-            .solution,
+            Newton.solve(&two, &task, &[0.0, -0.3], &it).unwrap(),
+            Dls::default()
+                .solve(&two, &task, &[0.0, -0.3], &it)
+                .unwrap(),
+            ClarabelQp::default()
+                .solve(
+                    &two,
+                    &task,
+                    &[0.0, -0.3],
+                    &IkOptions {
+                        limits: Limits::Respect,
+                        ..it
+                    },
+                )
+                .unwrap(),
         ]
     };
     for s in solves(loose) {

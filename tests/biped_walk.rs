@@ -4,10 +4,10 @@
 //! on its planned path, the soles level and the waist upright.
 
 use proptest::prelude::*;
-use screwkin::gait::{cycloid, plan, walk, GaitParameters};
 use screwkin::lie::SE3;
 use screwkin::prelude::*;
-use screwkin::robots::{Biped, Side, HIP_SPACING_CM};
+use screwkin::robonova::gait::{cycloid, plan, walk, GaitParameters};
+use screwkin::robonova::model::{Biped, Side, HIP_SPACING_CM};
 
 type B = Nalgebra<f64>;
 

@@ -6,7 +6,7 @@ use nalgebra::Vector3;
 use proptest::prelude::*;
 use screwkin::chain::{Chain, Joint};
 use screwkin::prelude::*;
-use screwkin::robots::{robonova_left_leg, robonova_leg, robonova_right_leg};
+use screwkin::robonova::model::{robonova_left_leg, robonova_leg, robonova_right_leg, Side};
 use serde_json::Value;
 
 type B = Nalgebra<f64>;
@@ -279,7 +279,7 @@ fn limits_wrong_counts_and_names() {
             upper,
             unit,
         } => {
-            assert_eq!((joint, name.as_str(), unit), (5, "ankle roll", "deg"));
+            assert_eq!((joint, name.as_str(), unit), (4, "ankle roll", "deg"));
             assert!((value - 90.0).abs() < 1e-12);
             assert!((lower + 15.0).abs() < 1e-12 && (upper - 45.0).abs() < 1e-12);
         }
@@ -303,14 +303,15 @@ fn limits_wrong_counts_and_names() {
         Err(Error::NonFinite { .. })
     ));
     assert!(matches!(
-        robonova_leg::<B>("middle"),
+        "middle".parse::<Side>(),
         Err(Error::UnknownName { .. })
     ));
-    assert!(robonova_leg::<B>("left").is_ok());
+    let left: Side = "left".parse().unwrap();
+    assert_eq!(robonova_leg::<B>(left), robonova_left_leg::<B>());
     let bad = Joint::<B>::revolute("j", [0.0, 0.0, 1.0], [0.0; 3], (1.0, -1.0)).unwrap();
     assert!(matches!(
         Chain::new(vec![bad], SE3::identity()),
-        Err(Error::InvalidLimits { joint: 1, .. })
+        Err(Error::InvalidLimits { joint: 0, .. })
     ));
     let joint_names: Vec<&str> = leg.joints().iter().map(|j| j.name.as_str()).collect();
     assert_eq!(
@@ -323,7 +324,7 @@ fn limits_wrong_counts_and_names() {
 /// the checks accept them in f64 and f32, unchanged.
 #[test]
 fn the_checked_constructor_accepts_the_built_in_legs() {
-    use screwkin::robots::{robonova_left_leg, robonova_right_leg};
+    use screwkin::robonova::model::{robonova_left_leg, robonova_right_leg};
     for leg in [
         robonova_right_leg::<Nalgebra<f64>>(),
         robonova_left_leg::<Nalgebra<f64>>(),

@@ -13,9 +13,9 @@ use screwkin::backend::Field;
 use screwkin::backend::{Arrays, Nalgebra, Real};
 use screwkin::chain::{Chain, Joint};
 use screwkin::lie::coefficients::{EXP_SERIES_THRESHOLD, SERIES_THRESHOLD};
-use screwkin::lie::so3::{LOG_ASIN_COS, LOG_SERIES_SIN_SQ};
+use screwkin::lie::coefficients::{LOG_ASIN_COS, LOG_SERIES_SIN_SQ};
 use screwkin::lie::{LieGroup, SO3Tangent, SquareMatrix, TangentVector, Twist, SE3, SO3};
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::model::robonova_right_leg;
 
 /// A scalar type with its dual twin, for running one test in f64 and in f32.
 trait Prec: Real + Into<f64> + Copy {
@@ -578,7 +578,7 @@ fn sagittal_foot(
     hip: (f64, f64),
     knee: (f64, f64),
 ) -> nalgebra::Vector3<f64> {
-    use screwkin::robots::leg;
+    use screwkin::robonova::model::leg;
     let mut q = vec![0.0; 5];
     q[leg::HIP_PITCH] = rng.random_range(hip.0..hip.1);
     q[leg::KNEE] = rng.random_range(knee.0..knee.1);
@@ -592,7 +592,7 @@ fn sagittal_jacobian_inverse(
     chain: &Chain<Nalgebra<f64>>,
     q: &[f64],
 ) -> Option<nalgebra::Matrix2<f64>> {
-    use screwkin::robots::leg;
+    use screwkin::robonova::model::leg;
     let js = chain.space_jacobian(q).ok()?;
     let foot = *chain.fk_space(q).ok()?.translation();
     let col = |i: usize| js[i].v + js[i].w.cross(&foot);
@@ -606,17 +606,21 @@ fn sagittal_jacobian_inverse(
 /// reachable sagittal targets.
 #[test]
 fn the_fixpoints_derivative_is_the_inverse_jacobian() {
-    use screwkin::ik::thesis::{sagittal_two_joint_fixpoint, FixPointOptions};
-    use screwkin::robots::leg;
+    use screwkin::robonova::model::leg;
+    use screwkin::robonova::thesis_ik::{sagittal_two_joint_fixpoint, FixPointOptions};
     let chain = robonova_right_leg::<Nalgebra<f64>>();
     let chain_d = robonova_right_leg::<Arrays<Dual<f64>>>();
     let mut rng = rand::rngs::StdRng::seed_from_u64(5);
     let mut checked = 0;
     for _ in 0..60 {
         let p = sagittal_foot(&chain, &mut rng, (-1.2, 1.2), (-1.6, -0.2));
-        let s =
-            sagittal_two_joint_fixpoint(&chain, [p.x, p.y, p.z], FixPointOptions::default(), false)
-                .unwrap();
+        let s = sagittal_two_joint_fixpoint(
+            &chain,
+            [p.x, p.y, p.z],
+            FixPointOptions::default(),
+            screwkin::ik::Limits::Ignore,
+        )
+        .unwrap();
         if !s.reached {
             continue;
         }
@@ -627,7 +631,9 @@ fn the_fixpoints_derivative_is_the_inverse_jacobian() {
                 tolerance: Dual::<f64>::constant(1e-13),
                 ..FixPointOptions::default()
             };
-            let sd = sagittal_two_joint_fixpoint(&chain_d, t, options, false).unwrap();
+            let sd =
+                sagittal_two_joint_fixpoint(&chain_d, t, options, screwkin::ik::Limits::Ignore)
+                    .unwrap();
             let d = [
                 sd.angles[leg::HIP_PITCH].derivative(),
                 sd.angles[leg::KNEE].derivative(),
@@ -653,8 +659,8 @@ fn the_fixpoints_derivative_is_the_inverse_jacobian() {
 /// at its own configuration).
 #[test]
 fn the_closed_forms_derivative_is_the_inverse_jacobian() {
-    use screwkin::ik::closed_form::sagittal_two_joint;
-    use screwkin::robots::leg;
+    use screwkin::robonova::closed_form::sagittal_two_joint;
+    use screwkin::robonova::model::leg;
     let chain = robonova_right_leg::<Nalgebra<f64>>();
     let chain_d = robonova_right_leg::<Arrays<Dual<f64>>>();
     let mut rng = rand::rngs::StdRng::seed_from_u64(8);

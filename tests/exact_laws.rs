@@ -205,7 +205,7 @@ proptest! {
     /// bracketing of the product, and the left leg exactly the mirror image of the right.
     #[test]
     fn forward_kinematics_is_exact_under_any_bracketing_and_the_legs_mirror(cs in prop::collection::vec(circle_point(), 5)) {
-        let right = screwkin::robots::robonova_right_leg::<A>();
+        let right = screwkin::robonova::model::robonova_right_leg::<A>();
         let g = right.fk_space_cos_sin(&cs).unwrap();
         let e: Vec<SE3<A>> = right.joints().iter().zip(&cs).map(|(j, &(c, s))| j.twist.exp_from_cos_sin(c, s).unwrap()).collect();
         let left_first = e[0].compose(&e[1]).compose(&e[2]).compose(&e[3]).compose(&e[4]).compose(right.home());
@@ -215,7 +215,7 @@ proptest! {
         prop_assert_eq!(g.rows(), right_first.rows());
         prop_assert_eq!(g.rows(), middle.rows());
         // The left leg: M g M with M = diag(-1, 1, 1, 1).
-        let left = screwkin::robots::robonova_left_leg::<A>().fk_space_cos_sin(&cs).unwrap().rows();
+        let left = screwkin::robonova::model::robonova_left_leg::<A>().fk_space_cos_sin(&cs).unwrap().rows();
         let rows = g.rows();
         let sign = |i: usize| if i == 0 { -Q::int(1) } else { Q::int(1) };
         for i in 0..4 {
@@ -269,7 +269,7 @@ fn exact_motions_refuse_points_off_the_circle() {
         w: [Q::int(0), Q::int(1), Q::int(0)],
     };
     assert!(pitched.exp_from_cos_sin(q(3, 5), q(4, 5)).is_err());
-    let leg = screwkin::robots::robonova_right_leg::<A>();
+    let leg = screwkin::robonova::model::robonova_right_leg::<A>();
     assert!(leg.fk_space_cos_sin(&[(Q::int(1), Q::int(0)); 4]).is_err());
     // At (1, 0) every joint is at 0: the home pose, exactly.
     assert_eq!(

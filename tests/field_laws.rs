@@ -95,14 +95,14 @@ proptest! {
 
     #[test]
     fn forward_kinematics_brackets_and_mirrors(cs in prop::collection::vec(circle_point(), 5)) {
-        let right = screwkin::robots::robonova_right_leg::<A>();
+        let right = screwkin::robonova::model::robonova_right_leg::<A>();
         let g = right.fk_space_cos_sin(&cs).unwrap();
         let e: Vec<SE3<A>> = right.joints().iter().zip(&cs).map(|(j, &(c, s))| j.twist.exp_from_cos_sin(c, s).unwrap()).collect();
         let nested = e[0].compose(&e[1].compose(&e[2].compose(&e[3].compose(&e[4].compose(right.home())))));
         let grouped = e[0].compose(&e[1]).compose(&e[2].compose(&e[3])).compose(&e[4].compose(right.home()));
         prop_assert_eq!(g.rows(), nested.rows());
         prop_assert_eq!(g.rows(), grouped.rows());
-        let left = screwkin::robots::robonova_left_leg::<A>().fk_space_cos_sin(&cs).unwrap().rows();
+        let left = screwkin::robonova::model::robonova_left_leg::<A>().fk_space_cos_sin(&cs).unwrap().rows();
         let rows = g.rows();
         let sign = |i: usize| if i == 0 { -F::new(1) } else { F::new(1) };
         for i in 0..4 {

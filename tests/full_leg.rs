@@ -5,13 +5,11 @@
 //! angles.
 
 use proptest::prelude::*;
-use screwkin::ik::closed_form::{full_leg, full_leg_ik};
-use screwkin::ik::newton::IterationOptions;
-use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::ik::IkStatus;
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::closed_form::{full_leg, full_leg_ik};
+use screwkin::robonova::model::robonova_right_leg;
 
 type B = Nalgebra<f64>;
 
@@ -55,7 +53,7 @@ proptest! {
         // The original configuration is one of the branches.
         prop_assert!(branches.iter().any(|(b, exact)| *exact
             && b.iter().zip(&q).all(|(x, y)| (x - y).abs() < 1e-7)), "{q:?} not among {branches:?}");
-        let s = full_leg_ik(&leg, target, g.rotation(), true).unwrap().solution;
+        let s = full_leg_ik(&leg, target, g.rotation(), Limits::Respect).unwrap();
         prop_assert!(s.reached && s.status == IkStatus::Exact, "{s:?}");
         prop_assert!(s.clamped.is_empty());
         prop_assert!(leg.limit_violations(&s.angles).unwrap().is_empty());
@@ -77,12 +75,7 @@ proptest! {
         };
         // From a start near the configuration, so that the QP converges to its branch.
         let q0: Vec<f64> = q.iter().map(|x| x + 0.05).collect();
-        let options = QpOptions {
-            iterations: IterationOptions::default(),
-            limits: true,
-            ..QpOptions::default()
-        };
-        let s = qp::solve(&leg, &task, &q0, options).unwrap().solution;
+        let s = ClarabelQp::default().solve(&leg, &task, &q0, &IkOptions::within_limits()).unwrap();
         prop_assume!(s.reached);
         prop_assert!(branches.iter().any(|(b, _)| b.iter().zip(&s.angles).all(|(x, y)| (x - y).abs() < 1e-6)),
             "QP {:?} not a branch of {branches:?}", s.angles);
@@ -94,14 +87,10 @@ fn an_unreachable_sole_or_target_is_least_squares_never_exact() {
     let leg = robonova_right_leg::<B>();
     // A sole turned about the vertical: the leg has no yaw joint.
     let yaw = SO3::<B>::from_axis_angle([0.0, 0.0, 1.0], 0.5).unwrap();
-    let s = full_leg_ik(&leg, [2.5, 0.5, -17.5], &yaw, false)
-        .unwrap()
-        .solution;
+    let s = full_leg_ik(&leg, [2.5, 0.5, -17.5], &yaw, Limits::Ignore).unwrap();
     assert!(!s.reached && s.status != IkStatus::Exact, "{s:?}");
     // A target out of reach.
-    let s = full_leg_ik(&leg, [2.5, 0.0, -40.0], &SO3::identity(), false)
-        .unwrap()
-        .solution;
+    let s = full_leg_ik(&leg, [2.5, 0.0, -40.0], &SO3::identity(), Limits::Ignore).unwrap();
     assert!(!s.reached && s.status == IkStatus::LeastSquares, "{s:?}");
     // Bad input is an error.
     assert!(full_leg(&leg, [f64::NAN, 0.0, 0.0], &SO3::identity()).is_err());

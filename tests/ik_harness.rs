@@ -4,7 +4,6 @@
 
 use proptest::prelude::*;
 use screwkin::chain::Chain;
-use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::prelude::*;
 use screwkin::testing::ik_harness::{check_ik, serial_chain, ChainOptions, IkAnswer, IkHarness};
@@ -17,10 +16,15 @@ fn qp_ik(chain: &Chain<B>, target: [f64; 3]) -> IkAnswer {
         .iter()
         .map(|j| 0.0f64.clamp(j.lower, j.upper))
         .collect();
-    match qp::solve(chain, &Task::position(target), &q0, QpOptions::default()) {
+    match ClarabelQp::default().solve(
+        chain,
+        &Task::position(target),
+        &q0,
+        &IkOptions::within_limits(),
+    ) {
         Ok(s) => IkAnswer {
-            angles: s.solution.angles,
-            claims_reached: s.solution.reached,
+            angles: s.angles,
+            claims_reached: s.reached,
         },
         Err(_) => IkAnswer {
             angles: q0,

@@ -10,11 +10,11 @@
 //! one out of reach, and for the closed form one whose choice of branch depends on the
 //! limits (a branch outside them). The counting allocator is `screwkin::testing::allocations`.
 
-use screwkin::ik::closed_form::sagittal_two_joint_no_heap;
-use screwkin::ik::thesis::{sagittal_two_joint_fixpoint_no_heap, FixPointOptions};
 use screwkin::lie::{LieGroup, SO3Tangent, SE3, SO3};
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::closed_form::sagittal_two_joint_no_heap;
+use screwkin::robonova::model::robonova_right_leg;
+use screwkin::robonova::thesis_ik::{sagittal_two_joint_fixpoint_no_heap, FixPointOptions};
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
 use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};
 use std::hint::black_box;
@@ -55,8 +55,8 @@ fn the_hot_paths_do_not_allocate() {
             .unwrap()
             .reached
     );
-    let both =
-        screwkin::ik::closed_form::sagittal_two_joint(&leg, one_branch_outside_limits).unwrap();
+    let both = screwkin::robonova::closed_form::sagittal_two_joint(&leg, one_branch_outside_limits)
+        .unwrap();
     assert_eq!(
         both.iter()
             .filter(|(q, _)| leg.within_limits(q).unwrap())
@@ -113,7 +113,7 @@ fn the_hot_paths_do_not_allocate() {
                 pk1(
                     &hip_roll,
                     black_box(&v(2.5, 0.0, -19.0)),
-                    &v(21.5, 0.0, 0.0),
+                    &v(20.5, 0.0, 0.0),
                 )
                 .unwrap()
             }),

@@ -5,18 +5,17 @@
 
 use proptest::prelude::*;
 use screwkin::chain::Chain;
-use screwkin::ik::closed_form::{
-    choose_branch, sagittal_two_joint, sagittal_two_joint_first_branch, sagittal_two_joint_no_heap,
-};
-use screwkin::ik::thesis::{
-    sagittal_two_joint_fixpoint, sagittal_two_joint_fixpoint_no_heap, two_joint_fixpoint,
-    FixPointOptions, StopOn,
-};
+use screwkin::ik::closed_form::choose_branch;
 use screwkin::ik::{reach_tolerance, IkStatus, JointValues, MAX_STACK_JOINTS, STALL_WINDOW};
 use screwkin::lie::{LieGroup, TangentVector};
 use screwkin::prelude::*;
-use screwkin::robots::leg;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::closed_form::{sagittal_two_joint, sagittal_two_joint_no_heap};
+use screwkin::robonova::model::leg;
+use screwkin::robonova::model::robonova_right_leg;
+use screwkin::robonova::thesis_ik::{
+    sagittal_two_joint_fixpoint, sagittal_two_joint_fixpoint_no_heap, two_joint_fixpoint,
+    FixPointOptions, StopOn,
+};
 
 type B = Nalgebra<f64>;
 
@@ -115,7 +114,7 @@ fn branch_lists() -> impl Strategy<Value = Vec<(Vec<f64>, bool)>> {
 /// computed from the returned passes alone.
 fn stop_quantity(
     stop_on: StopOn,
-    passes: &[screwkin::ik::thesis::TwoJointPass<B>],
+    passes: &[screwkin::robonova::thesis_ik::TwoJointPass<B>],
     i: usize,
     home: &screwkin::lie::SE3<B>,
     target: [f64; 3],
@@ -145,7 +144,6 @@ proptest! {
         let leg = robonova_right_leg::<B>();
         let s = sagittal_two_joint_no_heap(&leg, target).unwrap();
         let branches = sagittal_two_joint(&leg, target).unwrap();
-        prop_assert_eq!(&sagittal_two_joint_first_branch(&leg, target).unwrap(), &branches[0]);
         let (q, exact) = choose_branch(&leg, target, &branches).unwrap();
         prop_assert_eq!(s.angles.as_slice(), q.as_slice());
         prop_assert_eq!(&s.end_effector, &leg.fk_space(q).unwrap());
@@ -154,6 +152,9 @@ proptest! {
         let tol = reach_tolerance(nalgebra::Vector3::from(target).norm());
         prop_assert_eq!(s.reached, e <= tol);
         prop_assert_eq!(s.iterations, 1);
+        prop_assert_eq!(s.within_limits, leg.within_limits(q).unwrap());
+        prop_assert_eq!(&s.limit_violations, &leg.limit_violations(q).unwrap());
+        prop_assert_eq!(s.limits, LimitHandling::Ignored);
         // Reached: exact. Not reached: least squares when the branch says so, and missed
         // when the branch claims exactness (IkStatus::judged).
         let expected = match (s.reached, *exact) {
@@ -169,7 +170,7 @@ proptest! {
         let leg = robonova_right_leg::<B>();
         for options in [FixPointOptions::default(), FixPointOptions { max_iterations: cap, ..FixPointOptions::default() }] {
             let s = sagittal_two_joint_fixpoint_no_heap(&leg, target, options).unwrap();
-            let h = sagittal_two_joint_fixpoint(&leg, target, options, false).unwrap();
+            let h = sagittal_two_joint_fixpoint(&leg, target, options, Limits::Ignore).unwrap();
             prop_assert_eq!(s.angles.as_slice(), h.angles.as_slice());
             prop_assert_eq!(&s.end_effector, &h.end_effector);
             prop_assert_eq!(&s.end_effector, &leg.fk_space(&s.angles).unwrap());
@@ -178,6 +179,8 @@ proptest! {
             prop_assert_eq!(s.reached, h.reached);
             prop_assert_eq!(s.status, h.status);
             prop_assert_eq!(s.iterations, h.iterations);
+            prop_assert_eq!(s.within_limits, h.within_limits);
+            prop_assert_eq!(&s.limit_violations, &h.limit_violations);
             prop_assert_eq!(s.iterations, h.residuals.len());
             prop_assert!(s.iterations <= options.max_iterations);
         }
@@ -304,7 +307,7 @@ fn a_flagged_answer_that_reaches_is_exact_or_converged() {
     assert_eq!(s.status, IkStatus::Exact);
     let o = FixPointOptions::default();
     let f = sagittal_two_joint_fixpoint_no_heap(&leg, target, o).unwrap();
-    let h = sagittal_two_joint_fixpoint(&leg, target, o, false).unwrap();
+    let h = sagittal_two_joint_fixpoint(&leg, target, o, Limits::Ignore).unwrap();
     let foot = *leg.home().translation();
     let t = nalgebra::Vector3::from(target);
     let (passes, raw) =
@@ -366,7 +369,7 @@ fn bad_input_is_refused_alike() {
             sagittal_two_joint_fixpoint_no_heap(&leg, target, o)
                 .unwrap_err()
                 .to_string(),
-            sagittal_two_joint_fixpoint(&leg, target, o, false)
+            sagittal_two_joint_fixpoint(&leg, target, o, Limits::Ignore)
                 .unwrap_err()
                 .to_string()
         );
@@ -377,7 +380,7 @@ fn bad_input_is_refused_alike() {
             ..FixPointOptions::default()
         };
         assert!(sagittal_two_joint_fixpoint_no_heap(&leg, [2.5, 0.0, -17.0], bad).is_err());
-        assert!(sagittal_two_joint_fixpoint(&leg, [2.5, 0.0, -17.0], bad, false).is_err());
+        assert!(sagittal_two_joint_fixpoint(&leg, [2.5, 0.0, -17.0], bad, Limits::Ignore).is_err());
     }
     // Short chains: the hip pitch and the knee must exist.
     let short = leg.subchain(&[0, 1]).unwrap();
@@ -452,7 +455,8 @@ fn joint_values_hold_up_to_the_stack_limit() {
 fn clamping_judges_the_clamped_angles() {
     let leg = robonova_right_leg::<B>();
     let target = [2.5, 6.0, -17.0];
-    let s = sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+    let s = sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), Limits::Ignore)
+        .unwrap();
     assert!(s.reached);
     // The knee pushed beyond its upper limit.
     let mut pushed = s.clone();
@@ -460,7 +464,7 @@ fn clamping_judges_the_clamped_angles() {
     let t = nalgebra::Vector3::from(target);
     let c = screwkin::ik::clamp_solution(&leg, pushed, &t, None).unwrap();
     assert_eq!(c.angles[leg::KNEE], leg.joints()[leg::KNEE].upper);
-    assert_eq!(c.clamped, vec![leg::KNEE + 1]);
+    assert_eq!(c.clamped, vec![leg::KNEE]);
     assert_eq!(c.end_effector, leg.fk_space(&c.angles).unwrap());
     assert_eq!(c.position_error, distance(&c.end_effector, target));
     let tol = reach_tolerance(t.norm());

@@ -8,16 +8,20 @@
 
 use proptest::prelude::*;
 use screwkin::chain::{Chain, Joint};
-use screwkin::ik::newton::{self, IterationOptions, NewtonStep};
-use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
-use screwkin::ik::thesis::{self, FixPointOptions};
-use screwkin::ik::{self, closed_form, IkSolution};
+use screwkin::ik::{self, IkSolution};
 use screwkin::prelude::*;
+use screwkin::robonova::closed_form;
+use screwkin::robonova::thesis_ik::{self, FixPointOptions};
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
 
 type B = Nalgebra<f64>;
 type V = nalgebra::Vector3<f64>;
+
+/// Either request about the joint limits.
+fn any_limits() -> BoxedStrategy<Limits> {
+    prop_oneof![Just(Limits::Ignore), Just(Limits::Respect)].boxed()
+}
 
 /// A number of any kind: mostly ordinary, sometimes huge, tiny, zero or not finite.
 fn any_number() -> BoxedStrategy<f64> {
@@ -156,7 +160,7 @@ fn finite_solution(s: &IkSolution<B>) -> bool {
 /// An `Ok` solution holds finite numbers, its errors and `reached` are what forward
 /// kinematics of its angles gives at `target`, and a status that claims success has reached.
 fn check_solution(
-    r: Result<IkSolution<B>>,
+    r: screwkin::Result<IkSolution<B>>,
     chain: &Chain<B>,
     target: [f64; 3],
 ) -> std::result::Result<(), TestCaseError> {
@@ -178,6 +182,12 @@ fn check_solution(
         );
         prop_assert!(pose.max_abs_diff(&s.end_effector) <= 1e-9 * (1.0 + e));
     }
+    // The answer's word on the limits is the chain's, joints numbered from 0.
+    if let Ok(v) = chain.limit_violations(&s.angles) {
+        prop_assert_eq!(&s.limit_violations, &v, "{:?}", s);
+        prop_assert_eq!(s.within_limits, v.is_empty());
+    }
+    prop_assert!(s.clamped.iter().all(|&j| j < chain.dof()), "{s:?}");
     Ok(())
 }
 
@@ -219,35 +229,35 @@ proptest! {
         j in 0usize..10,
         a in 0usize..10,
         b in 0usize..10,
-        limits in any::<bool>(),
+        limits in any_limits(),
         positions in prop::collection::vec(any_point(), 0..3),
     ) {
         let Some(chain) = chain else { return Ok(()) };
         let o = FixPointOptions { tolerance: 1e-12, max_iterations: 20, ..FixPointOptions::default() };
-        check_solution(thesis::pk1_single_joint(&chain, j, target, limits), &chain, target)?;
+        check_solution(thesis_ik::pk1_single_joint(&chain, j, target, limits), &chain, target)?;
         if let Ok(desired) = SE3::<B>::from_translation(target) {
-            check_solution(thesis::pk1_in_poe(&chain, j, &desired, limits), &chain, target)?;
+            check_solution(thesis_ik::pk1_in_poe(&chain, j, &desired, limits), &chain, target)?;
             let p = V::from(other);
-            if let Ok(pass) = thesis::two_joint_pass(&chain, a, b, chain.home(), &p, &desired) {
+            if let Ok(pass) = thesis_ik::two_joint_pass(&chain, a, b, chain.home(), &p, &desired) {
                 prop_assert!(finite(pass.theta_a) && finite(pass.theta_b));
                 prop_assert!(finite_pose(&pass.reached));
             }
             if let Ok((passes, _)) =
-                thesis::two_joint_fixpoint(&chain, a, b, chain.home(), &p, &V::from(target), o)
+                thesis_ik::two_joint_fixpoint(&chain, a, b, chain.home(), &p, &V::from(target), o)
             {
                 prop_assert!(!passes.is_empty() && passes.len() <= 20);
                 prop_assert!(passes.iter().all(|p| finite_pose(&p.reached)));
             }
         }
-        check_solution(thesis::lateral(&chain, target, limits), &chain, target)?;
-        let _ = thesis::lateral_pass(&chain, target);
-        check_solution(thesis::sagittal_two_joint(&chain, target, limits), &chain, target)?;
-        let _ = thesis::sagittal_pass(&chain, &V::from(target), SO3::identity());
-        check_solution(thesis::sagittal_two_joint_fixpoint(&chain, target, o, limits), &chain, target)?;
-        check_solution(thesis::sagittal_three_joint_fixpoint(&chain, target, o, limits), &chain, target)?;
-        let _ = thesis::sagittal_three_joint_passes(&chain, target, o);
-        let _ = thesis::ankle_target(&chain, &V::from(target));
-        if let Ok(steps) = thesis::step_sequence(&chain, &positions, o, limits) {
+        check_solution(thesis_ik::lateral(&chain, target, limits), &chain, target)?;
+        let _ = thesis_ik::lateral_pass(&chain, target);
+        check_solution(thesis_ik::sagittal_two_joint(&chain, target, limits), &chain, target)?;
+        let _ = thesis_ik::sagittal_pass(&chain, &V::from(target), SO3::identity());
+        check_solution(thesis_ik::sagittal_two_joint_fixpoint(&chain, target, o, limits), &chain, target)?;
+        check_solution(thesis_ik::sagittal_three_joint_fixpoint(&chain, target, o, limits), &chain, target)?;
+        let _ = thesis_ik::sagittal_three_joint_passes(&chain, target, o);
+        let _ = thesis_ik::ankle_target(&chain, &V::from(target));
+        if let Ok(steps) = thesis_ik::step_sequence(&chain, &positions, o, limits) {
             for s in steps {
                 prop_assert!(finite_solution(&s.solution));
                 prop_assert!(!s.solution.status.claims_success() || s.solution.reached, "{s:?}");
@@ -257,7 +267,7 @@ proptest! {
     }
 
     #[test]
-    fn the_closed_form_and_its_branch_rule(chain in any_chain(), target in any_point(), limits in any::<bool>()) {
+    fn the_closed_form_and_its_branch_rule(chain in any_chain(), target in any_point(), limits in any_limits()) {
         let Some(chain) = chain else { return Ok(()) };
         for branches in [
             closed_form::sagittal_two_joint(&chain, target),
@@ -267,16 +277,16 @@ proptest! {
         .flatten()
         {
             prop_assert!(branches.iter().all(|(q, _)| q.iter().all(|x| finite(*x))));
-            let _ = closed_form::choose_branch(&chain, target, &branches);
+            let _ = ik::closed_form::choose_branch(&chain, target, &branches);
         }
         check_solution(
-            closed_form::sagittal_three_joint_ik(&chain, target, limits).map(|s| s.solution),
+            closed_form::sagittal_three_joint_ik(&chain, target, limits),
             &chain,
             target,
         )?;
         if let Ok(pose) = SE3::<B>::from_translation(target) {
             check_solution(
-                closed_form::six_joint_leg_ik(&chain, &pose, limits).map(|s| s.solution),
+                ik::closed_form::six_joint_leg_ik(&chain, &pose, limits),
                 &chain,
                 target,
             )?;
@@ -284,7 +294,7 @@ proptest! {
         // The whole leg, with the sole at the home orientation (its `reached` checks the sole).
         let sole = chain.home().rotation().clone();
         check_solution(
-            closed_form::full_leg_ik(&chain, target, &sole, limits).map(|s| s.solution),
+            closed_form::full_leg_ik(&chain, target, &sole, limits),
             &chain,
             target,
         )?;
@@ -303,7 +313,7 @@ proptest! {
         fit in prop::bool::weighted(0.85),
         weight in prop_oneof![Just(None), Just(Some(1.0)), any_number().prop_map(Some)],
         damping in any_number(),
-        limits in any::<bool>(),
+        limits in any_limits(),
     ) {
         let Some(chain) = chain else { return Ok(()) };
         // Mostly one value per joint (so that the methods iterate), sometimes a wrong count.
@@ -317,19 +327,19 @@ proptest! {
             orientation: weight.map(|w| (SO3::identity(), w)),
         };
         let it = IterationOptions { max_iterations: 30, ..IterationOptions::default() };
-        check_solution(newton::solve(&chain, &task, &q0, NewtonStep::PseudoInverse, it), &chain, target)?;
-        check_solution(newton::solve(&chain, &task, &q0, NewtonStep::Damped(damping), it), &chain, target)?;
-        let options = QpOptions { iterations: it, limits, ..QpOptions::default() };
-        let qp = qp::solve(&chain, &task, &q0, options);
-        check_solution(qp.clone().map(|s| s.solution), &chain, target)?;
+        let options = IkOptions { iterations: it, limits };
+        check_solution(Newton.solve(&chain, &task, &q0, &options), &chain, target)?;
+        check_solution(Dls { damping }.solve(&chain, &task, &q0, &options), &chain, target)?;
+        let qp = ClarabelQp::default().solve(&chain, &task, &q0, &options);
+        check_solution(qp.clone(), &chain, target)?;
         if let Ok(s) = qp {
-            if limits {
-                prop_assert!(chain.limit_violations(&s.solution.angles).is_ok_and(|v| v.is_empty()));
+            if limits == Limits::Respect {
+                prop_assert!(chain.limit_violations(&s.angles).is_ok_and(|v| v.is_empty()));
+                prop_assert!(s.within_limits);
             }
         }
         if let Ok(pose) = chain.fk_space(&q0) {
             let _ = task.error(&pose);
-            let _ = task.jacobian(&chain, &q0, &pose);
         }
     }
 
@@ -337,7 +347,7 @@ proptest! {
     fn clamping_after_the_fact(chain in any_chain(), target in any_point()) {
         let Some(chain) = chain else { return Ok(()) };
         let o = FixPointOptions { tolerance: 1e-12, max_iterations: 10, ..FixPointOptions::default() };
-        if let Ok(s) = thesis::sagittal_two_joint_fixpoint(&chain, target, o, false) {
+        if let Ok(s) = thesis_ik::sagittal_two_joint_fixpoint(&chain, target, o, Limits::Ignore) {
             check_solution(ik::clamp_solution(&chain, s, &V::from(target), None), &chain, target)?;
         }
     }
@@ -412,29 +422,27 @@ proptest! {
 /// `Converged` on a miss: the fix-point had no such check.)
 #[test]
 fn the_virtual_ankle_methods_refuse_a_chain_without_one() {
-    use screwkin::ik::closed_form::{full_leg_ik, sagittal_three_joint_ik};
-    let leg = screwkin::robots::robonova_right_leg::<B>();
+    use screwkin::robonova::closed_form::{full_leg_ik, sagittal_three_joint_ik};
+    let leg = screwkin::robonova::model::robonova_right_leg::<B>();
     let target = [2.5, 3.0, -16.0];
     let o = FixPointOptions::default();
     let sole = leg.home().rotation().clone();
     assert!(
-        sagittal_three_joint_ik(&leg, target, false)
-            .unwrap()
-            .solution
-            .reached
-    );
-    assert!(
-        thesis::sagittal_three_joint_fixpoint(&leg, target, o, false)
+        sagittal_three_joint_ik(&leg, target, Limits::Ignore)
             .unwrap()
             .reached
     );
     assert!(
-        full_leg_ik(&leg, target, &sole, false)
+        thesis_ik::sagittal_three_joint_fixpoint(&leg, target, o, Limits::Ignore)
             .unwrap()
-            .solution
             .reached
     );
-    assert!(thesis::step_sequence(&leg, &[target], o, false).is_ok());
+    assert!(
+        full_leg_ik(&leg, target, &sole, Limits::Ignore)
+            .unwrap()
+            .reached
+    );
+    assert!(thesis_ik::step_sequence(&leg, &[target], o, Limits::Ignore).is_ok());
     let with = |j: usize, joint: Joint<B>| {
         let mut joints = leg.joints().to_vec();
         joints[j] = joint;
@@ -473,22 +481,25 @@ fn the_virtual_ankle_methods_refuse_a_chain_without_one() {
     ];
     for chain in &chains {
         // The check's own error, from each method (an axis about another direction, or none).
-        let why = thesis::check_virtual_ankle(chain).unwrap_err();
+        let why = thesis_ik::check_virtual_ankle(chain).unwrap_err();
         assert!(
             matches!(why, Error::OutOfRange { .. } | Error::NotRevolute),
             "{why:?}"
         );
         assert_eq!(
-            sagittal_three_joint_ik(chain, target, false).unwrap_err(),
+            sagittal_three_joint_ik(chain, target, Limits::Ignore).unwrap_err(),
             why
         );
-        let fixpoint = thesis::sagittal_three_joint_fixpoint(chain, target, o, false);
+        let fixpoint = thesis_ik::sagittal_three_joint_fixpoint(chain, target, o, Limits::Ignore);
         assert_eq!(fixpoint.unwrap_err(), why);
         assert_eq!(
-            thesis::step_sequence(chain, &[target], o, false).unwrap_err(),
+            thesis_ik::step_sequence(chain, &[target], o, Limits::Ignore).unwrap_err(),
             why
         );
-        assert_eq!(full_leg_ik(chain, target, &sole, false).unwrap_err(), why);
+        assert_eq!(
+            full_leg_ik(chain, target, &sole, Limits::Ignore).unwrap_err(),
+            why
+        );
     }
     // The tolerance is inclusive: a knee axis (1, 2^-26, 0), of norm 1 in f64, is exactly
     // sqrt(eps) = 2^-26 from the hip pitch's and accepted; twice that is refused.
@@ -498,12 +509,12 @@ fn the_virtual_ankle_methods_refuse_a_chain_without_one() {
             Joint::revolute("knee", [1.0, y, 0.0], knee, limits).unwrap(),
         )
     };
-    assert!(thesis::check_virtual_ankle(&tilted(f64::EPSILON.sqrt())).is_ok());
-    assert!(thesis::check_virtual_ankle(&tilted(2.0 * f64::EPSILON.sqrt())).is_err());
+    assert!(thesis_ik::check_virtual_ankle(&tilted(f64::EPSILON.sqrt())).is_ok());
+    assert!(thesis_ik::check_virtual_ankle(&tilted(2.0 * f64::EPSILON.sqrt())).is_err());
     // Too short a chain: a typed error, not a panic.
     let short = Chain::new(leg.joints()[..3].to_vec(), leg.home().clone()).unwrap();
     assert!(matches!(
-        thesis::check_virtual_ankle(&short),
+        thesis_ik::check_virtual_ankle(&short),
         Err(Error::WrongCount { .. })
     ));
 }

@@ -11,7 +11,7 @@ use num_traits::{Float, FloatConst, Num, NumCast, One, ToPrimitive, Zero};
 use screwkin::backend::{Arrays, Field, FieldBackend, Real};
 use screwkin::chain::Chain;
 use screwkin::lie::Twist;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::model::robonova_right_leg;
 use std::fmt;
 use std::num::FpCategory;
 use std::ops::{

@@ -270,7 +270,7 @@ fn equality_compares_the_matrices_not_the_product_count() {
 /// identity itself).
 #[test]
 fn log_at_and_near_the_identity() {
-    use screwkin::lie::so3::theta_over_sin_from_sq;
+    use screwkin::lie::coefficients::theta_over_sin_from_sq;
     assert_eq!(R::identity().log().to_array(), [0.0; 3]);
     assert_eq!(theta_over_sin_from_sq(0.0f64, 1.0), 1.0);
     for t in [1e-300, 1e-150, 1e-12, 1e-6, 0.05, 0.0999] {
@@ -293,7 +293,7 @@ fn log_at_and_near_the_identity() {
 /// the axis `skew / s` itself, so they need their own test).
 #[test]
 fn theta_over_sin_on_each_branch() {
-    use screwkin::lie::so3::{theta_over_sin_from_sq, LOG_ASIN_COS, LOG_SERIES_SIN_SQ};
+    use screwkin::lie::coefficients::{theta_over_sin_from_sq, LOG_ASIN_COS, LOG_SERIES_SIN_SQ};
     for theta in [0.05f64, 0.09, 0.2, 0.5, 0.7, 0.9, 1.2, 1.5, 2.0, 2.09] {
         let (s, c) = theta.sin_cos();
         let got = theta_over_sin_from_sq(s * s, c);

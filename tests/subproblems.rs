@@ -247,7 +247,7 @@ fn the_faer_backend_gives_the_same_subproblem_answers() {
 }
 
 fn leg_axis(i: usize) -> RotationAxis<B> {
-    let leg = screwkin::robots::robonova_right_leg::<B>();
+    let leg = screwkin::robonova::model::robonova_right_leg::<B>();
     RotationAxis::from_twist(&leg.joints()[i].twist).unwrap()
 }
 
@@ -256,7 +256,7 @@ proptest! {
     /// axis recovers the angle from forward kinematics.
     #[test]
     fn pk1_recovers_each_leg_joint_from_forward_kinematics(i in 0usize..5, theta in -3.1..3.1f64) {
-        let leg = screwkin::robots::robonova_right_leg::<B>();
+        let leg = screwkin::robonova::model::robonova_right_leg::<B>();
         let mut q = [0.0; 5];
         q[i] = theta;
         // A point of the foot off every joint axis, in the foot frame.
@@ -272,7 +272,7 @@ proptest! {
     /// axis point: PK3 about the knee recovers the knee angle among its two solutions.
     #[test]
     fn pk3_recovers_the_knee_angle_from_a_distance(t2 in -1.5..1.5f64, t3 in -1.7..0.5f64) {
-        let leg = screwkin::robots::robonova_right_leg::<B>();
+        let leg = screwkin::robonova::model::robonova_right_leg::<B>();
         let q = [0.0, t2, t3, 0.0, 0.0];
         let points = leg.axis_points(&q).unwrap();
         let hip = points[1];

@@ -2,10 +2,10 @@
 //! joints' invariants, the walk's bookkeeping, the stopping rule, and limits.
 
 use proptest::prelude::*;
-use screwkin::ik::thesis::*;
 use screwkin::ik::IkStatus;
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::model::robonova_right_leg;
+use screwkin::robonova::thesis_ik::*;
 
 type B = Nalgebra<f64>;
 type V = nalgebra::Vector3<f64>;
@@ -23,13 +23,13 @@ proptest! {
     fn the_fixpoint_reaches_reachable_sagittal_targets(angles in sagittal_angles()) {
         let leg = robonova_right_leg::<B>();
         let target: [f64; 3] = (*leg.fk_space(&[0.0, angles.0, angles.1, 0.0, 0.0]).unwrap().translation()).into();
-        let s = sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+        let s = sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), Limits::Ignore).unwrap();
         prop_assert_eq!(s.status, IkStatus::Converged, "{:?}", s);
         prop_assert!(s.reached);
         prop_assert!(s.position_error < 1e-9, "error {} after {} iterations", s.position_error, s.iterations);
         prop_assert_eq!(s.residuals.len(), s.iterations);
         // The non-recursive method's error is what the first pass of the fix-point leaves.
-        let once = sagittal_two_joint(&leg, target, false).unwrap();
+        let once = sagittal_two_joint(&leg, target, Limits::Ignore).unwrap();
         prop_assert!((once.position_error - s.residuals[0]).abs() < 1e-12);
     }
 
@@ -38,7 +38,7 @@ proptest! {
         let leg = robonova_right_leg::<B>();
         let q = [0.0, angles.0, angles.1, -(angles.0 + angles.1), 0.0];
         let target: [f64; 3] = (*leg.fk_space(&q).unwrap().translation()).into();
-        let s = sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap();
+        let s = sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), Limits::Ignore).unwrap();
         prop_assert!(s.status == IkStatus::Converged && s.reached && s.position_error < 1e-9, "{s:?}");
         prop_assert!(s.orientation_error.unwrap() < 1e-12);
         // Virtual ankle pitch: theta_4 = -(theta_2 + theta_3), so the sole stays level.
@@ -50,7 +50,7 @@ proptest! {
     fn lateral_keeps_the_sole_level_with_theta5_equal_to_minus_theta1(t1 in -1.5..0.3f64) {
         let leg = robonova_right_leg::<B>();
         let target: [f64; 3] = (*leg.fk_space(&[t1, 0.0, 0.0, 0.0, 0.0]).unwrap().translation()).into();
-        let s = lateral(&leg, target, false).unwrap();
+        let s = lateral(&leg, target, Limits::Ignore).unwrap();
         prop_assert!((s.angles[4] + s.angles[0]).abs() < 1e-12);
         prop_assert!(s.position_error < 1e-12 && s.end_effector.rotation().angle() < 1e-12);
     }
@@ -78,7 +78,8 @@ fn the_walk_keeps_its_books() {
         [2.5, 3.0, -18.0],
         [2.5, 0.0, -19.0],
     ];
-    let steps = step_sequence(&leg, &positions, FixPointOptions::default(), false).unwrap();
+    let steps =
+        step_sequence(&leg, &positions, FixPointOptions::default(), Limits::Ignore).unwrap();
     let mut q = [0.0; 5];
     for (s, p) in steps.iter().zip(positions) {
         for (a, d) in q.iter_mut().zip(&s.solution.angles) {
@@ -114,7 +115,7 @@ fn the_stopping_rule_is_honoured() {
         ..FixPointOptions::default()
     };
     let target = [2.5, -4.0, -16.0];
-    let s = sagittal_two_joint_fixpoint(&leg, target, capped, false).unwrap();
+    let s = sagittal_two_joint_fixpoint(&leg, target, capped, Limits::Ignore).unwrap();
     assert_eq!(s.iterations, 2);
     assert_eq!(s.status, IkStatus::MaxIterations);
     assert!(!s.reached);
@@ -125,7 +126,7 @@ fn the_stopping_rule_is_honoured() {
         ..FixPointOptions::default()
     };
     assert_eq!(
-        sagittal_two_joint_fixpoint(&leg, target, loose, false)
+        sagittal_two_joint_fixpoint(&leg, target, loose, Limits::Ignore)
             .unwrap()
             .iterations,
         1
@@ -138,8 +139,10 @@ fn unreachable_targets_give_a_result_with_its_error() {
     for target in [[2.5, 40.0, -10.0], [2.5, 0.0, -40.0], [100.0, 0.0, 0.0]] {
         let cap = FixPointOptions::<f64>::default().max_iterations;
         for s in [
-            sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap(),
-            sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), false).unwrap(),
+            sagittal_two_joint_fixpoint(&leg, target, FixPointOptions::default(), Limits::Ignore)
+                .unwrap(),
+            sagittal_three_joint_fixpoint(&leg, target, FixPointOptions::default(), Limits::Ignore)
+                .unwrap(),
         ] {
             assert!(s.position_error > 1.0 && s.iterations <= cap, "{s:?}");
             // Never a claim of success, whatever the reason the loop ended.
@@ -147,7 +150,7 @@ fn unreachable_targets_give_a_result_with_its_error() {
         }
     }
     assert!(matches!(
-        lateral(&leg, [f64::NAN, 0.0, 0.0], false),
+        lateral(&leg, [f64::NAN, 0.0, 0.0], Limits::Ignore),
         Err(Error::NonFinite { .. })
     ));
 }
@@ -161,10 +164,10 @@ fn limits_clamp_and_report_the_joints() {
         .unwrap()
         .translation())
     .into();
-    let s = lateral(&leg, target, true).unwrap();
-    assert_eq!(s.clamped, vec![5]);
+    let s = lateral(&leg, target, Limits::Respect).unwrap();
+    assert_eq!(s.clamped, [4]);
     assert!((s.angles[4].to_degrees() - 45.0).abs() < 1e-12);
-    let free = lateral(&leg, target, false).unwrap();
+    let free = lateral(&leg, target, Limits::Ignore).unwrap();
     assert!(free.clamped.is_empty() && (free.angles[4].to_degrees() - 70.0).abs() < 1e-9);
 }
 
@@ -176,7 +179,7 @@ fn limits_clamp_and_report_the_joints() {
 /// exact.
 #[test]
 fn a_pass_is_least_squares_when_its_second_subproblem_is() {
-    use screwkin::robots::leg;
+    use screwkin::robonova::model::leg;
     use screwkin::subproblems::{pk1, RotationAxis};
     let chain = robonova_right_leg::<B>();
     let (a, b) = (leg::HIP_PITCH, leg::KNEE);
@@ -221,7 +224,7 @@ fn a_claim_that_forward_kinematics_contradicts_is_missed() {
     .unwrap();
     let roll = 0.3f64;
     let target = [2.5 - 19.0 * roll.sin(), 0.0, -19.0 * roll.cos() - 1.0];
-    let s = lateral(&low, target, false).unwrap();
+    let s = lateral(&low, target, Limits::Ignore).unwrap();
     // The hip roll alone moved the foot: it misses by 2 sin(0.15), its sole 0.3 rad off.
     assert!(
         (s.angles[0] - roll).abs() < 1e-12 && s.angles[4] == 0.0,
@@ -240,7 +243,7 @@ fn a_claim_that_forward_kinematics_contradicts_is_missed() {
         .unwrap()
         .translation())
     .into();
-    let level = lateral(&leg, foot, false).unwrap();
+    let level = lateral(&leg, foot, Limits::Ignore).unwrap();
     assert!(
         level.reached && level.status == IkStatus::Exact,
         "{level:?}"
@@ -253,7 +256,7 @@ fn a_claim_that_forward_kinematics_contradicts_is_missed() {
         SE3::from_translation([0.0, 0.0, 0.0]).unwrap(),
     )
     .unwrap();
-    let s = pk1_single_joint(&far, 0, [2e-7, 0.0, 0.0], false).unwrap();
+    let s = pk1_single_joint(&far, 0, [2e-7, 0.0, 0.0], Limits::Ignore).unwrap();
     assert!(!s.reached && s.position_error > 1e-7, "{s:?}");
     assert_eq!(s.status, IkStatus::Missed);
 }

@@ -7,12 +7,10 @@
 use nalgebra::{Matrix4, Rotation3, Unit, Vector3};
 use proptest::prelude::*;
 use screwkin::ik::closed_form::{six_joint_leg, six_joint_leg_ik};
-use screwkin::ik::newton::{self, IterationOptions, NewtonStep};
-use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
 use screwkin::lie::{LieGroup, SE3};
 use screwkin::prelude::*;
-use screwkin::robots::{robonova_left_leg, robonova_right_leg};
+use screwkin::robonova::model::{robonova_left_leg, robonova_right_leg};
 use screwkin::urdf::{chain_from_file, chain_from_str};
 use std::path::PathBuf;
 
@@ -211,7 +209,7 @@ proptest! {
         let wrap = |x: f64| x.sin().atan2(x.cos());
         prop_assert!(branches.iter().any(|(b, _)| b.iter().zip(&q).all(|(a, c)| wrap(a - c).abs() < 1e-7)),
             "{:?} not among {:?}", q, branches);
-        let sol = six_joint_leg_ik(&chain, &target, true).unwrap().solution;
+        let sol = six_joint_leg_ik(&chain, &target, Limits::Respect).unwrap();
         prop_assert!(sol.reached && sol.status == screwkin::ik::IkStatus::Exact);
         prop_assert!(chain.limit_violations(&sol.angles).unwrap().is_empty());
     }
@@ -225,28 +223,26 @@ fn the_six_joint_leg_numerically_agrees() {
     let p = target.translation();
     let task = Task::<B>::position([p.x, p.y, p.z]);
     let q0 = [0.0, 0.0, -0.3, 0.6, -0.3, 0.0];
-    for step in [NewtonStep::PseudoInverse, NewtonStep::Damped(0.05)] {
-        let s = newton::solve(&chain, &task, &q0, step, IterationOptions::default()).unwrap();
-        assert!(s.reached, "{step:?}: {s:?}");
+    for method in [Method::Newton, Method::Dls] {
+        let s = method
+            .solve(&chain, &task, &q0, &IkOptions::default())
+            .unwrap();
+        assert!(s.reached, "{method}: {s:?}");
         assert!((chain.fk_space(&s.angles).unwrap().translation() - p).norm() < 1e-9);
     }
-    let s = qp::solve(&chain, &task, &q0, QpOptions::default())
-        .unwrap()
-        .solution;
+    let s = ClarabelQp::default()
+        .solve(&chain, &task, &q0, &IkOptions::within_limits())
+        .unwrap();
     assert!(s.reached && chain.limit_violations(&s.angles).unwrap().is_empty());
+    assert!(s.solved());
     // With the orientation asked, Newton finds the closed form's pose as well.
     let full = Task::<B> {
         orientation: Some((target.rotation().clone(), 0.1)),
         ..task
     };
-    let s = newton::solve(
-        &chain,
-        &full,
-        &q0,
-        NewtonStep::Damped(0.01),
-        IterationOptions::default(),
-    )
-    .unwrap();
+    let s = Dls { damping: 0.01 }
+        .solve(&chain, &full, &q0, &IkOptions::default())
+        .unwrap();
     assert!(s.reached, "{s:?}");
 }
 

@@ -3,13 +3,10 @@
 
 use clarabel::solver::IPSolver;
 use criterion::{criterion_group, criterion_main, Criterion};
-use screwkin::ik::closed_form;
-use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
-use screwkin::ik::qp::{self, QpOptions};
-use screwkin::ik::task::Task;
-use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::closed_form;
+use screwkin::robonova::model::robonova_right_leg;
+use screwkin::robonova::thesis_ik::{self, FixPointOptions};
 use screwkin_experiments::floors::{
     closed_form_libm_calls, first_step_qp, first_step_qp_with, fixpoint_libm_calls,
     loosest_settings,
@@ -27,35 +24,34 @@ fn all(c: &mut Criterion) {
         .target("4.2.3")
         .unwrap();
     let task = Task::<B>::position(t);
-    let it = IterationOptions::default();
     let mut g = c.benchmark_group("IK solve");
     g.bench_function("fixpoint", |b| {
         b.iter(|| {
-            thesis::sagittal_two_joint_fixpoint(
+            thesis_ik::sagittal_two_joint_fixpoint(
                 &leg,
                 black_box(t),
                 FixPointOptions::default(),
-                false,
+                Limits::Ignore,
             )
             .unwrap()
         })
     });
     g.bench_function("non-recursive", |b| {
-        b.iter(|| thesis::sagittal_two_joint(&leg, black_box(t), false).unwrap())
+        b.iter(|| thesis_ik::sagittal_two_joint(&leg, black_box(t), Limits::Ignore).unwrap())
     });
     // The closed form as a method: its branches, the branch it answers with, and the
     // forward kinematics of the answer (as the fix-point's solution carries its own).
     g.bench_function("closed", |b| {
         b.iter(|| {
             let branches = closed_form::sagittal_two_joint(&leg, black_box(t)).unwrap();
-            let (q, _) = closed_form::choose_branch(&leg, t, &branches).unwrap();
+            let (q, _) = screwkin::ik::closed_form::choose_branch(&leg, t, &branches).unwrap();
             leg.fk_space(q).unwrap()
         })
     });
     // The same two through their stack-held entry points (no heap).
     g.bench_function("fixpoint-no-heap", |b| {
         b.iter(|| {
-            thesis::sagittal_two_joint_fixpoint_no_heap(
+            thesis_ik::sagittal_two_joint_fixpoint_no_heap(
                 &leg,
                 black_box(t),
                 FixPointOptions::default(),
@@ -78,62 +74,39 @@ fn all(c: &mut Criterion) {
     g.bench_function("fixpoint-no-heap-libm-alone", |b| {
         b.iter(|| fixpoint_calls.replay())
     });
-    g.bench_function("newton", |b| {
-        b.iter(|| {
-            newton::solve(
-                &two,
-                black_box(&task),
-                &[0.0, 0.0],
-                NewtonStep::PseudoInverse,
-                it,
-            )
-            .unwrap()
-        })
-    });
-    g.bench_function("dls", |b| {
-        b.iter(|| {
-            newton::solve(
-                &two,
-                black_box(&task),
-                &[0.0, 0.0],
-                NewtonStep::Damped(DEFAULT_DLS_DAMPING),
-                it,
-            )
-            .unwrap()
-        })
-    });
-    g.bench_function("qp", |b| {
-        b.iter(|| {
-            qp::solve(
-                &two,
-                black_box(&task),
-                &[0.0, 0.0],
-                QpOptions {
-                    limits: false,
-                    ..QpOptions::default()
-                },
-            )
-            .unwrap()
-        })
-    });
-    g.bench_function("qp-limits", |b| {
-        b.iter(|| qp::solve(&two, black_box(&task), &[0.0, 0.0], QpOptions::default()).unwrap())
-    });
+    // The general methods through the library's one IK interface (`ik::Method`), the QP once
+    // more with the limits as hard constraints.
+    let runs = Method::ALL
+        .iter()
+        .map(|&m| (m, Limits::Ignore, m.name()))
+        .chain([(Method::Qp, Limits::Respect, "qp-limits")]);
+    for (method, limits, name) in runs {
+        let options = IkOptions {
+            limits,
+            ..IkOptions::default()
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                method
+                    .solve(&two, black_box(&task), &[0.0, 0.0], &options)
+                    .unwrap()
+            })
+        });
+    }
     // A floor under the QP baseline's time: Clarabel alone, set up once, solving again and
-    // again the QP of the first step of the solve with limits (built here as src/ik/qp.rs
-    // builds it). benches/performance.py multiplies its time per interior-point iteration by
-    // the iterations of the whole solve (`QpSolution::interior_point_iterations`).
+    // again the QP of the first step of the solve with limits (as the library builds it,
+    // `ik::qp::first_step_qp`). benches/performance.py multiplies its time per interior-point
+    // iteration by the iterations of the whole solve (`SolverReport::iterations`).
     let mut first = first_step_qp(&two, &task).unwrap();
+    let report = ClarabelQp::default()
+        .solve(&two, &task, &[0.0, 0.0], &IkOptions::within_limits())
+        .unwrap()
+        .solver
+        .unwrap();
     eprintln!(
         "ik_methods: clarabel-first-qp-alone takes {} interior-point iterations; the solve \
          with limits {} over {} QPs",
-        first.1,
-        qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default())
-            .unwrap()
-            .interior_point_iterations,
-        qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default())
-            .unwrap()
-            .qp_solves
+        first.1, report.iterations, report.solves
     );
     g.bench_function("clarabel-first-qp-alone", |b| {
         b.iter(|| {

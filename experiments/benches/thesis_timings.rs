@@ -8,10 +8,10 @@
 //! tick; the file records the tick count beside each time.
 
 use criterion::Criterion;
-use screwkin::ik::thesis::*;
 use screwkin::lie::SE3;
 use screwkin::prelude::*;
-use screwkin::robots::{leg, robonova_right_leg};
+use screwkin::robonova::model::{leg, robonova_right_leg};
+use screwkin::robonova::thesis_ik::*;
 use screwkin_experiments::floors::walk_libm_calls;
 use screwkin_experiments::thesis_data::thesis;
 use std::hint::black_box;
@@ -43,25 +43,31 @@ fn run(c: &mut Criterion) {
             .bench_function("screwkin", |b| b.iter(&mut *f));
     };
     g("4.1.1", &mut || {
-        black_box(pk1_single_joint(&leg, leg::HIP_ROLL, black_box(t("4.1.1")), false).unwrap());
+        black_box(
+            pk1_single_joint(&leg, leg::HIP_ROLL, black_box(t("4.1.1")), Limits::Ignore).unwrap(),
+        );
     });
     g("4.1.3", &mut || {
-        black_box(pk1_in_poe(&leg, leg::HIP_ROLL, black_box(&desired), false).unwrap());
+        black_box(pk1_in_poe(&leg, leg::HIP_ROLL, black_box(&desired), Limits::Ignore).unwrap());
     });
     g("4.2.1", &mut || {
-        black_box(lateral(&leg, black_box(t("4.2.1")), true).unwrap());
+        black_box(lateral(&leg, black_box(t("4.2.1")), Limits::Respect).unwrap());
     });
     g("4.2.3", &mut || {
-        black_box(sagittal_two_joint(&leg, black_box(t("4.2.3")), false).unwrap());
+        black_box(sagittal_two_joint(&leg, black_box(t("4.2.3")), Limits::Ignore).unwrap());
     });
     g("4.2.5", &mut || {
-        black_box(sagittal_two_joint_fixpoint(&leg, black_box(t("4.2.5")), o, false).unwrap());
+        black_box(
+            sagittal_two_joint_fixpoint(&leg, black_box(t("4.2.5")), o, Limits::Ignore).unwrap(),
+        );
     });
     g("4.3", &mut || {
-        black_box(sagittal_three_joint_fixpoint(&leg, black_box(t("4.3")), o, false).unwrap());
+        black_box(
+            sagittal_three_joint_fixpoint(&leg, black_box(t("4.3")), o, Limits::Ignore).unwrap(),
+        );
     });
     g("5", &mut || {
-        black_box(step_sequence(&leg, black_box(&walk), o, false).unwrap());
+        black_box(step_sequence(&leg, black_box(&walk), o, Limits::Ignore).unwrap());
     });
     // Beyond the thesis: the same eight positions by the closed form, each from the home
     // pose (the same absolute angles as the walk's, experiments/tests/walk_closed_form.rs),
@@ -71,7 +77,12 @@ fn run(c: &mut Criterion) {
             b.iter(|| {
                 for &h in black_box(&walk) {
                     black_box(
-                        screwkin::ik::closed_form::sagittal_three_joint_ik(&leg, h, false).unwrap(),
+                        screwkin::robonova::closed_form::sagittal_three_joint_ik(
+                            &leg,
+                            h,
+                            Limits::Ignore,
+                        )
+                        .unwrap(),
                     );
                 }
             })

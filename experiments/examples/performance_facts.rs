@@ -10,14 +10,13 @@
 //! Run: `cargo run --release -p screwkin-experiments --example performance_facts`.
 
 use screwkin::backend::{Arrays, Faer};
-use screwkin::ik::closed_form;
-use screwkin::ik::qp::{self, QpOptions};
 use screwkin::ik::task::Task;
-use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::lie::so3::reorthonormalize;
 use screwkin::lie::{LieGroup, SO3Tangent, SE3, SO3};
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::closed_form;
+use screwkin::robonova::model::robonova_right_leg;
+use screwkin::robonova::thesis_ik::{self, FixPointOptions};
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
 use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};
 use screwkin_experiments::floors::{
@@ -184,11 +183,11 @@ fn main() {
 
     // The passes of the thesis's walk (the fix-point per position).
     let data = screwkin_experiments::thesis_data::thesis().unwrap();
-    let walk = thesis::step_sequence(
+    let walk = thesis_ik::step_sequence(
         &robonova_right_leg::<B>(),
         &data.walk,
         FixPointOptions::default(),
-        false,
+        Limits::Ignore,
     )
     .unwrap();
     let passes: Vec<usize> = walk.iter().map(|s| s.solution.iterations).collect();
@@ -230,11 +229,11 @@ fn main() {
     let counted_walk: Vec<[Counted; 3]> = data.walk.iter().map(|h| h.map(Counted::new)).collect();
     let counted_leg = robonova_right_leg::<C>();
     let (counted, t) = count(|| {
-        thesis::step_sequence(
+        thesis_ik::step_sequence(
             &counted_leg,
             &counted_walk,
             FixPointOptions::default(),
-            false,
+            Limits::Ignore,
         )
         .unwrap()
     });
@@ -256,11 +255,15 @@ fn main() {
     libm_row("fixpoint-no-heap", &fixpoint_libm_calls(bench_target));
     let two = robonova_right_leg::<B>().subchain(&[1, 2]).unwrap();
     let task = Task::<B>::position(bench_target);
-    let solved = qp::solve(&two, &task, &[0.0, 0.0], QpOptions::default()).unwrap();
-    row("qp-limits QPs", solved.qp_solves, "QPs", "one per step");
+    let solved = ClarabelQp::default()
+        .solve(&two, &task, &[0.0, 0.0], &IkOptions::within_limits())
+        .unwrap()
+        .solver
+        .unwrap();
+    row("qp-limits QPs", solved.solves, "QPs", "one per step");
     row(
         "qp-limits interior-point iterations",
-        solved.interior_point_iterations,
+        solved.iterations,
         "iterations",
         "Clarabel's, over the solve's QPs",
     );
@@ -376,7 +379,7 @@ fn main() {
         (
             "fix-point (no heap)",
             allocations_per_call(|| {
-                thesis::sagittal_two_joint_fixpoint_no_heap(
+                thesis_ik::sagittal_two_joint_fixpoint_no_heap(
                     &leg,
                     black_box(target),
                     FixPointOptions::default(),
@@ -386,11 +389,11 @@ fn main() {
         (
             "fix-point",
             allocations_per_call(|| {
-                thesis::sagittal_two_joint_fixpoint(
+                thesis_ik::sagittal_two_joint_fixpoint(
                     &leg,
                     black_box(target),
                     FixPointOptions::default(),
-                    false,
+                    Limits::Ignore,
                 )
             }),
         ),

@@ -5,13 +5,10 @@
 use crate::ExperimentError;
 use clap::{Parser, Subcommand};
 use screwkin::backend::{FieldBackend, Nalgebra};
-use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
-use screwkin::ik::qp::{self, QpOptions};
-use screwkin::ik::task::Task;
-use screwkin::ik::thesis::{self, FixPointOptions};
-use screwkin::ik::{closed_form, IkSolution};
-use screwkin::robots::leg;
-use screwkin::robots::{robonova_leg, LEG_NAMES};
+use screwkin::ik::{IkOptions, IkSolution, IkSolver, Limits, Method, Task};
+use screwkin::robonova::closed_form;
+use screwkin::robonova::model::{leg, robonova_leg, Side};
+use screwkin::robonova::thesis_ik::{self, FixPointOptions};
 use std::path::PathBuf;
 
 /// Screw-theory kinematics of the Robonova-I leg: reproduction of the 2013 thesis and
@@ -131,7 +128,7 @@ struct UrdfArgs {
 }
 
 /// The options of `screwkin walk` (lengths in cm, times in seconds; defaults those of
-/// `screwkin::gait::GaitParameters::default()`).
+/// `screwkin::robonova::gait::GaitParameters::default()`).
 #[derive(clap::Args, Debug)]
 struct WalkArgs {
     /// The number of steps (the right foot swings first).
@@ -373,10 +370,12 @@ fn urdf_ik(
     limits: bool,
     json: bool,
 ) -> Result<(), CliError> {
-    if !matches!(method, IkMethod::Qp | IkMethod::Newton | IkMethod::Dls) {
-        return Err(CliError(
-            "--method: a URDF chain is solved by qp, newton or dls".into(),
-        ));
+    if method.general().is_none() {
+        let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+        return Err(CliError(format!(
+            "--method: a URDF chain is solved by {}",
+            names.join(", ")
+        )));
     }
     let t = parse_numbers("--target", target, 3, "0.1,0,0.2")?;
     let task = Task::<B>::position([t[0], t[1], t[2]]);
@@ -386,7 +385,7 @@ fn urdf_ik(
             "--urdf: the chain from --base to --tip has no movable joint; there is nothing to solve (use fk)".into(),
         ));
     }
-    let s = numerical(chain, method, &task, &q0, limits)?;
+    let s = numerical(chain, method, &task, &q0, limits_of(limits))?;
     let values = display_values(chain, &s.angles);
     if json {
         return emit(&serde_json::json!({
@@ -396,7 +395,10 @@ fn urdf_ik(
             "reached": s.reached,
             "status": s.status.as_str(),
             "iterations": s.iterations,
-            "clamped": s.clamped,
+            "within_limits": s.within_limits,
+            "limit_violations": s.limit_violations.as_slice(),
+            "limits": s.limits.as_str(),
+            "clamped": s.clamped.as_slice(),
         }));
     }
     let text: Vec<String> = values.iter().map(|v| format!("{v:.4}")).collect();
@@ -413,11 +415,12 @@ fn urdf_ik(
         s.status.as_str(),
         s.iterations
     );
+    print_limits(&s);
     Ok(())
 }
 
 fn walk(a: &WalkArgs) -> Result<(), CliError> {
-    let p = screwkin::gait::GaitParameters {
+    let p = screwkin::robonova::gait::GaitParameters {
         steps: a.steps,
         step_length_cm: a.step_length,
         step_height_cm: a.step_height,
@@ -426,7 +429,8 @@ fn walk(a: &WalkArgs) -> Result<(), CliError> {
         step_duration_s: a.step_duration,
         frames_per_step: a.frames_per_step,
     };
-    let frames = screwkin::gait::walk(&screwkin::robots::Biped::<B>::robonova(), &p)?;
+    let frames =
+        screwkin::robonova::gait::walk(&screwkin::robonova::model::Biped::<B>::robonova(), &p)?;
     if a.json {
         return emit(&crate::walk_table::frames_json(&frames));
     }
@@ -492,12 +496,30 @@ fn fk(leg: &str, angles_deg: &str, json: bool) -> Result<(), CliError> {
 type B = Nalgebra<f64>;
 
 fn leg_chain(leg: &str) -> Result<screwkin::chain::Chain<B>, CliError> {
-    robonova_leg::<B>(leg).map_err(|_| {
-        CliError(format!(
-            "--leg: unknown leg `{leg}`; valid: {}",
-            LEG_NAMES.join(", ")
-        ))
-    })
+    let side: Side = leg.parse().map_err(|e| CliError(format!("--leg: {e}")))?;
+    Ok(robonova_leg::<B>(side))
+}
+
+/// The `--limits` flag as the library's request.
+fn limits_of(flag: bool) -> Limits {
+    if flag {
+        Limits::Respect
+    } else {
+        Limits::Ignore
+    }
+}
+
+impl IkMethod {
+    /// The library's general method behind this one, if it is one (the one dispatch:
+    /// `screwkin::ik::Method`).
+    fn general(self) -> Option<Method> {
+        Some(match self {
+            IkMethod::Newton => Method::Newton,
+            IkMethod::Dls => Method::Dls,
+            IkMethod::Qp => Method::Qp,
+            _ => return None,
+        })
+    }
 }
 
 fn point3(option: &str, text: &str) -> Result<[f64; 3], CliError> {
@@ -513,7 +535,10 @@ fn solution_json(s: &IkSolution<B>) -> serde_json::Value {
         "reached": s.reached,
         "status": s.status.as_str(),
         "iterations": s.iterations,
-        "clamped": s.clamped,
+        "within_limits": s.within_limits,
+        "limit_violations": s.limit_violations.as_slice(),
+        "limits": s.limits.as_str(),
+        "clamped": s.clamped.as_slice(),
     });
     if let Some(o) = s.orientation_error {
         v["orientation_error"] = serde_json::json!(o);
@@ -553,73 +578,64 @@ fn print_solution(s: &IkSolution<B>) {
         s.status.as_str(),
         s.iterations
     );
+    print_limits(s);
+}
+
+/// What an answer says of the limits (joints numbered from 0).
+fn print_limits(s: &IkSolution<B>) {
+    outln!(
+        "within limits: {} (limits {}{})",
+        if s.within_limits { "yes" } else { "no" },
+        s.limits.as_str(),
+        if s.limit_violations.is_empty() {
+            String::new()
+        } else {
+            format!("; joints outside, from 0: {:?}", s.limit_violations)
+        }
+    );
     if !s.clamped.is_empty() {
-        outln!("clamped to limits: joints {:?}", s.clamped);
+        outln!("clamped to limits: joints (from 0) {:?}", s.clamped);
     }
 }
 
-/// The numerical methods (qp, newton, dls) on any chain from `q0`: the limits inside the
-/// solve for the QP, clamped after the solve for Newton and DLS (as the thesis clamps).
+/// A general method (qp, newton, dls) on any chain from `q0`, through the library's one IK
+/// interface: with `--limits` the QP keeps them inside the solve, Newton and DLS clamp after
+/// it (as the thesis clamps).
 fn numerical(
     chain: &screwkin::chain::Chain<B>,
     method: IkMethod,
     task: &Task<B>,
     q0: &[f64],
-    limits: bool,
+    limits: Limits,
 ) -> Result<IkSolution<B>, CliError> {
-    let it = IterationOptions::default();
-    let s = match method {
-        IkMethod::Qp => {
-            qp::solve(
-                chain,
-                task,
-                q0,
-                QpOptions {
-                    limits,
-                    ..QpOptions::default()
-                },
-            )?
-            .solution
-        }
-        IkMethod::Newton => newton::solve(chain, task, q0, NewtonStep::PseudoInverse, it)?,
-        IkMethod::Dls => {
-            newton::solve(chain, task, q0, NewtonStep::Damped(DEFAULT_DLS_DAMPING), it)?
-        }
-        other => {
-            return Err(CliError(format!(
-                "internal error: {other:?} is not a numerical method"
-            )))
-        }
+    let general = method.general().ok_or_else(|| {
+        CliError(format!(
+            "internal error: {method:?} is not a numerical method"
+        ))
+    })?;
+    let options = IkOptions {
+        limits,
+        ..IkOptions::default()
     };
-    if limits && !matches!(method, IkMethod::Qp) {
-        let orientation = task.orientation.as_ref().map(|(r, _)| r);
-        Ok(screwkin::ik::clamp_solution(
-            chain,
-            s,
-            &task.position,
-            orientation,
-        )?)
-    } else {
-        Ok(s)
-    }
+    Ok(general.solve(chain, task, q0, &options)?)
 }
 
 fn solve(
     chain: &screwkin::chain::Chain<B>,
     method: IkMethod,
     t: [f64; 3],
-    limits: bool,
+    limits: Limits,
 ) -> Result<IkSolution<B>, CliError> {
     let options = FixPointOptions::default();
     Ok(match method {
-        IkMethod::Pk1 => thesis::pk1_single_joint(chain, leg::HIP_ROLL, t, limits)?,
-        IkMethod::Lateral => thesis::lateral(chain, t, limits)?,
-        IkMethod::Sagittal2 => thesis::sagittal_two_joint(chain, t, limits)?,
+        IkMethod::Pk1 => thesis_ik::pk1_single_joint(chain, leg::HIP_ROLL, t, limits)?,
+        IkMethod::Lateral => thesis_ik::lateral(chain, t, limits)?,
+        IkMethod::Sagittal2 => thesis_ik::sagittal_two_joint(chain, t, limits)?,
         IkMethod::Sagittal2Fixpoint => {
-            thesis::sagittal_two_joint_fixpoint(chain, t, options, limits)?
+            thesis_ik::sagittal_two_joint_fixpoint(chain, t, options, limits)?
         }
         IkMethod::Sagittal3Fixpoint => {
-            thesis::sagittal_three_joint_fixpoint(chain, t, options, limits)?
+            thesis_ik::sagittal_three_joint_fixpoint(chain, t, options, limits)?
         }
         IkMethod::Qp | IkMethod::Newton | IkMethod::Dls => {
             let task = Task {
@@ -628,10 +644,8 @@ fn solve(
             };
             numerical(chain, method, &task, &vec![0.0; chain.dof()], limits)?
         }
-        IkMethod::Closed => closed_form::sagittal_three_joint_ik(chain, t, limits)?.solution,
-        IkMethod::Full5 => {
-            closed_form::full_leg_ik(chain, t, chain.home().rotation(), limits)?.solution
-        }
+        IkMethod::Closed => closed_form::sagittal_three_joint_ik(chain, t, limits)?,
+        IkMethod::Full5 => closed_form::full_leg_ik(chain, t, chain.home().rotation(), limits)?,
     })
 }
 
@@ -645,6 +659,7 @@ fn ik(
 ) -> Result<(), CliError> {
     let chain = leg_chain(leg)?;
     let t = point3("--target", target)?;
+    let limits = limits_of(limits);
     if !matches!(method, IkMethod::Full5) {
         if sole_rpy_deg.is_some() {
             return Err(CliError(
@@ -672,20 +687,20 @@ fn ik(
         .compose(&r([1.0, 0.0, 0.0], rpy[0])?)
         .compose(chain.home().rotation());
     let answer = closed_form::full_leg_ik(&chain, t, &sole, limits)?;
-    let branches: Vec<Vec<f64>> = answer
-        .branches
+    let every = closed_form::full_leg(&chain, t, &sole)?;
+    let branches: Vec<Vec<f64>> = every
         .iter()
         .map(|(q, _)| q.iter().map(|a| a.to_degrees()).collect())
         .collect();
     if json {
-        let mut v = solution_json(&answer.solution);
+        let mut v = solution_json(&answer);
         v["branches"] = serde_json::json!(branches);
-        let exact: Vec<bool> = answer.branches.iter().map(|(_, e)| *e).collect();
+        let exact: Vec<bool> = every.iter().map(|(_, e)| *e).collect();
         v["branches_exact"] = serde_json::json!(exact);
         emit(&v)?;
     } else {
-        print_solution(&answer.solution);
-        for (b, (_, exact)) in branches.iter().zip(&answer.branches) {
+        print_solution(&answer);
+        for (b, (_, exact)) in branches.iter().zip(&every) {
             let deg: Vec<String> = b.iter().map(|a| format!("{a:.4}")).collect();
             outln!(
                 "branch: {} ({})",
@@ -709,7 +724,12 @@ fn step(leg: &str, positions: &str, limits: bool, json: bool) -> Result<(), CliE
             "--positions: no position given; give x,y,z;x,y,z;... in cm".into(),
         ));
     }
-    let steps = thesis::step_sequence(&chain, &targets, FixPointOptions::default(), limits)?;
+    let steps = thesis_ik::step_sequence(
+        &chain,
+        &targets,
+        FixPointOptions::default(),
+        limits_of(limits),
+    )?;
     if json {
         let array: Vec<serde_json::Value> = steps
             .iter()
@@ -771,7 +791,7 @@ fn plot(a: PlotArgs) -> Result<(), CliError> {
         }
         (None, Some(method), Some(target)) => {
             let t = point3("--target", target)?;
-            let s = solve(&chain, method, t, a.limits)?;
+            let s = solve(&chain, method, t, limits_of(a.limits))?;
             let name = format!("{method:?}").to_lowercase();
             (
                 format!(

@@ -8,34 +8,31 @@
 //!   [`crate::flops::LibmCalls::replay`] makes them again alone (`benches/performance.sh`
 //!   times the replay in `thesis_timings` and `ik_methods`).
 //! - The time Clarabel takes on the QPs of the baseline [`screwkin::ik::qp`]: [`first_step_qp`]
-//!   builds the QP of its first step on a Clarabel solver with the baseline's settings;
+//!   builds the QP of its first step ([`screwkin::ik::qp::first_step_qp`], the problem the
+//!   baseline itself gives Clarabel) on a Clarabel solver with the baseline's settings;
 //!   `benches/ik_methods.rs` times Clarabel solving it, and `benches/performance.py`
 //!   multiplies that time per interior-point iteration by the iterations of a whole solve
-//!   ([`screwkin::ik::qp::QpSolution::interior_point_iterations`]). The same QP at
+//!   ([`screwkin::ik::SolverReport::iterations`]). The same QP at
 //!   [`loosest_settings`], times the number of QPs of the solve, estimates what looser
 //!   settings leave of Clarabel's share: an estimate, not a floor (the later QPs at those
 //!   settings, and a solve that takes another path, may need fewer iterations).
 
 use crate::flops::{trace, Counted, LibmCalls};
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus};
 use screwkin::backend::Arrays;
 use screwkin::chain::Chain;
-use screwkin::ik::closed_form;
-use screwkin::ik::qp::{self, QpOptions};
-use screwkin::ik::task::Task;
-use screwkin::ik::thesis::{self, FixPointOptions};
+use screwkin::ik::qp;
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::closed_form;
+use screwkin::robonova::model::{leg, robonova_right_leg};
+use screwkin::robonova::thesis_ik::{self, FixPointOptions};
+use screwkin::subproblems::{pk1, pk3, RotationAxis};
 
-/// The QP of the first step of [`screwkin::ik::qp::solve`] from `q = 0` with the default
-/// [`QpOptions`] (joint limits on, damping `1e-9`, trust radius `0.5`), built as
-/// `src/ik/qp.rs` builds it (the model `1/2 |J dq - e|^2 + mu/2 |dq|^2` divided by `|e|^2`,
-/// an upper and a lower limit row of a nonnegative cone for each joint, the trust region as
-/// a second-order cone) and solved once on a Clarabel solver with the same settings (no
-/// printing, no presolve): the solver, ready to solve again, and the interior-point
-/// iterations it took. `None` when a joint limit is not finite (the leg's are) or Clarabel
-/// does not solve it.
+/// The QP of the first step of the baseline ([`ClarabelQp`] with its defaults, the limits
+/// inside the solve) from `q = 0`, as the library builds it ([`qp::first_step_qp`]), solved
+/// once on a Clarabel solver with the baseline's settings ([`qp::clarabel_settings`]): the
+/// solver, ready to solve again, and the interior-point iterations it took. `None` when
+/// Clarabel does not solve it.
 pub fn first_step_qp(
     chain: &Chain<Nalgebra<f64>>,
     task: &Task<Nalgebra<f64>>,
@@ -71,48 +68,11 @@ pub fn first_step_qp_with(
     task: &Task<Nalgebra<f64>>,
     settings: DefaultSettings<f64>,
 ) -> Option<(DefaultSolver<f64>, u32)> {
-    let opts = QpOptions::default();
-    let n = chain.dof();
-    let q = vec![0.0; n];
-    let pose = chain.fk_space(&q).ok()?;
-    let (e, j) = (task.error(&pose), task.jacobian(chain, &q, &pose).ok()?);
-    // As src/ik/qp.rs: the model as it is when 1 / |e|^2 is not a number.
-    let inv = 1.0 / e.iter().map(|x| x * x).sum::<f64>();
-    let scale = if inv.is_finite() { inv } else { 1.0 };
-    // P = (J^T J + mu I) / |e|^2, its upper triangle column by column; q = -J^T e / |e|^2.
-    let (mut colptr, mut rowval, mut p) = (vec![0], Vec::new(), Vec::new());
-    for c in 0..n {
-        for r in 0..=c {
-            let jtj: f64 = j.iter().map(|row| row[r] * row[c]).sum();
-            rowval.push(r);
-            p.push(scale * (jtj + if r == c { opts.damping } else { 0.0 }));
-        }
-        colptr.push(rowval.len());
-    }
-    let pm = CscMatrix::new(n, n, colptr, rowval, p);
-    let lin: Vec<f64> = (0..n)
-        .map(|a| -scale * j.iter().zip(&e).map(|(row, ei)| row[a] * ei).sum::<f64>())
-        .collect();
-    // Rows 2i and 2i + 1: joint i's upper and lower limit; row 2n: the cone's radius; rows
-    // 2n + 1 + i: the cone's dq_i.
-    let (mut colptr, mut rowval, mut nz, mut b) = (vec![0], Vec::new(), Vec::new(), Vec::new());
-    for (i, joint) in chain.joints().iter().enumerate() {
-        if !(joint.lower.is_finite() && joint.upper.is_finite()) {
-            return None;
-        }
-        rowval.extend([2 * i, 2 * i + 1, 2 * n + 1 + i]);
-        nz.extend([1.0, -1.0, -1.0]);
-        colptr.push(rowval.len());
-        b.extend([joint.upper - q[i], -(joint.lower - q[i])]);
-    }
-    b.push(opts.trust_radius);
-    b.extend(std::iter::repeat_n(0.0, n));
-    let a = CscMatrix::new(3 * n + 1, n, colptr, rowval, nz);
-    let cones = [
-        SupportedConeT::NonnegativeConeT(2 * n),
-        SupportedConeT::SecondOrderConeT(n + 1),
-    ];
-    let mut solver = DefaultSolver::new(&pm, &lin, &a, &b, &cones, settings).ok()?;
+    let q0 = vec![0.0; chain.dof()];
+    let options = IkOptions::within_limits();
+    let step = qp::first_step_qp(chain, task, &q0, &ClarabelQp::default(), &options).ok()?;
+    let mut solver =
+        DefaultSolver::new(&step.p, &step.q, &step.a, &step.b, &step.cones, settings).ok()?;
     solver.solve();
     if solver.solution.status != SolverStatus::Solved {
         return None;
@@ -127,40 +87,70 @@ fn counted_leg() -> Chain<Arrays<Counted>> {
 }
 
 /// The libm calls of the thesis's walk over `positions` (its method, the fix-point per
-/// position from the state the previous one left, as `thesis::step_sequence`).
+/// position from the state the previous one left, as `thesis_ik::step_sequence`).
 pub fn walk_libm_calls(positions: &[[f64; 3]]) -> LibmCalls {
     let leg = counted_leg();
     let walk: Vec<[Counted; 3]> = positions.iter().map(|h| h.map(Counted::new)).collect();
-    trace(|| thesis::step_sequence(&leg, &walk, FixPointOptions::default(), false).unwrap()).1
+    trace(|| {
+        thesis_ik::step_sequence(&leg, &walk, FixPointOptions::default(), Limits::Ignore).unwrap()
+    })
+    .1
 }
 
-/// The libm calls of `closed_form::sagittal_two_joint_no_heap` on `target` when its first
-/// branch is exact, inside the limits and reaches the target, so that it computes that branch
-/// alone and answers with it (the stack-held closed form is of f64 only: its calls are those
-/// of `sagittal_two_joint_first_branch`, generic, and of that branch's forward kinematics).
-/// `None` when the first branch is not such a branch at this target.
+/// The first branch of the leg's sagittal closed form, computed here from the public
+/// subproblems as `closed_form::sagittal_two_joint` computes it (Murray, Li & Sastry 1994,
+/// Sec. 3.3): the knee by PK3 (the foot's distance from the hip pitch's axis point), its first
+/// solution, then the hip pitch by PK1 on the foot moved by that knee angle. Generic over the
+/// scalar, so that the counting scalar counts it; the joint values (the other joints at 0)
+/// and whether both subproblems were exact.
+pub fn first_sagittal_branch<Bk: Backend>(
+    chain: &Chain<Bk>,
+    target: [Bk::Scalar; 3],
+) -> screwkin::Result<(Vec<Bk::Scalar>, bool)> {
+    let t = Bk::vec3(target[0], target[1], target[2]);
+    let axis = |j: usize| RotationAxis::from_twist(&chain.joint(j)?.twist);
+    let (hip, knee) = (axis(leg::HIP_PITCH)?, axis(leg::KNEE)?);
+    let r_hip = &chain.joint(leg::HIP_PITCH)?.point;
+    let tool = chain.home().translation();
+    let knees = pk3(&knee, tool, r_hip, Bk::norm(&Bk::sub3(&t, r_hip)))?;
+    let t3 = knees.solutions.first();
+    let moved = chain.joint_motion(leg::KNEE, t3)?.act(tool);
+    let s = pk1(&hip, &moved, &t)?;
+    let mut q = vec![num_traits::Zero::zero(); chain.dof()];
+    q[leg::HIP_PITCH] = s.theta;
+    q[leg::KNEE] = t3;
+    Ok((q, !(knees.is_least_squares || s.is_least_squares)))
+}
+
+/// The libm calls of `closed_form::sagittal_two_joint_no_heap` on `target` when it answers
+/// with its first branch alone: that branch exact, and the stack-held answer its angles
+/// (the entry point then computes the branch and its forward kinematics only). Its calls
+/// are those of [`first_sagittal_branch`] and of that branch's forward kinematics. `None`
+/// when the answer is not the first branch.
 pub fn closed_form_libm_calls(target: [f64; 3]) -> Option<LibmCalls> {
     let leg = robonova_right_leg::<Nalgebra<f64>>();
-    let first = closed_form::sagittal_two_joint_first_branch(&leg, target).ok()?;
-    let t = Nalgebra::<f64>::vec3(target[0], target[1], target[2]);
-    closed_form::taken_whatever_follows(&leg, &first, &t)?;
+    let (first, exact) = first_sagittal_branch(&leg, target).ok()?;
+    let answer = closed_form::sagittal_two_joint_no_heap(&leg, target).ok()?;
+    if !(exact && answer.reached && answer.within_limits && answer.angles.as_slice() == first) {
+        return None;
+    }
     let counted = counted_leg();
     let t = target.map(Counted::new);
     Some(
         trace(|| {
-            let (q, _) = closed_form::sagittal_two_joint_first_branch(&counted, t).unwrap();
+            let (q, _) = first_sagittal_branch(&counted, t).unwrap();
             counted.fk_space(&q).unwrap()
         })
         .1,
     )
 }
 
-/// The libm calls of `thesis::sagittal_two_joint_fixpoint_no_heap` on `target`.
+/// The libm calls of `thesis_ik::sagittal_two_joint_fixpoint_no_heap` on `target`.
 pub fn fixpoint_libm_calls(target: [f64; 3]) -> LibmCalls {
     let leg = counted_leg();
     let t = target.map(Counted::new);
     trace(|| {
-        thesis::sagittal_two_joint_fixpoint_no_heap(&leg, t, FixPointOptions::default()).unwrap()
+        thesis_ik::sagittal_two_joint_fixpoint_no_heap(&leg, t, FixPointOptions::default()).unwrap()
     })
     .1
 }
@@ -189,8 +179,11 @@ mod tests {
         );
         assert_eq!(counts, (3, 2, 1, 0, 0));
         let leg = robonova_right_leg::<Nalgebra<f64>>();
+        // The branch computed here is the library's first, bit for bit.
+        let library = closed_form::sagittal_two_joint(&leg, target).unwrap();
+        assert_eq!(first_sagittal_branch(&leg, target).unwrap(), library[0]);
         let far = [2.5, 60.0, -17.0];
-        let (_, exact) = closed_form::sagittal_two_joint_first_branch(&leg, far).unwrap();
+        let (_, exact) = first_sagittal_branch(&leg, far).unwrap();
         assert!(!exact);
         assert!(closed_form_libm_calls(far).is_none());
     }
@@ -202,7 +195,7 @@ mod tests {
     fn the_first_step_qp_is_the_baselines_first_step() {
         let leg = robonova_right_leg::<Nalgebra<f64>>();
         let two = leg.subchain(&[1, 2]).unwrap();
-        for target in [[2.5, 5.0, -15.0], [2.5, -3.0, -17.0], [2.5, 1.0, -18.5]] {
+        for target in [[2.5, 4.5, -15.5], [2.5, -3.5, -16.5], [2.5, 1.0, -18.5]] {
             let task = Task::position(target);
             let (solver, iterations) = first_step_qp(&two, &task).unwrap();
             assert!(iterations >= 1);
@@ -213,19 +206,21 @@ mod tests {
                 .zip(two.joints())
                 .map(|(d, j)| d.max(j.lower).min(j.upper))
                 .collect();
-            let mut one_step = QpOptions::default();
+            let mut one_step = IkOptions::within_limits();
             one_step.iterations.max_iterations = 1;
-            let baseline = qp::solve(&two, &task, &[0.0, 0.0], one_step).unwrap();
+            let baseline = ClarabelQp::default()
+                .solve(&two, &task, &[0.0, 0.0], &one_step)
+                .unwrap();
             let start = task.position_error(&two.fk_space(&[0.0, 0.0]).unwrap());
             assert!(
-                baseline.solution.position_error < start,
+                baseline.position_error < start,
                 "{target:?}: step not taken"
             );
-            for (a, b) in step.iter().zip(&baseline.solution.angles) {
+            for (a, b) in step.iter().zip(&baseline.angles) {
                 assert!(
                     (a - b).abs() <= 1e-9,
                     "{target:?}: {step:?} against {:?}",
-                    baseline.solution.angles
+                    baseline.angles
                 );
             }
         }
@@ -238,7 +233,7 @@ mod tests {
     fn the_loosest_settings_take_fewer_iterations_to_a_nearby_step() {
         let leg = robonova_right_leg::<Nalgebra<f64>>();
         let two = leg.subchain(&[1, 2]).unwrap();
-        for target in [[2.5, 5.0, -15.0], [2.5, -3.0, -17.0], [2.5, 1.0, -18.5]] {
+        for target in [[2.5, 4.5, -15.5], [2.5, -3.5, -16.5], [2.5, 1.0, -18.5]] {
             let task = Task::position(target);
             let (base, k_base) = first_step_qp(&two, &task).unwrap();
             let (loose, k_loose) =
@@ -246,7 +241,7 @@ mod tests {
             assert!(k_loose < k_base, "{target:?}: {k_loose} against {k_base}");
             let (a, b) = (&base.solution.x, &loose.solution.x);
             let norm = |x: &[f64]| x.iter().map(|v| v * v).sum::<f64>().sqrt();
-            assert!(norm(b) <= QpOptions::default().trust_radius * (1.0 + 1e-6));
+            assert!(norm(b) <= ClarabelQp::default().trust_radius * (1.0 + 1e-6));
             let cos = a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>() / (norm(a) * norm(b));
             assert!(
                 cos > 30f64.to_radians().cos(),

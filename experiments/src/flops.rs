@@ -584,25 +584,25 @@ mod tests {
     #[test]
     fn the_walk_traces_every_elementary_call_it_counts() {
         let data = crate::thesis_data::thesis().unwrap();
-        let leg = screwkin::robots::robonova_right_leg::<C>();
+        let leg = screwkin::robonova::model::robonova_right_leg::<C>();
         let walk: Vec<[Counted; 3]> = data.walk.iter().map(|h| h.map(Counted::new)).collect();
         let ((steps, calls), tally) = count(|| {
             trace(|| {
-                screwkin::ik::thesis::step_sequence(
+                screwkin::robonova::thesis_ik::step_sequence(
                     &leg,
                     &walk,
-                    screwkin::ik::thesis::FixPointOptions::default(),
-                    false,
+                    screwkin::robonova::thesis_ik::FixPointOptions::default(),
+                    screwkin::ik::Limits::Ignore,
                 )
                 .unwrap()
             })
         });
         // The counted walk is the f64 one: the same passes at every position (151).
-        let plain = screwkin::ik::thesis::step_sequence(
-            &screwkin::robots::robonova_right_leg::<Arrays<f64>>(),
+        let plain = screwkin::robonova::thesis_ik::step_sequence(
+            &screwkin::robonova::model::robonova_right_leg::<Arrays<f64>>(),
             &data.walk,
-            screwkin::ik::thesis::FixPointOptions::default(),
-            false,
+            screwkin::robonova::thesis_ik::FixPointOptions::default(),
+            screwkin::ik::Limits::Ignore,
         )
         .unwrap();
         let passes = |i: usize| (steps[i].solution.iterations, plain[i].solution.iterations);

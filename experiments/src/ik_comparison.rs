@@ -12,14 +12,11 @@ use super::ExperimentError;
 use rand::{Rng, SeedableRng};
 use screwkin::backend::Nalgebra;
 use screwkin::chain::Chain;
-use screwkin::ik::batch::solve_batch;
-use screwkin::ik::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
-use screwkin::ik::qp::{self, QpOptions};
-use screwkin::ik::task::Task;
-use screwkin::ik::thesis::{self, FixPointOptions};
-use screwkin::ik::{closed_form, reaches, IkStatus};
-use screwkin::robots::leg;
-use screwkin::robots::robonova_right_leg;
+use screwkin::ik::batch::map_batch;
+use screwkin::ik::{reaches, IkOptions, IkSolver, IkStatus, Limits, Method, Task};
+use screwkin::robonova::closed_form;
+use screwkin::robonova::model::{leg, robonova_right_leg};
+use screwkin::robonova::thesis_ik::{self, FixPointOptions};
 use std::time::Instant;
 
 type B = Nalgebra<f64>;
@@ -145,7 +142,12 @@ pub fn solve_all(
         q
     };
     let start = Instant::now();
-    let s = thesis::sagittal_two_joint_fixpoint(chain, t, FixPointOptions::default(), false)?;
+    let s = thesis_ik::sagittal_two_joint_fixpoint(
+        chain,
+        t,
+        FixPointOptions::default(),
+        screwkin::ik::Limits::Ignore,
+    )?;
     out.push(record(
         "fixpoint",
         &s.angles,
@@ -154,7 +156,7 @@ pub fn solve_all(
         start.elapsed().as_secs_f64(),
     )?);
     let start = Instant::now();
-    let s = thesis::sagittal_two_joint(chain, t, false)?;
+    let s = thesis_ik::sagittal_two_joint(chain, t, screwkin::ik::Limits::Ignore)?;
     out.push(record(
         "non-recursive",
         &s.angles,
@@ -163,7 +165,7 @@ pub fn solve_all(
         start.elapsed().as_secs_f64(),
     )?);
     let start = Instant::now();
-    let pick = closed_form::choose_branch(chain, t, &branches)
+    let pick = screwkin::ik::closed_form::choose_branch(chain, t, &branches)
         .cloned()
         .ok_or_else(|| ExperimentError::Malformed("no closed-form branch".into()))?;
     out.push(record(
@@ -177,38 +179,25 @@ pub fn solve_all(
         },
         closed_seconds + start.elapsed().as_secs_f64(),
     )?);
-    let it = IterationOptions::default();
-    for (name, step) in [
-        ("newton", NewtonStep::PseudoInverse),
-        ("dls", NewtonStep::Damped(DEFAULT_DLS_DAMPING)),
-    ] {
+    // The general methods through the library's one IK interface; the QP once more with the
+    // limits as hard constraints.
+    let runs = Method::ALL
+        .iter()
+        .map(|&m| (m, Limits::Ignore, m.name()))
+        .chain([(Method::Qp, Limits::Respect, "qp-limits")]);
+    for (method, limits, name) in runs {
+        let options = IkOptions {
+            limits,
+            ..IkOptions::default()
+        };
         let start = Instant::now();
-        let s = newton::solve(two, &task, &[0.0, 0.0], step, it)?;
+        let s = method.solve(two, &task, &[0.0, 0.0], &options)?;
+        let seconds = start.elapsed().as_secs_f64();
         out.push(record(
             name,
             &full(&s.angles),
             s.iterations,
             s.status,
-            start.elapsed().as_secs_f64(),
-        )?);
-    }
-    for (name, limits) in [("qp", false), ("qp-limits", true)] {
-        let start = Instant::now();
-        let s = qp::solve(
-            two,
-            &task,
-            &[0.0, 0.0],
-            QpOptions {
-                limits,
-                ..QpOptions::default()
-            },
-        )?;
-        let seconds = start.elapsed().as_secs_f64();
-        out.push(record(
-            name,
-            &full(&s.solution.angles),
-            s.solution.iterations,
-            s.solution.status,
             seconds,
         )?);
     }
@@ -220,7 +209,7 @@ pub fn run(targets: &[(f64, f64)]) -> Result<Vec<Trial>, ExperimentError> {
     let chain = robonova_right_leg::<B>();
     let two = chain.subchain(&[leg::HIP_PITCH, leg::KNEE])?;
     // Every target on every core (`ik::batch`), in the order of the targets.
-    let per_target = solve_batch(targets, |&t| solve_all(&chain, &two, t));
+    let per_target = map_batch(targets, |&t| solve_all(&chain, &two, t));
     let mut out = Vec::new();
     for trials in per_target {
         out.extend(trials?);
@@ -331,12 +320,17 @@ pub struct Convergence {
 /// The fix-point's convergence on every target.
 pub fn convergence(targets: &[(f64, f64)]) -> Result<Vec<Convergence>, ExperimentError> {
     let chain = robonova_right_leg::<B>();
-    solve_batch(targets, |&(y, z)| {
+    map_batch(targets, |&(y, z)| {
         let t = [2.5, y, z];
         let reachable = closed_form::sagittal_two_joint(&chain, t)?
             .iter()
             .any(|(_, e)| *e);
-        let s = thesis::sagittal_two_joint_fixpoint(&chain, t, FixPointOptions::default(), false)?;
+        let s = thesis_ik::sagittal_two_joint_fixpoint(
+            &chain,
+            t,
+            FixPointOptions::default(),
+            screwkin::ik::Limits::Ignore,
+        )?;
         let r = &s.residuals;
         let ratios: Vec<f64> = r
             .windows(2)

@@ -5,8 +5,8 @@
 //! character (a newline or a tab: not one line as printed).
 
 use screwkin::chain::{Chain, Joint};
-use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::prelude::*;
+use screwkin::robonova::thesis_ik::{self, FixPointOptions};
 use screwkin::subproblems::{pk1, pk3, RotationAxis};
 
 type B = Nalgebra<f64>;
@@ -131,11 +131,11 @@ pub fn fuzz_constructors(data: &[u8]) {
         ..FixPointOptions::default()
     };
     for s in [
-        thesis::pk1_single_joint(&chain, 0, target, true),
-        thesis::lateral(&chain, target, false),
-        thesis::sagittal_two_joint(&chain, target, false),
-        thesis::sagittal_two_joint_fixpoint(&chain, target, o, true),
-        thesis::sagittal_three_joint_fixpoint(&chain, target, o, false),
+        thesis_ik::pk1_single_joint(&chain, 0, target, Limits::Respect),
+        thesis_ik::lateral(&chain, target, Limits::Ignore),
+        thesis_ik::sagittal_two_joint(&chain, target, Limits::Ignore),
+        thesis_ik::sagittal_two_joint_fixpoint(&chain, target, o, Limits::Respect),
+        thesis_ik::sagittal_three_joint_fixpoint(&chain, target, o, Limits::Ignore),
     ]
     .into_iter()
     .flatten()

@@ -7,9 +7,9 @@ use crate::thesis_data::thesis;
 use crate::ExperimentError;
 use screwkin::backend::Nalgebra;
 use screwkin::chain::{Chain, ChainState};
-use screwkin::ik::thesis::{self, FixPointOptions};
 use screwkin::lie::SE3;
-use screwkin::robots::{leg, robonova_right_leg};
+use screwkin::robonova::model::{leg, robonova_right_leg};
+use screwkin::robonova::thesis_ik::{self, FixPointOptions};
 
 type B = Nalgebra<f64>;
 type V = nalgebra::Vector3<f64>;
@@ -107,7 +107,8 @@ pub fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experi
         (
             "4.1.1",
             format!("4.1.1 PK1 on the hip roll: foot to {} cm", cm(t("4.1.1")?)),
-            thesis::pk1_single_joint(chain, hip, t("4.1.1")?, false)?.angles,
+            thesis_ik::pk1_single_joint(chain, hip, t("4.1.1")?, screwkin::ik::Limits::Ignore)?
+                .angles,
         ),
         (
             "4.1.2",
@@ -115,22 +116,35 @@ pub fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experi
                 "4.1.2 PK1, unreachable {} cm: the closest point",
                 cm(t("4.1.2")?)
             ),
-            thesis::pk1_single_joint(chain, hip, t("4.1.2")?, false)?.angles,
+            thesis_ik::pk1_single_joint(chain, hip, t("4.1.2")?, screwkin::ik::Limits::Ignore)?
+                .angles,
         ),
         (
             "4.1.3",
             format!("4.1.3 PK1 inside POE: foot to {} cm", cm(t("4.1.3")?)),
-            thesis::pk1_in_poe(chain, hip, &SE3::from_translation(t("4.1.3")?)?, false)?.angles,
+            thesis_ik::pk1_in_poe(
+                chain,
+                hip,
+                &SE3::from_translation(t("4.1.3")?)?,
+                screwkin::ik::Limits::Ignore,
+            )?
+            .angles,
         ),
         (
             "4.1.4",
             format!("4.1.4 PK1 inside POE, unreachable {} cm", cm(t("4.1.4")?)),
-            thesis::pk1_in_poe(chain, hip, &SE3::from_translation(t("4.1.4")?)?, false)?.angles,
+            thesis_ik::pk1_in_poe(
+                chain,
+                hip,
+                &SE3::from_translation(t("4.1.4")?)?,
+                screwkin::ik::Limits::Ignore,
+            )?
+            .angles,
         ),
         (
             "4.2.1",
             "4.2.1 lateral plane, hip roll + virtual ankle roll (clamped to 45 deg)".into(),
-            thesis::lateral(chain, t("4.2.1")?, true)?.angles,
+            thesis_ik::lateral(chain, t("4.2.1")?, screwkin::ik::Limits::Respect)?.angles,
         ),
         (
             "4.2.2",
@@ -138,7 +152,7 @@ pub fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experi
                 "4.2.2 lateral plane, unreachable {} cm, with limits",
                 cm(t("4.2.2")?)
             ),
-            thesis::lateral(chain, t("4.2.2")?, true)?.angles,
+            thesis_ik::lateral(chain, t("4.2.2")?, screwkin::ik::Limits::Respect)?.angles,
         ),
         (
             "4.2.3",
@@ -146,7 +160,7 @@ pub fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experi
                 "4.2.3 sagittal, hip pitch + knee, forward to {} cm, not recursive",
                 cm(t("4.2.3")?)
             ),
-            thesis::sagittal_two_joint(chain, t("4.2.3")?, false)?.angles,
+            thesis_ik::sagittal_two_joint(chain, t("4.2.3")?, screwkin::ik::Limits::Ignore)?.angles,
         ),
         (
             "4.2.4",
@@ -154,7 +168,7 @@ pub fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experi
                 "4.2.4 sagittal, backward to {} cm, not recursive",
                 cm(t("4.2.4")?)
             ),
-            thesis::sagittal_two_joint(chain, t("4.2.4")?, false)?.angles,
+            thesis_ik::sagittal_two_joint(chain, t("4.2.4")?, screwkin::ik::Limits::Ignore)?.angles,
         ),
         (
             "4.2.5",
@@ -162,7 +176,13 @@ pub fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experi
                 "4.2.5 sagittal, forward to {} cm, recursive fix-point",
                 cm(t("4.2.5")?)
             ),
-            thesis::sagittal_two_joint_fixpoint(chain, t("4.2.5")?, o, false)?.angles,
+            thesis_ik::sagittal_two_joint_fixpoint(
+                chain,
+                t("4.2.5")?,
+                o,
+                screwkin::ik::Limits::Ignore,
+            )?
+            .angles,
         ),
         (
             "4.2.6",
@@ -170,7 +190,13 @@ pub fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experi
                 "4.2.6 sagittal, backward to {} cm, recursive fix-point",
                 cm(t("4.2.6")?)
             ),
-            thesis::sagittal_two_joint_fixpoint(chain, t("4.2.6")?, o, false)?.angles,
+            thesis_ik::sagittal_two_joint_fixpoint(
+                chain,
+                t("4.2.6")?,
+                o,
+                screwkin::ik::Limits::Ignore,
+            )?
+            .angles,
         ),
         (
             "4.3",
@@ -178,7 +204,13 @@ pub fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experi
                 "4.3 three joints (virtual ankle pitch), to {} cm",
                 cm(t("4.3")?)
             ),
-            thesis::sagittal_three_joint_fixpoint(chain, t("4.3")?, o, false)?.angles,
+            thesis_ik::sagittal_three_joint_fixpoint(
+                chain,
+                t("4.3")?,
+                o,
+                screwkin::ik::Limits::Ignore,
+            )?
+            .angles,
         ),
     ];
     runs.into_iter()
@@ -192,7 +224,12 @@ pub fn thesis_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, Experi
 /// The walk's positions as figures: (file stem `step_hN`, scene from the previous state).
 pub fn walk_scenes(chain: &Chain<B>) -> Result<Vec<(String, LegScene)>, ExperimentError> {
     let walk = &thesis()?.walk;
-    let steps = thesis::step_sequence(chain, walk, FixPointOptions::default(), false)?;
+    let steps = thesis_ik::step_sequence(
+        chain,
+        walk,
+        FixPointOptions::default(),
+        screwkin::ik::Limits::Ignore,
+    )?;
     let mut q0 = vec![0.0; chain.dof()];
     let mut out = Vec::new();
     for (i, (s, h)) in steps.iter().zip(walk).enumerate() {
@@ -232,7 +269,12 @@ pub fn walk_frames() -> Result<Vec<Frame>, ExperimentError> {
         }
         from = *h;
     }
-    let steps = thesis::step_sequence(&chain, &targets, FixPointOptions::default(), false)?;
+    let steps = thesis_ik::step_sequence(
+        &chain,
+        &targets,
+        FixPointOptions::default(),
+        screwkin::ik::Limits::Ignore,
+    )?;
     let home = vec![0.0; chain.dof()];
     let mut trace = vec![V::from(home_foot)];
     let first = LegScene::from_configurations(
@@ -267,7 +309,7 @@ pub fn fixpoint_frames() -> Result<Vec<Frame>, ExperimentError> {
     let chain = robonova_right_leg::<B>();
     let target = thesis()?.target("4.2.4")?;
     let foot = *chain.home().translation();
-    let (passes, _) = thesis::two_joint_fixpoint(
+    let (passes, _) = thesis_ik::two_joint_fixpoint(
         &chain,
         leg::HIP_PITCH,
         leg::KNEE,
@@ -319,15 +361,33 @@ pub fn convergence_series() -> Result<Vec<Series>, ExperimentError> {
     Ok(vec![
         Series {
             name: format!("4.2.5 forward {}", cm(t5)),
-            errors: thesis::sagittal_two_joint_fixpoint(&chain, t5, o, false)?.residuals,
+            errors: thesis_ik::sagittal_two_joint_fixpoint(
+                &chain,
+                t5,
+                o,
+                screwkin::ik::Limits::Ignore,
+            )?
+            .residuals,
         },
         Series {
             name: format!("4.2.6 backward {}", cm(t6)),
-            errors: thesis::sagittal_two_joint_fixpoint(&chain, t6, o, false)?.residuals,
+            errors: thesis_ik::sagittal_two_joint_fixpoint(
+                &chain,
+                t6,
+                o,
+                screwkin::ik::Limits::Ignore,
+            )?
+            .residuals,
         },
         Series {
             name: format!("4.3 three joints {}", cm(t3)),
-            errors: thesis::sagittal_three_joint_fixpoint(&chain, t3, o, false)?.residuals,
+            errors: thesis_ik::sagittal_three_joint_fixpoint(
+                &chain,
+                t3,
+                o,
+                screwkin::ik::Limits::Ignore,
+            )?
+            .residuals,
         },
     ])
 }
@@ -352,7 +412,7 @@ pub struct BipedFrame {
 /// the waist through its axis points to the foot, the poses from forward kinematics of the
 /// solved angles, placed in the world by the waist's pose.
 pub fn biped_frames() -> Result<Vec<BipedFrame>, ExperimentError> {
-    let robot = screwkin::robots::Biped::<B>::robonova();
+    let robot = screwkin::robonova::model::Biped::<B>::robonova();
     let frames = crate::walk_table::default_walk()?;
     let (mut right_trace, mut left_trace) = (Vec::new(), Vec::new());
     let mut out = Vec::new();

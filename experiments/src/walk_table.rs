@@ -3,8 +3,8 @@
 //! library's default gait.
 
 use screwkin::backend::{FieldBackend, Nalgebra};
-use screwkin::gait::{walk, GaitParameters, WalkFrame};
-use screwkin::robots::{Biped, LEG_JOINT_NAMES};
+use screwkin::robonova::gait::{walk, GaitParameters, WalkFrame};
+use screwkin::robonova::model::{Biped, LEG_JOINT_NAMES};
 
 type B = Nalgebra<f64>;
 

@@ -1,7 +1,7 @@
 //! The command line: `screwkin fk` output and its handling of bad input.
 
 use screwkin::prelude::*;
-use screwkin::robots::robonova_leg;
+use screwkin::robonova::model::{robonova_leg, Side};
 use screwkin_experiments::thesis_data::thesis;
 
 mod common;
@@ -38,7 +38,7 @@ fn fk_json_is_the_library_result_at_full_precision() {
             screwkin(&["fk", "--leg", leg, "--angles-deg", &arg, "--json"]);
         assert_eq!(code, 0, "{stderr}");
         let v: serde_json::Value = serde_json::from_str(stdout.trim()).expect("one JSON object");
-        let chain = robonova_leg::<Nalgebra<f64>>(leg).unwrap();
+        let chain = robonova_leg::<Nalgebra<f64>>(leg.parse().unwrap());
         let q: Vec<f64> = angles.iter().map(|a: &f64| a.to_radians()).collect();
         let state = chain.state(&q).unwrap();
         let foot = state.end_effector.rows();
@@ -176,7 +176,7 @@ fn ik_with_limits_reports_the_clamped_joint_and_an_unreachable_target_is_a_resul
     ]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
-    assert_eq!(v["clamped"], serde_json::json!([5]));
+    assert_eq!(v["clamped"], serde_json::json!([4]));
     assert!((v["angles_deg"][4].as_f64().unwrap() - 45.0).abs() < 1e-9);
     let (code, stdout, _) = screwkin(&[
         "ik",
@@ -346,7 +346,7 @@ fn the_measured_failures_are_honest_now() {
 /// answer, and each branch's forward kinematics reaches the target with a level sole.
 #[test]
 fn full5_prints_its_branches_and_reaches_with_a_level_sole() {
-    let leg = robonova_leg::<Nalgebra<f64>>("right").unwrap();
+    let leg = robonova_leg::<Nalgebra<f64>>(Side::Right);
     let q = [-0.2, 0.4, -0.9, 0.5, 0.2];
     let target: [f64; 3] = (*leg.fk_space(&q).unwrap().translation()).into();
     let arg = target.map(|x| x.to_string()).join(",");

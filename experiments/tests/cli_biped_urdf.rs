@@ -3,7 +3,7 @@
 //! built-in Robonova model.
 
 use screwkin::prelude::*;
-use screwkin::robots::{robonova_leg, Biped};
+use screwkin::robonova::model::{robonova_leg, Biped};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
@@ -156,8 +156,7 @@ fn fk_urdf_of_the_robonova_legs_is_the_built_in_model() {
             .iter()
             .map(|a| a.to_radians())
             .collect();
-        let cm = robonova_leg::<Nalgebra<f64>>(leg)
-            .unwrap()
+        let cm = robonova_leg::<Nalgebra<f64>>(leg.parse().unwrap())
             .fk_space(&q)
             .unwrap()
             .rows();
@@ -306,10 +305,7 @@ fn malformed_urdf_gives_one_line_and_a_non_zero_exit() {
         "ik", "--urdf", &good, "--base", "pelvis", "--tip", "sole", "--method", "pk1", "--target",
         "0,0,-0.3",
     ]);
-    assert!(
-        code == 1 && stderr.contains("qp, newton or dls"),
-        "{stderr}"
-    );
+    assert!(code == 1 && stderr.contains("newton, dls, qp"), "{stderr}");
     let (code, _, stderr) = screwkin(&[
         "fk",
         "--urdf",

@@ -5,7 +5,7 @@
 
 use proptest::prelude::*;
 use screwkin::prelude::*;
-use screwkin::robots::robonova_leg;
+use screwkin::robonova::model::{robonova_leg, Side};
 
 mod common;
 use common::{angles_rad, screwkin};
@@ -105,7 +105,7 @@ proptest! {
 /// (far outside the leg's reach).
 #[test]
 fn reached_is_what_forward_kinematics_says() {
-    let leg = robonova_leg::<Nalgebra<f64>>("right").unwrap();
+    let leg = robonova_leg::<Nalgebra<f64>>(Side::Right);
     let mut rng_state = 2013u64;
     let mut next = || {
         rng_state = rng_state

@@ -7,9 +7,9 @@
 
 use screwkin::backend::dual::Dual;
 use screwkin::backend::{Arrays, FieldBackend, Nalgebra};
-use screwkin::ik::thesis::{self, two_joint_pass, FixPointOptions};
 use screwkin::lie::{LieGroup, SE3, SO3};
-use screwkin::robots::{leg, robonova_right_leg};
+use screwkin::robonova::model::{leg, robonova_right_leg};
+use screwkin::robonova::thesis_ik::{self, two_joint_pass, FixPointOptions};
 use screwkin_experiments::ik_comparison::{convergence, grid};
 
 type B = Nalgebra<f64>;
@@ -68,8 +68,13 @@ fn exact_solutions_are_fixed_points_and_fixed_points_reach_the_target() {
         let (next, _) = pass_map(t, phi);
         assert!((next - phi).abs() < 1e-12);
         // And at the fix-point's fixed point the foot is on the target.
-        let s = thesis::sagittal_two_joint_fixpoint(&chain, t, FixPointOptions::default(), false)
-            .unwrap();
+        let s = thesis_ik::sagittal_two_joint_fixpoint(
+            &chain,
+            t,
+            FixPointOptions::default(),
+            screwkin::ik::Limits::Ignore,
+        )
+        .unwrap();
         assert!(s.reached, "{t:?}: {}", s.position_error);
     }
 }
@@ -86,8 +91,13 @@ fn the_observed_rate_is_the_derivative_of_the_pass_at_its_fixed_point() {
         .filter(|c| c.reachable && c.status == screwkin::ik::IkStatus::Converged)
     {
         let t = [2.5, c.target.0, c.target.1];
-        let s = thesis::sagittal_two_joint_fixpoint(&chain, t, FixPointOptions::default(), false)
-            .unwrap();
+        let s = thesis_ik::sagittal_two_joint_fixpoint(
+            &chain,
+            t,
+            FixPointOptions::default(),
+            screwkin::ik::Limits::Ignore,
+        )
+        .unwrap();
         let phi = x_angle(s.end_effector.rotation().rows());
         let (next, d) = pass_map(t, phi);
         assert!(

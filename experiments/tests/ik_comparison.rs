@@ -18,7 +18,7 @@ fn the_comparison_on_a_coarse_grid() {
         assert!(t.position_error.is_finite());
         // Each method within its own cap: the fix-point's default, the iterative methods' 200.
         let cap = if t.method == "fixpoint" {
-            screwkin::ik::thesis::FixPointOptions::<f64>::default().max_iterations
+            screwkin::robonova::thesis_ik::FixPointOptions::<f64>::default().max_iterations
         } else {
             200
         };

@@ -6,8 +6,8 @@
 //! gives the printed digits of [72] and [83] is checked by `proofs/sympy/nonrecursive.py`.
 
 use screwkin::backend::{FieldBackend, Nalgebra};
-use screwkin::ik::thesis::sagittal_two_joint;
-use screwkin::robots::{leg, robonova_right_leg};
+use screwkin::robonova::model::{leg, robonova_right_leg};
+use screwkin::robonova::thesis_ik::sagittal_two_joint;
 use screwkin_experiments::thesis_data::thesis;
 
 type B = Nalgebra<f64>;
@@ -39,7 +39,7 @@ fn predicted(t: [f64; 3]) -> (f64, f64) {
 /// The error of the library's pass, by forward kinematics of its angles.
 fn measured(t: [f64; 3]) -> f64 {
     let chain = robonova_right_leg::<B>();
-    let s = sagittal_two_joint(&chain, t, false).unwrap();
+    let s = sagittal_two_joint(&chain, t, screwkin::ik::Limits::Ignore).unwrap();
     let foot = B::to_array3(chain.fk_space(&s.angles).unwrap().translation());
     (0..3).map(|i| (foot[i] - t[i]).powi(2)).sum::<f64>().sqrt()
 }

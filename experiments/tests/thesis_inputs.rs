@@ -2,7 +2,7 @@
 //! property of a single subproblem or method shows on a printed experiment.
 
 use screwkin::prelude::*;
-use screwkin::robots::{leg, robonova_right_leg};
+use screwkin::robonova::model::{leg, robonova_right_leg};
 use screwkin::subproblems::{pk1, RotationAxis, RotationCase};
 use screwkin_experiments::thesis_data::thesis;
 

@@ -2,10 +2,10 @@
 //! table marks `reproduced` must still reproduce; every other row must carry an explanation;
 //! and the headline numbers of each experiment are checked directly, at four decimals.
 
-use screwkin::ik::thesis::*;
 use screwkin::prelude::*;
-use screwkin::robots::leg;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::model::leg;
+use screwkin::robonova::model::robonova_right_leg;
+use screwkin::robonova::thesis_ik::*;
 use screwkin_experiments::thesis_data::{thesis, REFERENCE_JSON};
 use screwkin_experiments::thesis_tables::{
     read_reference, recursion_model, shows_all, shows_as, thesis_table, TableRow,
@@ -95,7 +95,7 @@ fn section_4_1_1_pk1() {
         &robonova_right_leg::<B>(),
         leg::HIP_ROLL,
         target("4.1.1"),
-        false,
+        Limits::Ignore,
     )
     .unwrap();
     assert_eq!(format!("{:.4}", s.angles[0].to_degrees()), "-90.0000");
@@ -121,7 +121,8 @@ fn section_4_2_1_and_4_2_2_lateral() {
 #[test]
 fn section_4_2_3_sagittal_forward() {
     check_section("4.2.3");
-    let s = sagittal_two_joint(&robonova_right_leg::<B>(), target("4.2.3"), false).unwrap();
+    let s =
+        sagittal_two_joint(&robonova_right_leg::<B>(), target("4.2.3"), Limits::Ignore).unwrap();
     assert_eq!(format!("{:.4}", s.angles[1].to_degrees()), "49.9972");
     assert_eq!(format!("{:.4}", s.angles[2].to_degrees()), "-41.0003");
     // [72]: 0.022 cm, 0.3432 %.
@@ -135,7 +136,8 @@ fn section_4_2_3_sagittal_forward() {
 #[test]
 fn section_4_2_4_sagittal_backward() {
     check_section("4.2.4");
-    let s = sagittal_two_joint(&robonova_right_leg::<B>(), target("4.2.4"), false).unwrap();
+    let s =
+        sagittal_two_joint(&robonova_right_leg::<B>(), target("4.2.4"), Limits::Ignore).unwrap();
     assert_eq!(format!("{:.4}", s.position_error), "2.5132");
     assert_eq!(
         format!("{:.4}", 100.0 * s.position_error / 13f64.sqrt()),
@@ -151,7 +153,7 @@ fn section_4_2_5_and_4_2_6_fixpoint() {
         &robonova_right_leg::<B>(),
         target("4.2.6"),
         FixPointOptions::default(),
-        false,
+        Limits::Ignore,
     )
     .unwrap();
     assert_eq!(format!("{:.4}", s.angles[1].to_degrees()), "2.7964");
@@ -171,7 +173,7 @@ fn section_5_walk() {
         &robonova_right_leg::<B>(),
         &positions,
         FixPointOptions::default(),
-        false,
+        Limits::Ignore,
     )
     .unwrap();
     let inc: Vec<String> = steps[0].solution.angles[1..4]

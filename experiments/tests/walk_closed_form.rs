@@ -7,10 +7,10 @@
 //! by forward kinematics. The performance report times the second beside the first
 //! (`benches/performance.py`).
 
-use screwkin::ik::closed_form::sagittal_three_joint_ik;
-use screwkin::ik::thesis::{step_sequence, FixPointOptions};
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::closed_form::sagittal_three_joint_ik;
+use screwkin::robonova::model::robonova_right_leg;
+use screwkin::robonova::thesis_ik::{step_sequence, FixPointOptions};
 use screwkin_experiments::thesis_data::thesis;
 
 type B = Nalgebra<f64>;
@@ -19,10 +19,10 @@ type B = Nalgebra<f64>;
 fn the_closed_form_gives_the_walks_absolute_angles() {
     let leg = robonova_right_leg::<B>();
     let walk = &thesis().unwrap().walk;
-    let steps = step_sequence(&leg, walk, FixPointOptions::default(), false).unwrap();
+    let steps = step_sequence(&leg, walk, FixPointOptions::default(), Limits::Ignore).unwrap();
     assert_eq!(steps.len(), walk.len());
     for (k, (step, &h)) in steps.iter().zip(walk).enumerate() {
-        let closed = sagittal_three_joint_ik(&leg, h, false).unwrap().solution;
+        let closed = sagittal_three_joint_ik(&leg, h, Limits::Ignore).unwrap();
         // Reached (position and sole orientation, by forward kinematics of the returned
         // angles), and the position checked here once more.
         assert!(closed.reached, "h{}: the closed form misses", k + 1);

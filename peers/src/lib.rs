@@ -6,7 +6,7 @@
 //! ik-geo and k use their own nalgebra versions (0.32 and 0.30); values cross as arrays.
 
 use k::nalgebra as kna;
-use screwkin::robots::{LEG_JOINT_NAMES, RIGHT_FOOT_HOME_CM};
+use screwkin::robonova::model::{LEG_JOINT_NAMES, RIGHT_FOOT_HOME_CM};
 
 /// An ik-geo 3-vector.
 pub type IkVec = ik_geo::nalgebra::Vector3<f64>;

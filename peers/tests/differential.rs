@@ -3,7 +3,7 @@
 
 use proptest::prelude::*;
 use screwkin::prelude::*;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::model::robonova_right_leg;
 use screwkin::subproblems::{pk1, pk2, pk3, RotationAxis};
 use screwkin_peers::{ik_vec, k_foot_rows, k_right_leg};
 

@@ -10,7 +10,7 @@ The pass asks the knee for k_a = t + d; PK1 (least squares when |k_a - h| != L1)
 K = h + L1 (k_a - h) / |k_a - h|; the knee PK1 then puts the foot at F = K + L2 (t - K) / |t - K|.
 Claim: |t - F| = | |t - K| - L2 |, and the printed relative error is |t - F| / |t - F0|.
 
-The model's points are read from the Rust constants (src/robots.rs) and the targets and the
+The model's points are read from the Rust constants (src/robonova/model.rs) and the targets and the
 printed values from experiments/thesis_reference.json, so that neither can drift."""
 
 import json
@@ -33,7 +33,7 @@ check("control: |t - F|^2 != (|t - K| + L2)^2", sp.simplify(lhs - (n + L2) ** 2)
 
 # The model: joint points of the right leg, in order (hip roll, hip pitch, knee, ankle
 # pitch, ankle roll), and the foot's home position.
-robots = (root / "src/robots.rs").read_text()
+robots = (root / "src/robonova/model.rs").read_text()
 points = [
     [sp.Rational(x) for x in re.findall(r"-?\d+\.\d+", p)]
     for p in re.findall(r"point: \[(-?\d[^\]]*)\]", robots)

@@ -51,23 +51,15 @@ pub fn damped_least_squares(a: &[Vec<f64>], b: &[f64], lambda: f64) -> Option<Ve
 }
 
 /// From this many columns (joints) [`least_squares_step`] uses faer's SVD pseudo-inverse
-/// (with the `faer` feature) rather than nalgebra's. On the 6 x n spatial Jacobians of
-/// `benches/scaling.rs` (groups `scaling pinv` and `crossover pinv`), faer's took, at 40 /
-/// 80 / 160 columns, in the three runs of `benches/performance.sh` on the 2.25 GHz machine of
-/// 2026-12-18 (13:50, 14:45, one run each; 16:18, the median of 4 rounds): 1.06 / 0.981 /
-/// 0.657, 1.06 / 0.959 / 0.651, 1.09 / 0.993 (0.986 to 1.01 over the rounds) / 0.676
-/// nalgebra's time, and 0.35 to 0.42 at 320 to 1280. At 80 columns the two are within about
-/// 4% of each other: the edge. 160 until 2026-12-18, from the runs of 2026-12-16 on a 2.6 GHz
-/// machine, where faer's took 1.2x to 1.31x at 80 columns and 0.85x to 0.95x at 160: the
-/// edge moves with the machine.
+/// (with the `faer` feature) rather than nalgebra's: the crossover measured on the 6 x n
+/// spatial Jacobians of `benches/scaling.rs` (groups `scaling pinv` and `crossover pinv`),
+/// where the two take about the same time; above it faer's is faster, below it nalgebra's.
+/// The crossover moves with the machine; `docs/performance.md` has the current figures.
 pub const FAER_PSEUDO_INVERSE_FROM_COLUMNS: usize = 80;
 
-/// From this many columns [`damped_step`] uses faer's Cholesky rather than nalgebra's. In
-/// the same three runs (groups `scaling dls faer` / `nalgebra` and `crossover dls`) faer's
-/// took, at 160 / 320 / 640 columns, 1.07 / 1.01 / 0.908, 1.19 / 1.01 / 0.885, 1.20 / 1.05
-/// (1.04 to 1.05 over the rounds) / 0.918 nalgebra's time, and 0.81 to 0.84 at 1280. 320
-/// until 2026-12-18, from the runs of 2026-12-16, where faer's took 1.51x, 0.963x and 0.968x
-/// at 320 columns and 0.82x to 0.88x at 640.
+/// From this many columns [`damped_step`] uses faer's Cholesky rather than nalgebra's: the
+/// crossover of the same benches (groups `scaling dls faer` / `nalgebra` and
+/// `crossover dls`).
 ///
 /// Both crossovers were measured on the 6 x n Jacobians of pose tasks; a position task's
 /// are 3 x n. With the `faer` feature off (the default) the steps are nalgebra's at every

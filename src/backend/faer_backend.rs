@@ -7,13 +7,12 @@
 //! far outside the lengths the library accepts, `validate::MAX_LENGTH`). Nothing is
 //! allocated on the heap except by [`Backend::solve3`] (faer's LU owns its factors).
 //!
-//! Not faer's general kernels, measured: on 3x3s its `linalg::matmul` made a rotation
-//! product 36 ns against 9.8 ns for the entry-by-entry product on its views (criterion,
-//! 2026-12-16), and its `zip!` loops and `norm_l2` (which rescales against overflow) cost
-//! likewise; faer is built for large dense problems, where [`super::dense::faer_dense`] uses
-//! its SVD and Cholesky. Every method is `#[inline]`: without it the generic Lie-group code,
-//! monomorphised in the caller's crate, called each 3-vector operation out of line (a
-//! rotation's log 33 ns against 9.2 ns inlined). The backend exists so that screwkin's
+//! Not faer's general kernels: on 3x3s its `linalg::matmul`, its `zip!` loops and its
+//! `norm_l2` (which rescales against overflow) are several times slower than the
+//! entry-by-entry operations on its views (`benches/lie_groups.rs` measures the backend);
+//! faer is built for large dense problems, where [`super::dense::faer_dense`] uses its SVD
+//! and Cholesky. Every method is `#[inline]`: without it the generic Lie-group code,
+//! monomorphised in the caller's crate, calls each 3-vector operation out of line. The backend exists so that screwkin's
 //! algorithms are demonstrably backend-independent: the same generic code on a second
 //! storage layout (column-major, written independently of the nalgebra backend), checked
 //! against it (`tests/backend_agreement.rs`).

@@ -47,6 +47,8 @@ pub use arrays::Arrays;
 #[cfg(feature = "faer")]
 pub use faer_backend::Faer;
 pub use nalgebra_backend::Nalgebra;
+/// The default backend: nalgebra on f64, the one the iterative IK methods run on.
+pub type NalgebraF64 = Nalgebra<f64>;
 pub use scalar::{Field, Real};
 
 use num_traits::{Float, One, Zero};

@@ -1,21 +1,57 @@
-//! Inverse kinematics. [`thesis`]: the thesis's algorithms (Paden-Kahan subproblem 1 inside
-//! the product of exponentials, with virtual joints and the recursive orientation
-//! fix-point), reproduced as they are described.
+//! Inverse kinematics on any chain: the one interface ([`IkSolver`], with [`IkOptions`]
+//! and a [`task::Task`], returning the one solution type [`IkSolution`]), its general
+//! methods ([`Newton`], [`Dls`], [`ClarabelQp`] with feature `qp`), the closed forms of
+//! robot families built from the subproblems ([`closed_form`]), and the judgement every
+//! answer goes through: forward kinematics of the returned angles decides `reached`, the
+//! chain's limits decide `within_limits`. The Robonova's and the thesis's own methods are
+//! in [`crate::robonova`].
+//!
+//! ```
+//! use screwkin::prelude::*;
+//! // A planar arm of two revolute joints about z, links of 1 m.
+//! let arm = ChainF64::new(
+//!     vec![
+//!         JointF64::revolute("shoulder", [0.0, 0.0, 1.0], [0.0, 0.0, 0.0], (-3.0, 3.0)).unwrap(),
+//!         JointF64::revolute("elbow", [0.0, 0.0, 1.0], [1.0, 0.0, 0.0], (-3.0, 3.0)).unwrap(),
+//!     ],
+//!     SE3F64::from_translation([2.0, 0.0, 0.0]).unwrap(),
+//! )
+//! .unwrap();
+//! let task = TaskF64::position([1.0, 1.0, 0.0]);
+//! for method in Method::ALL {
+//!     let s = method.solve(&arm, &task, &[0.3, 0.3], &IkOptions::default()).unwrap();
+//!     assert!(s.reached, "{}: {:?}", method.name(), s.status);
+//! }
+//! ```
 
 #[cfg(feature = "parallel")]
 pub mod batch;
 pub mod closed_form;
+mod method;
 pub mod newton;
 #[cfg(feature = "qp")]
 pub mod qp;
+pub mod solver;
 pub mod task;
-pub mod thesis;
 
-use crate::backend::{Backend, Field, Real};
+pub use method::Method;
+pub use newton::IterationOptions;
+#[cfg(feature = "qp")]
+pub use qp::ClarabelQp;
+pub use solver::{Dls, IkOptions, IkSolver, Newton};
+pub use task::Task;
+
+use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::chain::Chain;
 use crate::error::Result;
 use crate::lie::{SE3, SO3};
 use num_traits::Float;
+
+/// A task on f64 with the nalgebra backend, the common case.
+pub type TaskF64 = Task<crate::backend::NalgebraF64>;
+
+/// An IK answer on f64 with the nalgebra backend, the common case.
+pub type IkSolutionF64 = IkSolution<crate::backend::NalgebraF64>;
 
 /// How an IK method ended. Whether the target was reached is answered by
 /// [`IkSolution::reached`] from forward kinematics of the returned angles, and the status of
@@ -26,9 +62,9 @@ use num_traits::Float;
 /// describe the method's answer: when clamping to the limits changes it and the clamped
 /// angles happen to reach, they are kept, beside `reached`; when the clamped angles miss,
 /// the status is `Clamped`, whatever the method's was. (The intermediate results of the
-/// thesis's fix-point, [`thesis::two_joint_fixpoint`] and its kin, report the iteration's own
-/// ending, `Converged` when it met its tolerance: they have no forward kinematics of a final
-/// answer to judge.)
+/// thesis's fix-point, [`crate::robonova::thesis_ik::two_joint_fixpoint`] and its kin,
+/// report the iteration's own ending, `Converged` when it met its tolerance: they have no
+/// forward kinematics of a final answer to judge.)
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
@@ -147,34 +183,160 @@ pub fn reach_tolerance<T: Real>(scale: T) -> T {
     relative * scale.max(T::one())
 }
 
-/// The result of an IK method for a chain. Every field is computed from forward kinematics
-/// of the returned `angles` (after clamping, if asked), never from the method's own belief.
+/// What an IK call is asked to do with the chain's joint limits: the option of every IK
+/// entry point (a named value, not a positional `bool`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Limits {
+    /// Solve as if the joints had no limits; the answer still says whether it is within
+    /// them ([`IkSolution::within_limits`]).
+    #[default]
+    Ignore,
+    /// Keep the answer within the limits as the method can: hard constraints inside the
+    /// solve where the method has them (the Clarabel QP), otherwise a branch inside the
+    /// limits where there is a choice (the closed forms) and a clamp after the solve (as
+    /// the thesis does). What was done is reported in [`IkSolution::limits`].
+    Respect,
+}
+
+/// What a method did with the joint limits, reported in every answer
+/// ([`IkSolution::limits`]), so that a method that ignores them says so.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum LimitHandling {
+    /// The limits played no part in the solve (asked [`Limits::Ignore`], or a method that
+    /// cannot use them).
+    Ignored,
+    /// The method's answer was clamped to the limits after it ended (the thesis's
+    /// "Restricciones"; a closed form first picks a branch inside them when there is one).
+    ClampedAfter,
+    /// The limits were hard constraints of the solve: every iterate stayed within them.
+    Enforced,
+}
+
+impl LimitHandling {
+    /// The word used in JSON and tables: `"ignored"`, `"clamped_after"` or `"enforced"`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            LimitHandling::Ignored => "ignored",
+            LimitHandling::ClampedAfter => "clamped_after",
+            LimitHandling::Enforced => "enforced",
+        }
+    }
+}
+
+/// The report of an inner numerical solver that a method calls at each step (the Clarabel
+/// QP's conic solver): its status on the last call and its work.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SolverReport {
+    /// The inner solver's status on its last call, e.g. Clarabel's `"Solved"` (how the IK
+    /// ended is [`IkSolution::status`]).
+    pub status: String,
+    /// The inner problems solved (one per step, and one per retry after a failed one).
+    pub solves: usize,
+    /// The inner solver's iterations, summed over those problems (Clarabel's interior-point
+    /// iterations).
+    pub iterations: usize,
+}
+
+/// The answer of every IK method of the library: the one solution type, returned by the
+/// [`IkSolver`] interface, the thesis's methods and the closed forms alike. Every field is
+/// computed from forward kinematics of the returned `angles` (after clamping, if any) and
+/// from the chain's limits, never from the method's own belief. Joints are numbered from 0
+/// everywhere (indices into `angles` and [`Chain::joints`]).
+///
+/// `A` is the angles' storage: a `Vec` (the default), or [`JointValues`] for the entry
+/// points that do not touch the heap ([`StackSolution`]).
+///
+/// ```
+/// use screwkin::prelude::*;
+/// let leg = screwkin::robonova::model::robonova_right_leg::<Nalgebra<f64>>();
+/// // A target the knee reaches bent backwards only: beyond its 30 deg upper limit.
+/// let target = *leg.fk_space(&[0.0, -0.3, 0.9, -0.3, 0.0]).unwrap().translation();
+/// let task = TaskF64::position([target.x, target.y, target.z]);
+/// let free = Dls::default().solve(&leg, &task, &[0.0; 5], &IkOptions::default()).unwrap();
+/// // Reached, but not within the limits: the answer says so, and is not `solved`.
+/// assert!(free.reached && free.status == IkStatus::Converged);
+/// assert_eq!(free.limits, LimitHandling::Ignored);
+/// assert!(!free.within_limits && !free.solved());
+/// assert_eq!(free.limit_violations, leg.limit_violations(&free.angles).unwrap());
+/// // With the limits respected, DLS clamps after the solve and says that it did.
+/// let held = Dls::default().solve(&leg, &task, &[0.0; 5], &IkOptions::within_limits());
+/// let held = held.unwrap();
+/// assert!(held.within_limits && held.limits == LimitHandling::ClampedAfter);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
-pub struct IkSolution<B: Backend> {
-    /// One value per joint (radians), 0 for the joints the method leaves alone; for a
-    /// method run from a configuration `q0`, the increments from it.
-    pub angles: Vec<B::Scalar>,
+pub struct IkSolution<B: Backend, A = Vec<<B as FieldBackend>::Scalar>> {
+    /// One value per joint (radians for a revolute joint), 0 for the joints the method
+    /// leaves alone; for a method run from a configuration `q0`, the increments from it.
+    pub angles: A,
     /// The end effector's pose reached with these angles, by forward kinematics (after
-    /// clamping, if asked): for a leg, the foot.
+    /// clamping, if any): for a leg, the foot.
     pub end_effector: SE3<B>,
     /// The distance from the reached position to the target (model units).
     pub position_error: B::Scalar,
     /// The angle (radians) between the reached and the asked orientation, for the methods
-    /// that ask for one (the level sole of `lateral`, the three-joint methods, the task of
-    /// the numerical methods); `None` for position-only methods.
+    /// that ask for one (the level sole of `lateral`, the three-joint methods, a pose task);
+    /// `None` for position-only methods.
     pub orientation_error: Option<B::Scalar>,
     /// Whether the target was reached: `position_error` within [`reach_tolerance`] and, if
-    /// asked, `orientation_error` within [`REACH_TOLERANCE`].
+    /// asked, `orientation_error` within [`REACH_TOLERANCE`]. Says nothing of the limits:
+    /// see [`IkSolution::within_limits`] and [`IkSolution::solved`].
     pub reached: bool,
     /// How the method ended.
     pub status: IkStatus,
     /// Iterations used (1 for the non-iterative methods).
     pub iterations: usize,
+    /// Whether every returned angle lies within its joint's limits ([`Chain::within_limits`]),
+    /// whatever the method did with them.
+    pub within_limits: bool,
+    /// The joints whose returned angles lie outside their limits, numbered from 0 (empty
+    /// exactly when `within_limits`).
+    pub limit_violations: JointList,
+    /// What the method did with the limits.
+    pub limits: LimitHandling,
     /// The joints whose angles were clamped to their limits after the method ended (as the
-    /// thesis does), numbered from 1; `reached` and the errors are those after clamping.
-    pub clamped: Vec<usize>,
-    /// The position error after each iteration (one entry for the non-iterative methods).
+    /// thesis does), numbered from 0; `reached` and the errors are those after clamping.
+    pub clamped: JointList,
+    /// The position error after each iteration (one entry for the non-iterative methods;
+    /// empty for the entry points that do not touch the heap).
     pub residuals: Vec<B::Scalar>,
+    /// The inner solver's report, for the methods that call one at each step (the Clarabel
+    /// QP); `None` otherwise.
+    pub solver: Option<SolverReport>,
+}
+
+/// An [`IkSolution`] with its angles on the stack ([`JointValues`]), returned by the entry
+/// points that do not touch the heap (`*_no_heap`): the same type, the same fields, computed
+/// the same way; `residuals` is left empty.
+pub type StackSolution<B> = IkSolution<B, JointValues<<B as FieldBackend>::Scalar>>;
+
+impl<B: Backend, A> IkSolution<B, A> {
+    /// Whether the answer is a success a robot can execute: the target `reached` (by forward
+    /// kinematics) and every angle `within_limits`.
+    pub fn solved(&self) -> bool {
+        self.reached && self.within_limits
+    }
+}
+
+/// Whether `q` lies within the chain's limits, and the joints outside them (numbered from 0),
+/// without allocating (for up to [`MAX_STACK_JOINTS`] joints outside). A configuration that
+/// the chain refuses (wrong count, not finite) counts as outside at every joint.
+pub(crate) fn limits_of<B: Backend>(chain: &Chain<B>, q: &[B::Scalar]) -> (bool, JointList) {
+    if q.len() != chain.dof() || chain.check_configuration(q).is_err() {
+        return (false, (0..chain.dof()).collect());
+    }
+    let outside: JointList = chain
+        .joints()
+        .iter()
+        .zip(q)
+        .enumerate()
+        .filter(|(_, (j, &x))| x < j.lower || x > j.upper)
+        .map(|(i, _)| i)
+        .collect();
+    (outside.is_empty(), outside)
 }
 
 /// Whether a pose reaches `target` (and `orientation`, if asked) within the tolerances of
@@ -201,8 +363,9 @@ pub fn position_error<B: Backend>(pose: &SE3<B>, target: &B::Vec3) -> B::Scalar 
 }
 
 /// Clamps a solution's angles to the limits after the solve, as the thesis does, and
-/// re-evaluates its pose and position error at the clamped angles; the joints clamped are
-/// recorded (numbered from 1), the other fields kept.
+/// re-evaluates its pose, errors and limits at the clamped angles; the joints clamped are
+/// recorded (numbered from 0) and [`IkSolution::limits`] is [`LimitHandling::ClampedAfter`],
+/// the other fields kept.
 ///
 /// `orientation` is the orientation the method was asked for (`None` for a position-only
 /// method), so that `reached` is judged as the method's was.
@@ -220,6 +383,7 @@ pub fn clamp_solution<B: Backend>(
         residuals.push(position_error);
     }
     let status = solution.status.after_clamping(&clamped, reached);
+    let (within_limits, limit_violations) = limits_of(chain, &angles);
     Ok(IkSolution {
         angles,
         end_effector,
@@ -227,6 +391,9 @@ pub fn clamp_solution<B: Backend>(
         orientation_error,
         reached,
         status,
+        within_limits,
+        limit_violations,
+        limits: LimitHandling::ClampedAfter,
         clamped,
         residuals,
         ..solution
@@ -234,12 +401,12 @@ pub fn clamp_solution<B: Backend>(
 }
 
 /// Clamps each value to its joint's limits, as the thesis's "Restricciones" do after the
-/// solve; returns the clamped values and the joints clamped (numbered from 1).
+/// solve; returns the clamped values and the joints clamped (numbered from 0).
 pub fn clamp_to_limits<B: Backend>(
     chain: &Chain<B>,
     q: &[B::Scalar],
-) -> (Vec<B::Scalar>, Vec<usize>) {
-    let mut clamped = Vec::new();
+) -> (Vec<B::Scalar>, JointList) {
+    let mut clamped = JointList::new();
     let out = chain
         .joints()
         .iter()
@@ -248,7 +415,7 @@ pub fn clamp_to_limits<B: Backend>(
         .map(|(i, (j, &x))| {
             let y = x.max(j.lower).min(j.upper);
             if y != x {
-                clamped.push(i + 1);
+                clamped.push(i);
             }
             y
         })
@@ -272,6 +439,130 @@ fn final_status(status: IkStatus, reached: bool, iterations: usize) -> IkStatus 
 /// The most joints that [`JointValues`] holds: the IK entry points that do not touch the
 /// heap (`*_no_heap`) take chains of at most this many joints (the Robonova leg has 5).
 pub const MAX_STACK_JOINTS: usize = 8;
+
+/// A list of joints by index (from 0, in increasing order): the joints outside their limits
+/// and the joints clamped of an [`IkSolution`]. Up to [`MAX_STACK_JOINTS`] indices are held
+/// inline, so that a stack-held answer ([`StackSolution`]) does not touch the heap; a longer
+/// list moves to the heap. It dereferences to a slice of indices and compares with slices,
+/// arrays and `Vec`s of them.
+///
+/// ```
+/// use screwkin::ik::JointList;
+/// let mut joints = JointList::new();
+/// joints.push(1);
+/// joints.push(4);
+/// assert_eq!(joints, [1, 4]);
+/// assert_eq!(joints.as_slice(), &[1, 4]);
+/// let many: JointList = (0..20).collect();
+/// assert_eq!(many.len(), 20);
+/// ```
+#[derive(Clone, Default)]
+pub struct JointList {
+    inline: [usize; MAX_STACK_JOINTS],
+    len: usize,
+    spilled: Vec<usize>,
+}
+
+impl JointList {
+    /// The empty list (no allocation).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Appends joint `j`.
+    pub fn push(&mut self, j: usize) {
+        if self.spilled.is_empty() && self.len < MAX_STACK_JOINTS {
+            self.inline[self.len] = j;
+            self.len += 1;
+        } else {
+            if self.spilled.is_empty() {
+                self.spilled.extend_from_slice(&self.inline[..self.len]);
+            }
+            self.spilled.push(j);
+        }
+    }
+
+    /// The indices.
+    pub fn as_slice(&self) -> &[usize] {
+        if self.spilled.is_empty() {
+            &self.inline[..self.len]
+        } else {
+            &self.spilled
+        }
+    }
+
+    /// The indices as a `Vec`.
+    pub fn to_vec(&self) -> Vec<usize> {
+        self.as_slice().to_vec()
+    }
+}
+
+impl std::ops::Deref for JointList {
+    type Target = [usize];
+    fn deref(&self) -> &[usize] {
+        self.as_slice()
+    }
+}
+
+impl std::fmt::Debug for JointList {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.as_slice()).finish()
+    }
+}
+
+impl PartialEq for JointList {
+    fn eq(&self, other: &Self) -> bool {
+        self.as_slice() == other.as_slice()
+    }
+}
+
+impl Eq for JointList {}
+
+impl PartialEq<[usize]> for JointList {
+    fn eq(&self, other: &[usize]) -> bool {
+        self.as_slice() == other
+    }
+}
+
+impl<const N: usize> PartialEq<[usize; N]> for JointList {
+    fn eq(&self, other: &[usize; N]) -> bool {
+        self.as_slice() == other
+    }
+}
+
+impl PartialEq<Vec<usize>> for JointList {
+    fn eq(&self, other: &Vec<usize>) -> bool {
+        self.as_slice() == other.as_slice()
+    }
+}
+
+impl FromIterator<usize> for JointList {
+    fn from_iter<I: IntoIterator<Item = usize>>(iter: I) -> Self {
+        let mut out = JointList::new();
+        for j in iter {
+            out.push(j);
+        }
+        out
+    }
+}
+
+impl<'a> IntoIterator for &'a JointList {
+    type Item = &'a usize;
+    type IntoIter = std::slice::Iter<'a, usize>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.as_slice().iter()
+    }
+}
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for JointList {
+    fn serialize<S: serde::Serializer>(
+        &self,
+        serializer: S,
+    ) -> std::result::Result<S::Ok, S::Error> {
+        self.as_slice().serialize(serializer)
+    }
+}
 
 /// One value per joint of a chain (radians for a revolute joint), on the stack: at most
 /// [`MAX_STACK_JOINTS`] of them. It dereferences to the slice of its values, so that
@@ -336,32 +627,10 @@ impl<T> AsRef<[T]> for JointValues<T> {
     }
 }
 
-/// An IK result that does not touch the heap: the fields of [`IkSolution`] that a single
-/// solve needs, with the angles in [`JointValues`]. As there, every field is computed from
-/// forward kinematics of the returned `angles`, never from the method's own belief. Returned
-/// by the `*_no_heap` entry points ([`closed_form::sagittal_two_joint_no_heap`],
-/// [`thesis::sagittal_two_joint_fixpoint_no_heap`]), which do not clamp to the limits; their
-/// results equal the corresponding [`IkSolution`]'s fields (tests/no_heap_ik.rs).
-#[derive(Clone, Debug, PartialEq)]
-pub struct StackSolution<B: Backend> {
-    /// One value per joint (radians), 0 for the joints the method leaves alone.
-    pub angles: JointValues<B::Scalar>,
-    /// The end effector's pose reached with these angles, by forward kinematics.
-    pub end_effector: SE3<B>,
-    /// The distance from the reached position to the target (model units).
-    pub position_error: B::Scalar,
-    /// Whether the target was reached: `position_error` within [`reach_tolerance`].
-    pub reached: bool,
-    /// How the method ended.
-    pub status: IkStatus,
-    /// Iterations used (1 for the non-iterative methods).
-    pub iterations: usize,
-}
-
 impl<B: Backend> StackSolution<B> {
     /// Judges the `angles` a position-only method returned: forward kinematics, the position
-    /// error, whether `target` is reached and the final status (as [`finish`] does, without
-    /// clamping).
+    /// error, whether `target` is reached, the limits and the final status (as [`finish`]
+    /// does, without clamping).
     pub(crate) fn judged(
         chain: &Chain<B>,
         angles: JointValues<B::Scalar>,
@@ -371,6 +640,7 @@ impl<B: Backend> StackSolution<B> {
     ) -> Result<Self> {
         let end_effector = chain.fk_space(&angles)?;
         Ok(Self::judged_pose(
+            chain,
             angles,
             end_effector,
             target,
@@ -382,6 +652,7 @@ impl<B: Backend> StackSolution<B> {
     /// [`StackSolution::judged`] with `end_effector` the forward kinematics of `angles`,
     /// already computed.
     pub(crate) fn judged_pose(
+        chain: &Chain<B>,
         angles: JointValues<B::Scalar>,
         end_effector: SE3<B>,
         target: &B::Vec3,
@@ -389,13 +660,21 @@ impl<B: Backend> StackSolution<B> {
         iterations: usize,
     ) -> Self {
         let (position_error, _, reached) = reaches(&end_effector, target, None);
-        StackSolution {
+        let (within_limits, limit_violations) = limits_of(chain, &angles);
+        IkSolution {
             angles,
             end_effector,
             position_error,
+            orientation_error: None,
             reached,
             status: final_status(status, reached, iterations),
             iterations: iterations.max(1),
+            within_limits,
+            limit_violations,
+            limits: LimitHandling::Ignored,
+            clamped: JointList::new(),
+            residuals: Vec::new(),
+            solver: None,
         }
     }
 }
@@ -412,13 +691,14 @@ pub(crate) struct Ending<B: Backend> {
     pub orientation: Option<SO3<B>>,
 }
 
-/// Finishes a solution: evaluates the pose reached, its errors, and whether it reaches the
-/// target; then, if asked, clamps to the limits ([`clamp_solution`]).
+/// Finishes a solution: evaluates the pose reached, its errors, whether it reaches the
+/// target and whether it is within the limits; then, with [`Limits::Respect`], clamps to the
+/// limits ([`clamp_solution`]).
 pub(crate) fn finish<B: Backend>(
     chain: &Chain<B>,
     angles: Vec<B::Scalar>,
     target: &B::Vec3,
-    limits: bool,
+    limits: Limits,
     ending: Ending<B>,
 ) -> Result<IkSolution<B>> {
     let end_effector = chain.fk_space(&angles)?;
@@ -429,6 +709,7 @@ pub(crate) fn finish<B: Backend>(
         residuals.push(position_error);
     }
     let status = final_status(ending.status, reached, ending.iterations);
+    let (within_limits, limit_violations) = limits_of(chain, &angles);
     let solution = IkSolution {
         angles,
         end_effector,
@@ -437,12 +718,15 @@ pub(crate) fn finish<B: Backend>(
         reached,
         status,
         iterations: ending.iterations.max(1),
-        clamped: Vec::new(),
+        within_limits,
+        limit_violations,
+        limits: LimitHandling::Ignored,
+        clamped: JointList::new(),
         residuals,
+        solver: None,
     };
-    if limits {
-        clamp_solution(chain, solution, target, orientation)
-    } else {
-        Ok(solution)
+    match limits {
+        Limits::Respect => clamp_solution(chain, solution, target, orientation),
+        Limits::Ignore => Ok(solution),
     }
 }

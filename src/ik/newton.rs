@@ -64,11 +64,11 @@ impl Default for IterationOptions {
 
 /// The damping `lambda` of the damped-least-squares baseline (model units): the command
 /// line, the comparison and the benches use this one value.
-pub const DEFAULT_DLS_DAMPING: f64 = 0.05;
+pub(crate) const DEFAULT_DLS_DAMPING: f64 = 0.05;
 
 /// Which linear solve a Newton step uses.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum NewtonStep {
+pub(crate) enum NewtonStep {
     /// The SVD pseudo-inverse.
     PseudoInverse,
     /// Damped least squares with this damping `lambda`.
@@ -92,7 +92,7 @@ fn norm(e: &[f64]) -> f64 {
 }
 
 /// Newton-Raphson (or damped least squares) from `q0` towards `task`.
-pub fn solve<B: Backend<Scalar = f64>>(
+pub(crate) fn solve<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     task: &Task<B>,
     q0: &[f64],

@@ -24,9 +24,9 @@
 //! needs). The model is divided by `|e|^2` so that those defaults stay accurate as the
 //! residual shrinks (see `StepSolver::step`).
 
-use super::newton::IterationOptions;
+use super::solver::{IkOptions, IkSolver};
 use super::task::{finish_iterative, Task};
-use super::{IkSolution, IkStatus, STALL_WINDOW};
+use super::{IkSolution, IkStatus, LimitHandling, Limits, SolverReport, STALL_WINDOW};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
@@ -35,42 +35,54 @@ use clarabel::solver::{
     DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
 
-/// The QP baseline's options.
+/// Sequential QP on the Clarabel conic solver (this module): each step a damped
+/// Gauss-Newton QP with the joint limits as hard constraints ([`Limits::Respect`]) and a
+/// second-order-cone trust region. Its answer reports Clarabel's work in
+/// [`IkSolution::solver`].
+///
+/// ```
+/// use screwkin::prelude::*;
+/// let leg = screwkin::robonova::model::robonova_right_leg::<NalgebraF64>();
+/// let p = *leg.fk_space(&[0.0, -0.2, 0.5, -0.3, 0.0]).unwrap().translation();
+/// let task = TaskF64::position([p.x, p.y, p.z]);
+/// let s = ClarabelQp::default().solve(&leg, &task, &[0.0; 5], &IkOptions::within_limits());
+/// let s = s.unwrap();
+/// assert!(s.solved() && s.limits == LimitHandling::Enforced);
+/// assert!(s.solver.unwrap().solves >= 1);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct QpOptions {
-    /// The stopping rule.
-    pub iterations: IterationOptions,
-    /// Respect the joint limits as hard constraints.
-    pub limits: bool,
-    /// The Levenberg-Marquardt damping `mu` (added to `J^T J`).
+pub struct ClarabelQp {
+    /// The Levenberg-Marquardt damping `mu` added to `J^T J`.
     pub damping: f64,
     /// The initial trust radius (radians).
     pub trust_radius: f64,
 }
 
-impl Default for QpOptions {
+impl Default for ClarabelQp {
     fn default() -> Self {
-        QpOptions {
-            iterations: IterationOptions::default(),
-            limits: true,
+        ClarabelQp {
             damping: 1e-9,
             trust_radius: 0.5,
         }
     }
 }
 
-/// The QP baseline's answer: the solution and the status of Clarabel's last solve.
-#[derive(Clone, Debug, PartialEq)]
-pub struct QpSolution<B: Backend<Scalar = f64>> {
-    /// The IK solution (angles inside the limits when asked).
-    pub solution: IkSolution<B>,
-    /// Clarabel's status on the last QP, e.g. `"Solved"` (how the IK ended is
-    /// `solution.status`).
-    pub solver_status: String,
-    /// The QPs Clarabel was given (one per step, and one per retry after a failed QP).
-    pub qp_solves: usize,
-    /// Clarabel's interior-point iterations, summed over those QPs.
-    pub interior_point_iterations: usize,
+impl<B: Backend<Scalar = f64>> IkSolver<B> for ClarabelQp {
+    fn name(&self) -> &'static str {
+        "qp"
+    }
+    fn limit_handling(&self) -> LimitHandling {
+        LimitHandling::Enforced
+    }
+    fn solve(
+        &self,
+        chain: &Chain<B>,
+        task: &Task<B>,
+        seed: &[f64],
+        options: &IkOptions,
+    ) -> Result<IkSolution<B>> {
+        solve(chain, task, seed, self, options)
+    }
 }
 
 /// The QP of every step of one solve, on one Clarabel solver.
@@ -165,24 +177,15 @@ impl StepSolver {
         CscMatrix::new(n, n, colptr, rowval, self.p.clone())
     }
 
-    /// One QP step: the minimiser of the model within the trust region and the bounds
-    /// `bounds[i] = (lower - q_i, upper - q_i)` on the step.
-    fn step(
-        &mut self,
-        j: &[Vec<f64>],
-        e: &[f64],
-        bounds: &[(f64, f64)],
-        radius: f64,
-        mu: f64,
-    ) -> Result<(Vec<f64>, SolverStatus)> {
-        self.solves += 1;
+    /// Writes the step's `P`, `q` and `b` (see [`StepSolver::step`]).
+    fn fill(&mut self, j: &[Vec<f64>], e: &[f64], bounds: &[(f64, f64)], radius: f64, mu: f64) {
         let n = bounds.len();
         let m = j.len();
         // P = (J^T J + mu I) / |e|^2 (upper triangle), q = -J^T e / |e|^2: the model divided
         // by |e|^2, which leaves its minimiser alone. Its value at dq = 0 is 0 and its
         // minimum is at least -1/2 (|J dq - e|^2 >= 0), so Clarabel's duality-gap test, an
         // absolute 1e-8 for objectives below 1, asks for 1e-8 |e|^2 of the undivided model
-        // whatever the size of e. Measured (2026-12-18, Clarabel 0.11.1 at its defaults):
+        // whatever the size of e. Measured (Clarabel 0.11 at its defaults):
         // with the division, the comparison's QP within the limits (`screwkin reproduce`)
         // reaches all 422 targets reachable within them; without it, 412, the others
         // stalling on inexact steps; and the free steps of this module's test leave a
@@ -209,6 +212,21 @@ impl StepSolver {
             self.b[row] = if upper { hi } else { -lo };
         }
         self.b[self.limit_rows.len()] = radius;
+    }
+
+    /// One QP step: the minimiser of the model within the trust region and the bounds
+    /// `bounds[i] = (lower - q_i, upper - q_i)` on the step.
+    fn step(
+        &mut self,
+        j: &[Vec<f64>],
+        e: &[f64],
+        bounds: &[(f64, f64)],
+        radius: f64,
+        mu: f64,
+    ) -> Result<(Vec<f64>, SolverStatus)> {
+        self.solves += 1;
+        self.fill(j, e, bounds, radius, mu);
+        let n = bounds.len();
         let failed = |what: &str, e: &dyn std::fmt::Display| Error::SolverFailed {
             status: format!("{what}: {e}"),
         };
@@ -273,19 +291,34 @@ pub fn clarabel_settings() -> Result<DefaultSettings<f64>> {
         })
 }
 
-/// The SQP baseline from `q0` towards `task`.
-pub fn solve<B: Backend<Scalar = f64>>(
+/// The bounds the QP puts on each joint's absolute value: the chain's limits with
+/// [`Limits::Respect`], none (infinite) otherwise.
+fn qp_limits<B: Backend<Scalar = f64>>(chain: &Chain<B>, options: &IkOptions) -> Vec<(f64, f64)> {
+    chain
+        .joints()
+        .iter()
+        .map(|j| match options.limits {
+            Limits::Respect => (j.lower, j.upper),
+            Limits::Ignore => (f64::NEG_INFINITY, f64::INFINITY),
+        })
+        .collect()
+}
+
+/// Checks the inputs of a solve: the seed, the task, the stopping rule and the method's
+/// parameters (finite and positive).
+fn check_inputs<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     task: &Task<B>,
     q0: &[f64],
-    options: QpOptions,
-) -> Result<QpSolution<B>> {
+    params: &ClarabelQp,
+    options: &IkOptions,
+) -> Result<()> {
     chain.check_configuration(q0)?;
     task.check()?;
     options.iterations.check()?;
     for (what, x) in [
-        ("the damping", options.damping),
-        ("the trust radius", options.trust_radius),
+        ("the damping", params.damping),
+        ("the trust radius", params.trust_radius),
     ] {
         if !(x.is_finite() && x > 0.0) {
             return Err(Error::OutOfRange {
@@ -295,17 +328,86 @@ pub fn solve<B: Backend<Scalar = f64>>(
             });
         }
     }
-    let limits: Vec<(f64, f64)> = chain
-        .joints()
+    Ok(())
+}
+
+/// The conic problem of one step of the baseline, as [`ClarabelQp`] hands it to Clarabel:
+/// minimise `1/2 x^T P x + q^T x` subject to `A x + s = b`, `s` in `cones` (Clarabel's
+/// standard form), `x` the joint step. `P` holds the upper triangle of
+/// `(J^T J + mu I) / |e|^2`; `A`'s rows are each finite limit's (`+1` for an upper, `-1` for a
+/// lower limit, joint by joint), then the trust region's second-order cone
+/// `(radius, dq)`. For inspecting the QP, or for timing another solver or other settings on
+/// the same problem.
+#[derive(Clone, Debug)]
+pub struct StepQp {
+    /// `P`, upper triangle (n x n).
+    pub p: CscMatrix<f64>,
+    /// The linear term `q = -J^T e / |e|^2`.
+    pub q: Vec<f64>,
+    /// The constraint matrix `A`.
+    pub a: CscMatrix<f64>,
+    /// The right-hand side `b`.
+    pub b: Vec<f64>,
+    /// The cones: the limit rows' nonnegative cone (if any), then the trust region's.
+    pub cones: Vec<SupportedConeT<f64>>,
+}
+
+/// The QP of the first step of a [`ClarabelQp`] solve from `q0` (after moving `q0` onto the
+/// limits, as the solve does): the problem its first call to Clarabel is given.
+///
+/// ```
+/// use screwkin::prelude::*;
+/// let leg = screwkin::robonova::model::robonova_right_leg::<NalgebraF64>();
+/// let task = TaskF64::position([2.5, 4.0, -16.0]);
+/// let qp = screwkin::ik::qp::first_step_qp(
+///     &leg, &task, &[0.0; 5], &ClarabelQp::default(), &IkOptions::within_limits(),
+/// )
+/// .unwrap();
+/// // Two limit rows per joint and the cone's 1 + 5 rows.
+/// assert_eq!((qp.a.m, qp.a.n, qp.b.len()), (16, 5, 16));
+/// ```
+pub fn first_step_qp<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    task: &Task<B>,
+    q0: &[f64],
+    params: &ClarabelQp,
+    options: &IkOptions,
+) -> Result<StepQp> {
+    check_inputs(chain, task, q0, params, options)?;
+    let limits = qp_limits(chain, options);
+    let q: Vec<f64> = q0
         .iter()
-        .map(|j| {
-            if options.limits {
-                (j.lower, j.upper)
-            } else {
-                (f64::NEG_INFINITY, f64::INFINITY)
-            }
-        })
+        .zip(&limits)
+        .map(|(x, (lo, hi))| x.max(*lo).min(*hi))
         .collect();
+    let pose = chain.fk_space(&q)?;
+    let (e, j) = (task.error(&pose), task.jacobian(chain, &q, &pose)?);
+    let bounds: Vec<(f64, f64)> = limits
+        .iter()
+        .zip(&q)
+        .map(|((lo, hi), x)| (lo - x, hi - x))
+        .collect();
+    let mut steps = StepSolver::new(&limits);
+    steps.fill(&j, &e, &bounds, params.trust_radius, params.damping);
+    Ok(StepQp {
+        p: steps.p_matrix(chain.dof()),
+        q: steps.q,
+        a: steps.a,
+        b: steps.b,
+        cones: steps.cones,
+    })
+}
+
+/// The SQP baseline from `q0` towards `task` ([`ClarabelQp`]'s solve).
+pub(crate) fn solve<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    task: &Task<B>,
+    q0: &[f64],
+    params: &ClarabelQp,
+    options: &IkOptions,
+) -> Result<IkSolution<B>> {
+    check_inputs(chain, task, q0, params, options)?;
+    let limits = qp_limits(chain, options);
     let mut steps = StepSolver::new(&limits);
     let mut q: Vec<f64> = q0
         .iter()
@@ -315,11 +417,12 @@ pub fn solve<B: Backend<Scalar = f64>>(
     let cost = |pose: &crate::lie::SE3<B>| task.error(pose).iter().map(|x| x * x).sum::<f64>();
     let mut pose = chain.fk_space(&q)?;
     let mut current = cost(&pose);
-    let mut radius = options.trust_radius;
+    let mut radius = params.trust_radius;
     let mut residuals = Vec::new();
     let mut status = String::from("Unsolved");
     let mut iterations = 0;
     let it = options.iterations;
+    let damping = params.damping;
     let mut ending = IkStatus::MaxIterations;
     let (mut solved, mut failures) = (0usize, 0usize);
     let (mut best, mut since_best) = (current, 0usize);
@@ -338,7 +441,7 @@ pub fn solve<B: Backend<Scalar = f64>>(
             .zip(&q)
             .map(|((lo, hi), x)| (lo - x, hi - x))
             .collect();
-        let (dq, s) = match steps.step(&j, &e, &bounds, radius, options.damping) {
+        let (dq, s) = match steps.step(&j, &e, &bounds, radius, damping) {
             Ok(step) => step,
             Err(Error::SolverFailed { status: failure }) => {
                 // A QP Clarabel cannot solve (typically a degenerate, tiny trust region at a
@@ -407,13 +510,18 @@ pub fn solve<B: Backend<Scalar = f64>>(
     if solved == 0 && failures > 0 {
         return Err(Error::SolverFailed { status });
     }
-    let solution = finish_iterative(chain, task, q, iterations, ending, it.tolerance, residuals)?;
-    Ok(QpSolution {
-        solution,
-        solver_status: status,
-        qp_solves: steps.solves,
-        interior_point_iterations: steps.iterations,
-    })
+    let mut solution =
+        finish_iterative(chain, task, q, iterations, ending, it.tolerance, residuals)?;
+    solution.limits = match options.limits {
+        Limits::Respect => LimitHandling::Enforced,
+        Limits::Ignore => LimitHandling::Ignored,
+    };
+    solution.solver = Some(SolverReport {
+        status,
+        solves: steps.solves,
+        iterations: steps.iterations,
+    });
+    Ok(solution)
 }
 
 #[cfg(test)]
@@ -453,7 +561,7 @@ mod tests {
         for e in &free_steps {
             let (dq, _) = solver.step(&j, e, &free, 0.5, mu).unwrap();
             // Inside the trust region and the limits, so the gradient vanishes. The bound is
-            // measured, not derived: on 2026-12-18 (Clarabel 0.11.1, as locked) at most
+            // measured, not derived: with Clarabel 0.11.1 (as locked) at most
             // 2.3e-10 |e|, a margin of 4; without the model's division by |e|^2, about
             // 8e-9 |e| from |e| = 0.1 down, which fails it. Clarabel's stopping rule alone
             // (dual residual below 1e-8 of |q| = |J^T e| / |e|^2, about 2.9 / |e| here)

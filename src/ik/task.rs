@@ -1,7 +1,7 @@
-//! The task the numerical IK methods drive to zero: the foot position, and optionally its
-//! orientation with a weight.
+//! The task every IK method is given: the end effector's position, and optionally its
+//! orientation with a weight; and the judgement of an answer against it.
 
-use super::{IkSolution, IkStatus};
+use super::{limits_of, IkSolution, IkStatus, JointList, LimitHandling};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
@@ -9,7 +9,16 @@ use crate::lie::{LieGroup, SE3, SO3};
 use crate::validate::check_lengths;
 
 /// A target for the end effector: a position, and optionally an orientation with a weight
-/// (cm per radian: how many cm of position error one radian of orientation error is worth).
+/// (in the chain's length unit per radian: how much position error one radian of
+/// orientation error is worth; cm per radian for the Robonova, m per radian for a URDF).
+///
+/// ```
+/// use screwkin::prelude::*;
+/// let g = SE3F64::from_translation([0.1, 0.2, 0.3]).unwrap();
+/// let t = TaskF64::pose(&g, 0.5);
+/// assert_eq!(t.error(&g), vec![0.0; 6]);
+/// assert_eq!(TaskF64::position([0.1, 0.2, 0.3]).error(&g), vec![0.0; 3]);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Task<B: Backend<Scalar = f64>> {
     /// The target position.
@@ -24,6 +33,15 @@ impl<B: Backend<Scalar = f64>> Task<B> {
         Task {
             position: B::vec3(p[0], p[1], p[2]),
             orientation: None,
+        }
+    }
+
+    /// A full pose task: the position and orientation of `target`, the orientation weighted
+    /// by `weight` (length units per radian).
+    pub fn pose(target: &SE3<B>, weight: f64) -> Self {
+        Task {
+            position: target.translation().clone(),
+            orientation: Some((target.rotation().clone(), weight)),
         }
     }
 
@@ -58,7 +76,12 @@ impl<B: Backend<Scalar = f64>> Task<B> {
     /// The task Jacobian at `q`: rows of `d(error)/dq` up to sign, i.e. the rows of
     /// `[J_p; w J_w]` with `J_p` column `i` = `v_i + w_i x p` and `J_w` column `i` = `w_i`
     /// from the spatial Jacobian (Lynch & Park 2017, Sec. 5.1.1).
-    pub fn jacobian(&self, chain: &Chain<B>, q: &[f64], pose: &SE3<B>) -> Result<Vec<Vec<f64>>> {
+    pub(crate) fn jacobian(
+        &self,
+        chain: &Chain<B>,
+        q: &[f64],
+        pose: &SE3<B>,
+    ) -> Result<Vec<Vec<f64>>> {
         let js = chain.space_jacobian(q)?;
         let p = pose.translation();
         let cols: Vec<[f64; 3]> = js
@@ -87,6 +110,41 @@ impl<B: Backend<Scalar = f64>> Task<B> {
             r.compose(&pose.rotation().inverse()).log().angle()
         })
     }
+
+    /// Judges `angles` against this task: forward kinematics of the angles, the position and
+    /// orientation errors, whether the task is reached ([`super::reaches`]), whether the
+    /// angles are within the chain's limits, and `status` as forward kinematics judges it (a
+    /// claim of success that misses is [`IkStatus::Missed`]). The judgement every answer of
+    /// the library goes through, for a user's own method too ([`super::IkSolver`]).
+    pub fn judge(
+        &self,
+        chain: &Chain<B>,
+        angles: Vec<f64>,
+        status: IkStatus,
+        iterations: usize,
+    ) -> Result<IkSolution<B>> {
+        self.check()?;
+        let pose = chain.fk_space(&angles)?;
+        let orientation = self.orientation.as_ref().map(|(r, _)| r);
+        let (position_error, orientation_error, reached) =
+            super::reaches(&pose, &self.position, orientation);
+        let (within_limits, limit_violations) = limits_of(chain, &angles);
+        Ok(IkSolution {
+            angles,
+            end_effector: pose,
+            position_error,
+            orientation_error,
+            reached,
+            status: status.judged(reached),
+            iterations: iterations.max(1),
+            within_limits,
+            limit_violations,
+            limits: LimitHandling::Ignored,
+            clamped: JointList::new(),
+            residuals: vec![position_error],
+            solver: None,
+        })
+    }
 }
 
 /// The solution an iterative method ends with at `q`: the pose and its errors, with the
@@ -100,28 +158,15 @@ pub(crate) fn finish_iterative<B: Backend<Scalar = f64>>(
     iterations: usize,
     status: IkStatus,
     tolerance: f64,
-    mut residuals: Vec<f64>,
+    residuals: Vec<f64>,
 ) -> Result<IkSolution<B>> {
     let pose = chain.fk_space(&q)?;
-    let position_error = task.position_error(&pose);
-    let met = position_error <= tolerance && task.orientation_error(&pose) <= tolerance;
-    if residuals.is_empty() {
-        residuals.push(position_error);
+    let met = task.position_error(&pose) <= tolerance && task.orientation_error(&pose) <= tolerance;
+    // Met a tolerance looser than the reach tolerance, and missed: not a success (judge).
+    let status = if met { IkStatus::Converged } else { status };
+    let mut s = task.judge(chain, q, status, iterations)?;
+    if !residuals.is_empty() {
+        s.residuals = residuals;
     }
-    let orientation = task.orientation.as_ref().map(|(r, _)| r);
-    let (position_error, orientation_error, reached) =
-        super::reaches(&pose, &task.position, orientation);
-    // Met a tolerance looser than the reach tolerance, and missed: not a success.
-    let status = if met { IkStatus::Converged } else { status }.judged(reached);
-    Ok(IkSolution {
-        angles: q,
-        end_effector: pose,
-        position_error,
-        orientation_error,
-        reached,
-        status,
-        iterations: iterations.max(1),
-        clamped: Vec::new(),
-        residuals,
-    })
+    Ok(s)
 }

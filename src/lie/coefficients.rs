@@ -114,10 +114,9 @@ fn estrin_powers<T: Real>(theta_sq: T) -> [T; 4] {
 /// `sum_k c[k] x^k` for the 11 coefficients `c`, by Estrin's scheme (pairs, then pairs of
 /// pairs, with the powers of [`estrin_powers`]): the same terms as Horner's rule, in a chain
 /// of seven dependent operations instead of twenty (no fused multiply-add on baseline
-/// x86-64), so that the three coefficients are ready sooner: the SO(3) exponential took
-/// 12.8 to 13.0 ns this way, 22.5 to 23.7 by Horner and 25 to 35 by `sin_cos`, by hand
-/// (`benches/HISTORY.md`, 2026-12-22). Horner's rule is the more accurate (at most 0.94, 0.51
-/// and 0.80 eps on the same 20,000 angles, by an emulation like the script's) but slower.
+/// x86-64), so that the three coefficients are ready sooner: faster than Horner's rule and
+/// than `sin_cos` (`benches/lie_groups.rs`). Horner's rule is a little more accurate
+/// (within an ulp either way; `tests/coefficients.rs` bounds this one) but slower.
 #[inline]
 fn exp_series<T: Real>(c: &[f64; EXP_TERMS], [x, x2, x4, x8]: [T; 4]) -> T {
     let l = |i: usize| T::lit(c[i]);
@@ -186,14 +185,11 @@ pub fn sin_and_one_minus_cos<T: Real>(theta: T) -> (T, T) {
 
 /// `[1 / theta, 1 / theta^2, 1 / theta^3]` from one division, `1 / (theta theta)`: the
 /// coefficients below multiply by them instead of dividing: one division instead of three,
-/// depending on `theta` only. It could run while `sin_cos` does, but the compiler places it
-/// after the call (in each of the four `sincos` calls of the `lie_groups` bench's optimised
-/// build, no `divsd` comes between the `sqrtsd` and the call; `objdump -d`, 2026-12-22). The
-/// SE(3) exponential's ratio to its peer went from 1.84 to 1.69 between two runs
-/// (`benches/HISTORY.md`, 2026-12-21), when every angle from [`SERIES_THRESHOLD`] on took
-/// this branch (since then, from [`EXP_SERIES_THRESHOLD`] on). A product by the rounded
-/// reciprocals is within about 4 ulp of the quotient, against half an ulp before
-/// (`tests/coefficients.rs` checks every coefficient against 50-digit values to 8 eps).
+/// depending on `theta` only (the compiler may place it after the `sin_cos` call or beside
+/// it). The angles from [`EXP_SERIES_THRESHOLD`] on take this branch. A product by the
+/// rounded reciprocals is within about 4 ulp of the quotient, against half an ulp for three
+/// divisions (`tests/coefficients.rs` checks every coefficient against 50-digit values to
+/// 8 eps).
 #[inline]
 fn reciprocal_powers<T: Real>(theta: T) -> [T; 3] {
     let inv_sq = T::one() / (theta * theta);
@@ -404,4 +400,82 @@ fn inverse_jacobian_coefficient_impl<T: Real>(theta_sq: T, theta: impl FnOnce() 
         let half = theta / T::lit(2.0);
         T::one() / (theta * theta) - half.cos() / (T::lit(2.0) * theta * half.sin())
     }
+}
+
+/// Below this `sin^2(theta)` (`theta` below about 0.1), [`theta_over_sin_from_sq`] sums the
+/// series of `asin(s) / s` ([`ASIN_OVER_X_SERIES`]).
+pub const LOG_SERIES_SIN_SQ: f64 = 0.01;
+
+/// Above this cosine (`theta < pi / 4`) [`theta_over_sin_from_sq`] takes the angle from the
+/// sine, `asin(s)`, and below it from the cosine, `acos(c)`: each where its derivative,
+/// `1 / cos(theta)` or `1 / sin(theta)`, is at most `sqrt(2)`, so that the rounding of `s`
+/// and `c` is not amplified.
+pub const LOG_ASIN_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
+
+/// Taylor coefficients of `asin(s) / s` in powers of `s^2`:
+/// `C(2k, k) / (4^k (2k + 1))` (exact fractions; `proofs/series_coefficients.py` re-derives
+/// them with sympy). Nine terms: below [`LOG_SERIES_SIN_SQ`] the first omitted one is below
+/// `1e-20`.
+#[allow(clippy::eq_op)] // 1.0 / 1.0: every entry as the fraction that the sympy check reads
+pub const ASIN_OVER_X_SERIES: [f64; 9] = [
+    1.0 / 1.0,
+    1.0 / 6.0,
+    3.0 / 40.0,
+    5.0 / 112.0,
+    35.0 / 1152.0,
+    63.0 / 2816.0,
+    231.0 / 13312.0,
+    143.0 / 10240.0,
+    6435.0 / 557056.0,
+];
+
+/// `theta / sin(theta)` from `s^2 = sin^2(theta)` and `c = cos(theta)` (a point of the unit
+/// circle, `s^2 + c^2 = 1`, with `c >= -1/2`): the factor that turns the skew part
+/// `sin(theta) w` of a rotation into its rotation vector. Below [`LOG_SERIES_SIN_SQ`] it is
+/// the series of `asin(s) / s` in `s^2` (a smooth function whose derivative is finite at the
+/// identity); else `asin(s) / s` for `c >` [`LOG_ASIN_COS`] and `acos(c) / s` below it
+/// (one inverse trigonometric function, cheaper than `atan2`). 1 at `s = 0`.
+pub fn theta_over_sin_from_sq<T: Real>(s_sq: T, c: T) -> T {
+    match angle_from_sine_or_cosine(s_sq, c) {
+        Some(AngleAndInvSin { theta, inv_sin }) => theta * inv_sin,
+        None => asin_over_sin_series(s_sq),
+    }
+}
+
+/// The series branch of [`theta_over_sin_from_sq`]: `asin(s) / s` from [`ASIN_OVER_X_SERIES`]
+/// in powers of `s^2`.
+pub(crate) fn asin_over_sin_series<T: Real>(s_sq: T) -> T {
+    ASIN_OVER_X_SERIES
+        .iter()
+        .rev()
+        .fold(T::zero(), |acc, &a| acc * s_sq + T::lit(a))
+}
+
+/// An angle `theta` with `1 / sin(theta)`, from [`angle_from_sine_or_cosine`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct AngleAndInvSin<T> {
+    /// The angle.
+    pub(crate) theta: T,
+    /// `1 / sin(theta)`.
+    pub(crate) inv_sin: T,
+}
+
+/// The branch of [`theta_over_sin_from_sq`], in one place for it and `SO3::log_parts`:
+/// `None` below [`LOG_SERIES_SIN_SQ`] with `c > 0` (the series' branch, a small angle: a small
+/// sine with `c < 0` is an angle near pi, for which `acos(c)` is right); else the angle by
+/// `asin(s)` for `c >` [`LOG_ASIN_COS`] or `acos(c)` below it, with `1 / s`, written
+/// so that only products follow the call.
+#[inline]
+pub(crate) fn angle_from_sine_or_cosine<T: Real>(s_sq: T, c: T) -> Option<AngleAndInvSin<T>> {
+    if c > T::zero() && s_sq < T::lit(LOG_SERIES_SIN_SQ) {
+        return None;
+    }
+    let sin = s_sq.sqrt();
+    let inv_sin = sin.recip();
+    let theta = if c > T::lit(LOG_ASIN_COS) {
+        sin.asin()
+    } else {
+        c.acos()
+    };
+    Some(AngleAndInvSin { theta, inv_sin })
 }

@@ -25,6 +25,15 @@ pub use se3::SE3;
 pub use se3_tangent::Twist;
 pub use so3::{SO3Tangent, SO3};
 
+/// SO(3) on f64 with the nalgebra backend, the common case (sophus-rs's `Rotation3F64`).
+pub type SO3F64 = SO3<crate::backend::NalgebraF64>;
+/// The SO(3) tangent (a rotation vector) on f64 with the nalgebra backend.
+pub type SO3TangentF64 = SO3Tangent<crate::backend::NalgebraF64>;
+/// SE(3) on f64 with the nalgebra backend (sophus-rs's `Isometry3F64`).
+pub type SE3F64 = SE3<crate::backend::NalgebraF64>;
+/// A twist, the SE(3) tangent `[v; w]`, on f64 with the nalgebra backend.
+pub type TwistF64 = Twist<crate::backend::NalgebraF64>;
+
 use crate::backend::Real;
 use num_traits::One;
 use std::fmt::Debug;

@@ -2,7 +2,8 @@
 //! (the rotation vector `phi = theta w`, `w` a unit axis).
 
 use super::coefficients::{
-    exp_coefficients_from_sq, inverse_jacobian_coefficient_from_sq, sin_and_one_minus_cos,
+    angle_from_sine_or_cosine, asin_over_sin_series, exp_coefficients_from_sq,
+    inverse_jacobian_coefficient_from_sq, sin_and_one_minus_cos, AngleAndInvSin,
 };
 use super::matrix::{Mat3, SquareMatrix, TangentVector};
 use super::LieGroup;
@@ -239,7 +240,7 @@ impl<B: FieldBackend> SO3<B> {
     pub(crate) fn with_product(&self, r: B::Mat3, other_products: u32) -> Self {
         // Every stored count is below REORTHONORMALIZE_AFTER_PRODUCTS (reset here, 0 or copied
         // elsewhere; tests/so3_constructors.rs), so a plain sum cannot overflow: one product
-        // 4% faster than with two saturating additions (by hand, 2026-12-18).
+        // a little faster than with two saturating additions.
         let products = self.products + other_products + 1;
         if products >= REORTHONORMALIZE_AFTER_PRODUCTS {
             Self::reorthonormalized_from(&r)
@@ -249,8 +250,8 @@ impl<B: FieldBackend> SO3<B> {
     }
 
     /// The rare branch of [`SO3::compose`]. Inlined: kept out of line (`#[cold]`,
-    /// `#[inline(never)]`), it made 32 successive products 355 ns against 154 ns inlined
-    /// (criterion, 2026-12-16; nalgebra's `Rotation3`, which never corrects, 175 ns).
+    /// `#[inline(never)]`) it made a run of successive products about twice as slow
+    /// (`benches/lie_groups.rs`, the group of 32 products).
     #[inline]
     fn reorthonormalized_from(r: &B::Mat3) -> Self {
         SO3 {
@@ -523,83 +524,6 @@ pub(crate) fn skew_quadratic<B: FieldBackend>(
     ])
 }
 
-/// Below this `sin^2(theta)` (`theta` below about 0.1), [`theta_over_sin_from_sq`] sums the
-/// series of `asin(s) / s` ([`ASIN_OVER_X_SERIES`]).
-pub const LOG_SERIES_SIN_SQ: f64 = 0.01;
-
-/// Above this cosine (`theta < pi / 4`) [`theta_over_sin_from_sq`] takes the angle from the
-/// sine, `asin(s)`, and below it from the cosine, `acos(c)`: each where its derivative,
-/// `1 / cos(theta)` or `1 / sin(theta)`, is at most `sqrt(2)`, so that the rounding of `s`
-/// and `c` is not amplified.
-pub const LOG_ASIN_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
-
-/// Taylor coefficients of `asin(s) / s` in powers of `s^2`:
-/// `C(2k, k) / (4^k (2k + 1))` (exact fractions; `proofs/series_coefficients.py` re-derives
-/// them with sympy). Nine terms: below [`LOG_SERIES_SIN_SQ`] the first omitted one is below
-/// `1e-20`.
-#[allow(clippy::eq_op)] // 1.0 / 1.0: every entry as the fraction that the sympy check reads
-pub const ASIN_OVER_X_SERIES: [f64; 9] = [
-    1.0 / 1.0,
-    1.0 / 6.0,
-    3.0 / 40.0,
-    5.0 / 112.0,
-    35.0 / 1152.0,
-    63.0 / 2816.0,
-    231.0 / 13312.0,
-    143.0 / 10240.0,
-    6435.0 / 557056.0,
-];
-
-/// `theta / sin(theta)` from `s^2 = sin^2(theta)` and `c = cos(theta)` (a point of the unit
-/// circle, `s^2 + c^2 = 1`, with `c >= -1/2`): the factor that turns the skew part
-/// `sin(theta) w` of a rotation into its rotation vector. Below [`LOG_SERIES_SIN_SQ`] it is
-/// the series of `asin(s) / s` in `s^2` (a smooth function whose derivative is finite at the
-/// identity); else `asin(s) / s` for `c >` [`LOG_ASIN_COS`] and `acos(c) / s` below it
-/// (one inverse trigonometric function, cheaper than `atan2`). 1 at `s = 0`.
-pub fn theta_over_sin_from_sq<T: Real>(s_sq: T, c: T) -> T {
-    match angle_from_sine_or_cosine(s_sq, c) {
-        Some(AngleAndInvSin { theta, inv_sin }) => theta * inv_sin,
-        None => asin_over_sin_series(s_sq),
-    }
-}
-
-/// The series branch of [`theta_over_sin_from_sq`]: `asin(s) / s` from [`ASIN_OVER_X_SERIES`]
-/// in powers of `s^2`.
-fn asin_over_sin_series<T: Real>(s_sq: T) -> T {
-    ASIN_OVER_X_SERIES
-        .iter()
-        .rev()
-        .fold(T::zero(), |acc, &a| acc * s_sq + T::lit(a))
-}
-
-/// An angle `theta` with `1 / sin(theta)`, from [`angle_from_sine_or_cosine`].
-#[derive(Clone, Copy, Debug)]
-struct AngleAndInvSin<T> {
-    theta: T,
-    inv_sin: T,
-}
-
-/// The branch of [`theta_over_sin_from_sq`], in one place for it and [`SO3::log_parts`]:
-/// `None` below [`LOG_SERIES_SIN_SQ`] with `c > 0` (the series' branch, a small angle: a small
-/// sine with `c < 0` is an angle near pi, for which `acos(c)` is right); else the angle by
-/// `asin(s)` for `c >` [`LOG_ASIN_COS`] or `acos(c)` below it, with `1 / s`, written
-/// so that only products follow the call (1.3x nalgebra's with `theta / s`), though the
-/// compiler moves the division after it (perf, 2026-12-18; pinned before it, slower).
-#[inline]
-fn angle_from_sine_or_cosine<T: Real>(s_sq: T, c: T) -> Option<AngleAndInvSin<T>> {
-    if c > T::zero() && s_sq < T::lit(LOG_SERIES_SIN_SQ) {
-        return None;
-    }
-    let sin = s_sq.sqrt();
-    let inv_sin = sin.recip();
-    let theta = if c > T::lit(LOG_ASIN_COS) {
-        sin.asin()
-    } else {
-        c.acos()
-    };
-    Some(AngleAndInvSin { theta, inv_sin })
-}
-
 /// The SO(3) left Jacobian `J_l(phi) = I + (1 - cos)/theta^2 [phi]x + (theta - sin)/theta^3
 /// [phi]x^2` (Solà eq. 145); it is also the `V` of the SE(3) exponential (Solà eq. 174).
 pub fn left_jacobian<B: Backend>(phi: &B::Vec3) -> B::Mat3 {
@@ -690,9 +614,8 @@ fn skew_part_of_rows<B: Backend>(r: &[[B::Scalar; 3]; 3]) -> B::Vec3 {
 ///
 /// Out of line (`#[inline(never)]`, reading `R` again), so that [`SO3::log_parts`], which
 /// is `#[inline(always)]`, brings only the branch of the angles up to `2 pi / 3` into its
-/// caller, with the matrix in registers. Out of line alone gained nothing (tried twice on
-/// 2026-12-18, `benches/HISTORY.md`); with the inlining, SO(3) log at 1.39 rad went from
-/// 14.4 to 11.7 ns against `Rotation3`'s 10.2-10.6 (by hand, 2026-12-22).
+/// caller, with the matrix in registers (the common branch no longer spills the matrix to
+/// the stack).
 #[inline(never)]
 fn log_from_symmetric_part<B: Backend>(m: &B::Mat3, c: B::Scalar) -> SO3Tangent<B> {
     let r = B::mat3_to_rows(m);
@@ -704,8 +627,7 @@ fn log_from_symmetric_part<B: Backend>(m: &B::Mat3, c: B::Scalar) -> SO3Tangent<
     };
     // The first column of largest diagonal (a later one only when strictly larger), each
     // read with constant indices so that the entries stay in registers: chosen by the
-    // column's number, as before 2026-12-22, they went through the stack (by hand, with the
-    // branch already out of line: 66-67 ns at 2.47 rad before, 39-41 after).
+    // column's number, they went through the stack.
     let (d0, d1, d2) = (sym(0, 0), sym(1, 1), sym(2, 2));
     let column = |k: usize| B::vec3(sym(0, k), sym(1, k), sym(2, k));
     let col = if d1 > d0 {
@@ -771,9 +693,9 @@ impl<B: Backend> LieGroup for SO3<B> {
     ///
     /// With `cos = (tr R - 1)/2`: for `cos >= -1/2` the rotation vector is the skew part
     /// `(R - R^T)^∨ / 2 = sin(theta) w`, scaled by `theta / sin(theta)`: near the identity by
-    /// the series of [`theta_over_sin_from_sq`], else as the axis `w` (the skew part over
+    /// the series of [`super::coefficients::theta_over_sin_from_sq`], else as the axis `w` (the skew part over
     /// `sin(theta)`) times the angle, from `asin` below `pi / 4` and from `acos` above, each
-    /// where it is accurate (the same branches as [`theta_over_sin_from_sq`]). Above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`])
+    /// where it is accurate (the same branches as [`super::coefficients::theta_over_sin_from_sq`]). Above `2 pi / 3` ([`LOG_SYMMETRIC_BRANCH_COS`])
     /// it is read from the symmetric part `(R + R^T)/2 - cos I = (1 - cos) w w^T`, whose
     /// column of largest diagonal is accurate up to `theta = pi`; the skew part then only
     /// gives the sign, and the angle is `atan2(|sin|, cos)`. **At `theta = pi`**, where `w` and `-w` are the same rotation, the

@@ -4,8 +4,7 @@
 //! of a test or example binary, then [`allocations_per_call`] measures a closure by the
 //! allocations of the thread that calls it (so that the test harness's own threads, which
 //! allocate now and then, are not counted: with the process-wide count, `tests/no_alloc.rs`
-//! once saw 4 allocations in 100 calls of the leg's FK, from outside the calls, in two of three
-//! `cargo test -q` runs on 2026-12-17).
+//! saw a few allocations from outside the calls in some runs).
 //!
 //! ```
 //! use screwkin::testing::allocations::{allocations_per_call, CountingAllocator};

@@ -6,15 +6,16 @@
 //! stays within the limits (if asked), and claims to reach only when forward kinematics of
 //! its angles does reach. A failure is shrunk by proptest to a minimal chain and target.
 //!
+//! Any [`crate::ik::IkSolver`] is checked with [`check_solver`]; any other function of a
+//! chain and a target with [`check_ik`].
+//!
 //! ```
 //! use screwkin::prelude::*;
-//! use screwkin::testing::ik_harness::{check_ik, IkAnswer, IkHarness};
-//! // A (deliberately poor) IK: one damped-least-squares solve from zero, its status kept.
-//! let my_ik = |chain: &screwkin::chain::Chain<Nalgebra<f64>>, target: [f64; 3]| {
-//!     let task = screwkin::ik::task::Task::position(target);
+//! use screwkin::testing::ik_harness::{check_ik, check_solver, IkAnswer, IkHarness};
+//! // A (deliberately poor) IK: one damped-least-squares solve from zero, its claim kept.
+//! let my_ik = |chain: &ChainF64, target: [f64; 3]| {
 //!     let q0 = vec![0.0; chain.dof()];
-//!     let step = screwkin::ik::newton::NewtonStep::Damped(0.05);
-//!     match screwkin::ik::newton::solve(chain, &task, &q0, step, Default::default()) {
+//!     match Dls::default().solve(chain, &TaskF64::position(target), &q0, &IkOptions::default()) {
 //!         Ok(s) => IkAnswer { angles: s.angles, claims_reached: s.reached },
 //!         Err(_) => IkAnswer { angles: q0, claims_reached: false },
 //!     }
@@ -26,10 +27,13 @@
 //! assert!(failure.reason.contains("outside their limits"));
 //! // Its claims are honest all the same (reaching every target is not required here):
 //! check_ik(&IkHarness { require_limits: false, ..harness }, my_ik).unwrap();
+//! // Through the IK interface, with the limits respected (clamped after the solve):
+//! check_solver(&harness, &Dls::default(), &IkOptions::within_limits()).unwrap();
 //! ```
 
 use crate::backend::Nalgebra;
 use crate::chain::{Chain, Joint};
+use crate::ik::{IkOptions, IkSolver, Task};
 use crate::lie::SE3;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestError, TestRunner};
@@ -77,9 +81,22 @@ pub struct JointSpec {
     pub point: [f64; 3],
     /// The limits (radians, or length units).
     pub limits: (f64, f64),
-    /// Which degenerate geometry to impose, if any: 0 none, 1 parallel to the previous axis,
-    /// 2 through the previous point, 3 through the origin.
-    pub degenerate: u8,
+    /// Which degenerate geometry to impose, if any.
+    pub degenerate: Degeneracy,
+}
+
+/// A degenerate geometry imposed on a random joint ([`ChainOptions::degenerate`]): the
+/// special cases that break solvers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Degeneracy {
+    /// None: the joint as drawn.
+    None,
+    /// The axis parallel to the previous joint's.
+    ParallelToPrevious,
+    /// The axis through the previous joint's point.
+    ThroughPreviousPoint,
+    /// The axis through the origin.
+    ThroughOrigin,
 }
 
 fn unit(v: [f64; 3]) -> [f64; 3] {
@@ -100,9 +117,15 @@ pub fn joint_spec(options: ChainOptions) -> impl Strategy<Value = JointSpec> {
         [-r..r, -r..r, -r..r],
         (0.2..3.0f64, 0.2..3.0f64),
         if options.degenerate {
-            prop_oneof![3 => Just(0u8), 1 => 1u8..4].boxed()
+            prop_oneof![
+                9 => Just(Degeneracy::None),
+                1 => Just(Degeneracy::ParallelToPrevious),
+                1 => Just(Degeneracy::ThroughPreviousPoint),
+                1 => Just(Degeneracy::ThroughOrigin),
+            ]
+            .boxed()
         } else {
-            Just(0u8).boxed()
+            Just(Degeneracy::None).boxed()
         },
     )
         .prop_map(|(revolute, axis, point, (lo, hi), degenerate)| JointSpec {
@@ -125,15 +148,15 @@ pub fn build_chain(specs: &[JointSpec], tool: [f64; 3]) -> crate::Result<Chain<B
         let mut s = s.clone();
         if let Some(p) = previous {
             match s.degenerate {
-                1 => s.axis = p.axis,
-                2 => s.point = p.point,
-                _ => {}
+                Degeneracy::ParallelToPrevious => s.axis = p.axis,
+                Degeneracy::ThroughPreviousPoint => s.point = p.point,
+                Degeneracy::None | Degeneracy::ThroughOrigin => {}
             }
         }
-        if s.degenerate == 3 {
+        if s.degenerate == Degeneracy::ThroughOrigin {
             s.point = [0.0; 3];
         }
-        let name = format!("joint {}", i + 1);
+        let name = format!("joint {i}");
         joints.push(if s.revolute {
             Joint::revolute(&name, s.axis, s.point, s.limits)?
         } else {
@@ -249,6 +272,8 @@ impl std::fmt::Display for IkFailure {
     }
 }
 
+impl std::error::Error for IkFailure {}
+
 /// What is wrong with an answer, if anything.
 fn judge(h: &IkHarness, chain: &Chain<B>, target: [f64; 3], answer: &IkAnswer) -> Option<String> {
     if answer.angles.len() != chain.dof() {
@@ -348,6 +373,32 @@ where
             reason: format!("the harness aborted: {reason}"),
         })),
     }
+}
+
+/// [`check_ik`] for a method of the IK interface: `solver` from the seed of zeros (clamped
+/// into the limits) with `options`, its answer's angles and its `reached` judged.
+pub fn check_solver<S: IkSolver<B> + ?Sized>(
+    h: &IkHarness,
+    solver: &S,
+    options: &IkOptions,
+) -> Result<(), Box<IkFailure>> {
+    check_ik(h, |chain, target| {
+        let seed: Vec<f64> = chain
+            .joints()
+            .iter()
+            .map(|j| 0.0f64.clamp(j.lower, j.upper))
+            .collect();
+        match solver.solve(chain, &Task::position(target), &seed, options) {
+            Ok(s) => IkAnswer {
+                angles: s.angles,
+                claims_reached: s.reached,
+            },
+            Err(_) => IkAnswer {
+                angles: seed,
+                claims_reached: false,
+            },
+        }
+    })
 }
 
 fn seed_bytes(seed: u64) -> [u8; 32] {

@@ -4,7 +4,8 @@
 use crate::backend::Field;
 use crate::backend::{Backend, Real};
 use crate::lie::coefficients::{EXP_SERIES_THRESHOLD, SERIES_THRESHOLD};
-use crate::lie::so3::{LOG_ASIN_COS, LOG_SERIES_SIN_SQ, LOG_SYMMETRIC_BRANCH_COS};
+use crate::lie::coefficients::{LOG_ASIN_COS, LOG_SERIES_SIN_SQ};
+use crate::lie::so3::LOG_SYMMETRIC_BRANCH_COS;
 use crate::lie::{LieGroup, SO3Tangent, TangentVector, SE3, SO3};
 use crate::twist::Twist;
 use proptest::prelude::*;

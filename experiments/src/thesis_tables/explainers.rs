@@ -16,7 +16,7 @@ use super::printed::{
 use crate::thesis_data::thesis;
 use screwkin::backend::Nalgebra;
 use screwkin::lie::LieGroup;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::model::robonova_right_leg;
 
 /// What an explainer sees: one printed quantity, its values, ours, and the table around it.
 pub(crate) struct Case<'a> {
@@ -251,8 +251,8 @@ pub(crate) fn further_hypotheses(c: &Case) -> Vec<(&'static str, Prediction)> {
 /// display shows it) before it is fed back, run until the rounded orientation repeats (at
 /// most 40 passes); the value of `p` (theta2, theta3 or their matrices) at the end.
 fn rounded_feedback(p: &Printed) -> Option<Vec<f64>> {
-    use screwkin::ik::thesis::sagittal_pass;
     use screwkin::lie::SO3;
+    use screwkin::robonova::thesis_ik::sagittal_pass;
     let leg = robonova_right_leg::<Nalgebra<f64>>();
     let target = nalgebra::Vector3::from(thesis().ok()?.target("4.2.5").ok()?);
     let round = |x: f64| (x * 1e4).round() / 1e4;

@@ -25,10 +25,10 @@ use printed::{is_iterative, key, shown, Alternatives, Values};
 use crate::thesis_data::thesis;
 use crate::ExperimentError;
 use screwkin::backend::Nalgebra;
-use screwkin::ik::thesis::{self, FixPointOptions, StopOn};
 use screwkin::lie::SE3;
-use screwkin::robots::leg;
-use screwkin::robots::robonova_right_leg;
+use screwkin::robonova::model::leg;
+use screwkin::robonova::model::robonova_right_leg;
+use screwkin::robonova::thesis_ik::{self, FixPointOptions, StopOn};
 use serde_json::Value;
 use std::collections::BTreeMap;
 
@@ -137,7 +137,8 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
         ("4.1.1", "30", data.target("4.1.1")?),
         ("4.1.2", "36", data.target("4.1.2")?),
     ] {
-        let sol = thesis::pk1_single_joint(&c, leg::HIP_ROLL, target, false)?;
+        let sol =
+            thesis_ik::pk1_single_joint(&c, leg::HIP_ROLL, target, screwkin::ik::Limits::Ignore)?;
         let t = if s == "4.1.2" {
             reached_or(target, sol.end_effector.translation())
         } else {
@@ -169,7 +170,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
         ("4.1.4", "45", data.target("4.1.4")?),
     ] {
         let desired = SE3::from_translation(target)?;
-        let sol = thesis::pk1_in_poe(&c, leg::HIP_ROLL, &desired, false)?;
+        let sol = thesis_ik::pk1_in_poe(&c, leg::HIP_ROLL, &desired, screwkin::ik::Limits::Ignore)?;
         let k = desired.compose(&c.home().inverse()).act(&foot0);
         let k = if s == "4.1.4" && scenario.targets_as_reached {
             *sol.end_effector.translation()
@@ -183,7 +184,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
         ("4.2.1", data.target("4.2.1")?),
         ("4.2.2", data.target("4.2.2")?),
     ] {
-        let first = thesis::lateral_pass(&c, target)?;
+        let first = thesis_ik::lateral_pass(&c, target)?;
         let t = if s == "4.2.2" {
             reached_or(target, first.reached.translation())
         } else {
@@ -193,7 +194,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
             // The virtual ankle roll's point 1 cm below the sole instead of above it.
             let below = c.home().act(&V::from(printed::BELOW_SOLE_CM));
             let desired = SE3::from_parts(c.home().rotation().clone(), V::from(t));
-            thesis::two_joint_pass(
+            thesis_ik::two_joint_pass(
                 &c,
                 leg::HIP_ROLL,
                 leg::ANKLE_ROLL,
@@ -202,7 +203,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
                 &desired,
             )?
         } else {
-            thesis::lateral_pass(&c, t)?
+            thesis_ik::lateral_pass(&c, t)?
         };
         let (ek, eu) = if s == "4.2.1" {
             ("51", "52")
@@ -223,19 +224,22 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
                 s,
                 "57",
                 "g(theta)",
-                m4(&thesis::lateral(&c, target, false)?.end_effector),
+                m4(&thesis_ik::lateral(&c, target, screwkin::ik::Limits::Ignore)?.end_effector),
             );
             put(
                 s,
                 "58 (text)",
                 "theta5_deg with limits",
-                deg(thesis::lateral(&c, target, true)?.angles[leg::ANKLE_ROLL]),
+                deg(
+                    thesis_ik::lateral(&c, target, screwkin::ik::Limits::Respect)?.angles
+                        [leg::ANKLE_ROLL],
+                ),
             );
             put(
                 s,
                 "58",
                 "g(theta) with limits",
-                m4(&thesis::lateral(&c, target, true)?.end_effector),
+                m4(&thesis_ik::lateral(&c, target, screwkin::ik::Limits::Respect)?.end_effector),
             );
         }
     }
@@ -253,7 +257,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
         ),
     ] {
         let t = V::from(target);
-        let pass = thesis::sagittal_pass(&c, &t, c.home().rotation().clone())?;
+        let pass = thesis_ik::sagittal_pass(&c, &t, c.home().rotation().clone())?;
         put(s, eqs[0], "k", v3(&pass.k_a));
         put(s, eqs[1], "u", v3(&(pass.p_a - r(1))));
         put(s, eqs[1], "v", v3(&(pass.k_a - r(1))));
@@ -279,7 +283,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
         ("4.2.5", sagittal("4.2.5")?, ["86", "87", "88"]),
         ("4.2.6", sagittal("4.2.6")?, ["89", "90", "91"]),
     ] {
-        let (passes, _) = thesis::two_joint_fixpoint(
+        let (passes, _) = thesis_ik::two_joint_fixpoint(
             &c,
             leg::HIP_PITCH,
             leg::KNEE,
@@ -299,7 +303,7 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
     }
     // 4.3: three joints, virtual ankle pitch.
     let (passes, _, _) =
-        thesis::sagittal_three_joint_passes(&c, data.target("4.3")?, scenario.options)?;
+        thesis_ik::sagittal_three_joint_passes(&c, data.target("4.3")?, scenario.options)?;
     let last = passes
         .last()
         .ok_or_else(|| ExperimentError::Malformed("no pass".into()))?;
@@ -324,7 +328,12 @@ pub fn compute(scenario: &Scenario) -> Result<Values, ExperimentError> {
     // 5: the walk.
     let mut positions = data.walk.clone();
     positions[6] = scenario.h7;
-    let steps = thesis::step_sequence(&c, &positions, scenario.options, false)?;
+    let steps = thesis_ik::step_sequence(
+        &c,
+        &positions,
+        scenario.options,
+        screwkin::ik::Limits::Ignore,
+    )?;
     let eqs = [
         ("106", "107"),
         ("108", "109"),

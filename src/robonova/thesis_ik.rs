@@ -18,12 +18,14 @@
 //! configuration, re-base the chain there ([`Chain::rebased`]) and read the angles as
 //! increments, as [`step_sequence`] does.
 
-use super::{finish, Ending, IkSolution, IkStatus, JointValues, StackSolution, STALL_WINDOW};
+use super::model::leg;
 use crate::backend::{Backend, Real};
 use crate::chain::{Chain, ChainState};
 use crate::error::{Error, Result};
+use crate::ik::{
+    finish, Ending, IkSolution, IkStatus, JointValues, Limits, StackSolution, STALL_WINDOW,
+};
 use crate::lie::{LieGroup, TangentVector, SE3, SO3};
-use crate::robots::leg;
 use crate::subproblems::{pk1, RotationAxis};
 use crate::validate::check_lengths;
 use num_traits::{Float, One, Zero};
@@ -221,7 +223,7 @@ pub fn pk1_single_joint<B: Backend>(
     chain: &Chain<B>,
     joint: usize,
     target: [B::Scalar; 3],
-    limits: bool,
+    limits: Limits,
 ) -> Result<IkSolution<B>> {
     let k = vec3::<B>(target, "the target")?;
     let p = chain.home().translation().clone();
@@ -241,7 +243,7 @@ pub fn pk1_in_poe<B: Backend>(
     chain: &Chain<B>,
     joint: usize,
     desired: &SE3<B>,
-    limits: bool,
+    limits: Limits,
 ) -> Result<IkSolution<B>> {
     let p = chain.home().translation().clone();
     let k = desired.compose(&chain.home().inverse()).act(&p);
@@ -265,12 +267,12 @@ fn at_home_orientation<B: Backend>(chain: &Chain<B>, target: &B::Vec3) -> SE3<B>
 /// with joints 1 and 5): the hip roll moves the foot by PK1 (eqs. \[50\]-\[52\]); the ankle
 /// roll is the "virtual" joint that keeps the sole parallel to the ground, found by a
 /// second PK1 on a point 1 cm above the sole (eqs. \[53\]-\[56\]), which for these parallel
-/// axes is `theta_5 = -theta_1`. With `limits`, the ankle roll's 90 deg becomes its 45 deg
+/// axes is `theta_5 = -theta_1`. With [`Limits::Respect`], the ankle roll's 90 deg becomes its 45 deg
 /// limit (eq. \[58\]).
 pub fn lateral<B: Backend>(
     chain: &Chain<B>,
     target: [B::Scalar; 3],
-    limits: bool,
+    limits: Limits,
 ) -> Result<IkSolution<B>> {
     lateral_pass(chain, target).and_then(|pass| {
         let q = angles_with(
@@ -315,7 +317,7 @@ pub fn lateral_pass<B: Backend>(
 pub fn sagittal_two_joint<B: Backend>(
     chain: &Chain<B>,
     target: [B::Scalar; 3],
-    limits: bool,
+    limits: Limits,
 ) -> Result<IkSolution<B>> {
     let t = vec3::<B>(target, "the target")?;
     let pass = sagittal_pass(chain, &t, chain.home().rotation().clone())?;
@@ -422,14 +424,14 @@ pub fn two_joint_fixpoint_visit<B: Backend>(
     let mut rotation = tool_home.rotation().clone();
     let mut last: Option<(B::Scalar, B::Scalar)> = None;
     let mut passes = 0usize;
-    let tolerance = super::reach_tolerance(B::norm(target));
+    let tolerance = crate::ik::reach_tolerance(B::norm(target));
     let (mut best, mut since_best) = (B::Scalar::infinity(), 0usize);
     let mut status = IkStatus::MaxIterations;
     for _ in 0..options.max_iterations.max(1) {
         let desired = SE3::from_parts(rotation.clone(), target.clone());
         let pass = geometry.pass(chain, p_b, &desired)?;
         let reached = pass.reached.rotation().clone();
-        let error = super::position_error(&pass.reached, target);
+        let error = crate::ik::position_error(&pass.reached, target);
         let change = match (options.stop_on, last) {
             (StopOn::OrientationChange, _) => reached.minus(&rotation).norm(),
             (StopOn::AngleChange, Some((theta_a, theta_b))) => (pass.theta_a - theta_a)
@@ -481,7 +483,7 @@ pub fn two_joint_fixpoint_visit<B: Backend>(
 fn residuals<B: Backend>(passes: &[TwoJointPass<B>], target: &B::Vec3) -> Vec<B::Scalar> {
     passes
         .iter()
-        .map(|p| super::position_error(&p.reached, target))
+        .map(|p| crate::ik::position_error(&p.reached, target))
         .collect()
 }
 
@@ -492,7 +494,7 @@ pub fn sagittal_two_joint_fixpoint<B: Backend>(
     chain: &Chain<B>,
     target: [B::Scalar; 3],
     options: FixPointOptions<B::Scalar>,
-    limits: bool,
+    limits: Limits,
 ) -> Result<IkSolution<B>> {
     let t = vec3::<B>(target, "the target")?;
     let foot = chain.home().translation().clone();
@@ -533,12 +535,12 @@ pub fn sagittal_two_joint_fixpoint<B: Backend>(
 /// the last pass's angles, which are held on the stack. Equal, field for field, to the
 /// [`IkSolution`] of [`sagittal_two_joint_fixpoint`] without limits (`tests/no_heap_ik.rs`),
 /// less its per-pass residuals. Errors as it does, and for a chain of more than
-/// [`super::MAX_STACK_JOINTS`] joints.
+/// [`crate::ik::MAX_STACK_JOINTS`] joints.
 ///
 /// ```
-/// use screwkin::ik::thesis::{sagittal_two_joint_fixpoint_no_heap, FixPointOptions};
+/// use screwkin::robonova::thesis_ik::{sagittal_two_joint_fixpoint_no_heap, FixPointOptions};
 /// use screwkin::prelude::*;
-/// use screwkin::robots::robonova_right_leg;
+/// use screwkin::robonova::model::robonova_right_leg;
 /// let leg = robonova_right_leg::<Nalgebra<f64>>();
 /// let s = sagittal_two_joint_fixpoint_no_heap(&leg, [2.5, 6.0, -17.0], FixPointOptions::default())
 ///     .unwrap();
@@ -581,8 +583,8 @@ pub fn sagittal_two_joint_fixpoint_no_heap<B: Backend>(
 /// ```
 /// use screwkin::prelude::*;
 /// use screwkin::chain::{Chain, Joint};
-/// use screwkin::ik::thesis::check_virtual_ankle;
-/// let leg = screwkin::robots::robonova_right_leg::<Nalgebra<f64>>();
+/// use screwkin::robonova::thesis_ik::check_virtual_ankle;
+/// let leg = screwkin::robonova::model::robonova_right_leg::<Nalgebra<f64>>();
 /// assert!(check_virtual_ankle(&leg).is_ok());
 /// let mut joints = leg.joints().to_vec();
 /// // The knee turned about -x: theta_4 = -(theta_2 + theta_3) would no longer undo it.
@@ -658,7 +660,7 @@ pub fn sagittal_three_joint_fixpoint<B: Backend>(
     chain: &Chain<B>,
     target: [B::Scalar; 3],
     options: FixPointOptions<B::Scalar>,
-    limits: bool,
+    limits: Limits,
 ) -> Result<IkSolution<B>> {
     let (passes, status, ankle_target) = sagittal_three_joint_passes(chain, target, options)?;
     let last = passes.last().ok_or(Error::WrongCount {
@@ -706,40 +708,43 @@ pub struct WalkStep<B: Backend> {
 /// A sequence of foot positions solved one after another, each from the state the
 /// previous one left (thesis section 5, MATLAB `POE3Iterativo` / `PK1POE3Iterativo`,
 /// eqs. \[101\]-\[121\]), with [`sagittal_three_joint_fixpoint`], starting at the home pose.
-/// With `limits`, the absolute angles are clamped to the joints' ranges after each step.
+/// With [`Limits::Respect`], the absolute angles are clamped to the joints' ranges after each step.
 pub fn step_sequence<B: Backend>(
     chain: &Chain<B>,
     positions: &[[B::Scalar; 3]],
     options: FixPointOptions<B::Scalar>,
-    limits: bool,
+    limits: Limits,
 ) -> Result<Vec<WalkStep<B>>> {
     let mut q = vec![B::Scalar::zero(); chain.dof()];
     let mut steps = Vec::with_capacity(positions.len());
     for &target in positions {
         let local = chain.rebased(&q)?;
-        let mut solution = sagittal_three_joint_fixpoint(&local, target, options, false)?;
+        let mut solution = sagittal_three_joint_fixpoint(&local, target, options, Limits::Ignore)?;
         let mut next: Vec<B::Scalar> = q
             .iter()
             .zip(&solution.angles)
             .map(|(a, d)| *a + *d)
             .collect();
-        if limits {
-            let (clamped_q, clamped) = super::clamp_to_limits(chain, &next);
+        if limits == Limits::Respect {
+            let (clamped_q, clamped) = crate::ik::clamp_to_limits(chain, &next);
             next = clamped_q;
             solution.clamped = clamped;
+            solution.limits = crate::ik::LimitHandling::ClampedAfter;
         }
+        // The limits are of the absolute angles, not of the step's increments.
+        (solution.within_limits, solution.limit_violations) = crate::ik::limits_of(chain, &next);
         let state = chain.state(&next)?;
         solution.angles = next.iter().zip(&q).map(|(a, b)| *a - *b).collect();
         solution.end_effector = state.end_effector.clone();
         let t = vec3::<B>(target, "the target")?;
         // The sole keeps the orientation it had at the previous state (the rebased home).
         let (e, o, reached) =
-            super::reaches(&solution.end_effector, &t, Some(local.home().rotation()));
+            crate::ik::reaches(&solution.end_effector, &t, Some(local.home().rotation()));
         solution.position_error = e;
         solution.orientation_error = o;
         solution.reached = reached;
         solution.status = solution.status.after_clamping(&solution.clamped, reached);
-        if limits && !solution.clamped.is_empty() {
+        if limits == Limits::Respect && !solution.clamped.is_empty() {
             solution.residuals.push(e);
         }
         steps.push(WalkStep {

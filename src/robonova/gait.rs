@@ -1,7 +1,7 @@
 //! A walking cycle of both legs with alternating support (beyond the thesis, whose walk in
 //! section 5 moves one leg through eight foot positions): the swing foot's and the waist's
 //! paths planned in a world frame, every frame solved by the five-joint closed form
-//! ([`crate::ik::closed_form::full_leg`]) within the joint limits, the support switched at
+//! ([`super::closed_form::full_leg`]) within the joint limits, the support switched at
 //! each step, and the poses reported from forward kinematics of the re-rooted chains
 //! ([`Biped::waist_from_foot`], [`Biped::swing_from_support`]).
 //!
@@ -19,13 +19,13 @@
 //! profile from the midpoint of the feet at the step's start to their midpoint at its end,
 //! and sways `sway sin(pi tau)` towards the support foot.
 
+use super::closed_form::full_leg;
+use super::model::{Biped, Side, HIP_SPACING_CM};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Readable, Result};
-use crate::ik::closed_form::full_leg;
 use crate::ik::reaches;
 use crate::lie::{SE3, SO3};
-use crate::robots::{Biped, Side, HIP_SPACING_CM};
 use crate::validate::check_lengths;
 use std::f64::consts::PI;
 

@@ -1,6 +1,17 @@
-//! Robot models. The Robonova-I legs, exactly as the thesis gives them (eqs. \[13\], \[14\],
-//! \[18\]): centimetres, the frame at the waist centre with x lateral (towards the right
-//! leg), y forward, z up.
+//! The Robonova-I legs, exactly as the thesis gives them (eqs. \[13\], \[14\], \[18\]):
+//! centimetres, the frame at the waist centre with x lateral (towards the right leg), y
+//! forward, z up; both legs from the waist ([`Biped`]).
+//!
+//! ```
+//! use screwkin::prelude::*;
+//! use screwkin::robonova::model::{leg, robonova_leg, Side};
+//! let right = robonova_leg::<NalgebraF64>(Side::Right);
+//! assert_eq!(right.dof(), 5);
+//! assert_eq!(right.joints()[leg::KNEE].name, "knee");
+//! // The foot at home, 19 cm below the waist (thesis eq. [13]).
+//! assert_eq!(right.home().translation().z, -19.0);
+//! assert_eq!("left".parse::<Side>().unwrap(), Side::Left);
+//! ```
 
 use crate::backend::{Backend, Field, FieldBackend};
 use crate::chain::{Chain, Joint, JointKind};
@@ -24,9 +35,6 @@ pub mod leg {
 /// The names of the five leg joints, hip to foot.
 pub const LEG_JOINT_NAMES: [&str; 5] =
     ["hip roll", "hip pitch", "knee", "ankle pitch", "ankle roll"];
-
-/// The legs known by name.
-pub const LEG_NAMES: [&str; 2] = ["right", "left"];
 
 /// One row of the thesis's leg table: axis, point on the axis (cm), limits (degrees).
 struct LegJoint {
@@ -77,7 +85,7 @@ fn lit<B: FieldBackend>(a: [f64; 3]) -> [B::Scalar; 3] {
 ///
 /// ```
 /// use screwkin::prelude::*;
-/// let leg = screwkin::robots::robonova_right_leg::<Nalgebra<f64>>();
+/// let leg = screwkin::robonova::model::robonova_right_leg::<Nalgebra<f64>>();
 /// let foot = leg.fk_space(&[0.0; 5]).unwrap();
 /// assert_eq!(foot.translation(), &nalgebra::Vector3::new(2.5, 0.0, -19.0));
 /// ```
@@ -122,16 +130,11 @@ pub fn robonova_left_leg<B: FieldBackend>() -> Chain<B> {
     robonova_right_leg::<B>().mirrored_x()
 }
 
-/// A Robonova-I leg by name: `"right"` or `"left"`.
-pub fn robonova_leg<B: Backend>(name: &str) -> Result<Chain<B>> {
-    match name {
-        "right" => Ok(robonova_right_leg()),
-        "left" => Ok(robonova_left_leg()),
-        other => Err(Error::UnknownName {
-            what: "leg",
-            name: other.to_string(),
-            valid: LEG_NAMES.join(", "),
-        }),
+/// A Robonova-I leg: the right leg of the thesis, or its mirror image.
+pub fn robonova_leg<B: FieldBackend>(side: Side) -> Chain<B> {
+    match side {
+        Side::Right => robonova_right_leg(),
+        Side::Left => robonova_left_leg(),
     }
 }
 
@@ -161,6 +164,24 @@ impl Side {
             Side::Left => Side::Right,
         }
     }
+
+    /// Both sides, right first.
+    pub const ALL: [Side; 2] = [Side::Right, Side::Left];
+}
+
+impl std::str::FromStr for Side {
+    type Err = Error;
+    /// `"right"` or `"left"`; any other name is [`Error::UnknownName`].
+    fn from_str(s: &str) -> Result<Self> {
+        Side::ALL
+            .into_iter()
+            .find(|side| side.as_str() == s)
+            .ok_or_else(|| Error::UnknownName {
+                what: "leg",
+                name: s.to_string(),
+                valid: "right, left".to_string(),
+            })
+    }
 }
 
 /// The distance between the two hip-roll axes, cm: twice the lateral offset `x = 2.5` cm of
@@ -174,7 +195,7 @@ pub const HIP_SPACING_CM: f64 = 2.0 * 2.5;
 ///
 /// ```
 /// use screwkin::prelude::*;
-/// use screwkin::robots::{Biped, Side};
+/// use screwkin::robonova::model::{Biped, Side};
 /// let robot = Biped::<Nalgebra<f64>>::robonova();
 /// // With the right foot as the base, the waist is 19 cm above it at home.
 /// let waist = robot.waist_from_foot(Side::Right).unwrap().fk_space(&[0.0; 5]).unwrap();

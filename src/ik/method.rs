@@ -1,0 +1,110 @@
+//! The general IK methods by name ([`Method`]): the one dispatch of the command line
+//! (`--method`), the comparison and the benches, through the one interface
+//! ([`IkSolver`]).
+
+#[cfg(feature = "qp")]
+use super::qp::ClarabelQp;
+use super::solver::{Dls, IkOptions, IkSolver, Newton};
+use super::task::Task;
+use super::{IkSolution, LimitHandling};
+use crate::backend::Backend;
+use crate::chain::Chain;
+use crate::error::{Error, Result};
+
+/// The general IK methods by name, with their default parameters: the one dispatch of the
+/// command line (`--method`), the comparison and the benches.
+///
+/// ```
+/// use screwkin::ik::Method;
+/// let m: Method = "dls".parse().unwrap();
+/// assert_eq!(m, Method::Dls);
+/// assert_eq!(m.name(), "dls");
+/// assert!("simplex".parse::<Method>().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Method {
+    /// [`Newton`].
+    Newton,
+    /// [`Dls`] with its default damping.
+    Dls,
+    /// [`ClarabelQp`](super::ClarabelQp) with its default parameters.
+    #[cfg(feature = "qp")]
+    Qp,
+}
+
+impl Method {
+    /// Every general method, in the order of the tables.
+    #[cfg(feature = "qp")]
+    pub const ALL: &'static [Method] = &[Method::Newton, Method::Dls, Method::Qp];
+    /// Every general method, in the order of the tables.
+    #[cfg(not(feature = "qp"))]
+    pub const ALL: &'static [Method] = &[Method::Newton, Method::Dls];
+
+    /// The method's name (`"newton"`, `"dls"`, `"qp"`), as [`IkSolver::name`] gives it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::Newton => "newton",
+            Method::Dls => "dls",
+            #[cfg(feature = "qp")]
+            Method::Qp => "qp",
+        }
+    }
+
+    /// The method as a solver value with its default parameters.
+    pub fn solver<B: Backend<Scalar = f64>>(&self) -> Box<dyn IkSolver<B>> {
+        match self {
+            Method::Newton => Box::new(Newton),
+            Method::Dls => Box::new(Dls::default()),
+            #[cfg(feature = "qp")]
+            Method::Qp => Box::new(ClarabelQp::default()),
+        }
+    }
+}
+
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Method {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Method::ALL
+            .iter()
+            .find(|m| m.name() == s)
+            .copied()
+            .ok_or(Error::UnknownName {
+                what: "IK method",
+                name: s.to_string(),
+                valid: Method::ALL
+                    .iter()
+                    .map(|m| m.name())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            })
+    }
+}
+
+impl<B: Backend<Scalar = f64>> IkSolver<B> for Method {
+    fn name(&self) -> &'static str {
+        Method::name(self)
+    }
+    fn limit_handling(&self) -> LimitHandling {
+        IkSolver::<B>::limit_handling(self.solver::<B>().as_ref())
+    }
+    fn solve(
+        &self,
+        chain: &Chain<B>,
+        task: &Task<B>,
+        seed: &[f64],
+        options: &IkOptions,
+    ) -> Result<IkSolution<B>> {
+        match self {
+            Method::Newton => Newton.solve(chain, task, seed, options),
+            Method::Dls => Dls::default().solve(chain, task, seed, options),
+            #[cfg(feature = "qp")]
+            Method::Qp => ClarabelQp::default().solve(chain, task, seed, options),
+        }
+    }
+}
