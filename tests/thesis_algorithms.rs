@@ -261,8 +261,8 @@ fn a_claim_that_forward_kinematics_contradicts_is_missed() {
     assert_eq!(s.status, IkStatus::Missed);
 }
 
-/// The status words (the list in the README's table of the command line's fields, copied
-/// here), one per status in `IkStatus::ALL`'s order; only `exact` and `converged` claim
+/// The status words (the list in experiments/README.md's table of the command line's
+/// fields, copied here), one per status in `IkStatus::ALL`'s order; only `exact` and `converged` claim
 /// success.
 #[test]
 fn the_status_words_are_the_documented_ones() {
