@@ -17,10 +17,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let options = IkOptions::within_limits();
     check_solver(&IkHarness::default(), &Dls::default(), &options)?;
     let urdf = chain_from_file::<NalgebraF64>("examples/robots/arm6.urdf", "base", "tool")?;
-    println!(
-        "{} Jacobian columns; {} URDF joints",
-        jacobian.len(),
-        urdf.dof()
-    );
+    let (columns, joints) = (jacobian.len(), urdf.dof());
+    println!("{columns} Jacobian columns, {joints} URDF joints");
     Ok(())
 }

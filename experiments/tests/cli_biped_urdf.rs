@@ -394,3 +394,73 @@ fn ik_urdf_starts_inside_one_sided_limits() {
         "{stderr}"
     );
 }
+
+/// An answer outside the URDF's limits says so in its JSON: a planar arm whose elbow may turn
+/// only within +-0.5 rad, on a target that only an elbow of 1.2 rad reaches. Without
+/// `--limits` every method reaches it with the elbow (joint 1, from 0) outside, and reports
+/// `within_limits: false`; with `--limits` every answer is within them and misses.
+#[test]
+fn ik_urdf_says_when_an_answer_breaks_the_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("tight.urdf");
+    std::fs::write(
+        &file,
+        "<robot name=\"t\"><link name=\"base\"/><link name=\"upper\"/><link name=\"fore\"/>\
+         <link name=\"tool\"/>\
+         <joint name=\"shoulder\" type=\"revolute\"><parent link=\"base\"/>\
+         <child link=\"upper\"/><axis xyz=\"0 0 1\"/>\
+         <limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>\
+         <joint name=\"elbow\" type=\"revolute\"><parent link=\"upper\"/>\
+         <child link=\"fore\"/><origin xyz=\"1 0 0\"/><axis xyz=\"0 0 1\"/>\
+         <limit lower=\"-0.5\" upper=\"0.5\" effort=\"1\" velocity=\"1\"/></joint>\
+         <joint name=\"mount\" type=\"fixed\"><parent link=\"fore\"/><child link=\"tool\"/>\
+         <origin xyz=\"1 0 0\"/></joint></robot>",
+    )
+    .unwrap();
+    let file = file.display().to_string();
+    let chain = screwkin::urdf::chain_from_file::<Nalgebra<f64>>(&file, "base", "tool").unwrap();
+    assert_eq!(chain.dof(), 2);
+    // Where shoulder 0.3 and elbow 1.2 put the tool (elbow -1.2 is the other branch).
+    let p = *chain.fk_space(&[0.3, 1.2]).unwrap().translation();
+    let target = format!("{},{},{}", p.x, p.y, p.z);
+    for method in ["newton", "dls", "qp"] {
+        for limits in [false, true] {
+            let mut args = vec![
+                "ik", "--urdf", &file, "--base", "base", "--tip", "tool", "--method", method,
+                "--target", &target, "--json",
+            ];
+            if limits {
+                args.push("--limits");
+            }
+            let (code, stdout, stderr) = screwkin(&args);
+            assert_eq!(code, 0, "{method}: {stderr}");
+            let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+            let q = angles_rad(&v);
+            let outside = chain.limit_violations(&q).unwrap();
+            assert_eq!(v["within_limits"], outside.is_empty(), "{method}: {v}");
+            assert_eq!(
+                v["limit_violations"],
+                serde_json::json!(outside),
+                "{method}: {v}"
+            );
+            if limits {
+                assert_eq!(v["within_limits"], true, "{method}: {v}");
+                let handling = if method == "qp" {
+                    "enforced"
+                } else {
+                    "clamped_after"
+                };
+                assert_eq!(v["limits"], handling, "{method}: {v}");
+            } else {
+                assert_eq!(v["reached"], true, "{method}: {v}");
+                assert_eq!(v["within_limits"], false, "{method}: {v}");
+                assert_eq!(
+                    v["limit_violations"],
+                    serde_json::json!([1]),
+                    "{method}: {v}"
+                );
+                assert_eq!(v["limits"], "ignored", "{method}: {v}");
+            }
+        }
+    }
+}

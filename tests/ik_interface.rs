@@ -1,0 +1,167 @@
+//! The one IK interface: every method answers with the one solution type, judged by forward
+//! kinematics of its angles and by the chain's limits (never by the method's belief), joints
+//! numbered from 0 everywhere, and says what it did with the limits.
+
+use screwkin::ik::closed_form::SixJointLeg;
+use screwkin::ik::{reach_tolerance, IkSolver, JointList};
+use screwkin::prelude::*;
+use screwkin::robonova::closed_form::FullLeg;
+use screwkin::robonova::model::robonova_right_leg;
+
+/// A planar arm of two revolute joints about z (links of 1 m) whose elbow may turn only
+/// within +-0.5 rad, so that a target at elbow 1.2 rad is reachable only outside the limits
+/// (both branches: elbow +1.2 and -1.2).
+fn tight_arm() -> ChainF64 {
+    let shoulder = JointF64::revolute("shoulder", [0.0, 0.0, 1.0], [0.0; 3], (-3.0, 3.0));
+    let elbow = JointF64::revolute("elbow", [0.0, 0.0, 1.0], [1.0, 0.0, 0.0], (-0.5, 0.5));
+    let home = SE3F64::from_translation([2.0, 0.0, 0.0]).unwrap();
+    ChainF64::new(vec![shoulder.unwrap(), elbow.unwrap()], home).unwrap()
+}
+
+/// What every answer must say, recomputed here from its angles alone.
+fn judged_independently(chain: &ChainF64, task: &TaskF64, s: &IkSolutionF64) {
+    let pose = chain.fk_space(&s.angles).unwrap();
+    let error = (pose.translation() - task.position).norm();
+    assert!((error - s.position_error).abs() <= 1e-12, "{s:?}");
+    let reached = error <= reach_tolerance(task.position.norm());
+    assert_eq!(s.reached, reached, "{s:?}");
+    let outside = chain.limit_violations(&s.angles).unwrap();
+    assert_eq!(s.limit_violations, outside, "{s:?}");
+    assert_eq!(s.within_limits, outside.is_empty(), "{s:?}");
+    assert_eq!(s.solved(), reached && outside.is_empty());
+    assert!(s.clamped.iter().all(|&j| j < chain.dof()));
+    assert!(!s.status.claims_success() || s.reached, "{s:?}");
+}
+
+#[test]
+fn every_general_method_reports_the_limits_it_broke_or_kept() {
+    let arm = tight_arm();
+    let target = *arm.fk_space(&[0.3, 1.2]).unwrap().translation();
+    let task = TaskF64::position([target.x, target.y, target.z]);
+    for &method in Method::ALL {
+        let free = method
+            .solve(&arm, &task, &[0.1, 0.2], &IkOptions::default())
+            .unwrap();
+        judged_independently(&arm, &task, &free);
+        // Reached, with the elbow (joint 1, from 0) outside its limits, and saying so.
+        assert!(free.reached, "{method}: {free:?}");
+        assert_eq!(free.limit_violations, [1], "{method}");
+        assert!(!free.within_limits && !free.solved());
+        assert_eq!(free.limits, LimitHandling::Ignored);
+        let held = method
+            .solve(&arm, &task, &[0.1, 0.2], &IkOptions::within_limits())
+            .unwrap();
+        judged_independently(&arm, &task, &held);
+        assert!(held.within_limits && !held.reached, "{method}: {held:?}");
+        assert_eq!(
+            held.limits,
+            IkSolver::<NalgebraF64>::limit_handling(&method)
+        );
+        match held.limits {
+            // Clamped after the solve: the elbow, joint 1, at its limit.
+            LimitHandling::ClampedAfter => {
+                assert_eq!(held.clamped, [1], "{method}");
+                assert!((held.angles[1].abs() - 0.5).abs() < 1e-15);
+            }
+            LimitHandling::Enforced => assert!(held.clamped.is_empty()),
+            LimitHandling::Ignored => panic!("{method} ignored the limits it was asked to keep"),
+        }
+    }
+}
+
+#[test]
+fn the_error_and_the_answer_number_a_joint_alike() {
+    let arm = tight_arm();
+    let s = Newton
+        .solve(
+            &arm,
+            &TaskF64::position([1.0, 1.5, 0.0]),
+            &[0.2, 0.3],
+            &IkOptions::default(),
+        )
+        .unwrap();
+    assert_eq!(s.limit_violations, [1]);
+    match arm.check_limits(&s.angles) {
+        Err(Error::JointLimit { joint, name, .. }) => {
+            assert_eq!((joint, name.as_str()), (1, "elbow"));
+            assert_eq!(arm.joints()[joint].name, "elbow");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn the_closed_forms_answer_through_the_same_interface() {
+    let leg = robonova_right_leg::<NalgebraF64>();
+    let q = [0.1, 0.3, -0.7, 0.4, -0.1];
+    let g = leg.fk_space(&q).unwrap();
+    let task = TaskF64::pose(&g, 1.0);
+    let solvers: [&dyn IkSolver<NalgebraF64>; 4] =
+        [&FullLeg, &Newton, &Dls::default(), &ClarabelQp::default()];
+    for solver in solvers {
+        let s = solver
+            .solve(&leg, &task, &[0.0; 5], &IkOptions::within_limits())
+            .unwrap();
+        judged_independently(&leg, &task, &s);
+        assert!(s.solved(), "{}: {s:?}", solver.name());
+        assert!(s.orientation_error.unwrap() < 1e-9, "{}", solver.name());
+    }
+    // A six-joint leg needs the orientation: a position task is refused, not guessed.
+    let r = |name, axis, point| JointF64::revolute(name, axis, point, (-2.5, 2.5)).unwrap();
+    let (x, y, z) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
+    let six = ChainF64::new(
+        vec![
+            r("yaw", z, [0.0; 3]),
+            r("roll", y, [0.0; 3]),
+            r("pitch", x, [0.0; 3]),
+            r("knee", x, [0.0, 0.0, -0.3]),
+            r("ankle pitch", x, [0.0, 0.0, -0.6]),
+            r("ankle roll", y, [0.0, 0.0, -0.6]),
+        ],
+        SE3F64::from_translation([0.0, 0.0, -0.65]).unwrap(),
+    )
+    .unwrap();
+    let g = six.fk_space(&[0.2, -0.1, 0.3, 0.9, -0.5, 0.1]).unwrap();
+    let s = SixJointLeg
+        .solve(
+            &six,
+            &TaskF64::pose(&g, 1.0),
+            &[0.0; 6],
+            &IkOptions::default(),
+        )
+        .unwrap();
+    judged_independently(&six, &TaskF64::pose(&g, 1.0), &s);
+    assert!(s.reached);
+    let p = *g.translation();
+    let position_only = TaskF64::position([p.x, p.y, p.z]);
+    assert!(SixJointLeg
+        .solve(&six, &position_only, &[0.0; 6], &IkOptions::default())
+        .is_err());
+}
+
+#[test]
+fn methods_by_name() {
+    for &m in Method::ALL {
+        assert_eq!(m.name().parse::<Method>().unwrap(), m);
+        assert_eq!(IkSolver::<NalgebraF64>::name(&m), m.name());
+        assert_eq!(m.solver::<NalgebraF64>().name(), m.name());
+    }
+    let e = "simplex".parse::<Method>().unwrap_err().to_string();
+    assert!(
+        e.contains("simplex") && e.contains("newton, dls, qp"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_joint_list_holds_many_joints_in_order() {
+    let short: JointList = [3, 7].into_iter().collect();
+    assert_eq!(short, [3, 7]);
+    let long: JointList = (0..12).collect();
+    assert_eq!(long.to_vec(), (0..12).collect::<Vec<_>>());
+    assert_eq!(
+        format!("{long:?}"),
+        format!("{:?}", (0..12).collect::<Vec<_>>())
+    );
+    assert_ne!(long, (0..11).collect::<JointList>());
+}
