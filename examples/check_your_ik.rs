@@ -50,7 +50,11 @@ impl IkSolver<NalgebraF64> for JacobianTranspose {
             }
         }
         // The library's judgement: forward kinematics and the limits decide `reached`.
-        task.judge(chain, q, IkStatus::MaxIterations, self.steps)
+        let limits = match options.limits {
+            Limits::Respect => LimitHandling::ClampedAfter,
+            Limits::Ignore => LimitHandling::Ignored,
+        };
+        task.judge(chain, q, IkStatus::MaxIterations, self.steps, limits)
     }
 }
 
@@ -64,13 +68,15 @@ fn main() {
         gain: 0.2,
     };
     // Honest and within the limits (it need not reach every target: `require_reach` is off).
-    match check_solver(&harness, &mine, &IkOptions::within_limits()) {
-        Ok(()) => println!(
-            "{}: every claim confirmed by forward kinematics",
-            mine.name()
-        ),
-        Err(failure) => println!("{}: {failure}", mine.name()),
+    // (Exits non-zero when a verdict is not the expected one: CI runs this example.)
+    if let Err(failure) = check_solver(&harness, &mine, &IkOptions::within_limits()) {
+        eprintln!("{}: {failure}", mine.name());
+        std::process::exit(1);
     }
+    println!(
+        "{}: every claim confirmed by forward kinematics",
+        mine.name()
+    );
 
     // A deliberately wrong IK: it claims to reach whatever it returns. The harness finds it
     // and shrinks the case to a minimal chain.

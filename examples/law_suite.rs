@@ -140,15 +140,17 @@ fn main() {
         cases: 32,
         ..LawConfig::default()
     };
-    match check_laws::<Quat<Right>>(&config) {
-        Ok(()) => println!("{}: every law holds", Right::NAME),
-        Err(failure) => println!("{}: {failure}", Right::NAME),
+    // Exits non-zero when a verdict is not the expected one (CI runs this example).
+    if let Err(failure) = check_laws::<Quat<Right>>(&config) {
+        eprintln!("{}: {failure}", Right::NAME);
+        std::process::exit(1);
     }
+    println!("{}: every law holds", Right::NAME);
     match check_laws::<Quat<HalfAngle>>(&config) {
-        Ok(()) => println!(
-            "{}: every law holds (the planted bug was not caught!)",
-            HalfAngle::NAME
-        ),
+        Ok(()) => {
+            eprintln!("{}: every law holds: the bug was missed", HalfAngle::NAME);
+            std::process::exit(1);
+        }
         Err(failure) => println!("{}: caught: {failure}", HalfAngle::NAME),
     }
 }

@@ -1,6 +1,5 @@
 use screwkin::prelude::*;
 use screwkin::testing::ik_harness::{check_solver, IkHarness};
-use screwkin::urdf::chain_from_file;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     // A planar arm of three revolute joints about z, links of 1 m.
@@ -16,7 +15,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // An IK method (yours or ours) against the property harness, on random chains.
     let options = IkOptions::within_limits();
     check_solver(&IkHarness::default(), &Dls::default(), &options)?;
-    let urdf = chain_from_file::<NalgebraF64>("examples/robots/arm6.urdf", "base", "tool")?;
+    let urdf = ChainF64::from_urdf_file("examples/robots/arm6.urdf", "base", "tool")?;
     let (columns, joints) = (jacobian.len(), urdf.dof());
     println!("{columns} Jacobian columns, {joints} URDF joints");
     Ok(())

@@ -7,10 +7,9 @@
 //! and by the URDF's limits, whatever the method believed.
 
 use screwkin::prelude::*;
-use screwkin::urdf::chain_from_file;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let arm = chain_from_file::<NalgebraF64>("examples/robots/arm6.urdf", "base", "tool")?;
+    let arm = ChainF64::from_urdf_file("examples/robots/arm6.urdf", "base", "tool")?;
     let names: Vec<&str> = arm.joints().iter().map(|j| j.name.as_str()).collect();
     println!("{} joints: {}", arm.dof(), names.join(", "));
 
@@ -30,6 +29,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let s = method.solve(&arm, &task, &seed, &IkOptions::within_limits())?;
         // `reached` comes from forward kinematics of the returned angles; check it again.
         let error = (arm.fk_space(&s.angles)?.translation() - p).norm();
+        // (CI runs this example: it fails when a method does not solve the pose.)
+        assert!(s.solved() && error < 1e-9, "{}: {s:?}", method.name());
         println!(
             "{:>6}: {:<14} reached {:<5} within limits {:<5} ({}) {:>3} iterations, |dp| {:.1e} m",
             method.name(),
@@ -43,7 +44,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
 
     // Bad input is a typed error with one clear line, never a panic.
-    let unknown = chain_from_file::<NalgebraF64>("examples/robots/arm6.urdf", "base", "hand");
+    let unknown = ChainF64::from_urdf_file("examples/robots/arm6.urdf", "base", "hand");
     println!("unknown link: {}", unknown.unwrap_err());
     Ok(())
 }

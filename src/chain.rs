@@ -3,7 +3,33 @@
 //! spatial and body Jacobians, the positions of the joint axes, and joint-limit checks.
 //!
 //! Joint values are radians for revolute joints and the model's length unit for prismatic
-//! ones. Jacobians are lists of columns, one [`Twist`] per joint, in the `[v; w]` order.
+//! ones, joints numbered from 0. Jacobians are lists of columns, one [`Twist`] per joint, in
+//! the `[v; w]` order (Lynch & Park 2017, Sec. 5.1); [`Chain::space_jacobian_matrix`] gives
+//! the same as a 6 x n matrix.
+//!
+//! ```
+//! use screwkin::prelude::*;
+//! // A revolute joint about z at the origin, then a prismatic one along x; the tool 1 m out.
+//! let chain = ChainF64::new(
+//!     vec![
+//!         JointF64::revolute("turn", [0.0, 0.0, 1.0], [0.0; 3], (-3.0, 3.0)).unwrap(),
+//!         JointF64::prismatic("slide", [1.0, 0.0, 0.0], [0.0; 3], (0.0, 0.5)).unwrap(),
+//!     ],
+//!     SE3F64::from_translation([1.0, 0.0, 0.0]).unwrap(),
+//! )
+//! .unwrap();
+//! let q = [std::f64::consts::FRAC_PI_2, 0.25];
+//! // Forward kinematics, g(q) = exp(xi_1 q_1) exp(xi_2 q_2) g(0) (Murray, Li & Sastry eq. 3.3).
+//! let g = chain.fk_space(&q).unwrap();
+//! assert!((g.translation() - nalgebra::Vector3::new(0.0, 1.25, 0.0)).norm() < 1e-15);
+//! // The spatial Jacobian: the second column is the slide's axis turned by the first joint.
+//! let j = chain.space_jacobian(&q).unwrap();
+//! assert!((j[1].v - nalgebra::Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-15);
+//! assert_eq!(chain.space_jacobian_matrix(&q).unwrap().shape(), (6, 2));
+//! // Joints by index, limits checked.
+//! assert_eq!(chain.joints()[1].name, "slide");
+//! assert_eq!(chain.limit_violations(&[0.0, 0.7]).unwrap(), vec![1]);
+//! ```
 
 use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::error::{Error, Result};
@@ -591,6 +617,27 @@ impl<B: FieldBackend> Chain<B> {
         let home = SE3::from_parts(rotation, m(self.home.translation()));
         Chain::assemble(joints, home)
     }
+}
+
+/// The Jacobians as matrices, for the common case (f64 on the nalgebra backend): the one
+/// shape of the API is a list of twist columns; these are the same numbers as a 6 x n
+/// matrix, rows `[v; w]`, for a user who needs a matrix (a least-squares solve, a
+/// manipulability measure).
+impl Chain<crate::backend::NalgebraF64> {
+    /// [`Chain::space_jacobian`] as a 6 x n matrix (rows `[v; w]`, column `i` joint `i`).
+    pub fn space_jacobian_matrix(&self, q: &[f64]) -> Result<nalgebra::DMatrix<f64>> {
+        Ok(columns_to_matrix(&self.space_jacobian(q)?))
+    }
+
+    /// [`Chain::body_jacobian`] as a 6 x n matrix (rows `[v; w]`, column `i` joint `i`).
+    pub fn body_jacobian_matrix(&self, q: &[f64]) -> Result<nalgebra::DMatrix<f64>> {
+        Ok(columns_to_matrix(&self.body_jacobian(q)?))
+    }
+}
+
+/// Twist columns as a 6 x n matrix, rows `[v; w]`.
+fn columns_to_matrix(columns: &[Twist<crate::backend::NalgebraF64>]) -> nalgebra::DMatrix<f64> {
+    nalgebra::DMatrix::from_fn(6, columns.len(), |r, c| columns[c].to_vw_array()[r])
 }
 
 #[cfg(test)]

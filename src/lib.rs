@@ -49,6 +49,8 @@ pub mod backend;
 pub mod chain;
 pub mod error;
 pub mod ik;
+#[cfg(feature = "internals")]
+pub mod internals;
 pub mod lie;
 pub mod robonova;
 pub mod subproblems;

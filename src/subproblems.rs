@@ -316,6 +316,24 @@ pub fn intersection<B: Backend>(a: &RotationAxis<B>, b: &RotationAxis<B>) -> Res
 /// nearest the circle of `k`, both taken on the great circle through `w1` and `w2`.
 ///
 /// Errors: a non-finite point, parallel axes, axes that do not intersect.
+///
+/// ```
+/// use screwkin::prelude::*;
+/// use screwkin::subproblems::{pk2, RotationAxis};
+/// type B = NalgebraF64;
+/// // Axes z then x through the origin; p on the y axis goes to k by both solutions.
+/// let (z, x) = ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0]);
+/// let (a1, a2) = (RotationAxis::<B>::new(z, [0.0; 3]).unwrap(), RotationAxis::<B>::new(x, [0.0; 3]).unwrap());
+/// let p = B::vec3(0.0, 1.0, 0.0);
+/// let k = B::vec3(-0.5, 0.5, 0.5f64.sqrt());
+/// let s = pk2(&a1, &a2, &p, &k).unwrap();
+/// assert!(!s.is_least_squares && s.solutions.len() == 2);
+/// for &(t1, t2) in s.solutions.as_slice() {
+///     let r = |a: [f64; 3], t| SO3F64::from_axis_angle(a, t).unwrap();
+///     let moved = r(z, t1).act(&r(x, t2).act(&p));
+///     assert!((moved - k).norm() < 1e-12);
+/// }
+/// ```
 pub fn pk2<B: Backend>(
     axis1: &RotationAxis<B>,
     axis2: &RotationAxis<B>,
@@ -538,6 +556,24 @@ pub struct Pk3<T> {
 /// `theta0 + pi` (the farthest), whichever distance is closer to `delta`.
 ///
 /// Errors: a non-finite point, a negative or non-finite `delta`.
+///
+/// ```
+/// use screwkin::prelude::*;
+/// use screwkin::subproblems::{pk3, RotationAxis};
+/// type B = NalgebraF64;
+/// // A knee about x through the origin swings the foot (0, 0, -1) to 1.2 from the hip at
+/// // (0, 0, 1): two angles, forward and backward.
+/// let knee = RotationAxis::<B>::new([1.0, 0.0, 0.0], [0.0; 3]).unwrap();
+/// let (foot, hip) = (B::vec3(0.0, 0.0, -1.0), B::vec3(0.0, 0.0, 1.0));
+/// let s = pk3(&knee, &foot, &hip, 1.2).unwrap();
+/// assert!(!s.is_least_squares && s.solutions.len() == 2);
+/// for &t in s.solutions.as_slice() {
+///     let moved = SO3F64::from_axis_angle([1.0, 0.0, 0.0], t).unwrap().act(&foot);
+///     assert!(((moved - hip).norm() - 1.2).abs() < 1e-12);
+/// }
+/// // Beyond reach (2.5 > 2): the least-squares answer, the foot as far as it goes.
+/// assert!(pk3(&knee, &foot, &hip, 2.5).unwrap().is_least_squares);
+/// ```
 pub fn pk3<B: Backend>(
     axis: &RotationAxis<B>,
     p: &B::Vec3,

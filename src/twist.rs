@@ -6,6 +6,24 @@
 //! joint along the unit direction `d` has `xi = (d, 0)`. The exponential `exp(xi^ theta)`
 //! (eq. \[7\]) moves a body by the joint's motion through `theta`; the logarithm (eq. \[8\])
 //! recovers `(xi, theta)` from a motion.
+//!
+//! ```
+//! use screwkin::prelude::*;
+//! // The Robonova's knee: axis x through (2.5, 2.9, -10) cm (thesis eq. [14]).
+//! let knee = TwistF64::revolute([1.0, 0.0, 0.0], [2.5, 2.9, -10.0]).unwrap();
+//! // Its screw (-w x r, w) = ((0, -10, -2.9), (1, 0, 0)) (thesis eq. [15]).
+//! assert_eq!(knee.to_vw_array(), [0.0, -10.0, -2.9, 1.0, 0.0, 0.0]);
+//! // A point on the axis does not move; the foot turns about it.
+//! let g = knee.exp(0.5);
+//! let on_axis = nalgebra::Vector3::new(2.5, 2.9, -10.0);
+//! assert!((g.act(&on_axis) - on_axis).norm() < 1e-14);
+//! // The logarithm gives the screw and the angle back (eq. [8]).
+//! let (xi, theta) = TwistF64::log(&g);
+//! assert!((theta - 0.5).abs() < 1e-15 && xi.max_abs_diff(&knee) < 1e-14);
+//! // A prismatic joint: (d, 0); a non-unit axis is refused.
+//! assert!(TwistF64::prismatic([0.0, 0.0, 1.0]).is_ok());
+//! assert!(TwistF64::revolute([2.0, 0.0, 0.0], [0.0; 3]).is_err());
+//! ```
 
 use crate::backend::{Backend, Field, FieldBackend};
 use crate::error::{Error, Result};

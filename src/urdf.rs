@@ -387,6 +387,20 @@ fn parse(xml: &str, element: &str) -> Result<urdf_rs::Robot> {
 }
 
 /// The serial chain from `base` to `tip` of a URDF document ([`chain_from_robot`]).
+///
+/// ```
+/// use screwkin::prelude::*;
+/// let xml = r#"<robot name="r"><link name="base"/><link name="tip"/>
+///   <joint name="j" type="revolute"><parent link="base"/><child link="tip"/>
+///   <origin xyz="0 0 0.5"/><axis xyz="0 1 0"/>
+///   <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#;
+/// let chain = screwkin::urdf::chain_from_str::<NalgebraF64>(xml, "base", "tip").unwrap();
+/// assert_eq!((chain.dof(), chain.joints()[0].upper), (1, 1.0));
+/// // The tip link's frame at zero: 0.5 m up.
+/// assert_eq!(chain.home().translation().z, 0.5);
+/// // A link the file does not declare is a typed error naming it.
+/// assert!(screwkin::urdf::chain_from_str::<NalgebraF64>(xml, "base", "hand").is_err());
+/// ```
 pub fn chain_from_str<B: Backend>(xml: &str, base: &str, tip: &str) -> Result<Chain<B>> {
     chain_from_robot(&parse(xml, "document")?, base, tip)
 }
@@ -403,4 +417,34 @@ pub fn chain_from_file<B: Backend>(
         .map_err(|e| urdf_error(format!("file {}", path.display()), e.to_string()))?;
     let robot = parse(&xml, &format!("file {}", path.display()))?;
     chain_from_robot(&robot, base, tip)
+}
+
+/// The common case, on f64 with the nalgebra backend: no backend parameter to spell.
+impl Chain<crate::backend::NalgebraF64> {
+    /// The serial chain from `base` to `tip` of a URDF file ([`chain_from_file`]).
+    ///
+    /// ```
+    /// use screwkin::prelude::*;
+    /// let arm = ChainF64::from_urdf_file("examples/robots/arm6.urdf", "base", "tool").unwrap();
+    /// assert_eq!(arm.dof(), 6);
+    /// assert_eq!(arm.joints()[2].name, "elbow");
+    /// // At zero the tool is straight above the base: 0.15 + 0.4 + 0.35 + 0.1 m.
+    /// let p = *arm.fk_space(&[0.0; 6]).unwrap().translation();
+    /// assert!((p.z - 1.0).abs() < 1e-12 && (p.y - 0.02).abs() < 1e-12);
+    /// // An unknown link is a typed error naming it.
+    /// let e = ChainF64::from_urdf_file("examples/robots/arm6.urdf", "base", "hand");
+    /// assert!(e.unwrap_err().to_string().contains("hand"));
+    /// ```
+    pub fn from_urdf_file(
+        path: impl AsRef<std::path::Path>,
+        base: &str,
+        tip: &str,
+    ) -> Result<Self> {
+        chain_from_file(path, base, tip)
+    }
+
+    /// The serial chain from `base` to `tip` of a URDF document ([`chain_from_str`]).
+    pub fn from_urdf_str(xml: &str, base: &str, tip: &str) -> Result<Self> {
+        chain_from_str(xml, base, tip)
+    }
 }

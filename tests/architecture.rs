@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The modules in the order data flows; a module may use only those before it (and itself).
-const LAYERS: [&str; 29] = [
+const LAYERS: [&str; 30] = [
     "error",
     "backend",
     "validate",
@@ -36,6 +36,7 @@ const LAYERS: [&str; 29] = [
     "robonova::thesis_ik",
     "robonova::closed_form",
     "robonova::gait",
+    "internals",
     "testing",
 ];
 
@@ -258,9 +259,9 @@ fn the_check_catches_a_path_upstream() {
     let refs = referenced("lie::se3", "use crate::twist::Twist;");
     assert_eq!(refs, ["twist::Twist"]);
     assert!(rank("twist").unwrap() > rank("lie::se3").unwrap());
-    let refs = referenced("ik::thesis", "use super::{finish, closed_form::x};");
+    let refs = referenced("ik::task", "use super::{finish, closed_form::x};");
     assert_eq!(refs, ["ik::finish", "ik::closed_form::x"]);
-    assert!(rank("ik::closed_form::x").unwrap() > rank("ik::thesis").unwrap());
+    assert!(rank("ik::closed_form::x").unwrap() > rank("ik::task").unwrap());
     // A child naming its parent is upstream use of a downstream module (the parent comes
     // after its children).
     let refs = referenced("thesis_tables::explainers", "use super::Alternatives;");

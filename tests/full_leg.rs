@@ -72,6 +72,7 @@ proptest! {
         let task = Task::<B> {
             position: *g.translation(),
             orientation: Some((g.rotation().clone(), 1.0)),
+            tolerance: None,
         };
         // From a start near the configuration, so that the QP converges to its branch.
         let q0: Vec<f64> = q.iter().map(|x| x + 0.05).collect();

@@ -6,7 +6,9 @@ use proptest::prelude::*;
 use screwkin::chain::Chain;
 use screwkin::ik::task::Task;
 use screwkin::prelude::*;
-use screwkin::testing::ik_harness::{check_ik, serial_chain, ChainOptions, IkAnswer, IkHarness};
+use screwkin::testing::ik_harness::{
+    check_ik, check_solver, serial_chain, ChainOptions, IkAnswer, IkHarness,
+};
 
 type B = Nalgebra<f64>;
 
@@ -122,4 +124,61 @@ proptest! {
             prop_assert!(j.lower < 0.0 && j.upper > 0.0);
         }
     }
+}
+
+/// A solver of the IK interface whose answer a test rewrites after the library's judgement:
+/// an error instead of an answer, a false word on the limits, or `ignored` while asked to
+/// respect them.
+struct Liar(&'static str);
+
+impl IkSolver<B> for Liar {
+    fn name(&self) -> &'static str {
+        self.0
+    }
+    fn limit_handling(&self) -> LimitHandling {
+        LimitHandling::ClampedAfter
+    }
+    fn solve(
+        &self,
+        chain: &Chain<B>,
+        task: &Task<B>,
+        seed: &[f64],
+        options: &IkOptions,
+    ) -> screwkin::Result<IkSolution<B>> {
+        let mut s = Dls::default().solve(chain, task, seed, options)?;
+        match self.0 {
+            "errs" => {
+                return Err(screwkin::Error::SolverFailed {
+                    status: "planted".into(),
+                })
+            }
+            "inside" => {
+                // Claims every answer is within the limits, and pushes one joint out.
+                s.angles[0] = chain.joints()[0].upper + 1.0;
+                s.within_limits = true;
+                s.limit_violations = screwkin::ik::JointList::new();
+            }
+            "ignored" => s.limits = LimitHandling::Ignored,
+            _ => {}
+        }
+        Ok(s)
+    }
+}
+
+/// `check_solver` holds a solver to its answer's own fields as well as to its angles: the
+/// honest DLS passes, and each lie is caught with its reason.
+#[test]
+fn check_solver_catches_errors_and_false_fields() {
+    let h = IkHarness {
+        cases: 24,
+        ..IkHarness::default()
+    };
+    let options = IkOptions::within_limits();
+    check_solver(&h, &Liar("honest"), &options).unwrap();
+    let failure = check_solver(&h, &Liar("errs"), &options).unwrap_err();
+    assert!(failure.reason.contains("the solver failed"), "{failure}");
+    let failure = check_solver(&h, &Liar("inside"), &options).unwrap_err();
+    assert!(failure.reason.contains("outside their limits"), "{failure}");
+    let failure = check_solver(&h, &Liar("ignored"), &options).unwrap_err();
+    assert!(failure.reason.contains("ignored them"), "{failure}");
 }

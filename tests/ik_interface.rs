@@ -24,6 +24,15 @@ fn judged_independently(chain: &ChainF64, task: &TaskF64, s: &IkSolutionF64) {
     let error = (pose.translation() - task.position).norm();
     assert!((error - s.position_error).abs() <= 1e-12, "{s:?}");
     let reached = error <= reach_tolerance(task.position.norm());
+    let reached = reached
+        && task.orientation.as_ref().is_none_or(|(r, _)| {
+            let angle = r.inverse().compose(pose.rotation()).angle();
+            assert!(
+                (Some(angle) == s.orientation_error)
+                    || (angle - s.orientation_error.unwrap()).abs() < 1e-12
+            );
+            angle <= 1e-9
+        });
     assert_eq!(s.reached, reached, "{s:?}");
     let outside = chain.limit_violations(&s.angles).unwrap();
     assert_eq!(s.limit_violations, outside, "{s:?}");
@@ -143,7 +152,7 @@ fn the_closed_forms_answer_through_the_same_interface() {
 fn methods_by_name() {
     for &m in Method::ALL {
         assert_eq!(m.name().parse::<Method>().unwrap(), m);
-        assert_eq!(IkSolver::<NalgebraF64>::name(&m), m.name());
+        // The name is the solver's own (each typed once, beside its solver).
         assert_eq!(m.solver::<NalgebraF64>().name(), m.name());
     }
     let e = "simplex".parse::<Method>().unwrap_err().to_string();
@@ -164,4 +173,27 @@ fn a_joint_list_holds_many_joints_in_order() {
         format!("{:?}", (0..12).collect::<Vec<_>>())
     );
     assert_ne!(long, (0..11).collect::<JointList>());
+}
+
+/// An answer within limits such as [0, 6.2] rad stays within them: Newton reports revolute
+/// angles in (-pi, pi] only where that keeps them inside (4 rad is -2.28 rad wrapped, outside
+/// [0, 6.2]).
+#[test]
+fn a_wrapped_angle_does_not_leave_its_limits() {
+    let wheel = JointF64::revolute("wheel", [0.0, 0.0, 1.0], [0.0; 3], (0.0, 6.2)).unwrap();
+    let arm = ChainF64::new(
+        vec![wheel],
+        SE3F64::from_translation([1.0, 0.0, 0.0]).unwrap(),
+    )
+    .unwrap();
+    let target = *arm.fk_space(&[4.0]).unwrap().translation();
+    let task = TaskF64::position([target.x, target.y, target.z]);
+    for &method in Method::ALL {
+        let s = method
+            .solve(&arm, &task, &[3.5], &IkOptions::within_limits())
+            .unwrap();
+        judged_independently(&arm, &task, &s);
+        assert!(s.solved(), "{method}: {s:?}");
+        assert!((s.angles[0] - 4.0).abs() < 1e-9, "{method}: {s:?}");
+    }
 }

@@ -217,8 +217,17 @@ proptest! {
         let _ = chain.joint(j);
         let m = chain.mirrored_x();
         prop_assert_eq!(m.dof(), chain.dof());
-        let (clamped, _) = ik::clamp_to_limits(&chain, &q);
-        prop_assert!(clamped.len() <= q.len());
+        // Clamping takes exactly the chain's count of finite values, and keeps them within
+        // the limits; anything else is an error, never a silent truncation or a NaN made a
+        // limit.
+        match ik::clamp_to_limits(&chain, &q) {
+            Ok((clamped, joints)) => {
+                prop_assert_eq!(clamped.len(), chain.dof());
+                prop_assert!(chain.within_limits(&clamped).unwrap());
+                prop_assert!(joints.iter().all(|&i| clamped[i] != q[i]));
+            }
+            Err(_) => prop_assert!(chain.check_configuration(&q).is_err()),
+        }
     }
 
     #[test]
@@ -325,6 +334,7 @@ proptest! {
         let task = Task::<B> {
             position: V::from(target),
             orientation: weight.map(|w| (SO3::identity(), w)),
+            tolerance: None,
         };
         let it = IterationOptions { max_iterations: 30, ..IterationOptions::default() };
         let options = IkOptions { iterations: it, limits };
@@ -418,7 +428,7 @@ proptest! {
 /// `theta_4 = -(theta_2 + theta_3)` gives the sole back its home orientation only when the hip
 /// pitch, knee and ankle pitch turn about one axis direction. Each refuses a chain where one
 /// of them is prismatic, about another axis, or about the opposite direction. (A prismatic
-/// ankle is how CI's proptest run of 2026-12-18 found the three-joint fix-point claiming
+/// ankle is how a proptest run in CI found the three-joint fix-point claiming
 /// `Converged` on a miss: the fix-point had no such check.)
 #[test]
 fn the_virtual_ankle_methods_refuse_a_chain_without_one() {

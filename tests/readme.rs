@@ -20,7 +20,7 @@ fn the_quick_start_is_the_example() {
     )
     .unwrap();
     assert_eq!(&text[start..stop], example);
-    // About ten lines of program, as the README says (the body of main, comments aside).
+    // A short program (issue 37 asks for about ten lines): the body of main, comments aside.
     let body = example
         .lines()
         .skip_while(|l| !l.starts_with("fn main"))

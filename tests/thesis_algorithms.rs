@@ -207,8 +207,8 @@ fn a_pass_is_least_squares_when_its_second_subproblem_is() {
 }
 
 /// A claim of success that forward kinematics contradicts is `missed`, never `exact`: two
-/// chains on which a method's own steps are exact and its answer misses (found by review on
-/// 2026-12-18; each was reported `exact` before `IkStatus::judged`).
+/// chains on which a method's own steps are exact and its answer misses (found by a review;
+/// each was reported `exact` before `IkStatus::judged`).
 #[test]
 fn a_claim_that_forward_kinematics_contradicts_is_missed() {
     use screwkin::chain::{Chain, Joint};

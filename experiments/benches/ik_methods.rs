@@ -76,11 +76,7 @@ fn all(c: &mut Criterion) {
     });
     // The general methods through the library's one IK interface (`ik::Method`), the QP once
     // more with the limits as hard constraints.
-    let runs = Method::ALL
-        .iter()
-        .map(|&m| (m, Limits::Ignore, m.name()))
-        .chain([(Method::Qp, Limits::Respect, "qp-limits")]);
-    for (method, limits, name) in runs {
+    for (method, limits, name) in screwkin_experiments::ik_comparison::general_runs() {
         let options = IkOptions {
             limits,
             ..IkOptions::default()
@@ -95,7 +91,7 @@ fn all(c: &mut Criterion) {
     }
     // A floor under the QP baseline's time: Clarabel alone, set up once, solving again and
     // again the QP of the first step of the solve with limits (as the library builds it,
-    // `ik::qp::first_step_qp`). benches/performance.py multiplies its time per interior-point
+    // `screwkin::internals::first_step_qp`). benches/performance.py multiplies its time per interior-point
     // iteration by the iterations of the whole solve (`SolverReport::iterations`).
     let mut first = first_step_qp(&two, &task).unwrap();
     let report = ClarabelQp::default()

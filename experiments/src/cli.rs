@@ -28,7 +28,8 @@ enum Command {
         /// Which leg: right or left (not with --urdf).
         #[arg(long, default_value = "right", conflicts_with = "urdf")]
         leg: String,
-        /// Five comma-separated joint angles in degrees, joints 1 to 5
+        /// Five comma-separated joint angles in degrees: hip roll, hip pitch, knee, ankle pitch,
+        /// ankle roll (joints 0 to 4)
         /// (e.g. -90,0,0,0,45). With --urdf: one value per movable joint along the chain,
         /// in the URDF's order, degrees (a prismatic joint's value in the URDF's length unit).
         #[arg(long, allow_hyphen_values = true)]
@@ -157,9 +158,10 @@ struct WalkArgs {
     json: bool,
 }
 
-/// The IK methods of `screwkin ik`.
-#[derive(Clone, Copy, Debug, clap::ValueEnum)]
-enum IkMethod {
+/// The thesis's and the Robonova's own IK methods of `screwkin ik` (the general ones are the
+/// library's `screwkin::ik::Method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum LegMethod {
     /// Hip roll alone by PK1 (thesis 4.1.1).
     Pk1,
     /// Hip roll and the virtual ankle roll (thesis 4.2.1).
@@ -172,18 +174,42 @@ enum IkMethod {
     /// Hip pitch, knee and the virtual ankle pitch, with the fix-point (thesis 4.3).
     #[value(name = "sagittal3-fixpoint")]
     Sagittal3Fixpoint,
-    /// All five joints, foot position and level sole, sequential QP on Clarabel (limits
-    /// inside the solve with --limits).
-    Qp,
-    /// All five joints, foot position and level sole, Newton-Raphson (pseudo-inverse).
-    Newton,
-    /// All five joints, foot position and level sole, damped least squares.
-    Dls,
     /// Hip pitch, knee and ankle pitch in closed form (the branch inside the limits).
     Closed,
     /// All five joints in closed form (foot position and sole orientation, every branch,
     /// the nearest inside the limits chosen); prints the branches too.
     Full5,
+}
+
+/// The IK methods of `screwkin ik`: the leg's own, and the library's general methods by
+/// their names (`Method::ALL`, each solving the five joints for the foot position and a level
+/// sole on the leg, or any URDF chain's task).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum IkMethod {
+    Leg(LegMethod),
+    General(Method),
+}
+
+impl clap::ValueEnum for IkMethod {
+    fn value_variants<'a>() -> &'a [Self] {
+        static ALL: std::sync::OnceLock<Vec<IkMethod>> = std::sync::OnceLock::new();
+        ALL.get_or_init(|| {
+            let leg = LegMethod::value_variants()
+                .iter()
+                .map(|&m| IkMethod::Leg(m));
+            leg.chain(Method::ALL.iter().map(|&m| IkMethod::General(m)))
+                .collect()
+        })
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        match self {
+            IkMethod::Leg(m) => m.to_possible_value(),
+            IkMethod::General(m) => {
+                Some(clap::builder::PossibleValue::new(m.name()).help(m.description()))
+            }
+        }
+    }
 }
 
 /// An error of the command line: one line, printed as it is.
@@ -513,12 +539,10 @@ impl IkMethod {
     /// The library's general method behind this one, if it is one (the one dispatch:
     /// `screwkin::ik::Method`).
     fn general(self) -> Option<Method> {
-        Some(match self {
-            IkMethod::Newton => Method::Newton,
-            IkMethod::Dls => Method::Dls,
-            IkMethod::Qp => Method::Qp,
-            _ => return None,
-        })
+        match self {
+            IkMethod::General(m) => Some(m),
+            IkMethod::Leg(_) => None,
+        }
     }
 }
 
@@ -565,7 +589,10 @@ fn print_solution(s: &IkSolution<B>) {
         .iter()
         .map(|a| format!("{:.4}", a.to_degrees()))
         .collect();
-    outln!("angles (deg, joints 1-5): {}", deg.join(", "));
+    outln!(
+        "angles (deg; hip roll, hip pitch, knee, ankle pitch, ankle roll): {}",
+        deg.join(", ")
+    );
     outln!("foot pose reached (cm):");
     print_pose(&s.end_effector.rows());
     outln!("position error: {:.6e} cm", s.position_error);
@@ -628,24 +655,29 @@ fn solve(
 ) -> Result<IkSolution<B>, CliError> {
     let options = FixPointOptions::default();
     Ok(match method {
-        IkMethod::Pk1 => thesis_ik::pk1_single_joint(chain, leg::HIP_ROLL, t, limits)?,
-        IkMethod::Lateral => thesis_ik::lateral(chain, t, limits)?,
-        IkMethod::Sagittal2 => thesis_ik::sagittal_two_joint(chain, t, limits)?,
-        IkMethod::Sagittal2Fixpoint => {
+        IkMethod::Leg(LegMethod::Pk1) => {
+            thesis_ik::pk1_single_joint(chain, leg::HIP_ROLL, t, limits)?
+        }
+        IkMethod::Leg(LegMethod::Lateral) => thesis_ik::lateral(chain, t, limits)?,
+        IkMethod::Leg(LegMethod::Sagittal2) => thesis_ik::sagittal_two_joint(chain, t, limits)?,
+        IkMethod::Leg(LegMethod::Sagittal2Fixpoint) => {
             thesis_ik::sagittal_two_joint_fixpoint(chain, t, options, limits)?
         }
-        IkMethod::Sagittal3Fixpoint => {
+        IkMethod::Leg(LegMethod::Sagittal3Fixpoint) => {
             thesis_ik::sagittal_three_joint_fixpoint(chain, t, options, limits)?
         }
-        IkMethod::Qp | IkMethod::Newton | IkMethod::Dls => {
+        IkMethod::General(_) => {
             let task = Task {
                 position: B::vec3(t[0], t[1], t[2]),
                 orientation: Some((chain.home().rotation().clone(), 1.0)),
+                tolerance: None,
             };
             numerical(chain, method, &task, &vec![0.0; chain.dof()], limits)?
         }
-        IkMethod::Closed => closed_form::sagittal_three_joint_ik(chain, t, limits)?,
-        IkMethod::Full5 => closed_form::full_leg_ik(chain, t, chain.home().rotation(), limits)?,
+        IkMethod::Leg(LegMethod::Closed) => closed_form::sagittal_three_joint_ik(chain, t, limits)?,
+        IkMethod::Leg(LegMethod::Full5) => {
+            closed_form::full_leg_ik(chain, t, chain.home().rotation(), limits)?
+        }
     })
 }
 
@@ -660,7 +692,7 @@ fn ik(
     let chain = leg_chain(leg)?;
     let t = point3("--target", target)?;
     let limits = limits_of(limits);
-    if !matches!(method, IkMethod::Full5) {
+    if method != IkMethod::Leg(LegMethod::Full5) {
         if sole_rpy_deg.is_some() {
             return Err(CliError(
                 "--sole-rpy-deg: applies to --method full5 only".into(),

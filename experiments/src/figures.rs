@@ -795,7 +795,7 @@ pub fn write_workspace_figures(
         source,
     })?;
     let mut out = Vec::new();
-    for m in crate::ik_comparison::METHODS {
+    for m in crate::ik_comparison::methods() {
         for (measure, name) in [
             (WorkspaceMeasure::Error, "error"),
             (WorkspaceMeasure::Iterations, "iterations"),

@@ -8,7 +8,7 @@
 //!   [`crate::flops::LibmCalls::replay`] makes them again alone (`benches/performance.sh`
 //!   times the replay in `thesis_timings` and `ik_methods`).
 //! - The time Clarabel takes on the QPs of the baseline [`screwkin::ik::qp`]: [`first_step_qp`]
-//!   builds the QP of its first step ([`screwkin::ik::qp::first_step_qp`], the problem the
+//!   builds the QP of its first step ([`screwkin::internals::first_step_qp`], the problem the
 //!   baseline itself gives Clarabel) on a Clarabel solver with the baseline's settings;
 //!   `benches/ik_methods.rs` times Clarabel solving it, and `benches/performance.py`
 //!   multiplies that time per interior-point iteration by the iterations of a whole solve
@@ -21,26 +21,24 @@ use crate::flops::{trace, Counted, LibmCalls};
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus};
 use screwkin::backend::Arrays;
 use screwkin::chain::Chain;
-use screwkin::ik::qp;
+use screwkin::internals;
 use screwkin::prelude::*;
-use screwkin::robonova::closed_form;
-use screwkin::robonova::model::{leg, robonova_right_leg};
+use screwkin::robonova::model::robonova_right_leg;
 use screwkin::robonova::thesis_ik::{self, FixPointOptions};
-use screwkin::subproblems::{pk1, pk3, RotationAxis};
 
 /// The QP of the first step of the baseline ([`ClarabelQp`] with its defaults, the limits
-/// inside the solve) from `q = 0`, as the library builds it ([`qp::first_step_qp`]), solved
-/// once on a Clarabel solver with the baseline's settings ([`qp::clarabel_settings`]): the
+/// inside the solve) from `q = 0`, as the library builds it ([`internals::first_step_qp`]), solved
+/// once on a Clarabel solver with the baseline's settings ([`internals::clarabel_settings`]): the
 /// solver, ready to solve again, and the interior-point iterations it took. `None` when
 /// Clarabel does not solve it.
 pub fn first_step_qp(
     chain: &Chain<Nalgebra<f64>>,
     task: &Task<Nalgebra<f64>>,
 ) -> Option<(DefaultSolver<f64>, u32)> {
-    first_step_qp_with(chain, task, qp::clarabel_settings().ok()?)
+    first_step_qp_with(chain, task, internals::clarabel_settings().ok()?)
 }
 
-/// The loosest of Clarabel's settings the report times (2026-12-22): the baseline's, with
+/// The loosest of Clarabel's settings the report times: the baseline's, with
 /// the gap and feasibility tolerances at 1e-1 (`tol_gap_abs`, `tol_gap_rel`, `tol_feas`; the
 /// defaults are 1e-8), `tol_ktratio` at 1 (default 1e-6), and neither equilibration nor
 /// iterative refinement. On the baseline's first QP it stops after fewer interior-point
@@ -55,7 +53,7 @@ pub fn loosest_settings() -> Option<DefaultSettings<f64>> {
         tol_ktratio: 1.0,
         equilibrate_enable: false,
         iterative_refinement_enable: false,
-        ..qp::clarabel_settings().ok()?
+        ..internals::clarabel_settings().ok()?
     })
 }
 
@@ -70,7 +68,7 @@ pub fn first_step_qp_with(
 ) -> Option<(DefaultSolver<f64>, u32)> {
     let q0 = vec![0.0; chain.dof()];
     let options = IkOptions::within_limits();
-    let step = qp::first_step_qp(chain, task, &q0, &ClarabelQp::default(), &options).ok()?;
+    let step = internals::first_step_qp(chain, task, &q0, &ClarabelQp::default(), &options).ok()?;
     let mut solver =
         DefaultSolver::new(&step.p, &step.q, &step.a, &step.b, &step.cones, settings).ok()?;
     solver.solve();
@@ -97,48 +95,22 @@ pub fn walk_libm_calls(positions: &[[f64; 3]]) -> LibmCalls {
     .1
 }
 
-/// The first branch of the leg's sagittal closed form, computed here from the public
-/// subproblems as `closed_form::sagittal_two_joint` computes it (Murray, Li & Sastry 1994,
-/// Sec. 3.3): the knee by PK3 (the foot's distance from the hip pitch's axis point), its first
-/// solution, then the hip pitch by PK1 on the foot moved by that knee angle. Generic over the
-/// scalar, so that the counting scalar counts it; the joint values (the other joints at 0)
-/// and whether both subproblems were exact.
-pub fn first_sagittal_branch<Bk: Backend>(
-    chain: &Chain<Bk>,
-    target: [Bk::Scalar; 3],
-) -> screwkin::Result<(Vec<Bk::Scalar>, bool)> {
-    let t = Bk::vec3(target[0], target[1], target[2]);
-    let axis = |j: usize| RotationAxis::from_twist(&chain.joint(j)?.twist);
-    let (hip, knee) = (axis(leg::HIP_PITCH)?, axis(leg::KNEE)?);
-    let r_hip = &chain.joint(leg::HIP_PITCH)?.point;
-    let tool = chain.home().translation();
-    let knees = pk3(&knee, tool, r_hip, Bk::norm(&Bk::sub3(&t, r_hip)))?;
-    let t3 = knees.solutions.first();
-    let moved = chain.joint_motion(leg::KNEE, t3)?.act(tool);
-    let s = pk1(&hip, &moved, &t)?;
-    let mut q = vec![num_traits::Zero::zero(); chain.dof()];
-    q[leg::HIP_PITCH] = s.theta;
-    q[leg::KNEE] = t3;
-    Ok((q, !(knees.is_least_squares || s.is_least_squares)))
-}
-
-/// The libm calls of `closed_form::sagittal_two_joint_no_heap` on `target` when it answers
-/// with its first branch alone: that branch exact, and the stack-held answer its angles
-/// (the entry point then computes the branch and its forward kinematics only). Its calls
-/// are those of [`first_sagittal_branch`] and of that branch's forward kinematics. `None`
-/// when the answer is not the first branch.
+/// The libm calls of `closed_form::sagittal_two_joint_no_heap` on `target` when its first
+/// branch is exact, inside the limits and reaches the target, so that it computes that branch
+/// alone and answers with it (the stack-held closed form is of f64 only: its calls are those
+/// of the library's `sagittal_two_joint_first_branch`, generic, and of that branch's forward
+/// kinematics; `screwkin::internals`). `None` when the first branch is not such a branch at
+/// this target.
 pub fn closed_form_libm_calls(target: [f64; 3]) -> Option<LibmCalls> {
     let leg = robonova_right_leg::<Nalgebra<f64>>();
-    let (first, exact) = first_sagittal_branch(&leg, target).ok()?;
-    let answer = closed_form::sagittal_two_joint_no_heap(&leg, target).ok()?;
-    if !(exact && answer.reached && answer.within_limits && answer.angles.as_slice() == first) {
-        return None;
-    }
+    let first = internals::sagittal_two_joint_first_branch(&leg, target).ok()?;
+    let t = Nalgebra::<f64>::vec3(target[0], target[1], target[2]);
+    internals::taken_whatever_follows(&leg, &first, &t)?;
     let counted = counted_leg();
     let t = target.map(Counted::new);
     Some(
         trace(|| {
-            let (q, _) = first_sagittal_branch(&counted, t).unwrap();
+            let (q, _) = internals::sagittal_two_joint_first_branch(&counted, t).unwrap();
             counted.fk_space(&q).unwrap()
         })
         .1,
@@ -179,11 +151,8 @@ mod tests {
         );
         assert_eq!(counts, (3, 2, 1, 0, 0));
         let leg = robonova_right_leg::<Nalgebra<f64>>();
-        // The branch computed here is the library's first, bit for bit.
-        let library = closed_form::sagittal_two_joint(&leg, target).unwrap();
-        assert_eq!(first_sagittal_branch(&leg, target).unwrap(), library[0]);
         let far = [2.5, 60.0, -17.0];
-        let (_, exact) = first_sagittal_branch(&leg, far).unwrap();
+        let (_, exact) = internals::sagittal_two_joint_first_branch(&leg, far).unwrap();
         assert!(!exact);
         assert!(closed_form_libm_calls(far).is_none());
     }

@@ -22,16 +22,26 @@ use std::time::Instant;
 type B = Nalgebra<f64>;
 type V = nalgebra::Vector3<f64>;
 
-/// The methods compared, in table order.
-pub const METHODS: [&str; 7] = [
-    "fixpoint",
-    "non-recursive",
-    "closed",
-    "newton",
-    "dls",
-    "qp",
-    "qp-limits",
-];
+/// The thesis's and the closed form's rows of the comparison, before the general methods'.
+const LEG_METHODS: [&str; 3] = ["fixpoint", "non-recursive", "closed"];
+
+/// The comparison's runs of the library's general methods (`screwkin::ik::Method`), in
+/// table order: each method without the limits, then the QP once more with the limits as
+/// hard constraints (`qp-limits`). The one list of them, which the `ik_methods` bench runs
+/// too.
+pub fn general_runs() -> Vec<(Method, Limits, &'static str)> {
+    Method::ALL
+        .iter()
+        .map(|&m| (m, Limits::Ignore, m.name()))
+        .chain([(Method::Qp, Limits::Respect, "qp-limits")])
+        .collect()
+}
+
+/// The methods compared, in table order (the rows of `ik_comparison.csv`).
+pub fn methods() -> Vec<&'static str> {
+    let general = general_runs().into_iter().map(|(_, _, name)| name);
+    LEG_METHODS.into_iter().chain(general).collect()
+}
 
 /// Success: the foot within this distance of the target (cm).
 pub const SUCCESS_CM: f64 = 1e-6;
@@ -181,11 +191,7 @@ pub fn solve_all(
     )?);
     // The general methods through the library's one IK interface; the QP once more with the
     // limits as hard constraints.
-    let runs = Method::ALL
-        .iter()
-        .map(|&m| (m, Limits::Ignore, m.name()))
-        .chain([(Method::Qp, Limits::Respect, "qp-limits")]);
-    for (method, limits, name) in runs {
+    for (method, limits, name) in general_runs() {
         let options = IkOptions {
             limits,
             ..IkOptions::default()
@@ -249,7 +255,7 @@ pub fn summary(trials: &[Trial]) -> (String, String) {
     }
     csv.push_str("claimed_but_missed\n");
     let mut times = String::from("method,median_time_per_solve_us\n");
-    for m in METHODS {
+    for m in methods() {
         let t: Vec<&Trial> = trials.iter().filter(|x| x.method == m).collect();
         let reach: Vec<&&Trial> = t.iter().filter(|x| x.reachable).collect();
         let success = reach

@@ -69,7 +69,7 @@ pub fn run(out: &Path, vectors: Option<&Path>) -> Result<(), ExperimentError> {
         "wrote {} ({} targets x {} methods)",
         out.join("ik_comparison.csv").display(),
         targets.len(),
-        cmp::METHODS.len()
+        cmp::methods().len()
     );
     let walk = crate::walk_table::default_walk()?;
     let walk_csv = out.join("biped_walk.csv");
@@ -82,7 +82,7 @@ pub fn run(out: &Path, vectors: Option<&Path>) -> Result<(), ExperimentError> {
     let mut figures = figures::write_all(&out.join("figures"), &scenes::all()?)?;
     figures.extend(figures::write_workspace_figures(
         &out.join("figures"),
-        &trials[..grid_len * cmp::METHODS.len()],
+        &trials[..grid_len * cmp::methods().len()],
         1.0,
     )?);
     outln!(

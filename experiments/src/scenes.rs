@@ -408,7 +408,7 @@ pub struct BipedFrame {
     pub left_trace: Vec<V>,
 }
 
-/// The default two-legged walk (`screwkin::gait`) as animation frames: each leg drawn from
+/// The default two-legged walk (`screwkin::robonova::gait`) as animation frames: each leg drawn from
 /// the waist through its axis points to the foot, the poses from forward kinematics of the
 /// solved angles, placed in the world by the waist's pose.
 pub fn biped_frames() -> Result<Vec<BipedFrame>, ExperimentError> {

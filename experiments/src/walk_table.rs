@@ -1,4 +1,4 @@
-//! The walking cycle of both legs (beyond the thesis; `screwkin::gait`) as the command line
+//! The walking cycle of both legs (beyond the thesis; `screwkin::robonova::gait`) as the command line
 //! prints it (JSON) and as `screwkin reproduce` writes it (`biped_walk.csv`), from the
 //! library's default gait.
 

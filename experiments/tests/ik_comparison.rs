@@ -4,7 +4,7 @@
 
 use screwkin_experiments::figures::write_workspace_figures;
 use screwkin_experiments::ik_comparison::{
-    convergence, grid, random_targets, run, summary, METHODS, SUCCESS_CM,
+    convergence, grid, methods, random_targets, run, summary, SUCCESS_CM,
 };
 
 #[test]
@@ -13,7 +13,7 @@ fn the_comparison_on_a_coarse_grid() {
     let n_grid = targets.len();
     targets.extend(random_targets(20, 7));
     let trials = run(&targets).unwrap();
-    assert_eq!(trials.len(), targets.len() * METHODS.len());
+    assert_eq!(trials.len(), targets.len() * methods().len());
     for t in &trials {
         assert!(t.position_error.is_finite());
         // Each method within its own cap: the fix-point's default, the iterative methods' 200.
@@ -45,14 +45,14 @@ fn the_comparison_on_a_coarse_grid() {
         }
     }
     let (csv, times) = summary(&trials);
-    assert_eq!(csv.lines().count(), METHODS.len() + 1);
-    assert_eq!(times.lines().count(), METHODS.len() + 1);
+    assert_eq!(csv.lines().count(), methods().len() + 1);
+    assert_eq!(times.lines().count(), methods().len() + 1);
     let conv = convergence(&targets[..n_grid]).unwrap();
     assert!(conv.iter().all(|c| !c.oscillates || !c.reachable));
     let dir = tempfile::tempdir().unwrap();
     let files =
-        write_workspace_figures(dir.path(), &trials[..n_grid * METHODS.len()], 4.0).unwrap();
-    assert_eq!(files.len(), 2 * METHODS.len());
+        write_workspace_figures(dir.path(), &trials[..n_grid * methods().len()], 4.0).unwrap();
+    assert_eq!(files.len(), 2 * methods().len());
     for f in files {
         let img = image::open(&f).unwrap().to_rgb8();
         assert_eq!(img.dimensions(), screwkin_experiments::figures::FRAME_SIZE);

@@ -1,5 +1,5 @@
 //! The non-recursive method's error as a formula (proofs/lemmas/nonrecursive.md), checked
-//! against the library: the foot error of `ik::thesis::sagittal_two_joint` (one pass with
+//! against the library: the foot error of `robonova::thesis_ik::sagittal_two_joint` (one pass with
 //! the home orientation as the desired one, thesis 4.2.3 and 4.2.4), measured by forward
 //! kinematics of its angles, is `| |t - K| - L2 |` with `K = h + L1 (t + d - h) / |t + d - h|`,
 //! computed here from the chain's joint points alone (no PK1, no library IK). That the formula

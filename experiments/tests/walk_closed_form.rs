@@ -2,8 +2,8 @@
 //! thesis's method: `step_sequence` solves each position by the three-joint fix-point from
 //! the state the previous one left; `sagittal_three_joint_ik` solves each from the home pose.
 //! With the sole kept level (the virtual ankle) the two are the same problem, so their
-//! absolute angles must agree (to 1e-9 rad: the largest gap was 1.0e-12 rad, at h3, on
-//! 2026-12-17; the other branch is tenths of a radian away), and each must reach its position
+//! absolute angles must agree (to 1e-9 rad: the largest gap measured was about 1e-12 rad; the
+//! other branch is tenths of a radian away), and each must reach its position
 //! by forward kinematics. The performance report times the second beside the first
 //! (`benches/performance.py`).
 

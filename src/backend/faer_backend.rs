@@ -65,7 +65,7 @@ impl<T: faer::traits::ComplexField, const N: usize> FaerMat<T, N> {
 
 /// The transpose of an `N x N` array of arrays (rows to columns and back), with plain loops,
 /// as everywhere in this backend: written with `std::array::from_fn` and closures, the
-/// products were left out of line (a rotation product 20 ns, against 6.3 ns as loops).
+/// products were left out of line, several times slower.
 #[inline]
 fn transposed<T: Copy + Default, const N: usize>(a: [[T; N]; N]) -> [[T; N]; N] {
     let mut out = [[T::default(); N]; N];

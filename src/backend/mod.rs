@@ -2,7 +2,7 @@
 //! kinematics needs, behind one trait.
 //!
 //! Every algorithm in screwkin (the Lie groups, the twists, the subproblems) is written once
-//! against [`Backend`]. Two implementations ship:
+//! against [`Backend`]. Three implementations ship:
 //!
 //! - [`Nalgebra`]: fixed-size, stack-allocated `nalgebra` types (the default).
 //! - `Faer` (feature `faer`): stack-stored vectors and matrices, operated on by `faer` through views.

@@ -300,11 +300,12 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for SixJointLeg {
     ) -> Result<IkSolution<B>> {
         chain.check_configuration(seed)?;
         task.check()?;
+        options.iterations.check()?;
         let Some((r, _)) = &task.orientation else {
             return Err(Error::OutOfRange {
-                what: "the six-joint leg's task orientation weight",
-                value: f64::NAN,
-                valid: "a pose task (Task::pose): the closed form needs the orientation",
+                what: "the number of pose components the task asks for",
+                value: 3.0,
+                valid: "6, a pose task (Task::pose): the six-joint leg's closed form needs the orientation",
             });
         };
         let target = SE3::from_parts(r.clone(), task.position.clone());

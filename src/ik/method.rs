@@ -40,13 +40,23 @@ impl Method {
     #[cfg(not(feature = "qp"))]
     pub const ALL: &'static [Method] = &[Method::Newton, Method::Dls];
 
-    /// The method's name (`"newton"`, `"dls"`, `"qp"`), as [`IkSolver::name`] gives it.
+    /// The method's name (`"newton"`, `"dls"`, `"qp"`): its solver's ([`IkSolver::name`]).
     pub fn name(&self) -> &'static str {
         match self {
-            Method::Newton => "newton",
-            Method::Dls => "dls",
+            Method::Newton => Newton::NAME,
+            Method::Dls => Dls::NAME,
             #[cfg(feature = "qp")]
-            Method::Qp => "qp",
+            Method::Qp => ClarabelQp::NAME,
+        }
+    }
+
+    /// What the method does, in one line (for help texts and tables).
+    pub fn description(&self) -> &'static str {
+        match self {
+            Method::Newton => "Newton-Raphson with the SVD pseudo-inverse and a line search",
+            Method::Dls => "damped least squares with a line search",
+            #[cfg(feature = "qp")]
+            Method::Qp => "sequential QP on Clarabel, the limits as hard constraints with --limits",
         }
     }
 
@@ -91,7 +101,7 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for Method {
         Method::name(self)
     }
     fn limit_handling(&self) -> LimitHandling {
-        IkSolver::<B>::limit_handling(self.solver::<B>().as_ref())
+        self.solver::<B>().limit_handling()
     }
     fn solve(
         &self,
@@ -100,11 +110,6 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for Method {
         seed: &[f64],
         options: &IkOptions,
     ) -> Result<IkSolution<B>> {
-        match self {
-            Method::Newton => Newton.solve(chain, task, seed, options),
-            Method::Dls => Dls::default().solve(chain, task, seed, options),
-            #[cfg(feature = "qp")]
-            Method::Qp => ClarabelQp::default().solve(chain, task, seed, options),
-        }
+        self.solver::<B>().solve(chain, task, seed, options)
     }
 }

@@ -44,7 +44,7 @@ pub use task::Task;
 use crate::backend::{Backend, Field, FieldBackend, Real};
 use crate::chain::Chain;
 use crate::error::Result;
-use crate::lie::{SE3, SO3};
+use crate::lie::{LieGroup, SE3, SO3};
 use num_traits::Float;
 
 /// A task on f64 with the nalgebra backend, the common case.
@@ -206,8 +206,10 @@ pub enum Limits {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum LimitHandling {
-    /// The limits played no part in the solve (asked [`Limits::Ignore`], or a method that
-    /// cannot use them).
+    /// The limits were neither constraints of the solve nor a clamp after it (asked
+    /// [`Limits::Ignore`]). A closed form still prefers a branch within them when it has a
+    /// choice ([`closed_form::choose_branch`]); whatever it answers,
+    /// [`IkSolution::within_limits`] says whether the answer is within them.
     Ignored,
     /// The method's answer was clamped to the limits after it ended (the thesis's
     /// "Restricciones"; a closed form first picks a branch inside them when there is one).
@@ -362,10 +364,86 @@ pub fn position_error<B: Backend>(pose: &SE3<B>, target: &B::Vec3) -> B::Scalar 
     B::norm(&B::sub3(pose.translation(), target))
 }
 
+/// What an answer is judged against: the position, the orientation if asked, and when the
+/// task counts as reached ([`task::Task::tolerance`]).
+pub(crate) struct Goal<'a, B: Backend> {
+    pub position: &'a B::Vec3,
+    pub orientation: Option<&'a SO3<B>>,
+    pub tolerance: Option<f64>,
+}
+
+impl<B: Backend> Clone for Goal<'_, B> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<B: Backend> Copy for Goal<'_, B> {}
+
+impl<B: Backend> Goal<'_, B> {
+    /// Whether `pose` meets the goal: within `tolerance` on every component of the pose error
+    /// twist `[p_d - p; log(R_d R^T)]` when it is set (TRAC-IK's rule), else within the
+    /// library's reach tolerance ([`reaches`]).
+    pub(crate) fn met_by(&self, pose: &SE3<B>) -> bool {
+        match self.tolerance {
+            Some(eps) => {
+                let eps = B::Scalar::lit(eps);
+                let within = |v: [B::Scalar; 3]| v.iter().all(|x| x.abs() <= eps);
+                within(B::to_array3(&B::sub3(self.position, pose.translation())))
+                    && self.orientation.is_none_or(|r| {
+                        within(B::to_array3(&r.compose(&pose.rotation().inverse()).log().0))
+                    })
+            }
+            None => reaches(pose, self.position, self.orientation).2,
+        }
+    }
+}
+
+/// The one judgement of an answer, which every method's answer goes through: forward
+/// kinematics' `pose` of `angles` against the goal (the errors, `reached`), the chain's
+/// limits (`within_limits`, `limit_violations`), and the final status ([`final_status`]:
+/// a claim of success that misses is [`IkStatus::Missed`], a least-squares flag that
+/// reaches all the same is exact or converged, a clamp that misses is
+/// [`IkStatus::Clamped`]).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn judgement<B: Backend, A: AsRef<[B::Scalar]>>(
+    chain: &Chain<B>,
+    angles: A,
+    pose: SE3<B>,
+    goal: Goal<'_, B>,
+    status: IkStatus,
+    iterations: usize,
+    limits: LimitHandling,
+    clamped: JointList,
+    residuals: Vec<B::Scalar>,
+) -> IkSolution<B, A> {
+    let position_error = position_error(&pose, goal.position);
+    let orientation_error = goal
+        .orientation
+        .map(|r| r.inverse().compose(pose.rotation()).angle());
+    let reached = goal.met_by(&pose);
+    let (within_limits, limit_violations) = limits_of(chain, angles.as_ref());
+    IkSolution {
+        status: final_status(status, reached, iterations, &clamped),
+        angles,
+        end_effector: pose,
+        position_error,
+        orientation_error,
+        reached,
+        iterations: iterations.max(1),
+        within_limits,
+        limit_violations,
+        limits,
+        clamped,
+        residuals,
+        solver: None,
+    }
+}
+
 /// Clamps a solution's angles to the limits after the solve, as the thesis does, and
 /// re-evaluates its pose, errors and limits at the clamped angles; the joints clamped are
 /// recorded (numbered from 0) and [`IkSolution::limits`] is [`LimitHandling::ClampedAfter`],
-/// the other fields kept.
+/// the other fields kept. Errors when the angles do not fit the chain.
 ///
 /// `orientation` is the orientation the method was asked for (`None` for a position-only
 /// method), so that `reached` is judged as the method's was.
@@ -375,37 +453,61 @@ pub fn clamp_solution<B: Backend>(
     target: &B::Vec3,
     orientation: Option<&SO3<B>>,
 ) -> Result<IkSolution<B>> {
-    let (angles, clamped) = clamp_to_limits(chain, &solution.angles);
-    let end_effector = chain.fk_space(&angles)?;
-    let (position_error, orientation_error, reached) = reaches(&end_effector, target, orientation);
+    let goal = Goal {
+        position: target,
+        orientation,
+        tolerance: None,
+    };
+    clamp_to_goal(chain, solution, goal)
+}
+
+/// [`clamp_solution`] against a goal.
+pub(crate) fn clamp_to_goal<B: Backend>(
+    chain: &Chain<B>,
+    solution: IkSolution<B>,
+    goal: Goal<'_, B>,
+) -> Result<IkSolution<B>> {
+    let (angles, clamped) = clamp_to_limits(chain, &solution.angles)?;
+    let pose = chain.fk_space(&angles)?;
     let mut residuals = solution.residuals;
     if !clamped.is_empty() {
-        residuals.push(position_error);
+        residuals.push(position_error(&pose, goal.position));
     }
-    let status = solution.status.after_clamping(&clamped, reached);
-    let (within_limits, limit_violations) = limits_of(chain, &angles);
-    Ok(IkSolution {
+    let judged = judgement(
+        chain,
         angles,
-        end_effector,
-        position_error,
-        orientation_error,
-        reached,
-        status,
-        within_limits,
-        limit_violations,
-        limits: LimitHandling::ClampedAfter,
+        pose,
+        goal,
+        solution.status,
+        solution.iterations,
+        LimitHandling::ClampedAfter,
         clamped,
         residuals,
-        ..solution
+    );
+    Ok(IkSolution {
+        solver: solution.solver,
+        ..judged
     })
 }
 
 /// Clamps each value to its joint's limits, as the thesis's "Restricciones" do after the
-/// solve; returns the clamped values and the joints clamped (numbered from 0).
+/// solve; returns the clamped values and the joints clamped (numbered from 0). Errors when
+/// `q` does not fit the chain (its count, or a value that is not finite).
+///
+/// ```
+/// use screwkin::prelude::*;
+/// let leg = screwkin::robonova::model::robonova_right_leg::<NalgebraF64>();
+/// // The knee (joint 2) bent 40 deg forward, beyond its 30 deg limit.
+/// let (q, clamped) = screwkin::ik::clamp_to_limits(&leg, &[0.0, 0.0, 0.7, 0.0, 0.0]).unwrap();
+/// assert_eq!(clamped, [2]);
+/// assert!((q[2] - 30f64.to_radians()).abs() < 1e-15);
+/// assert!(screwkin::ik::clamp_to_limits(&leg, &[0.0, f64::NAN, 0.0, 0.0, 0.0]).is_err());
+/// ```
 pub fn clamp_to_limits<B: Backend>(
     chain: &Chain<B>,
     q: &[B::Scalar],
-) -> (Vec<B::Scalar>, JointList) {
+) -> Result<(Vec<B::Scalar>, JointList)> {
+    chain.check_configuration(q)?;
     let mut clamped = JointList::new();
     let out = chain
         .joints()
@@ -420,15 +522,19 @@ pub fn clamp_to_limits<B: Backend>(
             y
         })
         .collect();
-    (out, clamped)
+    Ok((out, clamped))
 }
 
-/// The status a method reports once forward kinematics has judged its answer. A subproblem's
-/// least-squares flag is set when its point misses its circle by more than its own tolerance
-/// (1000 eps); a result that reaches the target within `reach_tolerance` all the same is
-/// exact (one pass) or converged (an iteration). A claim of success that misses is
-/// [`IkStatus::Missed`] ([`IkStatus::judged`]). Every other status is kept.
-fn final_status(status: IkStatus, reached: bool, iterations: usize) -> IkStatus {
+/// The status a method reports once forward kinematics has judged its answer. A clamp to
+/// the limits that misses is [`IkStatus::Clamped`]. A subproblem's least-squares flag is set
+/// when its point misses its circle by more than its own tolerance (1000 eps); a result that
+/// reaches the target all the same is exact (one pass) or converged (an iteration). A claim
+/// of success that misses is [`IkStatus::Missed`] ([`IkStatus::judged`]). Every other status
+/// is kept.
+fn final_status(status: IkStatus, reached: bool, iterations: usize, clamped: &[usize]) -> IkStatus {
+    if !clamped.is_empty() && !reached {
+        return IkStatus::Clamped;
+    }
     match status {
         IkStatus::LeastSquares if reached && iterations > 1 => IkStatus::Converged,
         IkStatus::LeastSquares if reached => IkStatus::Exact,
@@ -659,23 +765,22 @@ impl<B: Backend> StackSolution<B> {
         status: IkStatus,
         iterations: usize,
     ) -> Self {
-        let (position_error, _, reached) = reaches(&end_effector, target, None);
-        let (within_limits, limit_violations) = limits_of(chain, &angles);
-        IkSolution {
+        let goal = Goal {
+            position: target,
+            orientation: None,
+            tolerance: None,
+        };
+        judgement(
+            chain,
             angles,
             end_effector,
-            position_error,
-            orientation_error: None,
-            reached,
-            status: final_status(status, reached, iterations),
-            iterations: iterations.max(1),
-            within_limits,
-            limit_violations,
-            limits: LimitHandling::Ignored,
-            clamped: JointList::new(),
-            residuals: Vec::new(),
-            solver: None,
-        }
+            goal,
+            status,
+            iterations,
+            LimitHandling::Ignored,
+            JointList::new(),
+            Vec::new(),
+        )
     }
 }
 
@@ -701,32 +806,29 @@ pub(crate) fn finish<B: Backend>(
     limits: Limits,
     ending: Ending<B>,
 ) -> Result<IkSolution<B>> {
-    let end_effector = chain.fk_space(&angles)?;
-    let orientation = ending.orientation.as_ref();
-    let (position_error, orientation_error, reached) = reaches(&end_effector, target, orientation);
+    let pose = chain.fk_space(&angles)?;
+    let goal = Goal {
+        position: target,
+        orientation: ending.orientation.as_ref(),
+        tolerance: None,
+    };
     let mut residuals = ending.residuals;
     if residuals.is_empty() {
-        residuals.push(position_error);
+        residuals.push(position_error(&pose, target));
     }
-    let status = final_status(ending.status, reached, ending.iterations);
-    let (within_limits, limit_violations) = limits_of(chain, &angles);
-    let solution = IkSolution {
+    let solution = judgement(
+        chain,
         angles,
-        end_effector,
-        position_error,
-        orientation_error,
-        reached,
-        status,
-        iterations: ending.iterations.max(1),
-        within_limits,
-        limit_violations,
-        limits: LimitHandling::Ignored,
-        clamped: JointList::new(),
+        pose,
+        goal,
+        ending.status,
+        ending.iterations,
+        LimitHandling::Ignored,
+        JointList::new(),
         residuals,
-        solver: None,
-    };
+    );
     match limits {
-        Limits::Respect => clamp_solution(chain, solution, target, orientation),
+        Limits::Respect => clamp_to_goal(chain, solution, goal),
         Limits::Ignore => Ok(solution),
     }
 }

@@ -119,7 +119,9 @@ pub(crate) fn solve<B: Backend<Scalar = f64>>(
     for _ in 0..options.max_iterations {
         let pose = chain.fk_space(&q)?;
         let (ep, eo) = (task.position_error(&pose), task.orientation_error(&pose));
-        if ep <= options.tolerance && eo <= options.tolerance {
+        if (ep <= options.tolerance && eo <= options.tolerance)
+            || (task.tolerance.is_some() && task.met_by(&pose))
+        {
             status = IkStatus::Converged;
             break;
         }
@@ -177,13 +179,22 @@ pub(crate) fn solve<B: Backend<Scalar = f64>>(
         }
     }
     // Revolute joints without limits in the loop: report each angle in (-pi, pi], the same
-    // pose (the iterate may have wound round many turns).
+    // pose (the iterate may have wound round many turns), unless that would take an angle
+    // within its limits out of them (limits such as [0, 2 pi]).
     let q = chain
         .joints()
         .iter()
         .zip(q)
         .map(|(j, x)| match j.kind {
-            JointKind::Revolute => wrap_angle(x),
+            JointKind::Revolute => {
+                let within = |a: f64| a >= j.lower && a <= j.upper;
+                let w = wrap_angle(x);
+                if within(w) || !within(x) {
+                    w
+                } else {
+                    x
+                }
+            }
             JointKind::Prismatic => x,
         })
         .collect();

@@ -58,6 +58,11 @@ pub struct ClarabelQp {
     pub trust_radius: f64,
 }
 
+impl ClarabelQp {
+    /// The method's name: `"qp"`.
+    pub const NAME: &'static str = "qp";
+}
+
 impl Default for ClarabelQp {
     fn default() -> Self {
         ClarabelQp {
@@ -69,7 +74,7 @@ impl Default for ClarabelQp {
 
 impl<B: Backend<Scalar = f64>> IkSolver<B> for ClarabelQp {
     fn name(&self) -> &'static str {
-        "qp"
+        Self::NAME
     }
     fn limit_handling(&self) -> LimitHandling {
         LimitHandling::Enforced
@@ -276,12 +281,7 @@ impl StepSolver {
 /// Clarabel's settings for every QP of the baseline: its defaults (tolerances 1e-8) but for
 /// two, no printing and no presolve (which the baseline's data updating, `update_P`,
 /// `update_q` and `update_b` on one solver, needs).
-///
-/// ```
-/// let s = screwkin::ik::qp::clarabel_settings().unwrap();
-/// assert!(!s.verbose && !s.presolve_enable && s.tol_gap_abs == 1e-8);
-/// ```
-pub fn clarabel_settings() -> Result<DefaultSettings<f64>> {
+pub(crate) fn clarabel_settings() -> Result<DefaultSettings<f64>> {
     DefaultSettingsBuilder::default()
         .verbose(false)
         .presolve_enable(false)
@@ -331,48 +331,28 @@ fn check_inputs<B: Backend<Scalar = f64>>(
     Ok(())
 }
 
-/// The conic problem of one step of the baseline, as [`ClarabelQp`] hands it to Clarabel:
-/// minimise `1/2 x^T P x + q^T x` subject to `A x + s = b`, `s` in `cones` (Clarabel's
-/// standard form), `x` the joint step. `P` holds the upper triangle of
-/// `(J^T J + mu I) / |e|^2`; `A`'s rows are each finite limit's (`+1` for an upper, `-1` for a
-/// lower limit, joint by joint), then the trust region's second-order cone
-/// `(radius, dq)`. For inspecting the QP, or for timing another solver or other settings on
-/// the same problem.
-#[derive(Clone, Debug)]
-pub struct StepQp {
-    /// `P`, upper triangle (n x n).
+/// The QP of the first step of a [`ClarabelQp`] solve from `q0` (after moving `q0` onto the
+/// limits, as the solve does): the problem its first call to Clarabel is given, as
+/// Clarabel's `P`, `q`, `A`, `b` and cones (for the experiments' floors,
+/// `screwkin::internals::first_step_qp`).
+#[cfg(feature = "internals")]
+pub(crate) struct FirstStep {
     pub p: CscMatrix<f64>,
-    /// The linear term `q = -J^T e / |e|^2`.
     pub q: Vec<f64>,
-    /// The constraint matrix `A`.
     pub a: CscMatrix<f64>,
-    /// The right-hand side `b`.
     pub b: Vec<f64>,
-    /// The cones: the limit rows' nonnegative cone (if any), then the trust region's.
     pub cones: Vec<SupportedConeT<f64>>,
 }
 
-/// The QP of the first step of a [`ClarabelQp`] solve from `q0` (after moving `q0` onto the
-/// limits, as the solve does): the problem its first call to Clarabel is given.
-///
-/// ```
-/// use screwkin::prelude::*;
-/// let leg = screwkin::robonova::model::robonova_right_leg::<NalgebraF64>();
-/// let task = TaskF64::position([2.5, 4.0, -16.0]);
-/// let qp = screwkin::ik::qp::first_step_qp(
-///     &leg, &task, &[0.0; 5], &ClarabelQp::default(), &IkOptions::within_limits(),
-/// )
-/// .unwrap();
-/// // Two limit rows per joint and the cone's 1 + 5 rows.
-/// assert_eq!((qp.a.m, qp.a.n, qp.b.len()), (16, 5, 16));
-/// ```
-pub fn first_step_qp<B: Backend<Scalar = f64>>(
+/// Builds [`FirstStep`] (see `screwkin::internals::first_step_qp`).
+#[cfg(feature = "internals")]
+pub(crate) fn first_step_qp<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     task: &Task<B>,
     q0: &[f64],
     params: &ClarabelQp,
     options: &IkOptions,
-) -> Result<StepQp> {
+) -> Result<FirstStep> {
     check_inputs(chain, task, q0, params, options)?;
     let limits = qp_limits(chain, options);
     let q: Vec<f64> = q0
@@ -389,7 +369,7 @@ pub fn first_step_qp<B: Backend<Scalar = f64>>(
         .collect();
     let mut steps = StepSolver::new(&limits);
     steps.fill(&j, &e, &bounds, params.trust_radius, params.damping);
-    Ok(StepQp {
+    Ok(FirstStep {
         p: steps.p_matrix(chain.dof()),
         q: steps.q,
         a: steps.a,
@@ -427,8 +407,9 @@ pub(crate) fn solve<B: Backend<Scalar = f64>>(
     let (mut solved, mut failures) = (0usize, 0usize);
     let (mut best, mut since_best) = (current, 0usize);
     while iterations < it.max_iterations {
-        if task.position_error(&pose) <= it.tolerance
-            && task.orientation_error(&pose) <= it.tolerance
+        if (task.position_error(&pose) <= it.tolerance
+            && task.orientation_error(&pose) <= it.tolerance)
+            || (task.tolerance.is_some() && task.met_by(&pose))
         {
             ending = IkStatus::Converged;
             break;

@@ -55,7 +55,7 @@ impl IkOptions {
 ///         seed: &[f64],
 ///         _options: &IkOptions,
 ///     ) -> screwkin::Result<IkSolutionF64> {
-///         task.judge(chain, seed.to_vec(), IkStatus::SinglePass, 1)
+///         task.judge(chain, seed.to_vec(), IkStatus::SinglePass, 1, LimitHandling::Ignored)
 ///     }
 /// }
 /// let leg = screwkin::robonova::model::robonova_right_leg::<NalgebraF64>();
@@ -101,6 +101,11 @@ pub trait IkSolver<B: Backend<Scalar = f64>> {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Newton;
 
+impl Newton {
+    /// The method's name: `"newton"`.
+    pub const NAME: &'static str = "newton";
+}
+
 /// Damped least squares, `dq = J^T (J J^T + lambda^2 I)^-1 e` (Wampler 1986; Lynch & Park
 /// 2017, Sec. 6.2.2), with the same line search as [`Newton`]; clamped after the solve with
 /// [`Limits::Respect`].
@@ -118,6 +123,11 @@ pub struct Newton;
 pub struct Dls {
     /// The damping `lambda` (model units).
     pub damping: f64,
+}
+
+impl Dls {
+    /// The method's name: `"dls"`.
+    pub const NAME: &'static str = "dls";
 }
 
 impl Default for Dls {
@@ -148,7 +158,7 @@ fn newton_like<B: Backend<Scalar = f64>>(
 
 impl<B: Backend<Scalar = f64>> IkSolver<B> for Newton {
     fn name(&self) -> &'static str {
-        "newton"
+        Self::NAME
     }
     fn limit_handling(&self) -> LimitHandling {
         LimitHandling::ClampedAfter
@@ -166,7 +176,7 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for Newton {
 
 impl<B: Backend<Scalar = f64>> IkSolver<B> for Dls {
     fn name(&self) -> &'static str {
-        "dls"
+        Self::NAME
     }
     fn limit_handling(&self) -> LimitHandling {
         LimitHandling::ClampedAfter

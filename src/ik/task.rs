@@ -1,7 +1,7 @@
 //! The task every IK method is given: the end effector's position, and optionally its
 //! orientation with a weight; and the judgement of an answer against it.
 
-use super::{limits_of, IkSolution, IkStatus, JointList, LimitHandling};
+use super::{judgement, Goal, IkSolution, IkStatus, JointList, LimitHandling};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
@@ -25,7 +25,18 @@ pub struct Task<B: Backend<Scalar = f64>> {
     pub position: B::Vec3,
     /// The target orientation and its weight, if the orientation is asked for.
     pub orientation: Option<(SO3<B>, f64)>,
+    /// When the task counts as reached. `None`: the library's reach tolerance
+    /// ([`super::REACH_TOLERANCE`], relative to the target's size; the thesis's
+    /// reproduction is judged so). `Some(eps)`: TRAC-IK's rule (Beeson & Ames 2015), every
+    /// component of the pose error twist `[p_d - p; log(R_d R^T)]` (length units and
+    /// radians, unweighted) at most `eps` in absolute value; [`TRAC_IK_EPSILON`] is its
+    /// default.
+    pub tolerance: Option<f64>,
 }
+
+/// TRAC-IK's default tolerance on each component of the pose error twist (`1e-5`, in the
+/// chain's length unit and in radians): see [`Task::tolerance`].
+pub const TRAC_IK_EPSILON: f64 = 1e-5;
 
 impl<B: Backend<Scalar = f64>> Task<B> {
     /// A position-only task.
@@ -33,6 +44,16 @@ impl<B: Backend<Scalar = f64>> Task<B> {
         Task {
             position: B::vec3(p[0], p[1], p[2]),
             orientation: None,
+            tolerance: None,
+        }
+    }
+
+    /// The same task judged by TRAC-IK's rule at `eps` on each component of the pose error
+    /// twist ([`Task::tolerance`]).
+    pub fn with_tolerance(self, eps: f64) -> Self {
+        Task {
+            tolerance: Some(eps),
+            ..self
         }
     }
 
@@ -42,12 +63,22 @@ impl<B: Backend<Scalar = f64>> Task<B> {
         Task {
             position: target.translation().clone(),
             orientation: Some((target.rotation().clone(), weight)),
+            tolerance: None,
         }
     }
 
     /// Checks the task: its position a length in the domain ([`crate::validate`]), its
-    /// orientation weight finite and non-negative.
+    /// orientation weight finite and non-negative, its tolerance finite and positive.
     pub fn check(&self) -> Result<()> {
+        if let Some(eps) = self.tolerance {
+            if !(eps.is_finite() && eps > 0.0) {
+                return Err(Error::OutOfRange {
+                    what: "the task's tolerance",
+                    value: eps,
+                    valid: "a finite number > 0",
+                });
+            }
+        }
         check_lengths("the target position", &B::to_array3(&self.position))?;
         if let Some((_, w)) = &self.orientation {
             check_lengths("the orientation weight", &[*w])?;
@@ -104,6 +135,22 @@ impl<B: Backend<Scalar = f64>> Task<B> {
         super::position_error(pose, &self.position)
     }
 
+    /// Whether `pose` meets the task: within [`Task::tolerance`] on every component of the
+    /// pose error twist when it is set, else within the library's reach tolerance
+    /// ([`super::reaches`]).
+    pub fn met_by(&self, pose: &SE3<B>) -> bool {
+        self.goal().met_by(pose)
+    }
+
+    /// The task as the judgement reads it.
+    pub(crate) fn goal(&self) -> Goal<'_, B> {
+        Goal {
+            position: &self.position,
+            orientation: self.orientation.as_ref().map(|(r, _)| r),
+            tolerance: self.tolerance,
+        }
+    }
+
     /// The orientation error's angle at `pose` (0 when no orientation is asked for).
     pub fn orientation_error(&self, pose: &SE3<B>) -> f64 {
         self.orientation.as_ref().map_or(0.0, |(r, _)| {
@@ -112,38 +159,35 @@ impl<B: Backend<Scalar = f64>> Task<B> {
     }
 
     /// Judges `angles` against this task: forward kinematics of the angles, the position and
-    /// orientation errors, whether the task is reached ([`super::reaches`]), whether the
-    /// angles are within the chain's limits, and `status` as forward kinematics judges it (a
-    /// claim of success that misses is [`IkStatus::Missed`]). The judgement every answer of
-    /// the library goes through, for a user's own method too ([`super::IkSolver`]).
+    /// orientation errors, whether the task is reached ([`Task::met_by`]), whether the
+    /// angles are within the chain's limits, and the final status (a claim of success that
+    /// misses is [`IkStatus::Missed`]; a least-squares flag that reaches all the same is
+    /// exact or converged), with `limits` saying what the method did with the limits. The
+    /// judgement every answer of the library's methods goes through, for a user's own
+    /// method too ([`super::IkSolver`]). Errors for a bad task or angles that do not fit the
+    /// chain.
     pub fn judge(
         &self,
         chain: &Chain<B>,
         angles: Vec<f64>,
         status: IkStatus,
         iterations: usize,
+        limits: LimitHandling,
     ) -> Result<IkSolution<B>> {
         self.check()?;
         let pose = chain.fk_space(&angles)?;
-        let orientation = self.orientation.as_ref().map(|(r, _)| r);
-        let (position_error, orientation_error, reached) =
-            super::reaches(&pose, &self.position, orientation);
-        let (within_limits, limit_violations) = limits_of(chain, &angles);
-        Ok(IkSolution {
+        let residuals = vec![self.position_error(&pose)];
+        Ok(judgement(
+            chain,
             angles,
-            end_effector: pose,
-            position_error,
-            orientation_error,
-            reached,
-            status: status.judged(reached),
-            iterations: iterations.max(1),
-            within_limits,
-            limit_violations,
-            limits: LimitHandling::Ignored,
-            clamped: JointList::new(),
-            residuals: vec![position_error],
-            solver: None,
-        })
+            pose,
+            self.goal(),
+            status,
+            iterations,
+            limits,
+            JointList::new(),
+            residuals,
+        ))
     }
 }
 
@@ -161,10 +205,12 @@ pub(crate) fn finish_iterative<B: Backend<Scalar = f64>>(
     residuals: Vec<f64>,
 ) -> Result<IkSolution<B>> {
     let pose = chain.fk_space(&q)?;
-    let met = task.position_error(&pose) <= tolerance && task.orientation_error(&pose) <= tolerance;
+    let met = (task.position_error(&pose) <= tolerance
+        && task.orientation_error(&pose) <= tolerance)
+        || (task.tolerance.is_some() && task.met_by(&pose));
     // Met a tolerance looser than the reach tolerance, and missed: not a success (judge).
     let status = if met { IkStatus::Converged } else { status };
-    let mut s = task.judge(chain, q, status, iterations)?;
+    let mut s = task.judge(chain, q, status, iterations, LimitHandling::Ignored)?;
     if !residuals.is_empty() {
         s.residuals = residuals;
     }

@@ -109,6 +109,25 @@ pub fn sagittal_two_joint<B: Backend>(
     two_joint_point(chain, chain.home().translation(), &t)
 }
 
+/// The first branch of [`sagittal_two_joint`] alone (the knee from PK3's first solution,
+/// then PK1), equal to it: the branch [`sagittal_two_joint_no_heap`] computes alone when it
+/// is exact, inside the limits and reaches the target. Generic over the scalar, so that the
+/// counting scalar of the experiments counts what that entry point computes
+/// (`screwkin::internals`).
+#[cfg(feature = "internals")]
+pub(crate) fn sagittal_two_joint_first_branch<B: Backend>(
+    chain: &Chain<B>,
+    target: [B::Scalar; 3],
+) -> Result<(Vec<B::Scalar>, bool)> {
+    check_lengths("the target", &target)?;
+    let t = B::vec3(target[0], target[1], target[2]);
+    let problem = TwoJoint::new(chain, chain.home().translation(), &t)?;
+    Ok(as_joint_values(
+        chain,
+        problem.branch(problem.knees.first())?,
+    ))
+}
+
 /// A two-joint branch as the chain's joint values (the other joints at 0) with whether it is
 /// exact.
 fn as_joint_values<B: Backend>(
@@ -404,6 +423,7 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for FullLeg {
     ) -> Result<IkSolution<B>> {
         chain.check_configuration(seed)?;
         task.check()?;
+        options.iterations.check()?;
         let sole = match &task.orientation {
             Some((r, _)) => r.clone(),
             None => chain.home().rotation().clone(),

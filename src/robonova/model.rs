@@ -20,15 +20,15 @@ use crate::lie::SE3;
 
 /// The Robonova leg's joints by index (0-based), hip to foot.
 pub mod leg {
-    /// Joint 1, hip roll (axis y).
+    /// Joint 0, hip roll (axis y; the thesis's joint 1).
     pub const HIP_ROLL: usize = 0;
-    /// Joint 2, hip pitch (axis x).
+    /// Joint 1, hip pitch (axis x; the thesis's joint 2).
     pub const HIP_PITCH: usize = 1;
-    /// Joint 3, knee (axis x).
+    /// Joint 2, knee (axis x; the thesis's joint 3).
     pub const KNEE: usize = 2;
-    /// Joint 4, ankle pitch (axis x).
+    /// Joint 3, ankle pitch (axis x; the thesis's joint 4).
     pub const ANKLE_PITCH: usize = 3;
-    /// Joint 5, ankle roll (axis y).
+    /// Joint 4, ankle roll (axis y; the thesis's joint 5).
     pub const ANKLE_ROLL: usize = 4;
 }
 

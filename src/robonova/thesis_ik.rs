@@ -110,14 +110,7 @@ pub struct TwoJointPass<B: Backend> {
     pub is_least_squares: bool,
 }
 
-fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
-    let joint = chain.joints().get(j).ok_or(Error::WrongCount {
-        what: "joints in the chain",
-        expected: j + 1,
-        got: chain.dof(),
-    })?;
-    RotationAxis::from_twist(&joint.twist)
-}
+use crate::ik::closed_form::axis;
 
 fn vec3<B: Backend>(a: [B::Scalar; 3], what: &'static str) -> Result<B::Vec3> {
     check_lengths(what, &a)?;
@@ -726,7 +719,7 @@ pub fn step_sequence<B: Backend>(
             .map(|(a, d)| *a + *d)
             .collect();
         if limits == Limits::Respect {
-            let (clamped_q, clamped) = crate::ik::clamp_to_limits(chain, &next);
+            let (clamped_q, clamped) = crate::ik::clamp_to_limits(chain, &next)?;
             next = clamped_q;
             solution.clamped = clamped;
             solution.limits = crate::ik::LimitHandling::ClampedAfter;

@@ -33,7 +33,7 @@
 
 use crate::backend::Nalgebra;
 use crate::chain::{Chain, Joint};
-use crate::ik::{IkOptions, IkSolver, Task};
+use crate::ik::{IkOptions, IkSolver, LimitHandling, Limits, Task};
 use crate::lie::SE3;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestError, TestRunner};
@@ -320,6 +320,15 @@ pub fn check_ik<F>(h: &IkHarness, ik: F) -> Result<(), Box<IkFailure>>
 where
     F: Fn(&Chain<B>, [f64; 3]) -> IkAnswer,
 {
+    run(h, |chain, target| (ik(chain, target), None))
+}
+
+/// [`check_ik`] with an extra reason to fail a case, from the function under test's side
+/// (an error of the solver, fields that forward kinematics or the limits contradict).
+fn run<F>(h: &IkHarness, ik: F) -> Result<(), Box<IkFailure>>
+where
+    F: Fn(&Chain<B>, [f64; 3]) -> (IkAnswer, Option<String>),
+{
     let mut runner = TestRunner::new_with_rng(
         Config {
             cases: h.cases,
@@ -341,8 +350,8 @@ where
         let chain = build_chain(&specs, tool).expect("valid specs");
         let g = chain.fk_space(&q).expect("in the domain");
         let target = [g.translation().x, g.translation().y, g.translation().z];
-        let answer = ik(&chain, target);
-        match judge(h, &chain, target, &answer) {
+        let (answer, extra) = ik(&chain, target);
+        match extra.or_else(|| judge(h, &chain, target, &answer)) {
             None => Ok(()),
             Some(reason) => Err(TestCaseError::fail(reason)),
         }
@@ -353,7 +362,7 @@ where
             let chain = build_chain(&specs, tool).expect("valid specs");
             let g = chain.fk_space(&q).expect("in the domain");
             let target = [g.translation().x, g.translation().y, g.translation().z];
-            let answer = ik(&chain, target);
+            let (answer, _) = ik(&chain, target);
             Err(Box::new(IkFailure {
                 chain,
                 target,
@@ -376,27 +385,60 @@ where
 }
 
 /// [`check_ik`] for a method of the IK interface: `solver` from the seed of zeros (clamped
-/// into the limits) with `options`, its answer's angles and its `reached` judged.
+/// into the limits) with `options`, on every case. Beyond [`check_ik`]'s checks of the
+/// angles and of `reached`, the answer's own fields must agree with forward kinematics and
+/// the chain: `within_limits` and `limit_violations` with the chain's limits at the returned
+/// angles, a status that claims success only with `reached`, and `limits` never `ignored`
+/// when the limits were to be respected. An error of the solver on a case (a valid chain, a
+/// reachable target, a valid seed) is a failure too.
 pub fn check_solver<S: IkSolver<B> + ?Sized>(
     h: &IkHarness,
     solver: &S,
     options: &IkOptions,
 ) -> Result<(), Box<IkFailure>> {
-    check_ik(h, |chain, target| {
+    run(h, |chain, target| {
         let seed: Vec<f64> = chain
             .joints()
             .iter()
             .map(|j| 0.0f64.clamp(j.lower, j.upper))
             .collect();
         match solver.solve(chain, &Task::position(target), &seed, options) {
-            Ok(s) => IkAnswer {
-                angles: s.angles,
-                claims_reached: s.reached,
-            },
-            Err(_) => IkAnswer {
-                angles: seed,
-                claims_reached: false,
-            },
+            Ok(s) => {
+                let mut wrong = Vec::new();
+                match chain.limit_violations(&s.angles) {
+                    Ok(outside) => {
+                        if s.limit_violations != outside {
+                            wrong.push(format!(
+                                "says joints {:?} are outside their limits, the chain says {outside:?}",
+                                s.limit_violations
+                            ));
+                        }
+                        if s.within_limits != outside.is_empty() {
+                            wrong.push(format!("says within_limits {}", s.within_limits));
+                        }
+                    }
+                    Err(e) => wrong.push(format!("angles the chain refuses: {e}")),
+                }
+                if s.status.claims_success() && !s.reached {
+                    wrong.push(format!("status {} without reaching", s.status.as_str()));
+                }
+                if options.limits == Limits::Respect && s.limits == LimitHandling::Ignored {
+                    wrong.push("asked to respect the limits, says it ignored them".into());
+                }
+                let extra = (!wrong.is_empty()).then(|| wrong.join("; "));
+                let answer = IkAnswer {
+                    angles: s.angles,
+                    claims_reached: s.reached,
+                };
+                (answer, extra)
+            }
+            Err(e) => (
+                IkAnswer {
+                    angles: seed,
+                    claims_reached: false,
+                },
+                Some(format!("the solver failed on a valid case: {e}")),
+            ),
         }
     })
 }
