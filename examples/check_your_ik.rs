@@ -86,7 +86,7 @@ fn main() {
     };
     let failure = check_ik(&harness, boastful).expect_err("a false claim is caught");
     println!(
-        "boastful IK caught: {} (shrunk to {} joints)",
+        "boastful IK caught: {} (shrunk to a chain of {} joint(s))",
         failure.reason,
         failure.chain.dof()
     );

@@ -7,17 +7,20 @@
 //!
 //!     cargo run --example law_suite
 //!
+//! (As a program of your own, with `screwkin = { ..., features = ["testing"] }`: proptest,
+//! nalgebra and rand are re-exported by screwkin, so it needs no other dependency.)
+//!
 //! A second group, the same but with a log that forgets to double the quaternion's half
 //! angle, fails: the suite says which law and on which element.
 
-use proptest::strategy::{BoxedStrategy, Strategy};
 use screwkin::lie::{LieGroup, Mat3, SO3Tangent};
 use screwkin::prelude::*;
+use screwkin::testing::proptest::strategy::{BoxedStrategy, Strategy};
 use screwkin::testing::{check_laws, LawConfig, TestableGroup};
 use std::marker::PhantomData;
 
-type V = nalgebra::Vector3<f64>;
-type Q = nalgebra::UnitQuaternion<f64>;
+type V = screwkin::nalgebra::Vector3<f64>;
+type Q = screwkin::nalgebra::UnitQuaternion<f64>;
 
 /// The log to use: the right one, or one with a planted bug.
 trait Log: Clone + std::fmt::Debug + Send + Sync + 'static {
@@ -104,7 +107,10 @@ impl<L: Log> LieGroup for Quat<L> {
     fn right_jacobian_inverse(tau: &SO3TangentF64) -> Self::Jacobian {
         SO3F64::right_jacobian_inverse(tau)
     }
-    fn random<G: rand::Rng + ?Sized>(rng: &mut G) -> Self {
+}
+
+impl<L: Log> RandomGroup for Quat<L> {
+    fn random<G: screwkin::rand::Rng + ?Sized>(rng: &mut G) -> Self {
         Self::from_so3(&SO3F64::random(rng))
     }
 }

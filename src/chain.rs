@@ -72,15 +72,37 @@ pub type JointF64 = Joint<crate::backend::NalgebraF64>;
 /// A chain on f64 with the nalgebra backend, the common case.
 pub type ChainF64 = Chain<crate::backend::NalgebraF64>;
 
+/// Checks a joint's limits: finite and ordered (an unbounded joint takes
+/// `±validate::MAX_ANGLE` or `±validate::MAX_LENGTH`, the library's domain).
+fn check_limits_of<T: Real>(limits: (T, T)) -> Result<()> {
+    let (lower, upper) = limits;
+    if lower.is_finite() && upper.is_finite() && lower <= upper {
+        return Ok(());
+    }
+    let bad = if !lower.is_finite() || lower > upper {
+        lower
+    } else {
+        upper
+    };
+    Err(Error::OutOfRange {
+        what: "a joint's limit (lower, upper)",
+        value: bad.to_f64_lossless(),
+        valid:
+            "finite, with lower <= upper (an unbounded joint: +-validate::MAX_ANGLE or MAX_LENGTH)",
+    })
+}
+
 impl<B: Backend> Joint<B> {
     /// A revolute joint about the unit `axis` through `point`, with limits in radians
-    /// (checked: see [`Twist::revolute`]; limits finite and ordered).
+    /// (checked: see [`Twist::revolute`]; limits finite and ordered, an unbounded joint
+    /// `(-MAX_ANGLE, MAX_ANGLE)` of [`crate::validate`]).
     pub fn revolute(
         name: &str,
         axis: [B::Scalar; 3],
         point: [B::Scalar; 3],
         limits: (B::Scalar, B::Scalar),
     ) -> Result<Self> {
+        check_limits_of(limits)?;
         Ok(Joint {
             name: name.to_string(),
             kind: JointKind::Revolute,
@@ -91,13 +113,15 @@ impl<B: Backend> Joint<B> {
         })
     }
 
-    /// A prismatic joint along the unit `direction`, `point` a reference point on its line.
+    /// A prismatic joint along the unit `direction`, `point` a reference point on its line,
+    /// with limits in length units (checked: finite and ordered).
     pub fn prismatic(
         name: &str,
         direction: [B::Scalar; 3],
         point: [B::Scalar; 3],
         limits: (B::Scalar, B::Scalar),
     ) -> Result<Self> {
+        check_limits_of(limits)?;
         check_lengths("the point on the joint's line", &point)?;
         Ok(Joint {
             name: name.to_string(),

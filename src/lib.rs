@@ -63,6 +63,15 @@ pub mod validate;
 
 pub use error::{Error, Result};
 
+/// The nalgebra crate the default backend is built on, re-exported so that a program uses
+/// the same version as the library (its vectors are the points and translations of
+/// `Nalgebra` chains).
+pub use nalgebra;
+/// The rand crate that seeded sampling takes its generators from (feature `rand`),
+/// re-exported so that a program uses the same version.
+#[cfg(feature = "rand")]
+pub use rand;
+
 /// The names most programs need: the groups and their traits, chains and joints, the IK
 /// interface with its methods, options, task and answer, and the f64 names of all of them
 /// (so that a program never spells a backend parameter unless it wants another backend or
@@ -85,6 +94,8 @@ pub mod prelude {
         Dls, IkOptions, IkSolution, IkSolutionF64, IkSolver, IkStatus, IterationOptions,
         LimitHandling, Limits, Method, Newton, Task, TaskF64,
     };
+    #[cfg(feature = "rand")]
+    pub use crate::lie::RandomGroup;
     pub use crate::lie::{
         LieGroup, Mat3, Mat4, Mat6, SO3Tangent, SO3TangentF64, SquareMatrix, TangentVector,
         TwistF64, SE3, SE3F64, SO3, SO3F64,

@@ -308,7 +308,16 @@ fn limits_wrong_counts_and_names() {
     ));
     let left: Side = "left".parse().unwrap();
     assert_eq!(robonova_leg::<B>(left), robonova_left_leg::<B>());
-    let bad = Joint::<B>::revolute("j", [0.0, 0.0, 1.0], [0.0; 3], (1.0, -1.0)).unwrap();
+    // Limits out of order or not finite are refused by the joint's constructors, and by the
+    // chain when they are set on the joint's fields afterwards.
+    for limits in [(1.0, -1.0), (f64::NAN, 1.0), (-1.0, f64::INFINITY)] {
+        let r = Joint::<B>::revolute("j", [0.0, 0.0, 1.0], [0.0; 3], limits);
+        assert!(matches!(r, Err(Error::OutOfRange { .. })), "{limits:?}");
+        let p = Joint::<B>::prismatic("j", [0.0, 0.0, 1.0], [0.0; 3], limits);
+        assert!(matches!(p, Err(Error::OutOfRange { .. })), "{limits:?}");
+    }
+    let mut bad = Joint::<B>::revolute("j", [0.0, 0.0, 1.0], [0.0; 3], (-1.0, 1.0)).unwrap();
+    bad.lower = 2.0;
     assert!(matches!(
         Chain::new(vec![bad], SE3::identity()),
         Err(Error::InvalidLimits { joint: 0, .. })

@@ -152,8 +152,20 @@ fn the_closed_forms_answer_through_the_same_interface() {
 fn methods_by_name() {
     for &m in Method::ALL {
         assert_eq!(m.name().parse::<Method>().unwrap(), m);
-        // The name is the solver's own (each typed once, beside its solver).
+        // The name is the solver's own (each typed once, beside its solver), through the
+        // enum's inherent method, its IkSolver impl and its Display alike.
         assert_eq!(m.solver::<NalgebraF64>().name(), m.name());
+        assert_eq!(IkSolver::<NalgebraF64>::name(&m), m.name());
+        assert_eq!(m.to_string(), m.name());
+    }
+    // Each description says what the method is (the command line's help shows them).
+    let described = [
+        (Method::Newton, "Newton"),
+        (Method::Dls, "damped least squares"),
+        (Method::Qp, "QP on Clarabel"),
+    ];
+    for (m, words) in described {
+        assert!(m.description().contains(words), "{m}: {}", m.description());
     }
     let e = "simplex".parse::<Method>().unwrap_err().to_string();
     assert!(
@@ -196,4 +208,95 @@ fn a_wrapped_angle_does_not_leave_its_limits() {
         assert!(s.solved(), "{method}: {s:?}");
         assert!((s.angles[0] - 4.0).abs() < 1e-9, "{method}: {s:?}");
     }
+}
+
+/// `Task::tolerance` is TRAC-IK's rule: every component of the pose error twist within eps
+/// (not its norm), the library's reach tolerance without it; a bad tolerance is an error.
+#[test]
+fn a_task_tolerance_is_per_component_of_the_error_twist() {
+    let g = SE3F64::from_translation([0.3, -0.2, 0.5]).unwrap();
+    let task = TaskF64::pose(&g, 1.0);
+    assert!(task.tolerance.is_none());
+    let eps = screwkin::ik::task::TRAC_IK_EPSILON;
+    let loose = task.clone().with_tolerance(eps);
+    assert_eq!(loose.tolerance, Some(eps));
+    // 0.8 eps on each position component: a norm of 1.39 eps, within the rule.
+    let d = 0.8 * eps;
+    let moved = SE3F64::from_translation([0.3 + d, -0.2 - d, 0.5 + d]).unwrap();
+    assert!(loose.met_by(&moved) && !task.met_by(&moved));
+    assert!(!task.clone().with_tolerance(0.5 * eps).met_by(&moved));
+    // Turned about z by 0.9 eps, then by 1.1 eps.
+    let turn = |a: f64| {
+        let r = SO3F64::from_axis_angle([0.0, 0.0, 1.0], a).unwrap();
+        SE3F64::from_parts(r, *g.translation())
+    };
+    assert!(loose.met_by(&turn(0.9 * eps)) && !loose.met_by(&turn(1.1 * eps)));
+    // A position task ignores the orientation.
+    let p = TaskF64::position([0.3, -0.2, 0.5]).with_tolerance(eps);
+    assert!(p.met_by(&turn(1.0)));
+    for bad in [0.0, -1e-5, f64::NAN, f64::INFINITY] {
+        assert!(task.clone().with_tolerance(bad).check().is_err(), "{bad}");
+    }
+    assert!(loose.check().is_ok());
+    // The judgement uses it: the same angles reached at eps, not at the library's tolerance.
+    let arm = tight_arm();
+    let target = *arm.fk_space(&[0.3, 0.2]).unwrap().translation();
+    let near = TaskF64::position([target.x + d, target.y, target.z]);
+    let judged = |t: &TaskF64| {
+        t.judge(
+            &arm,
+            vec![0.3, 0.2],
+            IkStatus::SinglePass,
+            1,
+            LimitHandling::Ignored,
+        )
+        .unwrap()
+    };
+    assert!(!judged(&near).reached);
+    assert!(judged(&near.clone().with_tolerance(eps)).reached);
+}
+
+/// An iteration stopped by its cap whose last iterate meets the tolerance is `converged`
+/// (one Newton step solves a slider exactly); one that meets only the task's own tolerance
+/// is too; each iteration leaves its residual.
+#[test]
+fn the_last_iterate_decides_convergence() {
+    let slide = JointF64::prismatic("slide", [1.0, 0.0, 0.0], [0.0; 3], (-2.0, 2.0)).unwrap();
+    let slider = ChainF64::new(vec![slide], SE3F64::identity()).unwrap();
+    let one = IkOptions {
+        iterations: IterationOptions {
+            max_iterations: 1,
+            ..IterationOptions::default()
+        },
+        ..IkOptions::default()
+    };
+    let s = Newton
+        .solve(&slider, &TaskF64::position([0.7, 0.0, 0.0]), &[0.0], &one)
+        .unwrap();
+    assert!(s.reached && s.status == IkStatus::Converged, "{s:?}");
+    // A revolute arm one step from its target: near, not to 1e-10; converged only by a task
+    // tolerance it meets.
+    let arm = tight_arm();
+    let target = *arm.fk_space(&[0.3, 0.2]).unwrap().translation();
+    let task = TaskF64::position([target.x, target.y, target.z]);
+    let strict = Newton.solve(&arm, &task, &[0.28, 0.21], &one).unwrap();
+    assert_eq!(strict.status, IkStatus::MaxIterations, "{strict:?}");
+    assert!(strict.position_error > 1e-10 && strict.position_error < 1e-3);
+    let loose = Newton
+        .solve(
+            &arm,
+            &task.clone().with_tolerance(1e-3),
+            &[0.28, 0.21],
+            &one,
+        )
+        .unwrap();
+    assert!(
+        loose.reached && loose.status == IkStatus::Converged,
+        "{loose:?}"
+    );
+    let full = Newton
+        .solve(&arm, &task, &[0.1, 0.4], &IkOptions::default())
+        .unwrap();
+    assert!(full.iterations > 1);
+    assert_eq!(full.residuals.len(), full.iterations, "{full:?}");
 }

@@ -144,8 +144,11 @@ impl<F: Fault> LieGroup for Wrapped<F> {
             <R as LieGroup>::right_jacobian_inverse(tau)
         }
     }
+}
+
+impl<F: Fault> screwkin::lie::RandomGroup for Wrapped<F> {
     fn random<G: rand::Rng + ?Sized>(rng: &mut G) -> Self {
-        wrap(<R as LieGroup>::random(rng))
+        wrap(<R as screwkin::lie::RandomGroup>::random(rng))
     }
 }
 

@@ -118,7 +118,6 @@ fn se3_needs_the_homogeneous_bottom_row() {
 #[test]
 fn random_translations_fill_the_documented_cube() {
     use rand::SeedableRng;
-    use screwkin::lie::LieGroup;
     let mut rng = rand::rngs::StdRng::seed_from_u64(7);
     let ps: Vec<[f64; 3]> = (0..3000)
         .map(|_| {

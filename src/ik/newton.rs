@@ -99,6 +99,20 @@ pub(crate) fn solve<B: Backend<Scalar = f64>>(
     step: NewtonStep,
     options: IterationOptions,
 ) -> Result<IkSolution<B>> {
+    solve_projected(chain, task, q0, step, options, false)
+}
+
+/// [`solve`], and with `project` every trial iterate clamped into the joint limits before
+/// the line search judges it (as KDL's joint-limited Newton solver does), so that every
+/// iterate and the answer stay within them (a start outside is first moved onto them).
+pub(crate) fn solve_projected<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    task: &Task<B>,
+    q0: &[f64],
+    step: NewtonStep,
+    options: IterationOptions,
+    project: bool,
+) -> Result<IkSolution<B>> {
     chain.check_configuration(q0)?;
     task.check()?;
     options.check()?;
@@ -111,7 +125,17 @@ pub(crate) fn solve<B: Backend<Scalar = f64>>(
             });
         }
     }
-    let mut q = q0.to_vec();
+    let into_limits = |q: Vec<f64>| -> Vec<f64> {
+        if project {
+            q.iter()
+                .zip(chain.joints())
+                .map(|(x, j)| x.max(j.lower).min(j.upper))
+                .collect()
+        } else {
+            q
+        }
+    };
+    let mut q = into_limits(q0.to_vec());
     let mut residuals = Vec::new();
     let mut status = IkStatus::MaxIterations;
     let mut iterations = 0;
@@ -142,7 +166,7 @@ pub(crate) fn solve<B: Backend<Scalar = f64>>(
         let mut scale = 1.0;
         let mut accepted = None;
         for _ in 0..30 {
-            let next: Vec<f64> = q.iter().zip(&dq).map(|(x, d)| x + scale * d).collect();
+            let next = into_limits(q.iter().zip(&dq).map(|(x, d)| x + scale * d).collect());
             let cost = chain
                 .fk_space(&next)
                 .map_or(f64::INFINITY, |pose| norm(&task.error(&pose)));

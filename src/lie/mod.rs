@@ -41,7 +41,24 @@ use std::fmt::Debug;
 /// A matrix Lie group acting on points of 3-space, with its tangent space in coordinates.
 ///
 /// Implemented by [`SO3`] and [`SE3`]; a user's own group implements it to be checked by the
-/// generic law suite (`screwkin::testing::laws`, feature `testing`).
+/// generic law suite (`screwkin::testing::laws`, feature `testing`;
+/// `examples/law_suite.rs`).
+///
+/// ```
+/// use screwkin::prelude::*;
+/// // exp and log (Solà eqs. 69, 70 for SO(3); 172, 173 for SE(3)).
+/// let tau = TwistF64::from_vw_array([0.1, -0.2, 0.3, 0.4, 0.0, -0.5]);
+/// let x = SE3F64::exp(&tau);
+/// assert!(x.log().max_abs_diff(&tau) < 1e-15);
+/// // Right plus and minus: Y = X ⊕ d, Y ⊖ X = d (Solà eqs. 25, 26).
+/// let d = TwistF64::from_vw_array([0.01, 0.0, 0.02, 0.0, 0.03, 0.0]);
+/// let y = x.plus(&d);
+/// assert!(y.minus(&x).max_abs_diff(&d) < 1e-15);
+/// // The adjoint: X exp(d) X⁻¹ = exp(Ad(X) d) (Solà eq. 29).
+/// let lhs = x.compose(&SE3F64::exp(&d)).compose(&x.inverse());
+/// let rhs = SE3F64::exp(&x.adjoint().apply(&d));
+/// assert!(lhs.max_abs_diff(&rhs) < 1e-15);
+/// ```
 pub trait LieGroup: Clone + Debug + Send + Sync + Sized {
     /// The scalar type.
     type Scalar: Real;
@@ -86,10 +103,6 @@ pub trait LieGroup: Clone + Debug + Send + Sync + Sized {
     fn right_jacobian(tau: &Self::Tangent) -> Self::Jacobian;
     /// The inverse of the right Jacobian.
     fn right_jacobian_inverse(tau: &Self::Tangent) -> Self::Jacobian;
-    /// A uniformly distributed random element (SE(3): translation uniform in a cube of half
-    /// side 1).
-    #[cfg(feature = "rand")]
-    fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self;
 
     /// The left Jacobian, `J_l(tau) = J_r(-tau)` (Solà Sec. IV-B).
     fn left_jacobian(tau: &Self::Tangent) -> Self::Jacobian {
@@ -117,4 +130,21 @@ pub trait LieGroup: Clone + Debug + Send + Sync + Sized {
     fn max_abs_diff(&self, other: &Self) -> Self::Scalar {
         self.to_matrix().max_abs_diff(&other.to_matrix())
     }
+}
+
+/// Seeded uniform sampling of a group (feature `rand`): a trait of its own, so that turning the
+/// feature on anywhere in a build adds no method that a user's [`LieGroup`] must implement.
+///
+/// ```
+/// use rand::SeedableRng;
+/// use screwkin::prelude::*;
+/// let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+/// let r = SO3F64::random(&mut rng);
+/// assert!(r.orthonormality_error() < 1e-14);
+/// ```
+#[cfg(feature = "rand")]
+pub trait RandomGroup: LieGroup {
+    /// A uniformly distributed random element (SE(3): translation uniform in a cube of half
+    /// side 1).
+    fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self;
 }

@@ -395,10 +395,12 @@ impl<B: Backend> LieGroup for SE3<B> {
         let ji = so3::left_jacobian_inverse::<B>(&tau.w);
         jacobian_blocks(ji.clone(), q_block::<B>(&tau.v, &tau.w), Some(ji))
     }
+}
 
-    #[cfg(feature = "rand")]
+#[cfg(feature = "rand")]
+impl<B: Backend> super::RandomGroup for SE3<B> {
     fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self {
-        let rotation = SO3::random(rng);
+        let rotation = <SO3<B> as super::RandomGroup>::random(rng);
         let mut u = || B::Scalar::lit(2.0 * rng.random::<f64>() - 1.0);
         let t = B::vec3(u(), u(), u());
         Self::from_parts(rotation, t)

@@ -761,8 +761,10 @@ impl<B: Backend> LieGroup for SO3<B> {
     fn left_jacobian_inverse(tau: &SO3Tangent<B>) -> Mat3<B> {
         Mat3(left_jacobian_inverse::<B>(&tau.0))
     }
+}
 
-    #[cfg(feature = "rand")]
+#[cfg(feature = "rand")]
+impl<B: Backend> super::RandomGroup for SO3<B> {
     fn random<R: rand::Rng + ?Sized>(rng: &mut R) -> Self {
         let mut u = || B::Scalar::lit(rng.random::<f64>());
         let (u1, u2, u3) = (u(), u(), u());

@@ -278,6 +278,17 @@ fn leg_angles<B: Backend<Scalar = f64>>(
 /// the swing foot's poses from forward kinematics of the support leg re-rooted at its foot.
 /// An error naming the frame, the leg and its target when a frame has no exact solution
 /// within the limits: a cycle is never returned with a frame that misses.
+///
+/// ```
+/// use screwkin::prelude::*;
+/// use screwkin::robonova::gait::{walk, GaitParameters};
+/// use screwkin::robonova::model::Biped;
+/// let p = GaitParameters { steps: 2, frames_per_step: 5, ..GaitParameters::default() };
+/// let frames = walk(&Biped::<NalgebraF64>::robonova(), &p).unwrap();
+/// assert_eq!(frames.len(), 2 * 5 + 1);
+/// // Every frame's feet and waist are where the plan puts them, by forward kinematics.
+/// assert!(frames.iter().all(|f| f.path_error_cm() < 1e-9));
+/// ```
 pub fn walk<B: Backend<Scalar = f64>>(
     robot: &Biped<B>,
     p: &GaitParameters,

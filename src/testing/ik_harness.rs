@@ -391,6 +391,10 @@ where
 /// angles, a status that claims success only with `reached`, and `limits` never `ignored`
 /// when the limits were to be respected. An error of the solver on a case (a valid chain, a
 /// reachable target, a valid seed) is a failure too.
+///
+/// [`IkHarness::default`] requires answers within the limits: check a method with
+/// [`IkOptions::within_limits`], or set `require_limits: false` to check a method that
+/// ignores them for honesty alone.
 pub fn check_solver<S: IkSolver<B> + ?Sized>(
     h: &IkHarness,
     solver: &S,

@@ -10,9 +10,10 @@
 //! check_laws::<SO3<Nalgebra<f64>>>(&LawConfig { cases: 8, ..LawConfig::default() }).unwrap();
 //! ```
 //!
-//! A group takes part by implementing [`TestableGroup`]: strategies for its elements and
-//! tangents, a tangent at a given rotation angle, and the angles at which its formulas
-//! switch branch. The edge cases are listed explicitly ([`edge_angles`]) and always run
+//! A group takes part by implementing [`TestableGroup`] (and [`crate::lie::RandomGroup`]):
+//! strategies for its elements and tangents, a tangent at a given rotation angle, and the
+//! angles at which its formulas switch branch (`examples/law_suite.rs` is a whole program;
+//! [`proptest`] is re-exported here, so that its strategies are the suite's version). The edge cases are listed explicitly ([`edge_angles`]) and always run
 //! before the random cases: `theta = 0`, `1e-12`, each branch threshold and one ulp either
 //! side of it, just below pi (`pi - 1e-9`, four ulps of pi in f32) and `pi`.
 
@@ -23,6 +24,10 @@ pub mod strategies;
 
 pub use laws::{check_laws, LawConfig, LawFailure, CENTRAL_DIFFERENCE_LAWS, LAWS};
 pub use strategies::TestableGroup;
+
+/// The proptest crate the strategies are built with, re-exported so that a user's
+/// strategies (for [`TestableGroup`]) are of the same version.
+pub use proptest;
 
 use crate::backend::Field;
 use crate::backend::Real;

@@ -12,7 +12,7 @@ use proptest::prelude::*;
 use proptest::strategy::BoxedStrategy;
 
 /// A group that the law suite can check: strategies for its elements and tangents.
-pub trait TestableGroup: LieGroup + 'static
+pub trait TestableGroup: LieGroup + crate::lie::RandomGroup + 'static
 where
     Self::Tangent: 'static,
 {
