@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The modules in the order data flows; a module may use only those before it (and itself).
-const LAYERS: [&str; 30] = [
+const LAYERS: [&str; 31] = [
     "error",
     "backend",
     "validate",
@@ -28,6 +28,7 @@ const LAYERS: [&str; 30] = [
     "ik::newton",
     "ik::solver",
     "ik::qp",
+    "ik::restarts",
     "ik::method",
     "ik::closed_form",
     "ik::batch",
@@ -41,7 +42,7 @@ const LAYERS: [&str; 30] = [
 ];
 
 /// The experiments crate's modules, in the order data flows.
-const EXPERIMENT_LAYERS: [&str; 14] = [
+const EXPERIMENT_LAYERS: [&str; 15] = [
     "flops",
     "floors",
     "thesis_data",
@@ -49,6 +50,7 @@ const EXPERIMENT_LAYERS: [&str; 14] = [
     "thesis_tables::explainers",
     "thesis_tables",
     "ik_comparison",
+    "ik_bench",
     "peer_agreement",
     "walk_table",
     "scenes",

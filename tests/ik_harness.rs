@@ -182,3 +182,41 @@ fn check_solver_catches_errors_and_false_fields() {
     let failure = check_solver(&h, &Liar("ignored"), &options).unwrap_err();
     assert!(failure.reason.contains("ignored them"), "{failure}");
 }
+
+/// Each degenerate geometry is imposed on its joint and on no other: an axis through the
+/// origin moves only that joint's point, an axis parallel to the previous one copies the
+/// previous axis, and a joint drawn without one keeps its own axis and point.
+#[test]
+fn each_degeneracy_changes_its_joint_alone() {
+    use screwkin::testing::ik_harness::{build_chain, Degeneracy, JointSpec};
+    let spec = |axis: [f64; 3], point: [f64; 3], degenerate| JointSpec {
+        revolute: true,
+        axis,
+        point,
+        limits: (-1.0, 1.0),
+        degenerate,
+    };
+    let specs = [
+        spec([1.0, 0.0, 0.0], [0.5, 0.5, 0.5], Degeneracy::None),
+        spec([0.0, 1.0, 0.0], [0.2, -0.3, 0.4], Degeneracy::ThroughOrigin),
+        spec(
+            [0.0, 0.0, 1.0],
+            [0.1, 0.1, 0.1],
+            Degeneracy::ParallelToPrevious,
+        ),
+        spec(
+            [1.0, 0.0, 0.0],
+            [0.7, 0.0, 0.0],
+            Degeneracy::ThroughPreviousPoint,
+        ),
+    ];
+    let chain = build_chain(&specs, [0.0, 0.0, 1.0]).unwrap();
+    let points: Vec<[f64; 3]> = chain.joints().iter().map(|j| j.point.into()).collect();
+    let axes: Vec<[f64; 3]> = chain.joints().iter().map(|j| j.twist.w.into()).collect();
+    assert_eq!(points[0], [0.5, 0.5, 0.5]);
+    assert_eq!(points[1], [0.0; 3]);
+    assert_eq!(axes[2], [0.0, 1.0, 0.0]);
+    assert_eq!(points[2], [0.1, 0.1, 0.1]);
+    assert_eq!(points[3], [0.1, 0.1, 0.1]);
+    assert_eq!(axes[3], [1.0, 0.0, 0.0]);
+}

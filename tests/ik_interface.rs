@@ -163,6 +163,7 @@ fn methods_by_name() {
         (Method::Newton, "Newton"),
         (Method::Dls, "damped least squares"),
         (Method::Qp, "QP on Clarabel"),
+        (Method::Restarts, "restarted from random"),
     ];
     for (m, words) in described {
         assert!(m.description().contains(words), "{m}: {}", m.description());
@@ -299,4 +300,49 @@ fn the_last_iterate_decides_convergence() {
         .unwrap();
     assert!(full.iterations > 1);
     assert_eq!(full.residuals.len(), full.iterations, "{full:?}");
+}
+
+/// Within limits wider than a turn, Newton reports a revolute angle in (-pi, pi]: 4 rad as
+/// 4 - 2 pi, the same pose.
+#[test]
+fn an_angle_within_wide_limits_is_reported_in_one_turn() {
+    let wheel = JointF64::revolute("wheel", [0.0, 0.0, 1.0], [0.0; 3], (-6.0, 6.0)).unwrap();
+    let arm = ChainF64::new(
+        vec![wheel],
+        SE3F64::from_translation([1.0, 0.0, 0.0]).unwrap(),
+    )
+    .unwrap();
+    let target = *arm.fk_space(&[4.0]).unwrap().translation();
+    let task = TaskF64::position([target.x, target.y, target.z]);
+    let s = Newton
+        .solve(&arm, &task, &[3.5], &IkOptions::within_limits())
+        .unwrap();
+    assert!(s.solved());
+    assert!(
+        (s.angles[0] - (4.0 - std::f64::consts::TAU)).abs() < 1e-9,
+        "{s:?}"
+    );
+}
+
+/// Every solver of the interface says its name, as the tables print it.
+#[test]
+fn the_solvers_names() {
+    assert_eq!(IkSolver::<NalgebraF64>::name(&SixJointLeg), "six-joint-leg");
+    assert_eq!(IkSolver::<NalgebraF64>::name(&FullLeg), "full5");
+    let restarts = screwkin::ik::RandomRestarts::default();
+    assert_eq!(IkSolver::<NalgebraF64>::name(&restarts), "restarts");
+    assert_eq!(Method::Restarts.name(), "restarts");
+}
+
+/// A closed form on a chain too short for it names the count it needs: the sagittal closed
+/// form's knee is joint 2, so a two-joint chain is one short of three.
+#[test]
+fn a_chain_too_short_for_a_closed_form_is_a_count_error() {
+    let leg = robonova_right_leg::<NalgebraF64>();
+    let short = leg.subchain(&[0, 1]).unwrap();
+    let r = screwkin::robonova::closed_form::sagittal_two_joint(&short, [2.5, 0.0, -17.0]);
+    match r {
+        Err(Error::WrongCount { expected, got, .. }) => assert_eq!((expected, got), (3, 2)),
+        other => panic!("{other:?}"),
+    }
 }

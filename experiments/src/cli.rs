@@ -95,6 +95,40 @@ enum Command {
     /// --json an array of {"t", "support", "angles_deg" (right leg's 5, then left leg's 5),
     /// "right_foot", "left_foot", "waist" (4x4, world frame, cm)}.
     Walk(WalkArgs),
+    /// Full-pose IK on a URDF chain by TRAC-IK's protocol: --samples configurations uniform
+    /// within the limits (seeded), forward kinematics to a target pose, each solved by every
+    /// method from zeros moved into the limits. Writes targets.csv (so that a peer solves the
+    /// same poses), results.csv (per method: solve rate, rate within limits, false claims,
+    /// mean/median/p99 time in us, iterations) and failures.csv to --out.
+    IkBench {
+        /// The URDF file.
+        #[arg(long)]
+        urdf: PathBuf,
+        /// The base link.
+        #[arg(long)]
+        base: String,
+        /// The tip link.
+        #[arg(long)]
+        tip: String,
+        /// How many targets.
+        #[arg(long, default_value_t = 1000)]
+        samples: usize,
+        /// The seed of the targets.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// The methods, comma-separated (the library's general methods).
+        #[arg(long, default_value = "newton,dls,qp,restarts")]
+        methods: String,
+        /// The time budget of `restarts`, ms (TRAC-IK's default 5).
+        #[arg(long, default_value_t = 5.0, allow_hyphen_values = true)]
+        timeout_ms: f64,
+        /// The tolerance on each component of the pose error twist (TRAC-IK's 1e-5).
+        #[arg(long, default_value_t = 1e-5, allow_hyphen_values = true)]
+        tolerance: f64,
+        /// The folder to write to.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Draw a leg figure (3-D view, X-Z and Y-Z projections): one configuration
     /// (--angles-deg) against the home pose, or one IK result before and after
     /// (--method and --target).
@@ -442,6 +476,48 @@ fn urdf_ik(
         s.iterations
     );
     print_limits(&s);
+    Ok(())
+}
+
+/// `screwkin ik-bench` ([`crate::ik_bench`]).
+#[allow(clippy::too_many_arguments)]
+fn ik_bench(
+    urdf: &std::path::Path,
+    base: &str,
+    tip: &str,
+    samples: usize,
+    seed: u64,
+    methods: &str,
+    timeout_ms: f64,
+    tolerance: f64,
+    out: &std::path::Path,
+) -> Result<(), CliError> {
+    use crate::ik_bench as bench;
+    let config = bench::BenchConfig {
+        samples,
+        seed,
+        methods: bench::parse_methods(methods)?,
+        timeout_ms,
+        tolerance,
+    };
+    bench::check(&config)?;
+    let chain = screwkin::urdf::chain_from_file::<B>(urdf, base, tip)?;
+    if chain.dof() == 0 {
+        return Err(CliError(
+            "--urdf: the chain from --base to --tip has no movable joint".into(),
+        ));
+    }
+    let targets = bench::targets(&chain, samples, seed)?;
+    std::fs::create_dir_all(out).map_err(|e| CliError(format!("--out {}: {e}", out.display())))?;
+    let write = |name: &str, text: String| {
+        let path = out.join(name);
+        std::fs::write(&path, text).map_err(|e| CliError(format!("{}: {e}", path.display())))
+    };
+    write("targets.csv", bench::targets_csv(&chain, &targets))?;
+    let rows = bench::run(&chain, &targets, &config)?;
+    write("results.csv", bench::results_csv(&rows))?;
+    write("failures.csv", bench::failures_csv(&rows))?;
+    outln!("{}", bench::results_csv(&rows).trim_end());
     Ok(())
 }
 
@@ -926,6 +1002,19 @@ where
             Err(e) => Err(e),
         },
         Command::Plot(args) => plot(args),
+        Command::IkBench {
+            urdf,
+            base,
+            tip,
+            samples,
+            seed,
+            methods,
+            timeout_ms,
+            tolerance,
+            out,
+        } => ik_bench(
+            &urdf, &base, &tip, samples, seed, &methods, timeout_ms, tolerance, &out,
+        ),
     };
     match result {
         Ok(()) => 0,

@@ -26,13 +26,14 @@ type V = nalgebra::Vector3<f64>;
 const LEG_METHODS: [&str; 3] = ["fixpoint", "non-recursive", "closed"];
 
 /// The comparison's runs of the library's general methods (`screwkin::ik::Method`), in
-/// table order: each method without the limits, then the QP once more with the limits as
-/// hard constraints (`qp-limits`). The one list of them, which the `ik_methods` bench runs
-/// too.
+/// table order: Newton, DLS and the QP without the limits, then the QP once more with the
+/// limits as hard constraints (`qp-limits`). The one list of them, which the `ik_methods`
+/// bench runs too. (`restarts` is not among them: its time budget makes its answer on an
+/// unreachable target depend on the machine, and the comparison's outputs are committed.)
 pub fn general_runs() -> Vec<(Method, Limits, &'static str)> {
-    Method::ALL
-        .iter()
-        .map(|&m| (m, Limits::Ignore, m.name()))
+    [Method::Newton, Method::Dls, Method::Qp]
+        .into_iter()
+        .map(|m| (m, Limits::Ignore, m.name()))
         .chain([(Method::Qp, Limits::Respect, "qp-limits")])
         .collect()
 }

@@ -30,6 +30,7 @@ pub mod cli;
 pub mod figures;
 pub mod floors;
 pub mod flops;
+pub mod ik_bench;
 pub mod ik_comparison;
 pub mod peer_agreement;
 pub mod reproduce;

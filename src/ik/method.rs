@@ -4,6 +4,7 @@
 
 #[cfg(feature = "qp")]
 use super::qp::ClarabelQp;
+use super::restarts::RandomRestarts;
 use super::solver::{Dls, IkOptions, IkSolver, Newton};
 use super::task::Task;
 use super::{IkSolution, LimitHandling};
@@ -30,15 +31,17 @@ pub enum Method {
     /// [`ClarabelQp`](super::ClarabelQp) with its default parameters.
     #[cfg(feature = "qp")]
     Qp,
+    /// [`RandomRestarts`] with its default parameters (TRAC-IK's 5 ms budget).
+    Restarts,
 }
 
 impl Method {
     /// Every general method, in the order of the tables.
     #[cfg(feature = "qp")]
-    pub const ALL: &'static [Method] = &[Method::Newton, Method::Dls, Method::Qp];
+    pub const ALL: &'static [Method] = &[Method::Newton, Method::Dls, Method::Qp, Method::Restarts];
     /// Every general method, in the order of the tables.
     #[cfg(not(feature = "qp"))]
-    pub const ALL: &'static [Method] = &[Method::Newton, Method::Dls];
+    pub const ALL: &'static [Method] = &[Method::Newton, Method::Dls, Method::Restarts];
 
     /// The method's name (`"newton"`, `"dls"`, `"qp"`): its solver's ([`IkSolver::name`]).
     pub fn name(&self) -> &'static str {
@@ -47,6 +50,7 @@ impl Method {
             Method::Dls => Dls::NAME,
             #[cfg(feature = "qp")]
             Method::Qp => ClarabelQp::NAME,
+            Method::Restarts => RandomRestarts::NAME,
         }
     }
 
@@ -57,6 +61,9 @@ impl Method {
             Method::Dls => "damped least squares with a line search",
             #[cfg(feature = "qp")]
             Method::Qp => "sequential QP on Clarabel, the limits as hard constraints with --limits",
+            Method::Restarts => {
+                "Newton steps projected into the limits, restarted from random configurations"
+            }
         }
     }
 
@@ -67,6 +74,7 @@ impl Method {
             Method::Dls => Box::new(Dls::default()),
             #[cfg(feature = "qp")]
             Method::Qp => Box::new(ClarabelQp::default()),
+            Method::Restarts => Box::new(RandomRestarts::default()),
         }
     }
 }

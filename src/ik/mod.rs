@@ -31,6 +31,7 @@ mod method;
 pub mod newton;
 #[cfg(feature = "qp")]
 pub mod qp;
+pub mod restarts;
 pub mod solver;
 pub mod task;
 
@@ -38,6 +39,7 @@ pub use method::Method;
 pub use newton::IterationOptions;
 #[cfg(feature = "qp")]
 pub use qp::ClarabelQp;
+pub use restarts::RandomRestarts;
 pub use solver::{Dls, IkOptions, IkSolver, Newton};
 pub use task::Task;
 

@@ -205,9 +205,10 @@ pub(crate) fn finish_iterative<B: Backend<Scalar = f64>>(
     residuals: Vec<f64>,
 ) -> Result<IkSolution<B>> {
     let pose = chain.fk_space(&q)?;
+    // The last iterate meets the stopping tolerance, or reaches the task: converged.
     let met = (task.position_error(&pose) <= tolerance
         && task.orientation_error(&pose) <= tolerance)
-        || (task.tolerance.is_some() && task.met_by(&pose));
+        || task.met_by(&pose);
     // Met a tolerance looser than the reach tolerance, and missed: not a success (judge).
     let status = if met { IkStatus::Converged } else { status };
     let mut s = task.judge(chain, q, status, iterations, LimitHandling::Ignored)?;

@@ -1,0 +1,123 @@
+//! `screwkin ik-bench`: the same targets for the same seed, successes the benchmark's own
+//! forward kinematics confirms, and bad input refused in one line.
+
+mod common;
+use common::screwkin;
+use screwkin::prelude::*;
+use screwkin_experiments::ik_bench::{self, BenchConfig};
+
+fn iiwa() -> (String, ChainF64) {
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/kuka_iiwa.urdf").to_string();
+    let chain = ChainF64::from_urdf_file(&file, "lbr_iiwa_link_0", "lbr_iiwa_link_7").unwrap();
+    (file, chain)
+}
+
+#[test]
+fn the_targets_are_the_seeds_and_successes_are_confirmed() {
+    let (file, chain) = iiwa();
+    let dir = tempfile::tempdir().unwrap();
+    let run = |seed: &str, out: &std::path::Path| {
+        let (code, stdout, stderr) = screwkin(&[
+            "ik-bench",
+            "--urdf",
+            &file,
+            "--base",
+            "lbr_iiwa_link_0",
+            "--tip",
+            "lbr_iiwa_link_7",
+            "--samples",
+            "12",
+            "--seed",
+            seed,
+            "--methods",
+            "newton,restarts",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+        assert!(stdout.starts_with("method,samples,solve_rate"), "{stdout}");
+        std::fs::read_to_string(out.join("targets.csv")).unwrap()
+    };
+    let a = run("3", &dir.path().join("a"));
+    let b = run("3", &dir.path().join("b"));
+    let c = run("4", &dir.path().join("c"));
+    assert_eq!(a, b);
+    assert_ne!(a, c);
+    assert_eq!(a.lines().count(), 13);
+    // Every target's configuration is within the limits and its pose is its forward
+    // kinematics (read back from the CSV).
+    for line in a.lines().skip(1) {
+        let v: Vec<f64> = line
+            .split(',')
+            .skip(1)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let (q, pose) = v.split_at(chain.dof());
+        assert!(chain.within_limits(q).unwrap());
+        let g = chain.fk_space(q).unwrap();
+        let p = g.translation();
+        assert!((p.x - pose[0]).abs() + (p.y - pose[1]).abs() + (p.z - pose[2]).abs() < 1e-15);
+    }
+    // The library's run on its own targets: each success the methods claim is one the
+    // benchmark's judgement confirms, and the solve rate counts the confirmed ones.
+    let targets = ik_bench::targets(&chain, 20, 11).unwrap();
+    let config = BenchConfig {
+        samples: 20,
+        seed: 11,
+        methods: vec![Method::Newton, Method::Dls, Method::Qp, Method::Restarts],
+        timeout_ms: 5.0,
+        tolerance: 1e-5,
+    };
+    for row in ik_bench::run(&chain, &targets, &config).unwrap() {
+        assert_eq!(row.false_claims, 0, "{row:?}");
+        let solved = row.samples - row.failures.len();
+        assert!((row.solve_rate - solved as f64 / 20.0).abs() < 1e-12);
+        assert!(row.failures.iter().all(|&(_, e)| e > 1e-5), "{row:?}");
+    }
+    // The judgement itself: the drawn configuration solves its own target; one 1e-3 rad
+    // away does not; one outside the limits is not within them.
+    let t = &targets[0];
+    assert!(ik_bench::judge(&chain, &t.q, &t.pose, 1e-5).0);
+    let mut off = t.q.clone();
+    off[3] += 1e-3;
+    assert!(!ik_bench::judge(&chain, &off, &t.pose, 1e-5).0);
+    let mut out = t.q.clone();
+    out[0] = chain.joints()[0].upper + 0.1;
+    assert!(!ik_bench::judge(&chain, &out, &t.pose, 1e-5).1);
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_one() {
+    let (file, _) = iiwa();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap().to_string();
+    for (flag, value, says) in [
+        ("--samples", "0", "--samples"),
+        ("--tolerance", "nan", "--tolerance"),
+        ("--timeout-ms", "-1", "--timeout-ms"),
+        ("--methods", "simplex", "simplex"),
+        ("--tip", "hand", "hand"),
+    ] {
+        let mut args = vec![
+            "ik-bench",
+            "--urdf",
+            &file,
+            "--base",
+            "lbr_iiwa_link_0",
+            "--tip",
+            "lbr_iiwa_link_7",
+            "--out",
+            &out,
+        ];
+        if flag == "--tip" {
+            args[6] = value;
+        } else {
+            args.extend([flag, value]);
+        }
+        let (code, stdout, stderr) = screwkin(&args);
+        assert!(code == 1 || code == 2, "{flag} {value}: {code} {stderr}");
+        assert!(stdout.is_empty(), "{flag}: {stdout}");
+        assert_eq!(stderr.lines().count(), 1, "{flag}: {stderr}");
+        assert!(stderr.contains(says), "{flag}: {stderr}");
+    }
+}
