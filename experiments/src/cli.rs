@@ -128,6 +128,11 @@ enum Command {
         /// The folder to write to.
         #[arg(long)]
         out: PathBuf,
+        /// A peer's answers on the written targets (`index,claimed,seconds,q0..`, as
+        /// peers/trac_ik/bench.py writes them), judged as the methods' are and added as a
+        /// row named after the file; repeatable.
+        #[arg(long)]
+        peer: Vec<PathBuf>,
     },
     /// Draw a leg figure (3-D view, X-Z and Y-Z projections): one configuration
     /// (--angles-deg) against the home pose, or one IK result before and after
@@ -491,6 +496,7 @@ fn ik_bench(
     timeout_ms: f64,
     tolerance: f64,
     out: &std::path::Path,
+    peers: &[PathBuf],
 ) -> Result<(), CliError> {
     use crate::ik_bench as bench;
     let config = bench::BenchConfig {
@@ -514,7 +520,17 @@ fn ik_bench(
         std::fs::write(&path, text).map_err(|e| CliError(format!("{}: {e}", path.display())))
     };
     write("targets.csv", bench::targets_csv(&chain, &targets))?;
-    let rows = bench::run(&chain, &targets, &config)?;
+    let mut rows = bench::run(&chain, &targets, &config)?;
+    for file in peers {
+        let text = std::fs::read_to_string(file)
+            .map_err(|e| CliError(format!("--peer {}: {e}", file.display())))?;
+        let name = file
+            .file_stem()
+            .map_or("peer".to_string(), |s| s.to_string_lossy().into_owned());
+        rows.push(bench::judge_peer(
+            &chain, &targets, &name, &text, tolerance,
+        )?);
+    }
     write("results.csv", bench::results_csv(&rows))?;
     write("failures.csv", bench::failures_csv(&rows))?;
     outln!("{}", bench::results_csv(&rows).trim_end());
@@ -1012,8 +1028,9 @@ where
             timeout_ms,
             tolerance,
             out,
+            peer,
         } => ik_bench(
-            &urdf, &base, &tip, samples, seed, &methods, timeout_ms, tolerance, &out,
+            &urdf, &base, &tip, samples, seed, &methods, timeout_ms, tolerance, &out, &peer,
         ),
     };
     match result {

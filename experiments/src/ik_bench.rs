@@ -213,6 +213,77 @@ pub fn run(
     Ok(rows)
 }
 
+/// A peer's answers on the same targets, judged as the methods' are: `csv` holds
+/// `index,claimed,seconds,q0..` (as `peers/trac_ik/bench.py` writes them), one row per
+/// target; the row is named `name`, its times are the peer's own measurements.
+pub fn judge_peer(
+    chain: &Chain<B>,
+    targets: &[Target],
+    name: &str,
+    csv: &str,
+    tolerance: f64,
+) -> Result<MethodRow, ExperimentError> {
+    let bad = |what: String| ExperimentError::Malformed(format!("peer {name}: {what}"));
+    let mut lines = csv.lines();
+    let header = lines.next().ok_or_else(|| bad("empty file".into()))?;
+    if !header.starts_with("index,claimed,seconds") {
+        return Err(bad(format!("header {header:?}")));
+    }
+    let (mut times, mut solved, mut within, mut claims) = (Vec::new(), 0, 0, 0);
+    let mut failures = Vec::new();
+    let mut count = 0;
+    for line in lines {
+        let v: Vec<f64> = line
+            .split(',')
+            .map(|x| x.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|e| bad(format!("{line:?}: {e}")))?;
+        if v.len() != 3 + chain.dof() || v.iter().any(|x| !x.is_finite()) {
+            return Err(bad(format!(
+                "{line:?}: expected {} finite numbers",
+                3 + chain.dof()
+            )));
+        }
+        let k = v[0] as usize;
+        let t = targets
+            .get(k)
+            .ok_or_else(|| bad(format!("target {k} is not among the {}", targets.len())))?;
+        let (ok, inside, worst) = judge(chain, &v[3..], &t.pose, tolerance);
+        if v[1] != 0.0 && !(ok && inside) {
+            claims += 1;
+        }
+        if ok && inside {
+            solved += 1;
+        } else {
+            failures.push((k, worst));
+        }
+        within += usize::from(inside);
+        times.push(v[2] * 1e6);
+        count += 1;
+    }
+    if count != targets.len() {
+        return Err(bad(format!(
+            "{count} answers for {} targets",
+            targets.len()
+        )));
+    }
+    let n = count.max(1) as f64;
+    let mut sorted = times.clone();
+    sorted.sort_by(f64::total_cmp);
+    Ok(MethodRow {
+        method: name.to_string(),
+        samples: count,
+        solve_rate: solved as f64 / n,
+        within_limits_rate: within as f64 / n,
+        false_claims: claims,
+        mean_us: times.iter().sum::<f64>() / n,
+        median_us: quantile(&sorted, 0.5),
+        p99_us: quantile(&sorted, 0.99),
+        mean_iterations: 0.0,
+        failures,
+    })
+}
+
 /// The rows as CSV (`method,samples,solve_rate,within_limits_rate,false_claims,mean_us,
 /// median_us,p99_us,mean_iterations,failures`).
 pub fn results_csv(rows: &[MethodRow]) -> String {
