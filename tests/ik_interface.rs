@@ -71,6 +71,12 @@ fn every_general_method_reports_the_limits_it_broke_or_kept() {
             LimitHandling::ClampedAfter => {
                 assert_eq!(held.clamped, [1], "{method}");
                 assert!((held.angles[1].abs() - 0.5).abs() < 1e-15);
+                // The clamp's residual closes the list: the error at the clamped angles.
+                assert_eq!(
+                    held.residuals.last(),
+                    Some(&held.position_error),
+                    "{method}"
+                );
             }
             LimitHandling::Enforced => assert!(held.clamped.is_empty()),
             LimitHandling::Ignored => panic!("{method} ignored the limits it was asked to keep"),
@@ -179,6 +185,12 @@ fn methods_by_name() {
 fn a_joint_list_holds_many_joints_in_order() {
     let short: JointList = [3, 7].into_iter().collect();
     assert_eq!(short, [3, 7]);
+    assert_ne!(short, [3, 8]);
+    assert!(short == *[3usize, 7].as_slice() && short != *[7usize, 3].as_slice());
+    assert_eq!(
+        (&short).into_iter().copied().collect::<Vec<_>>(),
+        vec![3, 7]
+    );
     let long: JointList = (0..12).collect();
     assert_eq!(long.to_vec(), (0..12).collect::<Vec<_>>());
     assert_eq!(
@@ -345,4 +357,40 @@ fn a_chain_too_short_for_a_closed_form_is_a_count_error() {
         Err(Error::WrongCount { expected, got, .. }) => assert_eq!((expected, got), (3, 2)),
         other => panic!("{other:?}"),
     }
+}
+
+/// The words of the limit handling, as JSON and tables print them.
+#[test]
+fn the_limit_handling_words() {
+    let words = [
+        (LimitHandling::Ignored, "ignored"),
+        (LimitHandling::ClampedAfter, "clamped_after"),
+        (LimitHandling::Enforced, "enforced"),
+    ];
+    for (h, w) in words {
+        assert_eq!(h.as_str(), w);
+    }
+}
+
+/// Clamping a QP's answer after the fact keeps the QP's own report of its inner solver and
+/// says it clamped; an unclamped answer gains no residual.
+#[test]
+fn clamping_keeps_the_answers_report() {
+    let arm = tight_arm();
+    let target = *arm.fk_space(&[0.3, 1.2]).unwrap().translation();
+    let task = TaskF64::position([target.x, target.y, target.z]);
+    let free = ClarabelQp::default()
+        .solve(&arm, &task, &[0.1, 0.2], &IkOptions::default())
+        .unwrap();
+    assert!(free.solver.is_some() && !free.within_limits);
+    let n = free.residuals.len();
+    let clamped = screwkin::ik::clamp_solution(&arm, free.clone(), &task.position, None).unwrap();
+    assert_eq!(clamped.solver, free.solver);
+    assert_eq!(clamped.limits, LimitHandling::ClampedAfter);
+    assert_eq!(
+        (clamped.clamped.to_vec(), clamped.residuals.len()),
+        (vec![1], n + 1)
+    );
+    let inside = screwkin::ik::clamp_solution(&arm, clamped.clone(), &task.position, None);
+    assert_eq!(inside.unwrap().residuals.len(), n + 1);
 }

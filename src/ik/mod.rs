@@ -329,7 +329,7 @@ impl<B: Backend, A> IkSolution<B, A> {
 /// without allocating (for up to [`MAX_STACK_JOINTS`] joints outside). A configuration that
 /// the chain refuses (wrong count, not finite) counts as outside at every joint.
 pub(crate) fn limits_of<B: Backend>(chain: &Chain<B>, q: &[B::Scalar]) -> (bool, JointList) {
-    if q.len() != chain.dof() || chain.check_configuration(q).is_err() {
+    if chain.check_configuration(q).is_err() {
         return (false, (0..chain.dof()).collect());
     }
     let outside: JointList = chain
@@ -659,16 +659,6 @@ impl<'a> IntoIterator for &'a JointList {
     type IntoIter = std::slice::Iter<'a, usize>;
     fn into_iter(self) -> Self::IntoIter {
         self.as_slice().iter()
-    }
-}
-
-#[cfg(feature = "serde")]
-impl serde::Serialize for JointList {
-    fn serialize<S: serde::Serializer>(
-        &self,
-        serializer: S,
-    ) -> std::result::Result<S::Ok, S::Error> {
-        self.as_slice().serialize(serializer)
     }
 }
 
