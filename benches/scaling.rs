@@ -159,9 +159,9 @@ fn scaling(c: &mut Criterion) {
         });
         g.finish();
         // Every solve reaches the target (checked once here, by forward kinematics).
-        let solvers: [(&str, &dyn IkSolver<B>); 3] =
-            [("newton", &Newton), ("dls", &dls), ("qp", &qp)];
-        for (what, solver) in solvers {
+        let solvers: [&dyn IkSolver<B>; 3] = [&Newton, &dls, &qp];
+        for solver in solvers {
+            let what = solver.name();
             let angles = solver.solve(&ch, &task, &q0, &opts).unwrap().angles;
             let reached = B::to_array3(ch.fk_space(&angles).unwrap().translation());
             let e = (0..3)

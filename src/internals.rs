@@ -4,7 +4,8 @@
 //! of it: the QP that the Clarabel baseline builds for its first step, the baseline's
 //! Clarabel settings, and the sagittal closed form's first branch on any scalar (the
 //! counting scalar counts what the stack-held closed form computes). Their names and
-//! signatures may change with the experiments.
+//! signatures may change with the experiments. The feature also makes `backend::dense`
+//! public, the Jacobian methods' dense solves on nalgebra and faer, for the scaling bench.
 
 use crate::backend::Backend;
 use crate::chain::Chain;

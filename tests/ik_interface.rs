@@ -394,3 +394,39 @@ fn clamping_keeps_the_answers_report() {
     let inside = screwkin::ik::clamp_solution(&arm, clamped.clone(), &task.position, None);
     assert_eq!(inside.unwrap().residuals.len(), n + 1);
 }
+
+/// The task's tolerance holds on every path: a Newton answer that meets it within the limits
+/// is reached (and converged) when the limits are respected too, and a closed form's exact
+/// branch is not reached at a tolerance no float can meet.
+#[test]
+fn the_task_tolerance_is_kept_through_clamps_and_closed_forms() {
+    let leg = robonova_right_leg::<NalgebraF64>();
+    let g = leg.fk_space(&[0.1, 0.3, -0.7, 0.4, -0.1]).unwrap();
+    let task = TaskF64::pose(&g, 1.0).with_tolerance(1e-5);
+    for solver in [&Newton as &dyn IkSolver<NalgebraF64>, &Dls::default()] {
+        let s = solver
+            .solve(
+                &leg,
+                &task,
+                &[0.05, 0.25, -0.6, 0.3, 0.0],
+                &IkOptions::within_limits(),
+            )
+            .unwrap();
+        assert!(
+            s.solved() && s.status == IkStatus::Converged,
+            "{}: {s:?}",
+            solver.name()
+        );
+    }
+    let impossible = TaskF64::pose(&g, 1.0).with_tolerance(1e-300);
+    let s = FullLeg
+        .solve(&leg, &impossible, &[0.0; 5], &IkOptions::default())
+        .unwrap();
+    assert!(!s.reached && s.status != IkStatus::Exact, "{s:?}");
+    assert!(
+        FullLeg
+            .solve(&leg, &task, &[0.0; 5], &IkOptions::default())
+            .unwrap()
+            .reached
+    );
+}

@@ -7,7 +7,7 @@ origin, axis and limits; no meshes, inertia, collision or transmission) and writ
 as `<robot>.urdf`, with a header that names the source file, its SHA-256, the pybullet
 version and the licence the source comes under. `sources.csv` lists the same facts, one
 row per robot. Run it from a virtual environment with pybullet installed
-(`peers/ik_bench.sh` makes one):
+(e.g. one with peers/trac_ik/requirements.txt installed):
 
     python3 experiments/robots/extract.py
 

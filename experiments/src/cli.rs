@@ -62,8 +62,8 @@ enum Command {
         limits: bool,
         /// For full5 (not with --urdf): the sole's orientation as roll, pitch, yaw in degrees, R = Rz(yaw)
         /// Ry(pitch) Rx(roll) about the model's x (lateral), y (forward), z (up) axes; level
-        /// (0,0,0) by default. Five joints reach the orientations Ry(t1) Rx(phi) Ry(t5) only,
-        /// with the hip roll t1 set by the position: others are least squares, and say so.
+        /// (0,0,0) by default. Five joints reach the orientations Ry(hip roll) Rx(phi) Ry(ankle roll) only,
+        /// with the hip roll set by the position: others are least squares, and say so.
         #[arg(long, allow_hyphen_values = true, conflicts_with = "urdf")]
         sole_rpy_deg: Option<String>,
         #[command(flatten)]
@@ -552,7 +552,7 @@ fn walk(a: &WalkArgs) -> Result<(), CliError> {
     if a.json {
         return emit(&crate::walk_table::frames_json(&frames));
     }
-    outln!("t (s), support, angles (deg: right leg 1-5, left leg 1-5), waist, right foot, left foot (cm, world frame)");
+    outln!("t (s), support, angles (deg: right leg joints 0-4, left leg joints 0-4), waist, right foot, left foot (cm, world frame)");
     for f in &frames {
         let deg: Vec<String> = f
             .angles
@@ -717,7 +717,7 @@ fn print_limits(s: &IkSolution<B>) {
     }
 }
 
-/// A general method (qp, newton, dls) on any chain from `q0`, through the library's one IK
+/// A general method (`Method::ALL`) on any chain from `q0`, through the library's one IK
 /// interface: with `--limits` the QP keeps them inside the solve, Newton and DLS clamp after
 /// it (as the thesis clamps).
 fn numerical(

@@ -7,7 +7,7 @@
 //! component of the pose error twist, and every angle within its limits.
 //!
 //! The targets are written to a CSV first (`targets.csv`), so that a peer (TRAC-IK through
-//! `peers/ik_bench.sh`) solves the very same poses.
+//! `peers/trac_ik/bench.py`, then `ik-bench --peer`) solves the very same poses.
 
 use crate::ExperimentError;
 use screwkin::chain::Chain;
@@ -232,6 +232,7 @@ pub fn judge_peer(
     let (mut times, mut solved, mut within, mut claims) = (Vec::new(), 0, 0, 0);
     let mut failures = Vec::new();
     let mut count = 0;
+    let mut seen = vec![false; targets.len()];
     for line in lines {
         let v: Vec<f64> = line
             .split(',')
@@ -244,10 +245,19 @@ pub fn judge_peer(
                 3 + chain.dof()
             )));
         }
+        // The index: an integer naming a target, each target answered once.
+        if v[0].fract() != 0.0 || v[0] < 0.0 || v[0] >= targets.len() as f64 {
+            return Err(bad(format!(
+                "{} is not a target's index (0 to {})",
+                v[0],
+                targets.len() - 1
+            )));
+        }
         let k = v[0] as usize;
-        let t = targets
-            .get(k)
-            .ok_or_else(|| bad(format!("target {k} is not among the {}", targets.len())))?;
+        if std::mem::replace(&mut seen[k], true) {
+            return Err(bad(format!("target {k} is answered twice")));
+        }
+        let t = &targets[k];
         let (ok, inside, worst) = judge(chain, &v[3..], &t.pose, tolerance);
         if v[1] != 0.0 && !(ok && inside) {
             claims += 1;
@@ -344,13 +354,13 @@ pub fn check(config: &BenchConfig) -> Result<(), ExperimentError> {
     if config.samples == 0 {
         return Err(ExperimentError::Malformed("--samples: at least 1".into()));
     }
-    for (what, x) in [
-        ("--tolerance", config.tolerance),
-        ("--timeout-ms", config.timeout_ms),
+    for (what, x, most) in [
+        ("--tolerance", config.tolerance, 1.0),
+        ("--timeout-ms", config.timeout_ms, 1e9),
     ] {
-        if !(x.is_finite() && x > 0.0) {
+        if !(x.is_finite() && x > 0.0 && x <= most) {
             return Err(ExperimentError::Malformed(format!(
-                "{what}: {x} is not a finite number > 0"
+                "{what}: {x} is not a number in (0, {most}]"
             )));
         }
     }

@@ -129,9 +129,10 @@ pub fn solve_all(
      -> Result<Trial, ExperimentError> {
         let g = chain.fk_space(q)?;
         let (position_error, _, reached) = reaches(&g, &tv, None);
-        // Every status is judged by the forward kinematics above: a claim that misses is
-        // `missed` (the closed form's row takes its status from its branch's flag).
-        let status = status.judged(reached);
+        // Every status is judged by the forward kinematics above, by the library's one rule
+        // (`IkStatus::settled`: a claim that misses is `missed`; the closed form's row takes
+        // its status from its branch's flag).
+        let status = status.settled(reached, iterations);
         Ok(Trial {
             method,
             target,

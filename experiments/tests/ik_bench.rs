@@ -121,3 +121,43 @@ fn bad_input_is_one_line_and_exit_one() {
         assert!(stderr.contains(says), "{flag}: {stderr}");
     }
 }
+
+/// A peer's file is judged only when it answers every target once, by its integer index.
+#[test]
+fn a_peer_file_answers_each_target_once() {
+    let (_, chain) = iiwa();
+    let targets = ik_bench::targets(&chain, 3, 5).unwrap();
+    let row = |k: &str, q: &[f64]| {
+        let q: Vec<String> = q.iter().map(|x| x.to_string()).collect();
+        format!("{k},1,0.001,{}\n", q.join(","))
+    };
+    let header = "index,claimed,seconds,q0,q1,q2,q3,q4,q5,q6\n";
+    let good: String = header.to_string()
+        + &row("0", &targets[0].q)
+        + &row("1", &targets[1].q)
+        + &row("2", &targets[0].q);
+    let r = ik_bench::judge_peer(&chain, &targets, "p", &good, 1e-5).unwrap();
+    // Target 2 answered with target 0's angles: a claim the judgement rejects.
+    assert_eq!((r.failures.len(), r.false_claims), (1, 1));
+    assert!((r.solve_rate - 2.0 / 3.0).abs() < 1e-12);
+    for bad in [
+        header.to_string()
+            + &row("0", &targets[0].q)
+            + &row("0", &targets[0].q)
+            + &row("1", &targets[1].q),
+        header.to_string()
+            + &row("0.5", &targets[0].q)
+            + &row("1", &targets[1].q)
+            + &row("2", &targets[2].q),
+        header.to_string()
+            + &row("3", &targets[0].q)
+            + &row("1", &targets[1].q)
+            + &row("2", &targets[2].q),
+        header.to_string() + &row("0", &targets[0].q),
+    ] {
+        assert!(
+            ik_bench::judge_peer(&chain, &targets, "p", &bad, 1e-5).is_err(),
+            "{bad}"
+        );
+    }
+}

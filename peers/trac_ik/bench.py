@@ -12,8 +12,8 @@ measured around the Python call, and the cost of the Python boundary is measured
 median time of a call that returns at once (TRAC-IK's FK of one configuration) and written to
 OUT_DIR/trac_ik_boundary.csv, so that a report can say what it takes off.
 
-Needs `pytracik==0.0.3` and `numpy` (peers/trac_ik/requirements.txt; peers/ik_bench.sh
-installs them into a virtual environment).
+Needs `pytracik==0.0.3` and `numpy` (peers/trac_ik/requirements.txt, to install into a
+virtual environment).
 """
 import argparse
 import csv

@@ -1,8 +1,9 @@
 //! Small dense matrices of any size, for the IK methods' Jacobians (row-major `Vec`s in,
 //! `Vec`s out), on nalgebra's SVD and Cholesky; and (feature `faer`) the same two solves on
-//! faer's, in `faer_dense`, so that the two libraries can be compared on the same chains;
-//! the Newton and DLS steps ([`least_squares_step`], [`damped_step`]) take faer's from the
-//! sizes where it was measured faster.
+//! faer's, in `faer_dense`, so that the two libraries can be compared on the same chains
+//! (`benches/scaling.rs`; the module is public only with the feature `internals`, not part of
+//! the library's API); the Newton and DLS steps ([`least_squares_step`], [`damped_step`])
+//! take faer's from the sizes where it was measured faster.
 
 use nalgebra::DMatrix;
 
@@ -55,6 +56,7 @@ pub fn damped_least_squares(a: &[Vec<f64>], b: &[f64], lambda: f64) -> Option<Ve
 /// spatial Jacobians of `benches/scaling.rs` (groups `scaling pinv` and `crossover pinv`),
 /// where the two take about the same time; above it faer's is faster, below it nalgebra's.
 /// The crossover moves with the machine; `docs/performance.md` has the current figures.
+#[cfg_attr(not(feature = "faer"), allow(dead_code))]
 pub const FAER_PSEUDO_INVERSE_FROM_COLUMNS: usize = 80;
 
 /// From this many columns [`damped_step`] uses faer's Cholesky rather than nalgebra's: the
@@ -64,6 +66,7 @@ pub const FAER_PSEUDO_INVERSE_FROM_COLUMNS: usize = 80;
 /// Both crossovers were measured on the 6 x n Jacobians of pose tasks; a position task's
 /// are 3 x n. With the `faer` feature off (the default) the steps are nalgebra's at every
 /// size.
+#[cfg_attr(not(feature = "faer"), allow(dead_code))]
 pub const FAER_DAMPED_FROM_COLUMNS: usize = 640;
 
 /// [`pseudo_inverse_solve`] on the library that is faster for the size: faer's

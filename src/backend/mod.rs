@@ -33,7 +33,12 @@
 //! ```
 
 pub mod arrays;
+// The Jacobian methods' dense solves: the library's own, public only for its scaling bench
+// (feature `internals`), which compares nalgebra's and faer's on the same chains.
+#[cfg(feature = "internals")]
 pub mod dense;
+#[cfg(not(feature = "internals"))]
+pub(crate) mod dense;
 #[cfg(feature = "dual")]
 pub mod dual;
 #[cfg(feature = "exact")]

@@ -121,6 +121,7 @@ pub(crate) fn branch_solution<B: Backend<Scalar = f64>>(
     branches: Vec<(Vec<f64>, bool)>,
     orientation: crate::lie::SO3<B>,
     limits: Limits,
+    tolerance: Option<f64>,
 ) -> Result<IkSolution<B>> {
     let (q, exact) = choose_branch(chain, target, &branches)
         .cloned()
@@ -144,6 +145,7 @@ pub(crate) fn branch_solution<B: Backend<Scalar = f64>>(
             },
             residuals: vec![],
             orientation: Some(orientation),
+            tolerance,
         },
     )
 }
@@ -163,7 +165,8 @@ pub(crate) fn branch_solution<B: Backend<Scalar = f64>>(
 ///    3 (fixed by joint 3) gives `exp(xi_1 theta_1) exp(xi_2 theta_2) p = M p` (PK2), and a
 ///    point off axis 3 gives `theta_3` (PK1).
 ///
-/// (Murray, Li & Sastry 1994, Sec. 3.3.) Every branch (up to 2 x 2 x 2), each with whether it
+/// (Murray, Li & Sastry 1994, Sec. 3.3; the subscripts count joints from 1 as they do there,
+/// the angles' indices from 0: `theta_1` is `q[0]`.) Every branch (up to 2 x 2 x 2), each with whether it
 /// is exact: its forward kinematics reaches the target position and orientation
 /// ([`super::reaches`]). Errors when the chain is not six revolute joints, or the axes do not
 /// meet as required ([`Error::AxesDoNotIntersect`], [`Error::ParallelAxes`]).
@@ -253,7 +256,7 @@ pub fn six_joint_leg_ik<B: Backend<Scalar = f64>>(
 ) -> Result<IkSolution<B>> {
     let branches = six_joint_leg(chain, target)?;
     let t = B::to_array3(target.translation());
-    branch_solution(chain, t, branches, target.rotation().clone(), limits)
+    branch_solution(chain, t, branches, target.rotation().clone(), limits, None)
 }
 
 /// [`six_joint_leg`] behind the one IK interface: a full pose task (its orientation is
@@ -284,9 +287,14 @@ pub fn six_joint_leg_ik<B: Backend<Scalar = f64>>(
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SixJointLeg;
 
+impl SixJointLeg {
+    /// The method's name: `"six-joint-leg"`.
+    pub const NAME: &'static str = "six-joint-leg";
+}
+
 impl<B: Backend<Scalar = f64>> IkSolver<B> for SixJointLeg {
     fn name(&self) -> &'static str {
-        "six-joint-leg"
+        Self::NAME
     }
     fn limit_handling(&self) -> LimitHandling {
         LimitHandling::ClampedAfter
@@ -309,6 +317,15 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for SixJointLeg {
             });
         };
         let target = SE3::from_parts(r.clone(), task.position.clone());
-        six_joint_leg_ik(chain, &target, options.limits)
+        let branches = six_joint_leg(chain, &target)?;
+        let t = B::to_array3(target.translation());
+        branch_solution(
+            chain,
+            t,
+            branches,
+            r.clone(),
+            options.limits,
+            task.tolerance,
+        )
     }
 }

@@ -43,7 +43,8 @@ impl Method {
     #[cfg(not(feature = "qp"))]
     pub const ALL: &'static [Method] = &[Method::Newton, Method::Dls, Method::Restarts];
 
-    /// The method's name (`"newton"`, `"dls"`, `"qp"`): its solver's ([`IkSolver::name`]).
+    /// The method's name (`"newton"`, `"dls"`, `"qp"`, `"restarts"`): its solver's
+    /// ([`IkSolver::name`]).
     pub fn name(&self) -> &'static str {
         match self {
             Method::Newton => Newton::NAME,

@@ -60,10 +60,10 @@ pub type IkSolutionF64 = IkSolution<crate::backend::NalgebraF64>;
 /// an [`IkSolution`] or a [`StackSolution`] agrees with it where it claims success: `Exact`
 /// and `Converged` are reported only with `reached`, a claim that forward kinematics
 /// contradicts being [`IkStatus::Missed`] ([`IkStatus::judged`]). The other statuses claim
-/// nothing (a single pass can happen to land on the target). `Missed` and `LeastSquares`
-/// describe the method's answer: when clamping to the limits changes it and the clamped
-/// angles happen to reach, they are kept, beside `reached`; when the clamped angles miss,
-/// the status is `Clamped`, whatever the method's was. (The intermediate results of the
+/// nothing (a single pass can happen to land on the target). A least-squares flag whose
+/// answer reaches all the same is reported `Exact` or `Converged` ([`IkStatus::settled`]);
+/// when clamping to the limits changes an answer and the clamped angles miss, the status is
+/// `Clamped`, whatever the method's was. (The intermediate results of the
 /// thesis's fix-point, [`crate::robonova::thesis_ik::two_joint_fixpoint`] and its kin,
 /// report the iteration's own ending, `Converged` when it met its tolerance: they have no
 /// forward kinematics of a final answer to judge.)
@@ -79,8 +79,8 @@ pub enum IkStatus {
     /// iterative method the iteration settled there. Reported only for a result that does
     /// not reach the target (a flag set by a gap below [`reach_tolerance`] counts as exact).
     LeastSquares,
-    /// The iteration met its stopping tolerance, and forward kinematics of its answer
-    /// reaches the target.
+    /// The iteration met its stopping tolerance, or its last iterate reaches the task, and
+    /// forward kinematics of its answer reaches the target.
     Converged,
     /// The iteration stopped at its cap before meeting its tolerance.
     MaxIterations,
@@ -154,6 +154,27 @@ impl IkStatus {
             IkStatus::Missed
         } else {
             self
+        }
+    }
+
+    /// The status once forward kinematics has judged the answer of a method that took
+    /// `iterations`: [`IkStatus::judged`], and a least-squares flag whose answer reaches all
+    /// the same (a subproblem's gap above its own tolerance, below the reach tolerance) is
+    /// [`IkStatus::Exact`] for one pass, [`IkStatus::Converged`] for an iteration. The rule
+    /// of every answer of the library ([`IkSolution::status`]).
+    ///
+    /// ```
+    /// use screwkin::ik::IkStatus;
+    /// assert_eq!(IkStatus::LeastSquares.settled(true, 1), IkStatus::Exact);
+    /// assert_eq!(IkStatus::LeastSquares.settled(true, 7), IkStatus::Converged);
+    /// assert_eq!(IkStatus::LeastSquares.settled(false, 1), IkStatus::LeastSquares);
+    /// assert_eq!(IkStatus::Exact.settled(false, 1), IkStatus::Missed);
+    /// ```
+    pub fn settled(self, reached: bool, iterations: usize) -> Self {
+        match self {
+            IkStatus::LeastSquares if reached && iterations > 1 => IkStatus::Converged,
+            IkStatus::LeastSquares if reached => IkStatus::Exact,
+            other => other.judged(reached),
         }
     }
 
@@ -285,9 +306,11 @@ pub struct IkSolution<B: Backend, A = Vec<<B as FieldBackend>::Scalar>> {
     /// that ask for one (the level sole of `lateral`, the three-joint methods, a pose task);
     /// `None` for position-only methods.
     pub orientation_error: Option<B::Scalar>,
-    /// Whether the target was reached: `position_error` within [`reach_tolerance`] and, if
-    /// asked, `orientation_error` within [`REACH_TOLERANCE`]. Says nothing of the limits:
-    /// see [`IkSolution::within_limits`] and [`IkSolution::solved`].
+    /// Whether the target was reached: for a task with its own tolerance
+    /// ([`task::Task::tolerance`]), every component of the pose error twist within it; else
+    /// `position_error` within [`reach_tolerance`] and, if asked, `orientation_error` within
+    /// [`REACH_TOLERANCE`]. Says nothing of the limits: see [`IkSolution::within_limits`]
+    /// and [`IkSolution::solved`].
     pub reached: bool,
     /// How the method ended.
     pub status: IkStatus,
@@ -533,15 +556,16 @@ pub fn clamp_to_limits<B: Backend>(
 /// reaches the target all the same is exact (one pass) or converged (an iteration). A claim
 /// of success that misses is [`IkStatus::Missed`] ([`IkStatus::judged`]). Every other status
 /// is kept.
-fn final_status(status: IkStatus, reached: bool, iterations: usize, clamped: &[usize]) -> IkStatus {
+pub(crate) fn final_status(
+    status: IkStatus,
+    reached: bool,
+    iterations: usize,
+    clamped: &[usize],
+) -> IkStatus {
     if !clamped.is_empty() && !reached {
         return IkStatus::Clamped;
     }
-    match status {
-        IkStatus::LeastSquares if reached && iterations > 1 => IkStatus::Converged,
-        IkStatus::LeastSquares if reached => IkStatus::Exact,
-        other => other.judged(reached),
-    }
+    status.settled(reached, iterations)
 }
 
 /// The most joints that [`JointValues`] holds: the IK entry points that do not touch the
@@ -786,6 +810,8 @@ pub(crate) struct Ending<B: Backend> {
     pub residuals: Vec<B::Scalar>,
     /// The orientation asked for, if any.
     pub orientation: Option<SO3<B>>,
+    /// When the task counts as reached ([`task::Task::tolerance`]; `None`: the library's).
+    pub tolerance: Option<f64>,
 }
 
 /// Finishes a solution: evaluates the pose reached, its errors, whether it reaches the
@@ -802,7 +828,7 @@ pub(crate) fn finish<B: Backend>(
     let goal = Goal {
         position: target,
         orientation: ending.orientation.as_ref(),
-        tolerance: None,
+        tolerance: ending.tolerance,
     };
     let mut residuals = ending.residuals;
     if residuals.is_empty() {

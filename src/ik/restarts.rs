@@ -10,7 +10,7 @@ use super::solver::{IkOptions, IkSolver};
 use super::task::Task;
 use super::{IkSolution, LimitHandling, Limits};
 use crate::backend::Backend;
-use crate::chain::Chain;
+use crate::chain::{Chain, JointKind};
 use crate::error::{Error, Result};
 use std::time::{Duration, Instant};
 
@@ -97,9 +97,22 @@ impl SplitMix64 {
     }
 }
 
-/// A configuration uniform within the chain's limits (over one turn about 0 for a joint
-/// whose range is wider than a turn, clamped into its limits): the restarts' and the IK
-/// benchmark's draws (TRAC-IK's protocol draws its targets so).
+/// A configuration uniform within the chain's limits: the restarts' and the IK benchmark's
+/// draws (TRAC-IK's protocol draws its targets so). A revolute joint whose range is wider
+/// than a turn is drawn over one turn inside it, centred as near 0 as the limits allow (its
+/// angles a turn apart are the same pose); a prismatic joint over its whole range.
+///
+/// ```
+/// use screwkin::ik::restarts::{random_configuration, SplitMix64};
+/// use screwkin::prelude::*;
+/// let wheel = JointF64::revolute("wheel", [0.0, 0.0, 1.0], [0.0; 3], (0.0, 10.0)).unwrap();
+/// let chain = ChainF64::new(vec![wheel], SE3F64::identity()).unwrap();
+/// let mut rng = SplitMix64::new(1);
+/// let draws: Vec<f64> = (0..1000).map(|_| random_configuration(&chain, &mut rng)[0]).collect();
+/// // One turn inside [0, 10]: [0, 2 pi], both halves drawn.
+/// assert!(draws.iter().all(|&x| (0.0..=std::f64::consts::TAU).contains(&x)));
+/// assert!(draws.iter().any(|&x| x > 4.0) && draws.iter().any(|&x| x < 2.0));
+/// ```
 pub fn random_configuration<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     rng: &mut SplitMix64,
@@ -109,8 +122,9 @@ pub fn random_configuration<B: Backend<Scalar = f64>>(
         .joints()
         .iter()
         .map(|j| {
-            let (lo, hi) = if j.upper - j.lower > 2.0 * PI {
-                ((-PI).max(j.lower), PI.min(j.upper))
+            let (lo, hi) = if j.kind == JointKind::Revolute && j.upper - j.lower > 2.0 * PI {
+                let centre = 0.0f64.clamp(j.lower + PI, j.upper - PI);
+                (centre - PI, centre + PI)
             } else {
                 (j.lower, j.upper)
             };

@@ -6,7 +6,7 @@
 
 use super::newton::{self, IterationOptions, NewtonStep, DEFAULT_DLS_DAMPING};
 use super::task::Task;
-use super::{clamp_solution, IkSolution, LimitHandling, Limits};
+use super::{clamp_to_goal, IkSolution, LimitHandling, Limits};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::Result;
@@ -149,10 +149,7 @@ fn newton_like<B: Backend<Scalar = f64>>(
     let s = newton::solve(chain, task, seed, step, options.iterations)?;
     match options.limits {
         Limits::Ignore => Ok(s),
-        Limits::Respect => {
-            let orientation = task.orientation.as_ref().map(|(r, _)| r);
-            clamp_solution(chain, s, &task.position, orientation)
-        }
+        Limits::Respect => clamp_to_goal(chain, s, task.goal()),
     }
 }
 

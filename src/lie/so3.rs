@@ -137,10 +137,9 @@ impl<B: FieldBackend> PartialEq for SO3<B> {
 /// product of two rotations adds a few ulp to the departure `max |R^T R - I|` of its factors,
 /// so a rotation's departure stays below about this many times a few ulp however long the
 /// chain of products, while the cost of the correction is shared by this many products.
-/// Measured by `benches/performance.sh` (experiments/out/performance.md), the largest
-/// departure over `10^6` products of uniformly random rotations: `1.2e-14` (53 ulp, just
-/// before a correction); correcting after every product, `5.6e-16`; never correcting,
-/// `1.8e-10`.
+/// `benches/performance.sh` measures the largest departure over `10^6` products of
+/// uniformly random rotations (`experiments/out/performance.md`): tens of ulp at most, where
+/// never correcting drifts by orders of magnitude more.
 pub const REORTHONORMALIZE_AFTER_PRODUCTS: u32 = 32;
 
 /// [`SO3::log`] treats a rotation as a rotation by exactly pi when its `sin(theta)` is at

@@ -60,7 +60,7 @@ impl<'a, B: Backend> TwoJoint<'a, B> {
 
     /// The branch of knee angle `t3`: `(hip pitch, knee, exact)`, the hip pitch by PK1.
     /// Out of line: with [`pk1`] inlined into it, and it into the stack-held entry point,
-    /// that entry point was slower (about 9%, `closed-no-heap` of the `ik_methods` bench).
+    /// that entry point was slower (`closed-no-heap` of the `ik_methods` bench).
     #[inline(never)]
     fn branch(&self, t3: B::Scalar) -> Result<AnglePair<B::Scalar>> {
         let moved = self.chain.joint_motion(leg::KNEE, t3)?.act(self.tool);
@@ -262,6 +262,7 @@ pub fn sagittal_three_joint_ik<B: Backend<Scalar = f64>>(
         branches,
         chain.home().rotation().clone(),
         limits,
+        None,
     )
 }
 
@@ -388,7 +389,7 @@ pub fn full_leg_ik<B: Backend<Scalar = f64>>(
     limits: Limits,
 ) -> Result<IkSolution<B>> {
     let branches = full_leg(chain, target, sole)?;
-    branch_solution(chain, target, branches, sole.clone(), limits)
+    branch_solution(chain, target, branches, sole.clone(), limits, None)
 }
 
 /// [`full_leg_ik`] behind the one IK interface: the task's position, and its orientation as
@@ -407,9 +408,14 @@ pub fn full_leg_ik<B: Backend<Scalar = f64>>(
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FullLeg;
 
+impl FullLeg {
+    /// The method's name: `"full5"` (the command line's).
+    pub const NAME: &'static str = "full5";
+}
+
 impl<B: Backend<Scalar = f64>> IkSolver<B> for FullLeg {
     fn name(&self) -> &'static str {
-        "full5"
+        Self::NAME
     }
     fn limit_handling(&self) -> LimitHandling {
         LimitHandling::ClampedAfter
@@ -429,7 +435,8 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for FullLeg {
             None => chain.home().rotation().clone(),
         };
         let t = B::to_array3(&task.position);
-        full_leg_ik(chain, t, &sole, options.limits)
+        let branches = full_leg(chain, t, &sole)?;
+        branch_solution(chain, t, branches, sole, options.limits, task.tolerance)
     }
 }
 

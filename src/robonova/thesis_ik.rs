@@ -198,6 +198,7 @@ fn one_pass<B: Backend>(is_least_squares: bool, orientation: Option<SO3<B>>) -> 
         },
         residuals: vec![],
         orientation,
+        tolerance: None,
     }
 }
 
@@ -328,6 +329,7 @@ pub fn sagittal_two_joint<B: Backend>(
             status: IkStatus::SinglePass,
             residuals: vec![],
             orientation: None,
+            tolerance: None,
         },
     )
 }
@@ -519,6 +521,7 @@ pub fn sagittal_two_joint_fixpoint<B: Backend>(
             status,
             residuals: residuals(&passes, &t),
             orientation: None,
+            tolerance: None,
         },
     )
 }
@@ -682,6 +685,7 @@ pub fn sagittal_three_joint_fixpoint<B: Backend>(
             status,
             residuals: res,
             orientation: Some(chain.home().rotation().clone()),
+            tolerance: None,
         },
     )
 }
@@ -736,7 +740,12 @@ pub fn step_sequence<B: Backend>(
         solution.position_error = e;
         solution.orientation_error = o;
         solution.reached = reached;
-        solution.status = solution.status.after_clamping(&solution.clamped, reached);
+        solution.status = crate::ik::final_status(
+            solution.status,
+            reached,
+            solution.iterations,
+            &solution.clamped,
+        );
         if limits == Limits::Respect && !solution.clamped.is_empty() {
             solution.residuals.push(e);
         }
