@@ -155,3 +155,34 @@ fn caps_the_seed_first_and_bad_parameters() {
         .unwrap();
     assert!(s.solved(), "{s:?}");
 }
+
+/// A revolute joint wider than a turn is drawn over one turn inside its limits, centred as
+/// near 0 as they allow: [0, 2 pi] of [0, 10], [-pi, pi] of [-10, 10], [-0.5, 2 pi - 0.5]
+/// of [-0.5, 6].
+#[test]
+fn wide_revolute_joints_are_drawn_over_one_turn() {
+    use std::f64::consts::{PI, TAU};
+    for ((lower, upper), (lo, hi)) in [
+        ((0.0, 10.0), (0.0, TAU)),
+        ((-10.0, 10.0), (-PI, PI)),
+        ((-0.5, 6.0), (-0.5, TAU - 0.5)),
+    ] {
+        let j = JointF64::revolute("j", [0.0, 0.0, 1.0], [0.0; 3], (lower, upper)).unwrap();
+        let chain = ChainF64::new(vec![j], SE3F64::identity()).unwrap();
+        let mut rng = SplitMix64::new(9);
+        let draws: Vec<f64> = (0..4000)
+            .map(|_| random_configuration(&chain, &mut rng)[0])
+            .collect();
+        let (min, max) = draws
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        assert!(
+            min >= lo - 1e-12 && max <= hi + 1e-12,
+            "{lower} {upper}: [{min}, {max}]"
+        );
+        assert!(
+            min < lo + 0.05 && max > hi - 0.05,
+            "{lower} {upper}: [{min}, {max}]"
+        );
+    }
+}
