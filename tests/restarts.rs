@@ -158,7 +158,7 @@ fn caps_the_seed_first_and_bad_parameters() {
 
 /// A revolute joint wider than a turn is drawn over one turn inside its limits, centred as
 /// near 0 as they allow: [0, 2 pi] of [0, 10], [-pi, pi] of [-10, 10], [-0.5, 2 pi - 0.5]
-/// of [-0.5, 6].
+/// of [-0.5, 6], [1 - 2 pi, 1] of [-10, 1].
 #[test]
 fn wide_revolute_joints_are_drawn_over_one_turn() {
     use std::f64::consts::{PI, TAU};
@@ -166,6 +166,7 @@ fn wide_revolute_joints_are_drawn_over_one_turn() {
         ((0.0, 10.0), (0.0, TAU)),
         ((-10.0, 10.0), (-PI, PI)),
         ((-0.5, 6.0), (-0.5, TAU - 0.5)),
+        ((-10.0, 1.0), (1.0 - TAU, 1.0)),
     ] {
         let j = JointF64::revolute("j", [0.0, 0.0, 1.0], [0.0; 3], (lower, upper)).unwrap();
         let chain = ChainF64::new(vec![j], SE3F64::identity()).unwrap();
