@@ -306,9 +306,7 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for SixJointLeg {
         seed: &[f64],
         options: &IkOptions,
     ) -> Result<IkSolution<B>> {
-        chain.check_configuration(seed)?;
-        task.check()?;
-        options.iterations.check()?;
+        options.check_call(chain, task, seed)?;
         let Some((r, _)) = &task.orientation else {
             return Err(Error::OutOfRange {
                 what: "the number of pose components the task asks for",

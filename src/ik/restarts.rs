@@ -154,9 +154,7 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for RandomRestarts {
                 valid: "a finite number >= 0",
             });
         }
-        chain.check_configuration(seed)?;
-        task.check()?;
-        options.iterations.check()?;
+        options.check_call(chain, task, seed)?;
         let start = Instant::now();
         let step = if self.damping == 0.0 {
             NewtonStep::PseudoInverse

@@ -25,6 +25,19 @@ pub struct IkOptions {
 }
 
 impl IkOptions {
+    /// Checks a call of an [`IkSolver`]: the seed fits the chain, the task and these
+    /// options are valid. The checks every method makes before it solves.
+    pub fn check_call<B: Backend<Scalar = f64>>(
+        &self,
+        chain: &Chain<B>,
+        task: &Task<B>,
+        seed: &[f64],
+    ) -> Result<()> {
+        chain.check_configuration(seed)?;
+        task.check()?;
+        self.iterations.check()
+    }
+
     /// The default options with the limits respected ([`Limits::Respect`]).
     pub fn within_limits() -> Self {
         IkOptions {

@@ -427,9 +427,7 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for FullLeg {
         seed: &[f64],
         options: &IkOptions,
     ) -> Result<IkSolution<B>> {
-        chain.check_configuration(seed)?;
-        task.check()?;
-        options.iterations.check()?;
+        options.check_call(chain, task, seed)?;
         let sole = match &task.orientation {
             Some((r, _)) => r.clone(),
             None => chain.home().rotation().clone(),
