@@ -267,6 +267,17 @@ fn a_task_tolerance_is_per_component_of_the_error_twist() {
     };
     assert!(!judged(&near).reached);
     assert!(judged(&near.clone().with_tolerance(eps)).reached);
+    // Below a lower limit as above an upper one: the elbow at -1.2 rad, outside [-0.5, 0.5].
+    let low = near
+        .judge(
+            &arm,
+            vec![0.3, -1.2],
+            IkStatus::SinglePass,
+            1,
+            LimitHandling::Ignored,
+        )
+        .unwrap();
+    assert!(!low.within_limits && low.limit_violations == [1], "{low:?}");
 }
 
 /// An iteration stopped by its cap whose last iterate meets the tolerance is `converged`

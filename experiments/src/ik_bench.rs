@@ -223,7 +223,7 @@ pub fn judge_peer(
     csv: &str,
     tolerance: f64,
 ) -> Result<MethodRow, ExperimentError> {
-    let bad = |what: String| ExperimentError::Malformed(format!("peer {name}: {what}"));
+    let bad = |what: String| ExperimentError::Input(format!("--peer {name}: {what}"));
     let mut lines = csv.lines();
     let header = lines.next().ok_or_else(|| bad("empty file".into()))?;
     if !header.starts_with("index,claimed,seconds") {
@@ -339,11 +339,9 @@ pub fn parse_methods(text: &str) -> Result<Vec<Method>, ExperimentError> {
         .filter(|m| !m.trim().is_empty())
         .map(|m| m.trim().parse::<Method>())
         .collect();
-    let methods = methods.map_err(|e| ExperimentError::Malformed(format!("--methods: {e}")))?;
+    let methods = methods.map_err(|e| ExperimentError::Input(format!("--methods: {e}")))?;
     if methods.is_empty() {
-        return Err(ExperimentError::Malformed(
-            "--methods: no method given".into(),
-        ));
+        return Err(ExperimentError::Input("--methods: no method given".into()));
     }
     Ok(methods)
 }
@@ -352,14 +350,14 @@ pub fn parse_methods(text: &str) -> Result<Vec<Method>, ExperimentError> {
 /// time budget.
 pub fn check(config: &BenchConfig) -> Result<(), ExperimentError> {
     if config.samples == 0 {
-        return Err(ExperimentError::Malformed("--samples: at least 1".into()));
+        return Err(ExperimentError::Input("--samples: at least 1".into()));
     }
     for (what, x, most) in [
         ("--tolerance", config.tolerance, 1.0),
         ("--timeout-ms", config.timeout_ms, 1e9),
     ] {
         if !(x.is_finite() && x > 0.0 && x <= most) {
-            return Err(ExperimentError::Malformed(format!(
+            return Err(ExperimentError::Input(format!(
                 "{what}: {x} is not a number in (0, {most}]"
             )));
         }

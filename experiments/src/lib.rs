@@ -61,6 +61,10 @@ pub enum ExperimentError {
     /// A figure could not be drawn or written.
     #[error("figure: {0}")]
     Figure(String),
+    /// An input of an experiment that a user gives (an option's value, a peer's file) is
+    /// not valid: the message names it and says what would be.
+    #[error("{0}")]
+    Input(String),
     /// A library call rejected reference data.
     #[error("reference data rejected: {0}")]
     Rejected(#[from] screwkin::Error),

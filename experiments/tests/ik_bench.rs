@@ -81,6 +81,13 @@ fn the_targets_are_the_seeds_and_successes_are_confirmed() {
     let mut off = t.q.clone();
     off[3] += 1e-3;
     assert!(!ik_bench::judge(&chain, &off, &t.pose, 1e-5).0);
+    // Joint 6 turns the flange about its own axis: the tip's position stays, its orientation
+    // does not, and the judgement sees it.
+    let mut turned = t.q.clone();
+    turned[6] += 1e-3;
+    let g = chain.fk_space(&turned).unwrap();
+    assert!((g.translation() - t.pose.translation()).norm() < 1e-12);
+    assert!(!ik_bench::judge(&chain, &turned, &t.pose, 1e-5).0);
     let mut out = t.q.clone();
     out[0] = chain.joints()[0].upper + 0.1;
     assert!(!ik_bench::judge(&chain, &out, &t.pose, 1e-5).1);
