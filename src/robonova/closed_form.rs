@@ -260,7 +260,7 @@ pub fn sagittal_three_joint_ik<B: Backend<Scalar = f64>>(
         chain,
         target,
         branches,
-        chain.home().rotation().clone(),
+        Some(chain.home().rotation().clone()),
         limits,
         None,
     )
@@ -389,7 +389,7 @@ pub fn full_leg_ik<B: Backend<Scalar = f64>>(
     limits: Limits,
 ) -> Result<IkSolution<B>> {
     let branches = full_leg(chain, target, sole)?;
-    branch_solution(chain, target, branches, sole.clone(), limits, None)
+    branch_solution(chain, target, branches, Some(sole.clone()), limits, None)
 }
 
 /// [`full_leg_ik`] behind the one IK interface: the task's position, and its orientation as
@@ -434,7 +434,14 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for FullLeg {
         };
         let t = B::to_array3(&task.position);
         let branches = full_leg(chain, t, &sole)?;
-        branch_solution(chain, t, branches, sole, options.limits, task.tolerance)
+        branch_solution(
+            chain,
+            t,
+            branches,
+            Some(sole),
+            options.limits,
+            task.tolerance,
+        )
     }
 }
 

@@ -13,6 +13,11 @@ use crate::lie::SE3;
 use crate::subproblems::{pk1, pk3, RotationAxis};
 use crate::validate::check_lengths;
 
+mod srs;
+mod three_joint;
+pub use srs::{srs_arm, SrsArm};
+pub use three_joint::{three_joint_leg, ThreeJointLeg};
+
 /// The rotation axis of joint `j` (an error naming the count when the chain is shorter).
 pub(crate) fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxis<B>> {
     let joint = chain.joints().get(j).ok_or(Error::WrongCount {
@@ -21,6 +26,58 @@ pub(crate) fn axis<B: Backend>(chain: &Chain<B>, j: usize) -> Result<RotationAxi
         got: chain.dof(),
     })?;
     RotationAxis::from_twist(&joint.twist)
+}
+
+/// The point where the axes meet: the intersection of the first two, through which every
+/// further axis must pass (to `1e-9 (1 + |point|)`); errors [`Error::ParallelAxes`] or
+/// [`Error::AxesDoNotIntersect`] (the distance by which an axis misses) otherwise. A
+/// shoulder, hip or wrist of concurrent axes, the geometry the closed forms rest on.
+pub(crate) fn common_point<B: Backend<Scalar = f64>>(axes: &[RotationAxis<B>]) -> Result<B::Vec3> {
+    let (Some(a), Some(b)) = (axes.first(), axes.get(1)) else {
+        return Err(Error::WrongCount {
+            what: "axes meeting at a point",
+            expected: 2,
+            got: axes.len(),
+        });
+    };
+    let x = crate::subproblems::intersection(a, b)?;
+    for c in &axes[2..] {
+        // The distance from x to the line through c.r along the unit c.w.
+        let gap = B::norm(&B::cross(&B::sub3(&x, &c.r), &c.w));
+        if gap.is_nan() || gap > 1e-9 * (1.0 + B::norm(&x)) {
+            return Err(Error::AxesDoNotIntersect { distance: gap });
+        }
+    }
+    Ok(x)
+}
+
+/// A point off `axis` for PK1: `at` (a point of the axis) plus a unit-size direction
+/// across it.
+pub(crate) fn off_axis<B: Backend<Scalar = f64>>(axis: &RotationAxis<B>, at: &B::Vec3) -> B::Vec3 {
+    let w = B::to_array3(&axis.w);
+    let across = if w[0].abs() < 0.9 {
+        B::cross(&axis.w, &B::vec3(1.0, 0.0, 0.0))
+    } else {
+        B::cross(&axis.w, &B::vec3(0.0, 1.0, 0.0))
+    };
+    B::add3(at, &across)
+}
+
+/// Each revolute angle of `q` outside its joint's limits moved by one turn (2 pi) when that
+/// brings it inside: the subproblems answer in `(-pi, pi]`, a joint may range beyond it (the
+/// A1's thigh, -60 to 240 degrees).
+pub(crate) fn turn_into_limits<B: Backend<Scalar = f64>>(chain: &Chain<B>, q: &mut [f64]) {
+    use std::f64::consts::TAU;
+    for (j, x) in chain.joints().iter().zip(q.iter_mut()) {
+        if j.kind != crate::chain::JointKind::Revolute {
+            continue;
+        }
+        if *x < j.lower && *x + TAU <= j.upper {
+            *x += TAU;
+        } else if *x > j.upper && *x - TAU >= j.lower {
+            *x -= TAU;
+        }
+    }
 }
 
 /// The branch a closed form answers with: among the branches whose angles are inside the
@@ -113,13 +170,13 @@ pub(crate) fn choose_branch_with_pose<'a, B: Backend<Scalar = f64>, Q: AsRef<[f6
 }
 
 /// A closed form's answer from its branches: the one [`choose_branch`] picks, evaluated
-/// by forward kinematics with `orientation` asked for (status `Exact`, or `LeastSquares`
+/// by forward kinematics with `orientation` asked for when given (status `Exact`, or `LeastSquares`
 /// when the branch is not exact), clamped after the fact with [`Limits::Respect`].
 pub(crate) fn branch_solution<B: Backend<Scalar = f64>>(
     chain: &Chain<B>,
     target: [f64; 3],
     branches: Vec<(Vec<f64>, bool)>,
-    orientation: crate::lie::SO3<B>,
+    orientation: Option<crate::lie::SO3<B>>,
     limits: Limits,
     tolerance: Option<f64>,
 ) -> Result<IkSolution<B>> {
@@ -144,7 +201,7 @@ pub(crate) fn branch_solution<B: Backend<Scalar = f64>>(
                 IkStatus::LeastSquares
             },
             residuals: vec![],
-            orientation: Some(orientation),
+            orientation,
             tolerance,
         },
     )
@@ -185,20 +242,7 @@ pub fn six_joint_leg<B: Backend<Scalar = f64>>(
     check_lengths("the target", &B::to_array3(target.translation()))?;
     let axes = (0..6).map(|j| axis(chain, j)).collect::<Result<Vec<_>>>()?;
     let twist = |j: usize| chain.joints()[j].twist.clone();
-    let hip = intersection(&axes[0], &axes[1])?;
-    let on_hip = crate::subproblems::RotationAxis::<B> {
-        w: axes[2].w.clone(),
-        r: axes[2].r.clone(),
-    };
-    // Axis 3 must pass through the hip point too.
-    let _ = intersection(&axes[0], &on_hip).and_then(|x| {
-        let gap = B::norm(&B::sub3(&x, &hip));
-        if gap <= 1e-9 * (1.0 + B::norm(&hip)) {
-            Ok(x)
-        } else {
-            Err(Error::AxesDoNotIntersect { distance: gap })
-        }
-    })?;
+    let hip = common_point(&axes[0..3])?;
     let ankle = intersection(&axes[4], &axes[5])?;
     let g = target.compose(&chain.home().inverse());
     let g_inv = g.inverse();
@@ -227,14 +271,7 @@ pub fn six_joint_leg<B: Backend<Scalar = f64>>(
             let hip_pair = pk2(&axes[0], &axes[1], &p, &m.act(&p))?;
             for &(t1, t2) in hip_pair.solutions.as_slice() {
                 let e3 = twist(1).exp(-t2).compose(&twist(0).exp(-t1)).compose(&m);
-                // A point off axis 3: the hip point plus a direction across it.
-                let w3 = B::to_array3(&axes[2].w);
-                let across = if w3[0].abs() < 0.9 {
-                    B::cross(&axes[2].w, &B::vec3(1.0, 0.0, 0.0))
-                } else {
-                    B::cross(&axes[2].w, &B::vec3(0.0, 1.0, 0.0))
-                };
-                let off = B::add3(&hip, &across);
+                let off = off_axis(&axes[2], &hip);
                 let s3 = pk1(&axes[2], &off, &e3.act(&off))?;
                 let q = vec![t1, t2, s3.theta, t4, t5, t6];
                 let pose = chain.fk_space(&q)?;
@@ -256,7 +293,14 @@ pub fn six_joint_leg_ik<B: Backend<Scalar = f64>>(
 ) -> Result<IkSolution<B>> {
     let branches = six_joint_leg(chain, target)?;
     let t = B::to_array3(target.translation());
-    branch_solution(chain, t, branches, target.rotation().clone(), limits, None)
+    branch_solution(
+        chain,
+        t,
+        branches,
+        Some(target.rotation().clone()),
+        limits,
+        None,
+    )
 }
 
 /// [`six_joint_leg`] behind the one IK interface: a full pose task (its orientation is
@@ -321,7 +365,7 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for SixJointLeg {
             chain,
             t,
             branches,
-            r.clone(),
+            Some(r.clone()),
             options.limits,
             task.tolerance,
         )

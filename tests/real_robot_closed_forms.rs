@@ -1,0 +1,221 @@
+//! The closed forms on real robots' URDFs (experiments/robots/, from pybullet_data): every
+//! exact branch of [`srs_arm`] (the KUKA iiwa) and [`three_joint_leg`] (the Unitree A1's
+//! front-right leg) reproduces the target by forward kinematics, the configuration the target
+//! was drawn from is among the branches, and the solvers behind the IK interface answer
+//! within the limits from the zero seed. Targets are drawn here with proptest's seeds, not the
+//! benchmark's.
+
+use proptest::prelude::*;
+use screwkin::ik::closed_form::{six_joint_leg, srs_arm, three_joint_leg, SrsArm, ThreeJointLeg};
+use screwkin::ik::restarts::{random_configuration, SplitMix64};
+use screwkin::prelude::*;
+
+fn robot(file: &str, base: &str, tip: &str) -> ChainF64 {
+    let path = format!("{}/experiments/robots/{file}", env!("CARGO_MANIFEST_DIR"));
+    ChainF64::from_urdf_file(path, base, tip).unwrap()
+}
+
+fn iiwa() -> ChainF64 {
+    robot("kuka_iiwa.urdf", "lbr_iiwa_link_0", "lbr_iiwa_link_7")
+}
+
+fn a1_front_right() -> ChainF64 {
+    robot("a1.urdf", "trunk", "FR_toe")
+}
+
+/// The largest difference between two poses: position (model units) and rotation (the
+/// angle of `R_a^T R_b`, radians), by the chain's forward kinematics.
+fn pose_gap(a: &SE3F64, b: &SE3F64) -> (f64, f64) {
+    let dp = (a.translation() - b.translation()).norm();
+    let dr = a.rotation().inverse().compose(b.rotation()).angle();
+    (dp, dr)
+}
+
+/// Equal angles up to a whole number of turns.
+fn same_angles(a: &[f64], b: &[f64], tol: f64) -> bool {
+    a.iter().zip(b).all(|(x, y)| {
+        let d = (x - y).rem_euclid(std::f64::consts::TAU);
+        d.min(std::f64::consts::TAU - d) < tol
+    })
+}
+
+/// Limits checked here, apart from the library: every angle within `[lower, upper]`.
+fn inside(chain: &ChainF64, q: &[f64]) -> bool {
+    chain
+        .joints()
+        .iter()
+        .zip(q)
+        .all(|(j, &x)| j.lower <= x && x <= j.upper)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// At the drawn configuration's third angle, every exact branch reaches the pose and the
+    /// drawn configuration is one of them.
+    #[test]
+    fn every_exact_srs_branch_reproduces_the_pose(seed in any::<u64>()) {
+        let arm = iiwa();
+        let q = random_configuration(&arm, &mut SplitMix64::new(seed));
+        let g = arm.fk_space(&q).unwrap();
+        let branches = srs_arm(&arm, &g, q[2]).unwrap();
+        prop_assert!(branches.iter().any(|(_, exact)| *exact));
+        for (b, exact) in &branches {
+            prop_assert!((b[2] - q[2]).abs() < 1e-12);
+            let (dp, dr) = pose_gap(&arm.fk_space(b).unwrap(), &g);
+            if *exact {
+                prop_assert!(dp < 1e-9 && dr < 1e-9, "branch {b:?}: {dp:e} m, {dr:e} rad");
+            }
+        }
+        prop_assert!(branches.iter().any(|(b, _)| same_angles(b, &q, 1e-6)),
+            "the drawn {q:?} is not among {branches:?}");
+    }
+
+    /// Away from the drawn third angle the branches still reach the pose when exact (the
+    /// self-motion), and any exact one is a different configuration of the same pose.
+    #[test]
+    fn srs_branches_at_another_angle_reach_the_pose(seed in any::<u64>(), shift in -0.3f64..0.3) {
+        let arm = iiwa();
+        let q = random_configuration(&arm, &mut SplitMix64::new(seed));
+        let g = arm.fk_space(&q).unwrap();
+        for (b, exact) in srs_arm(&arm, &g, q[2] + shift).unwrap() {
+            let (dp, dr) = pose_gap(&arm.fk_space(&b).unwrap(), &g);
+            prop_assert_eq!(exact, dp < 1e-6 && dr < 1e-6, "{:?}: {:e} m, {:e} rad", b, dp, dr);
+        }
+    }
+
+    /// The sweep from the zero seed answers every drawn pose within the limits, confirmed
+    /// here by forward kinematics and the limits.
+    #[test]
+    fn the_srs_sweep_solves_within_the_limits(seed in any::<u64>()) {
+        let arm = iiwa();
+        let q = random_configuration(&arm, &mut SplitMix64::new(seed));
+        let g = arm.fk_space(&q).unwrap();
+        let s = SrsArm::default()
+            .solve(&arm, &TaskF64::pose(&g, 1.0), &[0.0; 7], &IkOptions::within_limits())
+            .unwrap();
+        let (dp, dr) = pose_gap(&arm.fk_space(&s.angles).unwrap(), &g);
+        prop_assert!(dp < 1e-9 && dr < 1e-9 && inside(&arm, &s.angles), "{:?}", s.angles);
+        prop_assert!(s.solved());
+    }
+
+    /// The quadruped leg: every exact branch reaches the foot position, the drawn
+    /// configuration is among them, and with the pose asked for the solver returns a
+    /// configuration that reaches the whole pose within the limits.
+    #[test]
+    fn every_exact_leg_branch_reaches_the_foot(seed in any::<u64>()) {
+        let leg = a1_front_right();
+        let q = random_configuration(&leg, &mut SplitMix64::new(seed));
+        let g = leg.fk_space(&q).unwrap();
+        let branches = three_joint_leg(&leg, g.translation(), None).unwrap();
+        for (b, exact) in &branches {
+            let dp = (leg.fk_space(b).unwrap().translation() - g.translation()).norm();
+            prop_assert_eq!(*exact, dp < 1e-9, "{:?}: {:e} m", b, dp);
+        }
+        prop_assert!(branches.iter().any(|(b, _)| same_angles(b, &q, 1e-6)));
+        let s = ThreeJointLeg
+            .solve(&leg, &TaskF64::pose(&g, 1.0), &[0.0; 3], &IkOptions::within_limits())
+            .unwrap();
+        let (dp, dr) = pose_gap(&leg.fk_space(&s.angles).unwrap(), &g);
+        prop_assert!(dp < 1e-9 && dr < 1e-9 && inside(&leg, &s.angles), "{:?} for {:?}", s.angles, q);
+        prop_assert!(s.solved());
+    }
+}
+
+/// The A1's thigh ranges from -60 to 240 degrees: a branch beyond 180 degrees is reported
+/// there, not a turn below (where it would be outside the limits).
+#[test]
+fn a_leg_branch_beyond_half_a_turn_is_turned_into_the_limits() {
+    let leg = a1_front_right();
+    let q = [0.1, 3.5, -1.2];
+    let g = leg.fk_space(&q).unwrap();
+    let branches = three_joint_leg(&leg, g.translation(), None).unwrap();
+    assert!(
+        branches.iter().any(|(b, _)| (b[1] - 3.5).abs() < 1e-9),
+        "{branches:?}"
+    );
+}
+
+/// Robots whose axes do not meet as the closed forms need are refused, with the reason.
+#[test]
+fn a_robot_without_the_geometry_is_refused() {
+    let panda = robot("franka_panda.urdf", "panda_link0", "panda_link8");
+    let g = panda.fk_space(&[0.0; 7]).unwrap();
+    let e = srs_arm(&panda, &g, 0.0).unwrap_err();
+    assert!(matches!(e, Error::AxesDoNotIntersect { .. }), "{e}");
+    let xarm = robot("xarm6.urdf", "link_base", "link6");
+    let g = xarm.fk_space(&[0.0; 6]).unwrap();
+    assert!(six_joint_leg(&xarm, &g).is_err());
+    let e = srs_arm(&a1_front_right(), &g, 0.0).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::WrongCount {
+                expected: 7,
+                got: 3,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    let e = three_joint_leg(&iiwa(), g.translation(), None).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::WrongCount {
+                expected: 3,
+                got: 7,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    let e = srs_arm(&iiwa(), &g, f64::NAN).unwrap_err();
+    assert!(e.to_string().contains("third joint"), "{e}");
+    let e = SrsArm { step: 0.0 }
+        .solve(
+            &iiwa(),
+            &TaskF64::pose(&g, 1.0),
+            &[0.0; 7],
+            &IkOptions::default(),
+        )
+        .unwrap_err();
+    assert!(e.to_string().contains("step"), "{e}");
+    let e = SrsArm::default()
+        .solve(
+            &iiwa(),
+            &TaskF64::position([0.1, 0.0, 0.5]),
+            &[0.0; 7],
+            &IkOptions::default(),
+        )
+        .unwrap_err();
+    assert!(e.to_string().contains("pose task"), "{e}");
+}
+
+/// A pose no configuration within the limits reaches (beyond the arm's reach): the sweep
+/// ends, and the answer says it did not reach.
+#[test]
+fn an_unreachable_pose_is_reported_as_not_reached() {
+    let arm = iiwa();
+    let far = SE3F64::from_translation([3.0, 0.0, 0.5]).unwrap();
+    let s = SrsArm::default()
+        .solve(
+            &arm,
+            &TaskF64::pose(&far, 1.0),
+            &[0.0; 7],
+            &IkOptions::within_limits(),
+        )
+        .unwrap();
+    assert!(!s.reached && !s.solved());
+    assert!(s.angles.iter().all(|x| x.is_finite()));
+    let leg = a1_front_right();
+    let s = ThreeJointLeg
+        .solve(
+            &leg,
+            &TaskF64::position([0.18, -0.13, -1.0]),
+            &[0.0; 3],
+            &IkOptions::within_limits(),
+        )
+        .unwrap();
+    assert!(!s.reached && s.angles.iter().all(|x| x.is_finite()));
+}
