@@ -140,8 +140,10 @@ pub(crate) fn solve_projected<B: Backend<Scalar = f64>>(
     let mut status = IkStatus::MaxIterations;
     let mut iterations = 0;
     let (mut best, mut since_best) = (f64::INFINITY, 0usize);
+    // The pose of the iterate: computed once here, then taken from the accepted trial of
+    // each line search (the same forward kinematics of the same angles).
+    let mut pose = chain.fk_space(&q)?;
     for _ in 0..options.max_iterations {
-        let pose = chain.fk_space(&q)?;
         let (ep, eo) = (task.position_error(&pose), task.orientation_error(&pose));
         if (ep <= options.tolerance && eo <= options.tolerance)
             || (task.tolerance.is_some() && task.met_by(&pose))
@@ -167,23 +169,23 @@ pub(crate) fn solve_projected<B: Backend<Scalar = f64>>(
         let mut accepted = None;
         for _ in 0..30 {
             let next = into_limits(q.iter().zip(&dq).map(|(x, d)| x + scale * d).collect());
-            let cost = chain
-                .fk_space(&next)
-                .map_or(f64::INFINITY, |pose| norm(&task.error(&pose)));
-            if cost < current {
-                accepted = Some(next);
-                break;
+            if let Ok(trial) = chain.fk_space(&next) {
+                let cost = norm(&task.error(&trial));
+                if cost < current {
+                    accepted = Some((next, trial, cost));
+                    break;
+                }
             }
             scale *= 0.5;
         }
-        let Some(next) = accepted else {
+        let Some((next, trial, cost)) = accepted else {
             residuals.push(ep);
             status = IkStatus::Stalled;
             break;
         };
         let step_norm = scale * dq.iter().map(|d| d * d).sum::<f64>().sqrt();
         q = next;
-        let pose = chain.fk_space(&q)?;
+        pose = trial;
         residuals.push(task.position_error(&pose));
         if step_norm <= options.step_tolerance {
             status = IkStatus::Stalled;
@@ -191,7 +193,6 @@ pub(crate) fn solve_projected<B: Backend<Scalar = f64>>(
         }
         // No improvement of the task error on its best (by at least a relative 1e-9) for
         // STALL_WINDOW iterations.
-        let cost = norm(&task.error(&pose));
         if cost < best * (1.0 - 1e-9) {
             (best, since_best) = (cost, 0);
         } else {
