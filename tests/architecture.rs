@@ -42,7 +42,7 @@ const LAYERS: [&str; 31] = [
 ];
 
 /// The experiments crate's modules, in the order data flows.
-const EXPERIMENT_LAYERS: [&str; 15] = [
+const EXPERIMENT_LAYERS: [&str; 16] = [
     "flops",
     "floors",
     "thesis_data",
@@ -51,6 +51,7 @@ const EXPERIMENT_LAYERS: [&str; 15] = [
     "thesis_tables",
     "ik_comparison",
     "ik_bench",
+    "real_robots",
     "peer_agreement",
     "walk_table",
     "scenes",

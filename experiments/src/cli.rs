@@ -2,6 +2,7 @@
 //! can drive it in process. `screwkin reproduce` regenerates every output under
 //! `experiments/out/` from the library and the committed reference data.
 
+use crate::ik_bench::{BenchMethod, ClosedForm};
 use crate::ExperimentError;
 use clap::{Parser, Subcommand};
 use screwkin::backend::{FieldBackend, Nalgebra};
@@ -54,9 +55,26 @@ enum Command {
         /// virtual ankle pitch, 4.3).
         #[arg(long, value_enum)]
         method: IkMethod,
-        /// The target foot position x,y,z in cm (e.g. 2.5,4,-16).
+        /// The target foot position x,y,z in cm (e.g. 2.5,4,-16); with --urdf the tip's
+        /// position in the base frame, the URDF's length unit.
         #[arg(long, allow_hyphen_values = true)]
-        target: String,
+        target: Option<String>,
+        /// With --urdf: a full pose target x,y,z,qw,qx,qy,qz (the tip's position in the
+        /// URDF's length unit and its orientation as a unit quaternion, in the base frame).
+        #[arg(long, allow_hyphen_values = true, requires = "urdf", conflicts_with_all = ["target", "target_xyz_rpy_deg"])]
+        target_pose: Option<String>,
+        /// With --urdf: a full pose target x,y,z,roll,pitch,yaw, the angles in degrees,
+        /// R = Rz(yaw) Ry(pitch) Rx(roll) (the URDF's rpy convention).
+        #[arg(long, allow_hyphen_values = true, requires = "urdf", conflicts_with_all = ["target"])]
+        target_xyz_rpy_deg: Option<String>,
+        /// With --urdf: the time budget of --method restarts, ms (TRAC-IK's default 5).
+        #[arg(long, allow_hyphen_values = true, requires = "urdf")]
+        timeout_ms: Option<f64>,
+        /// With --urdf: the tolerance on each component of the pose error twist (TRAC-IK's
+        /// rule; default 1e-5 for a pose target, the library's relative reach tolerance for a
+        /// position).
+        #[arg(long, allow_hyphen_values = true, requires = "urdf")]
+        tolerance: Option<f64>,
         /// Clamp each angle to its motor's range after solving, as the thesis does.
         #[arg(long)]
         limits: bool,
@@ -133,6 +151,38 @@ enum Command {
         /// row named after the file; repeatable.
         #[arg(long)]
         peer: Vec<PathBuf>,
+    },
+    /// The real-robot comparison of experiments/out/ik_real_robots.{csv,md}: every robot of
+    /// --robots/robots.csv benchmarked as ik-bench does (all general methods and the robot's
+    /// closed form), beside TRAC-IK's answers found in --work (peers/trac_ik/bench.py), and
+    /// our forward kinematics against KDL's. Run by experiments/ik_real_robots.sh: first
+    /// with --targets-only (writes each robot's targets to --work), then the peer, then
+    /// without it.
+    IkRealRobots {
+        /// The folder of robots.csv and the URDFs.
+        #[arg(long, default_value = "experiments/robots")]
+        robots: PathBuf,
+        /// The work folder: <robot>/targets.csv and the peer's answers.
+        #[arg(long)]
+        work: PathBuf,
+        /// Targets per robot.
+        #[arg(long, default_value_t = 1000)]
+        samples: usize,
+        /// The seed of the targets.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// The time budget of `restarts`, ms (TRAC-IK's default 5; the peer's too).
+        #[arg(long, default_value_t = 5.0, allow_hyphen_values = true)]
+        timeout_ms: f64,
+        /// The tolerance on each component of the pose error twist (TRAC-IK's 1e-5).
+        #[arg(long, default_value_t = 1e-5, allow_hyphen_values = true)]
+        tolerance: f64,
+        /// Write the targets only (the first phase).
+        #[arg(long)]
+        targets_only: bool,
+        /// The folder of the report (ik_real_robots.csv, .md, .svg).
+        #[arg(long, default_value = "experiments/out")]
+        out: PathBuf,
     },
     /// Draw a leg figure (3-D view, X-Z and Y-Z projections): one configuration
     /// (--angles-deg) against the home pose, or one IK result before and after
@@ -227,6 +277,8 @@ enum LegMethod {
 enum IkMethod {
     Leg(LegMethod),
     General(Method),
+    /// A robot family's closed form, with --urdf (`full5` is the leg's own name).
+    Closed(ClosedForm),
 }
 
 impl clap::ValueEnum for IkMethod {
@@ -236,7 +288,12 @@ impl clap::ValueEnum for IkMethod {
             let leg = LegMethod::value_variants()
                 .iter()
                 .map(|&m| IkMethod::Leg(m));
+            let closed = ClosedForm::ALL
+                .iter()
+                .filter(|&&c| c != ClosedForm::FullLeg)
+                .map(|&c| IkMethod::Closed(c));
             leg.chain(Method::ALL.iter().map(|&m| IkMethod::General(m)))
+                .chain(closed)
                 .collect()
         })
     }
@@ -247,6 +304,10 @@ impl clap::ValueEnum for IkMethod {
             IkMethod::General(m) => {
                 Some(clap::builder::PossibleValue::new(m.name()).help(m.description()))
             }
+            IkMethod::Closed(c) => Some(
+                clap::builder::PossibleValue::new(c.name())
+                    .help(format!("{} (with --urdf)", c.description())),
+            ),
         }
     }
 }
@@ -428,32 +489,134 @@ fn urdf_start(chain: &screwkin::chain::Chain<B>) -> Vec<f64> {
         .collect()
 }
 
+/// What `ik --urdf` is asked: the target options as given.
+struct UrdfTarget<'a> {
+    /// `--target x,y,z`.
+    position: Option<&'a str>,
+    /// `--target-pose x,y,z,qw,qx,qy,qz`.
+    pose: Option<&'a str>,
+    /// `--target-xyz-rpy-deg x,y,z,roll,pitch,yaw`.
+    xyz_rpy_deg: Option<&'a str>,
+    /// `--tolerance`.
+    tolerance: Option<f64>,
+    /// `--timeout-ms`.
+    timeout_ms: Option<f64>,
+}
+
+/// The task of `ik --urdf`: a position, or a full pose (by quaternion or roll-pitch-yaw in
+/// degrees), with TRAC-IK's tolerance by default for a pose.
+fn urdf_task(t: &UrdfTarget) -> Result<Task<B>, CliError> {
+    let so3 = |option: &str, r: screwkin::Result<screwkin::lie::SO3<B>>| {
+        r.map_err(|e| CliError(format!("{option}: {e}")))
+    };
+    let mut task = match (t.position, t.pose, t.xyz_rpy_deg) {
+        (Some(text), None, None) => {
+            let p = parse_numbers("--target", text, 3, "0.1,0,0.2")?;
+            Task::<B>::position([p[0], p[1], p[2]])
+        }
+        (None, Some(text), None) => {
+            let v = parse_numbers("--target-pose", text, 7, "0.1,0,0.6,1,0,0,0")?;
+            let r = so3(
+                "--target-pose",
+                screwkin::lie::SO3::from_quaternion_wxyz([v[3], v[4], v[5], v[6]]),
+            )?;
+            let g = screwkin::lie::SE3::from_parts(r, B::vec3(v[0], v[1], v[2]));
+            Task::pose(&g, 1.0).with_tolerance(screwkin::ik::task::TRAC_IK_EPSILON)
+        }
+        (None, None, Some(text)) => {
+            let v = parse_numbers("--target-xyz-rpy-deg", text, 6, "0.1,0,0.6,0,90,0")?;
+            let a = radians("--target-xyz-rpy-deg", &v[3..])?;
+            let axis = |x: [f64; 3], angle| {
+                so3(
+                    "--target-xyz-rpy-deg",
+                    screwkin::lie::SO3::<B>::from_axis_angle(x, angle),
+                )
+            };
+            let r = axis([0.0, 0.0, 1.0], a[2])?
+                .compose(&axis([0.0, 1.0, 0.0], a[1])?)
+                .compose(&axis([1.0, 0.0, 0.0], a[0])?);
+            let g = screwkin::lie::SE3::from_parts(r, B::vec3(v[0], v[1], v[2]));
+            Task::pose(&g, 1.0).with_tolerance(screwkin::ik::task::TRAC_IK_EPSILON)
+        }
+        _ => {
+            return Err(CliError(
+                "--urdf: give one target, --target x,y,z or --target-pose x,y,z,qw,qx,qy,qz or --target-xyz-rpy-deg x,y,z,roll,pitch,yaw".into(),
+            ))
+        }
+    };
+    if let Some(eps) = t.tolerance {
+        if !(eps.is_finite() && eps > 0.0 && eps <= 1.0) {
+            return Err(CliError(format!(
+                "--tolerance: {eps} is not a number in (0, 1]"
+            )));
+        }
+        task = task.with_tolerance(eps);
+    }
+    task.check()
+        .map_err(|e| CliError(format!("the target: {e}")))?;
+    Ok(task)
+}
+
+/// The solver of `ik --urdf --method`: a general method (restarts with the time budget), a
+/// closed form, or the Robonova leg's `full5`.
+fn urdf_solver(
+    method: IkMethod,
+    timeout_ms: Option<f64>,
+) -> Result<Box<dyn IkSolver<B>>, CliError> {
+    if let Some(ms) = timeout_ms {
+        if method != IkMethod::General(Method::Restarts) {
+            return Err(CliError(
+                "--timeout-ms: applies to --method restarts only".into(),
+            ));
+        }
+        if !(ms.is_finite() && ms > 0.0 && ms <= 1e9) {
+            return Err(CliError(format!(
+                "--timeout-ms: {ms} is not a number in (0, 1e9]"
+            )));
+        }
+    }
+    Ok(match method {
+        IkMethod::General(m) => BenchMethod::General(m).solver(timeout_ms.unwrap_or(5.0)),
+        IkMethod::Closed(c) => c.solver(),
+        IkMethod::Leg(LegMethod::Full5) => ClosedForm::FullLeg.solver(),
+        IkMethod::Leg(_) => {
+            let names: Vec<&str> = Method::ALL
+                .iter()
+                .map(|m| m.name())
+                .chain(ClosedForm::ALL.iter().map(|c| c.name()))
+                .collect();
+            return Err(CliError(format!(
+                "--method: a URDF chain is solved by {}",
+                names.join(", ")
+            )));
+        }
+    })
+}
+
 fn urdf_ik(
     chain: &screwkin::chain::Chain<B>,
     method: IkMethod,
-    target: &str,
+    target: &UrdfTarget,
     limits: bool,
     json: bool,
 ) -> Result<(), CliError> {
-    if method.general().is_none() {
-        let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
-        return Err(CliError(format!(
-            "--method: a URDF chain is solved by {}",
-            names.join(", ")
-        )));
-    }
-    let t = parse_numbers("--target", target, 3, "0.1,0,0.2")?;
-    let task = Task::<B>::position([t[0], t[1], t[2]]);
-    let q0 = urdf_start(chain);
+    let solver = urdf_solver(method, target.timeout_ms)?;
+    let task = urdf_task(target)?;
     if chain.dof() == 0 {
         return Err(CliError(
             "--urdf: the chain from --base to --tip has no movable joint; there is nothing to solve (use fk)".into(),
         ));
     }
-    let s = numerical(chain, method, &task, &q0, limits_of(limits))?;
+    let q0 = urdf_start(chain);
+    let options = IkOptions {
+        limits: limits_of(limits),
+        ..IkOptions::default()
+    };
+    let s = solver.solve(chain, &task, &q0, &options)?;
     let values = display_values(chain, &s.angles);
     if json {
-        return emit(&serde_json::json!({
+        let mut v = serde_json::json!({
+            "method": solver.name(),
             "angles_deg": values,
             "tip": s.end_effector.rows(),
             "position_error": s.position_error,
@@ -464,9 +627,17 @@ fn urdf_ik(
             "limit_violations": s.limit_violations.as_slice(),
             "limits": s.limits.as_str(),
             "clamped": s.clamped.as_slice(),
-        }));
+        });
+        if let Some(o) = s.orientation_error {
+            v["orientation_error"] = serde_json::json!(o);
+        }
+        if let Some(eps) = task.tolerance {
+            v["tolerance"] = serde_json::json!(eps);
+        }
+        return emit(&v);
     }
     let text: Vec<String> = values.iter().map(|v| format!("{v:.4}")).collect();
+    outln!("method: {}", solver.name());
     outln!(
         "joint values (deg; prismatic in the URDF's length unit): {}",
         text.join(", ")
@@ -474,11 +645,17 @@ fn urdf_ik(
     outln!("tip pose reached:");
     print_pose(&s.end_effector.rows());
     outln!("position error: {:.6e}", s.position_error);
+    if let Some(o) = s.orientation_error {
+        outln!("orientation error: {o:.6e} rad");
+    }
     outln!(
-        "reached: {} (status: {}, iterations: {})",
+        "reached: {} (status: {}, iterations: {}{})",
         if s.reached { "yes" } else { "no" },
         s.status.as_str(),
-        s.iterations
+        s.iterations,
+        task.tolerance.map_or(String::new(), |e| format!(
+            ", tolerance {e:e} per pose-error component"
+        ))
     );
     print_limits(&s);
     Ok(())
@@ -534,6 +711,38 @@ fn ik_bench(
     write("results.csv", bench::results_csv(&rows))?;
     write("failures.csv", bench::failures_csv(&rows))?;
     outln!("{}", bench::results_csv(&rows).trim_end());
+    Ok(())
+}
+
+/// `screwkin ik-real-robots` ([`crate::real_robots`]).
+fn ik_real_robots(
+    robots: &std::path::Path,
+    work: &std::path::Path,
+    config: &crate::ik_bench::BenchConfig,
+    targets_only: bool,
+    out: &std::path::Path,
+) -> Result<(), CliError> {
+    use crate::real_robots as rr;
+    let list = rr::robots(robots)?;
+    if targets_only {
+        rr::write_targets(&list, work, config)?;
+        outln!(
+            "targets of {} robots written to {}",
+            list.len(),
+            work.display()
+        );
+        return Ok(());
+    }
+    let reports = rr::report(&list, work, config)?;
+    std::fs::create_dir_all(out).map_err(|e| CliError(format!("--out {}: {e}", out.display())))?;
+    let write = |name: &str, text: String| {
+        let path = out.join(name);
+        std::fs::write(&path, text).map_err(|e| CliError(format!("{}: {e}", path.display())))
+    };
+    write("ik_real_robots.csv", rr::report_csv(&reports))?;
+    write("ik_real_robots.md", rr::report_md(&reports, config))?;
+    crate::figures::write_real_robots(&out.join("ik_real_robots.svg"), &reports)?;
+    outln!("{}", rr::report_csv(&reports).trim_end());
     Ok(())
 }
 
@@ -633,7 +842,7 @@ impl IkMethod {
     fn general(self) -> Option<Method> {
         match self {
             IkMethod::General(m) => Some(m),
-            IkMethod::Leg(_) => None,
+            IkMethod::Leg(_) | IkMethod::Closed(_) => None,
         }
     }
 }
@@ -765,6 +974,12 @@ fn solve(
                 tolerance: None,
             };
             numerical(chain, method, &task, &vec![0.0; chain.dof()], limits)?
+        }
+        IkMethod::Closed(c) => {
+            return Err(CliError(format!(
+            "--method {}: a robot family's closed form, for a URDF chain of that shape (--urdf)",
+            c.name()
+        )))
         }
         IkMethod::Leg(LegMethod::Closed) => closed_form::sagittal_three_joint_ik(chain, t, limits)?,
         IkMethod::Leg(LegMethod::Full5) => {
@@ -964,7 +1179,7 @@ where
             ) =>
         {
             errln!(
-                "screwkin: a subcommand is required: fk, ik, step, walk, plot or reproduce (see `screwkin --help`)"
+                "screwkin: a subcommand is required: fk, ik, step, walk, plot, ik-bench, ik-real-robots or reproduce (see `screwkin --help`)"
             );
             return 2;
         }
@@ -991,13 +1206,32 @@ where
             leg,
             method,
             target,
+            target_pose,
+            target_xyz_rpy_deg,
+            timeout_ms,
+            tolerance,
             limits,
             sole_rpy_deg,
             urdf,
             json,
         } => match urdf_chain(&urdf) {
-            Ok(Some(chain)) => urdf_ik(&chain, method, &target, limits, json),
-            Ok(None) => ik(&leg, method, &target, limits, sole_rpy_deg.as_deref(), json),
+            Ok(Some(chain)) => {
+                let goal = UrdfTarget {
+                    position: target.as_deref(),
+                    pose: target_pose.as_deref(),
+                    xyz_rpy_deg: target_xyz_rpy_deg.as_deref(),
+                    tolerance,
+                    timeout_ms,
+                };
+                urdf_ik(&chain, method, &goal, limits, json)
+            }
+            Ok(None) => match target {
+                Some(t) => ik(&leg, method, &t, limits, sole_rpy_deg.as_deref(), json),
+                None => Err(CliError(
+                    "--target: give the target foot position x,y,z in cm, e.g. --target 2.5,4,-16"
+                        .into(),
+                )),
+            },
             Err(e) => Err(e),
         },
         Command::Walk(args) => walk(&args),
@@ -1018,6 +1252,25 @@ where
             Err(e) => Err(e),
         },
         Command::Plot(args) => plot(args),
+        Command::IkRealRobots {
+            robots,
+            work,
+            samples,
+            seed,
+            timeout_ms,
+            tolerance,
+            targets_only,
+            out,
+        } => {
+            let config = crate::ik_bench::BenchConfig {
+                samples,
+                seed,
+                methods: crate::real_robots::general_methods(),
+                timeout_ms,
+                tolerance,
+            };
+            ik_real_robots(&robots, &work, &config, targets_only, &out)
+        }
         Command::IkBench {
             urdf,
             base,

@@ -813,3 +813,81 @@ pub fn write_workspace_figures(
     }
     Ok(out)
 }
+
+/// The real-robot comparison: solve rate against mean time per solve (log scale), one
+/// panel per robot, our general methods, our closed form and TRAC-IK's solve types as
+/// labelled points.
+pub fn draw_real_robots<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    reports: &[crate::real_robots::RobotReport],
+) -> Result<(), ExperimentError>
+where
+    DB::ErrorType: 'static,
+{
+    use crate::real_robots::Side;
+    root.fill(&WHITE).map_err(draw_error)?;
+    let columns = 3usize;
+    let rows = reports.len().div_ceil(columns).max(1);
+    let panels = root.split_evenly((rows, columns));
+    for (panel, r) in panels.into_iter().zip(reports) {
+        let times: Vec<f64> = r.rows.iter().map(|(_, m)| m.mean_us.max(0.1)).collect();
+        let lo = times.iter().copied().fold(f64::INFINITY, f64::min) / 2.0;
+        let hi = times.iter().copied().fold(0.0, f64::max) * 8.0;
+        let floor = r
+            .rows
+            .iter()
+            .map(|(_, m)| 100.0 * m.solve_rate)
+            .fold(100.0f64, f64::min);
+        let bottom = (floor - 5.0).clamp(0.0, 95.0).floor();
+        let mut chart = ChartBuilder::on(&panel)
+            .caption(
+                format!("{} ({} joints)", r.robot.name, r.joints),
+                (FONT, 18),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d((lo..hi).log_scale(), bottom..101.0)
+            .map_err(draw_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("mean time per solve (us)")
+            .y_desc("solve rate (%)")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .label_style((FONT, 12))
+            .axis_desc_style((FONT, 13))
+            .draw()
+            .map_err(draw_error)?;
+        for (side, m) in &r.rows {
+            let color = match side {
+                Side::General => INITIAL_LINK,
+                Side::Closed => FINAL_JOINT,
+                Side::Peer => FINAL_LINK,
+            };
+            let p = (m.mean_us.max(0.1), 100.0 * m.solve_rate);
+            let font = (FONT, 12).into_font().color(&color);
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at(p)
+                        + Circle::new((0, 0), 5, color.filled())
+                        + Text::new(m.method.clone(), (8, -5), font),
+                ))
+                .map_err(draw_error)?;
+        }
+    }
+    root.present().map_err(draw_error)?;
+    Ok(())
+}
+
+/// [`draw_real_robots`] to the SVG file `path` (committed beside the report, which only
+/// `experiments/ik_real_robots.sh` regenerates).
+pub fn write_real_robots(
+    path: &Path,
+    reports: &[crate::real_robots::RobotReport],
+) -> Result<(), ExperimentError> {
+    let rows = reports.len().div_ceil(3).max(1) as u32;
+    draw_real_robots(
+        SVGBackend::new(path, (1500, 420 * rows)).into_drawing_area(),
+        reports,
+    )
+}

@@ -11,10 +11,12 @@
 
 use crate::ExperimentError;
 use screwkin::chain::Chain;
+use screwkin::ik::closed_form::{SixJointLeg, SrsArm, ThreeJointLeg};
 use screwkin::ik::restarts::{random_configuration, SplitMix64};
 use screwkin::ik::{IkOptions, IkSolver, Method, RandomRestarts, Task};
 use screwkin::lie::{LieGroup, SE3};
 use screwkin::prelude::NalgebraF64;
+use screwkin::robonova::closed_form::FullLeg;
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
 
@@ -28,11 +30,118 @@ pub struct BenchConfig {
     /// The seed of the targets' configurations.
     pub seed: u64,
     /// The methods, in the rows' order.
-    pub methods: Vec<Method>,
+    pub methods: Vec<BenchMethod>,
     /// The time budget of the restarting method (ms).
     pub timeout_ms: f64,
     /// The tolerance on each component of the pose error twist (TRAC-IK's `epsilon`).
     pub tolerance: f64,
+}
+
+/// The closed forms of robot families, by the name the command line knows them by: the
+/// benchmark runs them beside the general methods on the robots that have the geometry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ClosedForm {
+    /// Seven joints, spherical shoulder and wrist (the KUKA iiwa), the third joint swept
+    /// ([`SrsArm`]).
+    SrsArm,
+    /// Three joints to a foot position, the hip axes meeting (a quadruped leg,
+    /// [`ThreeJointLeg`]).
+    ThreeJointLeg,
+    /// Six joints, hip and ankle axes meeting (the humanoid leg, [`SixJointLeg`]).
+    SixJointLeg,
+    /// The Robonova's five-joint leg ([`FullLeg`]).
+    FullLeg,
+}
+
+impl ClosedForm {
+    /// Every closed form.
+    pub const ALL: [ClosedForm; 4] = [
+        ClosedForm::SrsArm,
+        ClosedForm::ThreeJointLeg,
+        ClosedForm::SixJointLeg,
+        ClosedForm::FullLeg,
+    ];
+
+    /// The name: the solver's `NAME`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ClosedForm::SrsArm => SrsArm::NAME,
+            ClosedForm::ThreeJointLeg => ThreeJointLeg::NAME,
+            ClosedForm::SixJointLeg => SixJointLeg::NAME,
+            ClosedForm::FullLeg => FullLeg::NAME,
+        }
+    }
+
+    /// One line on what it solves.
+    pub fn description(self) -> &'static str {
+        match self {
+            ClosedForm::SrsArm => "closed form of a 7-joint arm with spherical shoulder and wrist (KUKA iiwa), every branch at each third-joint angle of a sweep",
+            ClosedForm::ThreeJointLeg => "closed form of a 3-joint leg whose hip axes meet (quadruped leg), every branch",
+            ClosedForm::SixJointLeg => "closed form of a 6-joint leg whose hip and ankle axes meet (humanoid leg), every branch",
+            ClosedForm::FullLeg => "closed form of the Robonova's 5-joint leg, every branch",
+        }
+    }
+
+    /// The solver.
+    pub fn solver(self) -> Box<dyn IkSolver<B>> {
+        match self {
+            ClosedForm::SrsArm => Box::new(SrsArm::default()),
+            ClosedForm::ThreeJointLeg => Box::new(ThreeJointLeg),
+            ClosedForm::SixJointLeg => Box::new(SixJointLeg),
+            ClosedForm::FullLeg => Box::new(FullLeg),
+        }
+    }
+}
+
+/// A method of the benchmark: one of the library's general methods, or a closed form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BenchMethod {
+    /// A general method ([`Method`]).
+    General(Method),
+    /// A closed form.
+    Closed(ClosedForm),
+}
+
+impl BenchMethod {
+    /// The name.
+    pub fn name(self) -> &'static str {
+        match self {
+            BenchMethod::General(m) => m.name(),
+            BenchMethod::Closed(c) => c.name(),
+        }
+    }
+
+    /// The solver, the restarting method with the time budget `timeout_ms`.
+    pub fn solver(self, timeout_ms: f64) -> Box<dyn IkSolver<B>> {
+        match self {
+            BenchMethod::General(Method::Restarts) => Box::new(RandomRestarts {
+                timeout: Duration::from_secs_f64(timeout_ms / 1000.0),
+                ..RandomRestarts::default()
+            }),
+            BenchMethod::General(m) => m.solver(),
+            BenchMethod::Closed(c) => c.solver(),
+        }
+    }
+}
+
+impl std::str::FromStr for BenchMethod {
+    type Err = ExperimentError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        if let Some(c) = ClosedForm::ALL.iter().find(|c| c.name() == s) {
+            return Ok(BenchMethod::Closed(*c));
+        }
+        s.parse::<Method>().map(BenchMethod::General).map_err(|_| {
+            let names: Vec<&str> = Method::ALL
+                .iter()
+                .map(|m| m.name())
+                .chain(ClosedForm::ALL.iter().map(|c| c.name()))
+                .collect();
+            ExperimentError::Input(format!(
+                "unknown method `{s}`; the methods are {}",
+                names.join(", ")
+            ))
+        })
+    }
 }
 
 /// One target: the configuration drawn and the pose forward kinematics gives for it.
@@ -134,6 +243,118 @@ pub struct MethodRow {
     pub mean_iterations: f64,
     /// Each failure: the target's index and the largest component of its error twist.
     pub failures: Vec<(usize, f64)>,
+    /// Why the claimed successes were rejected.
+    pub audit: ClaimAudit,
+}
+
+/// The claimed successes the benchmark rejected, by reason, each reason tested against a
+/// named hypothesis of how the claimant judged itself.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ClaimAudit {
+    /// Rejected claims with a joint outside its URDF limits.
+    pub outside_limits: usize,
+    /// Of those, the ones within the limits rounded outwards to 32-bit floats (the
+    /// hypothesis that the claimant stores its limits as `f32`).
+    pub within_f32_limits: usize,
+    /// Rejected claims within the limits but with a component of the error twist (base
+    /// frame) beyond the tolerance.
+    pub beyond_tolerance: usize,
+    /// Of those, the ones within the tolerance on every component of the error twist in the
+    /// target's frame, `[R_d^T (p - p_d); log(R_d^T R)]` (the hypothesis that the claimant
+    /// judges in that frame, as KDL's `diffRelative` in TRAC-IK does).
+    pub within_in_target_frame: usize,
+}
+
+/// The largest component of the pose error twist in the target's frame,
+/// `[R_d^T (p - p_d); log(R_d^T R)]` (TRAC-IK's `diffRelative`).
+pub fn target_frame_error(pose: &SE3<B>, target: &SE3<B>) -> f64 {
+    let rd_t = target.rotation().inverse();
+    let dp = rd_t.act(&(pose.translation() - target.translation()));
+    let dr = rd_t.compose(pose.rotation()).log().0;
+    dp.iter()
+        .chain(dr.iter())
+        .fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
+/// Whether every value of `q` is within its joint's limits rounded outwards to `f32`.
+fn within_f32_limits(chain: &Chain<B>, q: &[f64]) -> bool {
+    chain.joints().iter().zip(q).all(|(j, &x)| {
+        let lo = j.lower.min(j.lower as f32 as f64);
+        let hi = j.upper.max(j.upper as f32 as f64);
+        lo <= x && x <= hi
+    })
+}
+
+/// What the benchmark counts of one method's answers.
+#[derive(Default)]
+struct Tally {
+    /// The tolerance of the judgement.
+    tolerance: f64,
+    times: Vec<f64>,
+    solved: usize,
+    within: usize,
+    claims: usize,
+    iterations: usize,
+    failures: Vec<(usize, f64)>,
+    audit: ClaimAudit,
+}
+
+impl Tally {
+    /// One answer to target `k`: the angles (`None`: the method failed with an error),
+    /// whether it claimed success, its time and iterations.
+    fn add(
+        &mut self,
+        chain: &Chain<B>,
+        k: usize,
+        target: &Target,
+        answer: Option<&[f64]>,
+        claimed: bool,
+        micros: f64,
+    ) {
+        let tolerance = self.tolerance;
+        self.times.push(micros);
+        let (ok, inside, worst) = match answer {
+            Some(q) => judge(chain, q, &target.pose, tolerance),
+            None => (false, false, f64::INFINITY),
+        };
+        if ok && inside {
+            self.solved += 1;
+        } else {
+            self.failures.push((k, worst));
+            if claimed {
+                self.claims += 1;
+                let q = answer.unwrap_or(&[]);
+                if !inside {
+                    self.audit.outside_limits += 1;
+                    self.audit.within_f32_limits += usize::from(within_f32_limits(chain, q));
+                } else if let Ok(pose) = chain.fk_space(q) {
+                    self.audit.beyond_tolerance += 1;
+                    self.audit.within_in_target_frame +=
+                        usize::from(target_frame_error(&pose, &target.pose) <= tolerance);
+                }
+            }
+        }
+        self.within += usize::from(inside);
+    }
+
+    fn row(self, method: &str) -> MethodRow {
+        let n = self.times.len().max(1) as f64;
+        let mut sorted = self.times.clone();
+        sorted.sort_by(f64::total_cmp);
+        MethodRow {
+            method: method.to_string(),
+            samples: self.times.len(),
+            solve_rate: self.solved as f64 / n,
+            within_limits_rate: self.within as f64 / n,
+            false_claims: self.claims,
+            mean_us: self.times.iter().sum::<f64>() / n,
+            median_us: quantile(&sorted, 0.5),
+            p99_us: quantile(&sorted, 0.99),
+            mean_iterations: self.iterations as f64 / n,
+            failures: self.failures,
+            audit: self.audit,
+        }
+    }
 }
 
 /// The `q`-quantile of sorted values (nearest rank).
@@ -156,59 +377,29 @@ pub fn run(
     let options = IkOptions::within_limits();
     let mut rows = Vec::new();
     for &method in &config.methods {
-        let restarts = RandomRestarts {
-            timeout: Duration::from_secs_f64(config.timeout_ms / 1000.0),
-            ..RandomRestarts::default()
+        let solver = method.solver(config.timeout_ms);
+        let mut tally = Tally {
+            tolerance: config.tolerance,
+            ..Tally::default()
         };
-        let solver: Box<dyn IkSolver<B>> = match method {
-            Method::Restarts => Box::new(restarts),
-            other => other.solver(),
-        };
-        let (mut times, mut solved, mut within, mut claims, mut iterations) =
-            (Vec::new(), 0usize, 0usize, 0usize, 0usize);
-        let mut failures = Vec::new();
         for (k, t) in targets.iter().enumerate() {
             let task = Task::pose(&t.pose, 1.0).with_tolerance(config.tolerance);
             let start = Instant::now();
             let answer = solver.solve(chain, &task, &seed, &options);
-            let seconds = start.elapsed().as_secs_f64();
-            times.push(seconds * 1e6);
-            let (ok, inside, worst) = match &answer {
+            let micros = start.elapsed().as_secs_f64() * 1e6;
+            let (angles, claimed) = match &answer {
                 Ok(s) => {
-                    iterations += s.iterations;
-                    let (ok, inside, worst) = judge(chain, &s.angles, &t.pose, config.tolerance);
-                    if s.solved() && !(ok && inside) {
-                        claims += 1;
-                    }
-                    (ok, inside, worst)
+                    tally.iterations += s.iterations;
+                    (Some(s.angles.as_slice()), s.solved())
                 }
-                Err(_) => (false, false, f64::INFINITY),
+                Err(_) => (None, false),
             };
-            if ok && inside {
-                solved += 1;
-            } else {
-                failures.push((k, worst));
-            }
-            within += usize::from(inside);
+            tally.add(chain, k, t, angles, claimed, micros);
             if targets.len() >= 10 && (k + 1) % (targets.len() / 10) == 0 {
                 eprintln!("ik-bench: {} {}/{}", method.name(), k + 1, targets.len());
             }
         }
-        let n = targets.len().max(1) as f64;
-        let mut sorted = times.clone();
-        sorted.sort_by(f64::total_cmp);
-        rows.push(MethodRow {
-            method: method.name().to_string(),
-            samples: targets.len(),
-            solve_rate: solved as f64 / n,
-            within_limits_rate: within as f64 / n,
-            false_claims: claims,
-            mean_us: times.iter().sum::<f64>() / n,
-            median_us: quantile(&sorted, 0.5),
-            p99_us: quantile(&sorted, 0.99),
-            mean_iterations: iterations as f64 / n,
-            failures,
-        });
+        rows.push(tally.row(method.name()));
     }
     Ok(rows)
 }
@@ -229,8 +420,10 @@ pub fn judge_peer(
     if !header.starts_with("index,claimed,seconds") {
         return Err(bad(format!("header {header:?}")));
     }
-    let (mut times, mut solved, mut within, mut claims) = (Vec::new(), 0, 0, 0);
-    let mut failures = Vec::new();
+    let mut tally = Tally {
+        tolerance,
+        ..Tally::default()
+    };
     let mut count = 0;
     let mut seen = vec![false; targets.len()];
     for line in lines {
@@ -257,18 +450,14 @@ pub fn judge_peer(
         if std::mem::replace(&mut seen[k], true) {
             return Err(bad(format!("target {k} is answered twice")));
         }
-        let t = &targets[k];
-        let (ok, inside, worst) = judge(chain, &v[3..], &t.pose, tolerance);
-        if v[1] != 0.0 && !(ok && inside) {
-            claims += 1;
-        }
-        if ok && inside {
-            solved += 1;
-        } else {
-            failures.push((k, worst));
-        }
-        within += usize::from(inside);
-        times.push(v[2] * 1e6);
+        tally.add(
+            chain,
+            k,
+            &targets[k],
+            Some(&v[3..]),
+            v[1] != 0.0,
+            v[2] * 1e6,
+        );
         count += 1;
     }
     if count != targets.len() {
@@ -277,33 +466,21 @@ pub fn judge_peer(
             targets.len()
         )));
     }
-    let n = count.max(1) as f64;
-    let mut sorted = times.clone();
-    sorted.sort_by(f64::total_cmp);
-    Ok(MethodRow {
-        method: name.to_string(),
-        samples: count,
-        solve_rate: solved as f64 / n,
-        within_limits_rate: within as f64 / n,
-        false_claims: claims,
-        mean_us: times.iter().sum::<f64>() / n,
-        median_us: quantile(&sorted, 0.5),
-        p99_us: quantile(&sorted, 0.99),
-        mean_iterations: 0.0,
-        failures,
-    })
+    Ok(tally.row(name))
 }
 
 /// The rows as CSV (`method,samples,solve_rate,within_limits_rate,false_claims,mean_us,
-/// median_us,p99_us,mean_iterations,failures`).
+/// median_us,p99_us,mean_iterations,failures`, then the [`ClaimAudit`]'s counts:
+/// `claims_outside_limits,of_which_within_f32_limits,claims_beyond_tolerance,
+/// of_which_within_in_target_frame`).
 pub fn results_csv(rows: &[MethodRow]) -> String {
     let mut s = String::from(
-        "method,samples,solve_rate,within_limits_rate,false_claims,mean_us,median_us,p99_us,mean_iterations,failures\n",
+        "method,samples,solve_rate,within_limits_rate,false_claims,mean_us,median_us,p99_us,mean_iterations,failures,claims_outside_limits,of_which_within_f32_limits,claims_beyond_tolerance,of_which_within_in_target_frame\n",
     );
     for r in rows {
         let _ = writeln!(
             s,
-            "{},{},{:.4},{:.4},{},{:.1},{:.1},{:.1},{:.1},{}",
+            "{},{},{:.4},{:.4},{},{:.1},{:.1},{:.1},{:.1},{},{},{},{},{}",
             r.method,
             r.samples,
             r.solve_rate,
@@ -313,7 +490,11 @@ pub fn results_csv(rows: &[MethodRow]) -> String {
             r.median_us,
             r.p99_us,
             r.mean_iterations,
-            r.failures.len()
+            r.failures.len(),
+            r.audit.outside_limits,
+            r.audit.within_f32_limits,
+            r.audit.beyond_tolerance,
+            r.audit.within_in_target_frame
         );
     }
     s
@@ -331,13 +512,13 @@ pub fn failures_csv(rows: &[MethodRow]) -> String {
     s
 }
 
-/// The names of the methods of `--methods` (a comma-separated list of the library's
-/// general methods), checked.
-pub fn parse_methods(text: &str) -> Result<Vec<Method>, ExperimentError> {
-    let methods: Result<Vec<Method>, _> = text
+/// The methods of `--methods` (a comma-separated list of the library's general methods and
+/// the closed forms), checked.
+pub fn parse_methods(text: &str) -> Result<Vec<BenchMethod>, ExperimentError> {
+    let methods: Result<Vec<BenchMethod>, _> = text
         .split(',')
         .filter(|m| !m.trim().is_empty())
-        .map(|m| m.trim().parse::<Method>())
+        .map(|m| m.trim().parse::<BenchMethod>())
         .collect();
     let methods = methods.map_err(|e| ExperimentError::Input(format!("--methods: {e}")))?;
     if methods.is_empty() {

@@ -33,6 +33,7 @@ pub mod flops;
 pub mod ik_bench;
 pub mod ik_comparison;
 pub mod peer_agreement;
+pub mod real_robots;
 pub mod reproduce;
 pub mod robustness;
 pub mod scenes;

@@ -64,7 +64,7 @@ fn the_targets_are_the_seeds_and_successes_are_confirmed() {
     let config = BenchConfig {
         samples: 20,
         seed: 11,
-        methods: vec![Method::Newton, Method::Dls, Method::Qp, Method::Restarts],
+        methods: ik_bench::parse_methods("newton,dls,qp,restarts").unwrap(),
         timeout_ms: 5.0,
         tolerance: 1e-5,
     };

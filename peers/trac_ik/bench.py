@@ -10,7 +10,10 @@ when it returned none). `screwkin ik-bench --peer` then judges them with screwki
 kinematics, at the same tolerance, within the URDF's limits. The time of each call is
 measured around the Python call, and the cost of the Python boundary is measured as the
 median time of a call that returns at once (TRAC-IK's FK of one configuration) and written to
-OUT_DIR/trac_ik_boundary.csv, so that a report can say what it takes off.
+OUT_DIR/trac_ik_boundary.csv, so that a report can say what it takes off, with the joint
+limits as TRAC-IK reads them. It also writes OUT_DIR/kdl_fk.csv: KDL's forward kinematics
+(through TRAC-IK's `fk`) of every target's configuration, `index,x,y,z,r00,...,r22`, which
+the report compares with screwkin's.
 
 Needs `pytracik==0.0.3` and `numpy` (peers/trac_ik/requirements.txt, to install into a
 virtual environment).
@@ -57,6 +60,10 @@ def main() -> int:
                     solver_type=solve_type)
         lower, upper = ik.joint_limits
         n = ik.dof
+        given = sum(1 for k in rows[0] if k[:1] == "q" and k[1:].isdigit())
+        if given != n:
+            print(f"bench.py: the targets have {given} joint values, TRAC-IK's chain {n}", file=sys.stderr)
+            return 1
         seed = np.clip(np.zeros(n), lower, upper)
         if boundary is None:
             # The Python boundary: the median of 1000 FK calls of one configuration.
@@ -84,6 +91,12 @@ def main() -> int:
                 q = seed if q is None else np.asarray(q)
                 f.write(f"{r['index']},{int(claimed)},{dt!r}," + ",".join(repr(float(x)) for x in q) + "\n")
         print(f"bench.py: {solve_type} done ({len(rows)} targets)", file=sys.stderr)
+    with open(out / "kdl_fk.csv", "w") as f:
+        f.write("index,x,y,z," + ",".join(f"r{i}{j}" for i in range(3) for j in range(3)) + "\n")
+        for r in rows:
+            q = np.array([float(r[f"q{i}"]) for i in range(n)])
+            p, rot = ik.fk(q)
+            f.write(r["index"] + "," + ",".join(repr(float(x)) for x in list(p) + list(np.ravel(rot))) + "\n")
     return 0
 
 
