@@ -18,6 +18,7 @@
 #let mutants-partial = read-csv("mutants.csv").filter(r => r.scope != "full")
 #let proofs = read-csv("proofs.csv")
 #let walk = read-csv("biped_walk.csv")
+#let real = read-csv("ik_real_robots.csv")
 
 #let count(rows, f) = rows.filter(f).len()
 #let strip(v) = v.trim("[").trim("]")
@@ -310,6 +311,54 @@ with #method("qp-limits").limit_violations limit violations.
 #figure(image(fig + "convergence.png", width: 70%), caption: [The recursion's position error per
   pass on the thesis's three recursive experiments (4.2.5, 4.2.6 and 4.3): linear convergence.
   The grid's per-target rates and passes are in `fixpoint_convergence.csv`.])
+
+= IK on real robots, beside TRAC-IK <sec-real-robots>
+
+The sagittal comparison above is the thesis's own case. The robots that IK methods are compared
+on are arms and legs with full pose targets and joint limits, and the solver to beat is TRAC-IK
+@beeson2015trac. We follow its protocol. For each robot of `experiments/robots/robots.csv`
+(kinematics from the pybullet package's URDFs, plus the Robonova leg and a six-joint humanoid
+leg), #real.first().samples configurations are drawn uniform within the limits and carried to
+poses by forward kinematics. Every method solves them from zeros moved into the limits. TRAC-IK
+(pytracik 0.0.3, through its Python call) solves the same targets. Both sides are judged by our
+forward kinematics: every component of the pose error twist within $10^(-5)$, every joint within
+the URDF's limits. The general method is `restarts`: Newton steps projected into the limits,
+restarted from seeded random configurations. The closed forms are built from the subproblems:
+the iiwa's spherical shoulder and wrist (PK3, PK2, PK2, PK1, at each third-joint angle of a
+sweep), the quadruped leg (PK3, PK2), the humanoid leg and the Robonova leg.
+
+#let shown = real.filter(r => r.method == "restarts" or r.side == "screwkin closed form" or r.method == "trac_ik_speed")
+#let speed = real.filter(r => r.method == "trac_ik_speed")
+#let rejected = speed.map(r => int(r.false_claims)).sum()
+#let by-f32 = speed.map(r => int(r.of_which_within_f32_limits)).sum()
+#let by-frame = speed.map(r => int(r.of_which_within_in_target_frame)).sum()
+#let ours-false = real.filter(r => r.side != "TRAC-IK through Python").map(r => int(r.false_claims)).sum()
+
+#figure(
+  text(size: 7pt, table(
+    columns: 7,
+    inset: 2.5pt,
+    stroke: 0.3pt + gray,
+    table.header[robot][joints][method][solve rate][within limits][claims rejected][mean time (µs)],
+    ..shown.map(r => (r.robot, r.joints, r.method, pct(r.solve_rate), pct(r.within_limits_rate),
+      r.false_claims, r.mean_us)).flatten()
+  )),
+  caption: [Our general method, our closed form and TRAC-IK's Speed solve type on each robot
+  (`ik_real_robots.csv`, which also has Newton, DLS, the QP and TRAC-IK's other three solve
+  types). TRAC-IK's times are measured around its Python call.],
+) <tab-real-robots>
+
+#figure(image(out + "ik_real_robots.svg", width: 100%), caption: [Solve rate against mean time
+per solve, one panel per robot: our general methods (blue), our closed forms (green), TRAC-IK's
+solve types (red).])
+
+Our methods claimed #ours-false successes that forward kinematics or the limits reject. TRAC-IK's
+Speed type claimed #rejected such successes over all robots. Two hypotheses about how it judges
+itself account for them. #by-f32 lie outside the URDF's limits but within the limits rounded to
+32-bit floats, which is how pytracik stores them. #by-frame are beyond the tolerance in the base
+frame but within it in the target's frame, where KDL's `diffRelative` measures the error.
+Our forward kinematics is compared with KDL's on every target's configuration of every robot; the
+largest differences are listed in `ik_real_robots.md`.
 
 = Timings beside MATLAB's
 

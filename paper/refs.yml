@@ -180,3 +180,14 @@ faer:
   title: "faer: linear algebra for Rust"
   author: El Kazdadi, Sarah
   url: https://faer.veganb.tw
+beeson2015trac:
+  type: article
+  title: "TRAC-IK: An open-source library for improved solving of generic inverse kinematics"
+  author:
+    - "Beeson, Patrick"
+    - "Ames, Barrett"
+  date: 2015
+  page-range: 928-935
+  parent:
+    type: proceedings
+    title: 2015 IEEE-RAS 15th International Conference on Humanoid Robots (Humanoids)

@@ -48,3 +48,24 @@ fn every_relative_link_resolves() {
     }
     assert!(checked >= 10, "only {checked} links");
 }
+
+/// The README's real-robot table is the summary of the committed report, exactly (the
+/// report writes it; the README copies it, and this keeps the copy honest).
+#[test]
+fn the_real_robot_table_is_the_reports() {
+    let text = readme();
+    let begin = "<!-- ik_real_robots summary -->\n";
+    let start = text.find(begin).expect("the table's opening marker") + begin.len();
+    let stop = text[start..]
+        .find("<!-- end -->")
+        .expect("the closing marker")
+        + start;
+    let report = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments/out/ik_real_robots.md"),
+    )
+    .unwrap();
+    let from = report.find("## Summary\n\n").expect("the report's summary") + 12;
+    let to = report[from..].find("\n\n").expect("the summary's end") + from + 1;
+    assert_eq!(&text[start..stop], &report[from..to]);
+    assert!(text[start..stop].lines().count() >= 8);
+}
