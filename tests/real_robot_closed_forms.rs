@@ -99,6 +99,32 @@ proptest! {
         prop_assert!(s.solved());
     }
 
+    /// Near the limits, where the third angles with a branch within them can span less
+    /// than the sweep's step: the arm's y-axis joints (1, 3, 5) drawn within 0.01 rad of a
+    /// limit, the seed's third angle anywhere in its range. The refinement finds a
+    /// solution within the limits (the drawn configuration is one).
+    #[test]
+    fn the_srs_sweep_solves_near_the_limits(
+        seed in any::<u64>(),
+        near in proptest::collection::vec((any::<bool>(), 0.0f64..0.01), 3),
+        seed_3 in -2.9f64..2.9,
+    ) {
+        let arm = iiwa();
+        let mut q = random_configuration(&arm, &mut SplitMix64::new(seed));
+        for (&j, &(upper, d)) in [1usize, 3, 5].iter().zip(&near) {
+            let joint = &arm.joints()[j];
+            q[j] = if upper { joint.upper - d } else { joint.lower + d };
+        }
+        let g = arm.fk_space(&q).unwrap();
+        let mut start = [0.0; 7];
+        start[2] = seed_3;
+        let s = SrsArm::default()
+            .solve(&arm, &TaskF64::pose(&g, 1.0), &start, &IkOptions::within_limits())
+            .unwrap();
+        let (dp, dr) = pose_gap(&arm.fk_space(&s.angles).unwrap(), &g);
+        prop_assert!(dp < 1e-9 && dr < 1e-9 && inside(&arm, &s.angles), "{:?} for {:?}", s.angles, q);
+    }
+
     /// The quadruped leg: every exact branch reaches the foot position, the drawn
     /// configuration is among them, and with the pose asked for the solver returns a
     /// configuration that reaches the whole pose within the limits.
@@ -113,6 +139,15 @@ proptest! {
             prop_assert_eq!(*exact, dp < 1e-9, "{:?}: {:e} m", b, dp);
         }
         prop_assert!(branches.iter().any(|(b, _)| same_angles(b, &q, 1e-6)));
+        // With the orientation asked for, a branch is exact exactly when it reaches the whole
+        // pose: here only the drawn configuration (its hip angle and thigh-plus-calf angle
+        // fix the foot's orientation).
+        let posed = three_joint_leg(&leg, g.translation(), Some(g.rotation())).unwrap();
+        for (b, exact) in &posed {
+            let (dp, dr) = pose_gap(&leg.fk_space(b).unwrap(), &g);
+            prop_assert_eq!(*exact, dp < 1e-9 && dr < 1e-9, "{:?}: {:e} m, {:e} rad", b, dp, dr);
+        }
+        prop_assert_eq!(posed.iter().filter(|(_, e)| *e).count(), 1);
         let s = ThreeJointLeg
             .solve(&leg, &TaskF64::pose(&g, 1.0), &[0.0; 3], &IkOptions::within_limits())
             .unwrap();

@@ -63,6 +63,19 @@ pub(crate) fn off_axis<B: Backend<Scalar = f64>>(axis: &RotationAxis<B>, at: &B:
     B::add3(at, &across)
 }
 
+/// The target pose of a pose task, or the error that a closed form of a full pose needs
+/// one (a position task gives 3 of the 6 components).
+pub(crate) fn required_pose<B: Backend<Scalar = f64>>(task: &Task<B>) -> Result<SE3<B>> {
+    let Some((r, _)) = &task.orientation else {
+        return Err(Error::OutOfRange {
+            what: "the number of pose components the task asks for",
+            value: 3.0,
+            valid: "6, a pose task (Task::pose): this closed form needs the orientation",
+        });
+    };
+    Ok(SE3::from_parts(r.clone(), task.position.clone()))
+}
+
 /// Each revolute angle of `q` outside its joint's limits moved by one turn (2 pi) when that
 /// brings it inside: the subproblems answer in `(-pi, pi]`, a joint may range beyond it (the
 /// A1's thigh, -60 to 240 degrees).
@@ -223,7 +236,8 @@ pub(crate) fn branch_solution<B: Backend<Scalar = f64>>(
 ///    point off axis 3 gives `theta_3` (PK1).
 ///
 /// (Murray, Li & Sastry 1994, Sec. 3.3; the subscripts count joints from 1 as they do there,
-/// the angles' indices from 0: `theta_1` is `q[0]`.) Every branch (up to 2 x 2 x 2), each with whether it
+/// the angles' indices from 0: `theta_1` is `q[0]`.) Every branch (up to 2 x 2 x 2; an angle
+/// outside its limits moved by a turn when that brings it inside), each with whether it
 /// is exact: its forward kinematics reaches the target position and orientation
 /// ([`super::reaches`]). Errors when the chain is not six revolute joints, or the axes do not
 /// meet as required ([`Error::AxesDoNotIntersect`], [`Error::ParallelAxes`]).
@@ -273,7 +287,8 @@ pub fn six_joint_leg<B: Backend<Scalar = f64>>(
                 let e3 = twist(1).exp(-t2).compose(&twist(0).exp(-t1)).compose(&m);
                 let off = off_axis(&axes[2], &hip);
                 let s3 = pk1(&axes[2], &off, &e3.act(&off))?;
-                let q = vec![t1, t2, s3.theta, t4, t5, t6];
+                let mut q = vec![t1, t2, s3.theta, t4, t5, t6];
+                turn_into_limits(chain, &mut q);
                 let pose = chain.fk_space(&q)?;
                 let exact = super::reaches(&pose, target.translation(), Some(target.rotation())).2;
                 out.push((q, exact));
@@ -351,21 +366,14 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for SixJointLeg {
         options: &IkOptions,
     ) -> Result<IkSolution<B>> {
         options.check_call(chain, task, seed)?;
-        let Some((r, _)) = &task.orientation else {
-            return Err(Error::OutOfRange {
-                what: "the number of pose components the task asks for",
-                value: 3.0,
-                valid: "6, a pose task (Task::pose): the six-joint leg's closed form needs the orientation",
-            });
-        };
-        let target = SE3::from_parts(r.clone(), task.position.clone());
+        let target = required_pose(task)?;
         let branches = six_joint_leg(chain, &target)?;
         let t = B::to_array3(target.translation());
         branch_solution(
             chain,
             t,
             branches,
-            Some(r.clone()),
+            Some(target.rotation().clone()),
             options.limits,
             task.tolerance,
         )

@@ -3,7 +3,7 @@
 //! the KUKA LBR iiwa, in closed form at a given third joint angle, and a sweep over that
 //! angle.
 
-use super::{axis, branch_solution, common_point, off_axis, turn_into_limits};
+use super::{axis, branch_solution, common_point, off_axis, required_pose, turn_into_limits};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
@@ -34,8 +34,8 @@ use crate::validate::check_lengths;
 /// kinematics reaches the target's position and orientation, [`crate::ik::reaches`]); an
 /// angle outside its limits is moved by a turn when that brings it inside. Fixing
 /// `theta_3` is not the arm angle of Shimizu et al. (2008), but it is also one coordinate of
-/// the self-motion: every solution has some `theta_3`, so a sweep over it ([`SrsArm`]) meets
-/// every solution wherever the self-motion is not tangent to `theta_3 = const`.
+/// the self-motion: every solution has some `theta_3`, so a sweep over it ([`SrsArm`]) finds
+/// a solution within the limits at every sampled angle where one exists.
 ///
 /// Errors when the chain is not seven revolute joints, the shoulder's or the wrist's axes do
 /// not meet, or the target or `theta_3` is not finite.
@@ -118,14 +118,18 @@ pub fn srs_arm<B: Backend<Scalar = f64>>(
     Ok(out)
 }
 
-/// [`srs_arm`] behind the one IK interface, sweeping the third joint: from the seed's
-/// `theta_3` (moved into its limits) outwards by `step` radians alternately up and down,
-/// within the joint's limits and at most half a turn each way, the first angle with an exact
-/// branch (within the limits, with [`Limits::Respect`]) ends the sweep, and of its exact
-/// branches the one nearest the seed (Euclidean in joint space) is the answer. When the whole
-/// sweep finds none, the answer is the branch [`super::choose_branch`] picks at the seed's
-/// `theta_3`, judged honestly (least squares, or outside the limits, and clamped after with
-/// [`Limits::Respect`]). A pose task is required; `iterations` counts the angles tried.
+/// [`srs_arm`] behind the one IK interface, sweeping the third joint. The sweep starts at the
+/// seed's `theta_3` (moved into its limits) and goes outwards by `step` radians, alternately
+/// up and down, over the joint's whole range (one turn about the start when the range is
+/// wider). The first angle with an exact branch ends it (with [`Limits::Respect`], an exact
+/// branch within the limits), and of that angle's branches the one nearest the seed
+/// (Euclidean in joint space) is the answer. Near the limits the angles that have a branch
+/// within them can span less than a step. So when the sweep finds none, a refinement tries
+/// steps of `step / 100`, one step each way, around the three angles whose exact branches
+/// came nearest the limits; a feasible span narrower than that can still be missed. When
+/// nothing is found, the answer is the branch [`super::choose_branch`] picks at the seed's
+/// `theta_3`, judged honestly: least squares or outside the limits, and clamped afterwards
+/// with [`Limits::Respect`]. A pose task is required; `iterations` counts the angles tried.
 ///
 /// ```
 /// use screwkin::ik::closed_form::SrsArm;
@@ -186,13 +190,8 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for SrsArm {
                 valid: "finite, at least 1e-6",
             });
         }
-        let Some((r, _)) = &task.orientation else {
-            return Err(Error::OutOfRange {
-                what: "the number of pose components the task asks for",
-                value: 3.0,
-                valid: "6, a pose task (Task::pose): the arm's closed form needs the orientation",
-            });
-        };
+        let target = required_pose(task)?;
+        let r = target.rotation();
         if chain.dof() != 7 {
             return Err(Error::WrongCount {
                 what: "revolute joints in a spherical-revolute-spherical arm",
@@ -200,17 +199,52 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for SrsArm {
                 got: chain.dof(),
             });
         }
-        let target = SE3::from_parts(r.clone(), task.position.clone());
         let j3 = &chain.joints()[2];
         let start = seed[2].clamp(j3.lower, j3.upper);
-        let (low, high) = (
-            j3.lower.max(start - std::f64::consts::PI),
-            j3.upper.min(start + std::f64::consts::PI),
-        );
+        let (low, high) = if j3.upper - j3.lower <= std::f64::consts::TAU {
+            (j3.lower, j3.upper)
+        } else {
+            (
+                j3.lower.max(start - std::f64::consts::PI),
+                j3.upper.min(start + std::f64::consts::PI),
+            )
+        };
         let respect = options.limits == Limits::Respect;
         let distance =
             |q: &[f64]| -> f64 { q.iter().zip(seed).map(|(a, b)| (a - b).powi(2)).sum() };
+        // How far an answer lies outside the limits (the sum over joints), 0 within them.
+        let violation = |q: &[f64]| -> f64 {
+            chain
+                .joints()
+                .iter()
+                .zip(q)
+                .map(|(j, &x)| (j.lower - x).max(x - j.upper).max(0.0))
+                .sum()
+        };
         let mut tried = 0usize;
+        // The angles whose exact branches came nearest the limits, for the refinement.
+        let mut nearest: Vec<(f64, f64)> = Vec::new();
+        let mut try_angle =
+            |theta_3: f64, nearest: &mut Vec<(f64, f64)>| -> Result<Option<Vec<f64>>> {
+                tried += 1;
+                let mut best: Option<(Vec<f64>, f64)> = None;
+                for (q, exact) in srs_arm(chain, &target, theta_3)? {
+                    if !exact {
+                        continue;
+                    }
+                    let v = violation(&q);
+                    nearest.push((v, theta_3));
+                    if respect && v > 0.0 {
+                        continue;
+                    }
+                    let d = distance(&q);
+                    if best.as_ref().is_none_or(|(_, bd)| d < *bd) {
+                        best = Some((q, d));
+                    }
+                }
+                Ok(best.map(|(q, _)| q))
+            };
+        let mut found = None;
         for k in 0usize.. {
             // 0, +step, -step, +2 step, ...
             let offset = k.div_ceil(2) as f64 * self.step;
@@ -225,29 +259,49 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for SrsArm {
             if theta_3 < low || theta_3 > high {
                 continue;
             }
-            tried += 1;
-            let branches = srs_arm(chain, &target, theta_3)?;
-            let best = branches
-                .into_iter()
-                .filter(|(q, exact)| {
-                    *exact && (!respect || chain.within_limits(q).unwrap_or(false))
-                })
-                .min_by(|a, b| distance(&a.0).total_cmp(&distance(&b.0)));
-            if let Some((q, _)) = best {
-                return finish(
-                    chain,
-                    q,
-                    &task.position,
-                    options.limits,
-                    Ending {
-                        iterations: tried,
-                        status: IkStatus::Exact,
-                        residuals: vec![],
-                        orientation: Some(r.clone()),
-                        tolerance: task.tolerance,
-                    },
-                );
+            if let Some(q) = try_angle(theta_3, &mut nearest)? {
+                found = Some(q);
+                break;
             }
+        }
+        if found.is_none() && respect {
+            // Near the limits the angles with a branch within them can span less than a
+            // step: around the three angles whose exact branches came nearest, try a
+            // hundredth of the step across one step each way.
+            nearest.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let mut centres: Vec<f64> = Vec::new();
+            for &(_, t) in &nearest {
+                if centres.len() < 3 && !centres.contains(&t) {
+                    centres.push(t);
+                }
+            }
+            'refine: for c in centres {
+                for i in -100i32..=100 {
+                    let theta_3 = c + f64::from(i) * self.step / 100.0;
+                    if theta_3 < low || theta_3 > high || i == 0 {
+                        continue;
+                    }
+                    if let Some(q) = try_angle(theta_3, &mut Vec::new())? {
+                        found = Some(q);
+                        break 'refine;
+                    }
+                }
+            }
+        }
+        if let Some(q) = found {
+            return finish(
+                chain,
+                q,
+                &task.position,
+                options.limits,
+                Ending {
+                    iterations: tried,
+                    status: IkStatus::Exact,
+                    residuals: vec![],
+                    orientation: Some(r.clone()),
+                    tolerance: task.tolerance,
+                },
+            );
         }
         let branches = srs_arm(chain, &target, start)?;
         let mut s = branch_solution(
