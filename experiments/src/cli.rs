@@ -60,7 +60,8 @@ enum Command {
         #[arg(long, allow_hyphen_values = true)]
         target: Option<String>,
         /// With --urdf: a full pose target x,y,z,qw,qx,qy,qz (the tip's position in the
-        /// URDF's length unit and its orientation as a unit quaternion, in the base frame).
+        /// URDF's length unit and its orientation as a unit quaternion, in the base frame;
+        /// a norm within 1e-5 of 1 is normalised, a larger deviation refused).
         #[arg(long, allow_hyphen_values = true, requires = "urdf", conflicts_with_all = ["target", "target_xyz_rpy_deg"])]
         target_pose: Option<String>,
         /// With --urdf: a full pose target x,y,z,roll,pitch,yaw, the angles in degrees,
@@ -75,7 +76,9 @@ enum Command {
         /// position).
         #[arg(long, allow_hyphen_values = true, requires = "urdf")]
         tolerance: Option<f64>,
-        /// Clamp each angle to its motor's range after solving, as the thesis does.
+        /// Clamp each angle to its motor's range after solving, as the thesis does (with
+        /// --urdf: respect the URDF's limits, hard constraints for qp; restarts always
+        /// respects them).
         #[arg(long)]
         limits: bool,
         /// For full5 (not with --urdf): the sole's orientation as roll, pitch, yaw in degrees, R = Rz(yaw)
@@ -516,9 +519,18 @@ fn urdf_task(t: &UrdfTarget) -> Result<Task<B>, CliError> {
         }
         (None, Some(text), None) => {
             let v = parse_numbers("--target-pose", text, 7, "0.1,0,0.6,1,0,0,0")?;
+            // A quaternion typed to five or six decimals is unit to 1e-5 or better: accepted and
+            // normalised; a larger deviation is refused by the library's check.
+            let q = [v[3], v[4], v[5], v[6]];
+            let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let q = if (n - 1.0).abs() <= 1e-5 {
+                q.map(|x| x / n)
+            } else {
+                q
+            };
             let r = so3(
                 "--target-pose",
-                screwkin::lie::SO3::from_quaternion_wxyz([v[3], v[4], v[5], v[6]]),
+                screwkin::lie::SO3::from_quaternion_wxyz(q),
             )?;
             let g = screwkin::lie::SE3::from_parts(r, B::vec3(v[0], v[1], v[2]));
             Task::pose(&g, 1.0).with_tolerance(screwkin::ik::task::TRAC_IK_EPSILON)
@@ -608,8 +620,15 @@ fn urdf_ik(
         ));
     }
     let q0 = urdf_start(chain);
+    // `restarts` is the method to pick without knowing the robot: it always keeps the
+    // limits (its random restarts are drawn within them).
+    let limits = if method == IkMethod::General(Method::Restarts) {
+        Limits::Respect
+    } else {
+        limits_of(limits)
+    };
     let options = IkOptions {
-        limits: limits_of(limits),
+        limits,
         ..IkOptions::default()
     };
     let s = solver.solve(chain, &task, &q0, &options)?;

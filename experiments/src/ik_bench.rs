@@ -228,6 +228,11 @@ pub struct MethodRow {
     pub samples: usize,
     /// The share of targets solved: within the tolerance and within the limits.
     pub solve_rate: f64,
+    /// The share solved by TRAC-IK's own rule: within the limits rounded outwards to `f32`
+    /// and within the tolerance on every component of the error twist in the target's frame
+    /// ([`target_frame_error`]), so that a peer judged by our rule can also be compared by
+    /// its own.
+    pub solve_rate_own_rule: f64,
     /// The share of answers within the limits (solved or not).
     pub within_limits_rate: f64,
     /// The successes the method claimed (`solved()`) that the benchmark's judgement
@@ -253,9 +258,10 @@ pub struct MethodRow {
 pub struct ClaimAudit {
     /// Rejected claims with a joint outside its URDF limits.
     pub outside_limits: usize,
-    /// Of those, the ones within the limits rounded outwards to 32-bit floats (the
-    /// hypothesis that the claimant stores its limits as `f32`).
-    pub within_f32_limits: usize,
+    /// Of those, the ones TRAC-IK's own rule accepts: within the limits rounded outwards to
+    /// 32-bit floats (the hypothesis that the claimant stores its limits as `f32`) and within
+    /// the tolerance in the target's frame.
+    pub pass_own_rule: usize,
     /// Rejected claims within the limits but with a component of the error twist (base
     /// frame) beyond the tolerance.
     pub beyond_tolerance: usize,
@@ -297,6 +303,7 @@ struct Tally {
     iterations: usize,
     failures: Vec<(usize, f64)>,
     audit: ClaimAudit,
+    solved_own_rule: usize,
 }
 
 impl Tally {
@@ -317,20 +324,27 @@ impl Tally {
             Some(q) => judge(chain, q, &target.pose, tolerance),
             None => (false, false, f64::INFINITY),
         };
+        // TRAC-IK's own rule: within the limits rounded outwards to f32, and within the
+        // tolerance in the target's frame.
+        let own_rule = answer.is_some_and(|q| {
+            within_f32_limits(chain, q)
+                && chain
+                    .fk_space(q)
+                    .is_ok_and(|pose| target_frame_error(&pose, &target.pose) <= tolerance)
+        });
+        self.solved_own_rule += usize::from(own_rule);
         if ok && inside {
             self.solved += 1;
         } else {
             self.failures.push((k, worst));
             if claimed {
                 self.claims += 1;
-                let q = answer.unwrap_or(&[]);
                 if !inside {
                     self.audit.outside_limits += 1;
-                    self.audit.within_f32_limits += usize::from(within_f32_limits(chain, q));
-                } else if let Ok(pose) = chain.fk_space(q) {
+                    self.audit.pass_own_rule += usize::from(own_rule);
+                } else {
                     self.audit.beyond_tolerance += 1;
-                    self.audit.within_in_target_frame +=
-                        usize::from(target_frame_error(&pose, &target.pose) <= tolerance);
+                    self.audit.within_in_target_frame += usize::from(own_rule);
                 }
             }
         }
@@ -345,6 +359,7 @@ impl Tally {
             method: method.to_string(),
             samples: self.times.len(),
             solve_rate: self.solved as f64 / n,
+            solve_rate_own_rule: self.solved_own_rule as f64 / n,
             within_limits_rate: self.within as f64 / n,
             false_claims: self.claims,
             mean_us: self.times.iter().sum::<f64>() / n,
@@ -471,16 +486,16 @@ pub fn judge_peer(
 
 /// The rows as CSV (`method,samples,solve_rate,within_limits_rate,false_claims,mean_us,
 /// median_us,p99_us,mean_iterations,failures`, then the [`ClaimAudit`]'s counts:
-/// `claims_outside_limits,of_which_within_f32_limits,claims_beyond_tolerance,
-/// of_which_within_in_target_frame`).
+/// `claims_outside_limits,of_which_pass_own_rule,claims_beyond_tolerance,
+/// of_which_within_in_target_frame`), and `solve_rate_own_rule` ([`MethodRow`]).
 pub fn results_csv(rows: &[MethodRow]) -> String {
     let mut s = String::from(
-        "method,samples,solve_rate,within_limits_rate,false_claims,mean_us,median_us,p99_us,mean_iterations,failures,claims_outside_limits,of_which_within_f32_limits,claims_beyond_tolerance,of_which_within_in_target_frame\n",
+        "method,samples,solve_rate,within_limits_rate,false_claims,mean_us,median_us,p99_us,mean_iterations,failures,claims_outside_limits,of_which_pass_own_rule,claims_beyond_tolerance,of_which_within_in_target_frame,solve_rate_own_rule\n",
     );
     for r in rows {
         let _ = writeln!(
             s,
-            "{},{},{:.4},{:.4},{},{:.1},{:.1},{:.1},{:.1},{},{},{},{},{}",
+            "{},{},{:.4},{:.4},{},{:.1},{:.1},{:.1},{:.1},{},{},{},{},{},{:.4}",
             r.method,
             r.samples,
             r.solve_rate,
@@ -492,9 +507,10 @@ pub fn results_csv(rows: &[MethodRow]) -> String {
             r.mean_iterations,
             r.failures.len(),
             r.audit.outside_limits,
-            r.audit.within_f32_limits,
+            r.audit.pass_own_rule,
             r.audit.beyond_tolerance,
-            r.audit.within_in_target_frame
+            r.audit.within_in_target_frame,
+            r.solve_rate_own_rule
         );
     }
     s

@@ -357,10 +357,12 @@ pub fn report(
 
 /// The report as CSV: one row per robot and method (`robot,joints,side,method,samples,
 /// solve_rate,within_limits_rate,false_claims,mean_us,median_us,p99_us,boundary_us,
-/// mean_us_less_boundary,mean_iterations,claims_outside_limits,of_which_within_f32_limits,
-/// claims_beyond_tolerance,of_which_within_in_target_frame`; `boundary_us` is 0 for ours).
+/// mean_us_less_boundary,mean_iterations,claims_outside_limits,of_which_pass_own_rule,
+/// claims_beyond_tolerance,of_which_within_in_target_frame,solve_rate_own_rule`;
+/// `boundary_us` is 0 for ours; the audit and the own rule are [`ik_bench::ClaimAudit`]'s and
+/// [`MethodRow::solve_rate_own_rule`]'s).
 pub fn report_csv(reports: &[RobotReport]) -> String {
-    let mut s = String::from("robot,joints,side,method,samples,solve_rate,within_limits_rate,false_claims,mean_us,median_us,p99_us,boundary_us,mean_us_less_boundary,mean_iterations,claims_outside_limits,of_which_within_f32_limits,claims_beyond_tolerance,of_which_within_in_target_frame\n");
+    let mut s = String::from("robot,joints,side,method,samples,solve_rate,within_limits_rate,false_claims,mean_us,median_us,p99_us,boundary_us,mean_us_less_boundary,mean_iterations,claims_outside_limits,of_which_pass_own_rule,claims_beyond_tolerance,of_which_within_in_target_frame,solve_rate_own_rule\n");
     for r in reports {
         for (side, m) in &r.rows {
             let boundary = match side {
@@ -369,7 +371,7 @@ pub fn report_csv(reports: &[RobotReport]) -> String {
             };
             let _ = writeln!(
                 s,
-                "{},{},{},{},{},{:.4},{:.4},{},{:.1},{:.1},{:.1},{:.1},{:.1},{:.1},{},{},{},{}",
+                "{},{},{},{},{},{:.4},{:.4},{},{:.1},{:.1},{:.1},{:.1},{:.1},{:.1},{},{},{},{},{:.4}",
                 r.robot.name,
                 r.joints,
                 side.as_str(),
@@ -385,9 +387,10 @@ pub fn report_csv(reports: &[RobotReport]) -> String {
                 m.mean_us - boundary,
                 m.mean_iterations,
                 m.audit.outside_limits,
-                m.audit.within_f32_limits,
+                m.audit.pass_own_rule,
                 m.audit.beyond_tolerance,
-                m.audit.within_in_target_frame
+                m.audit.within_in_target_frame,
+                m.solve_rate_own_rule
             );
         }
     }
@@ -424,13 +427,24 @@ pub fn goals(r: &RobotReport) -> Vec<String> {
     if let (Some(o), Some(p), Some(f)) = (ours, peer_best, peer_fastest) {
         let boundary = r.boundary.as_ref().map_or(0.0, |b| b.call_us);
         let met = |ok: bool| if ok { "met" } else { "not met" };
+        let own = r
+            .rows
+            .iter()
+            .filter(|(s, _)| *s == Side::Peer)
+            .map(|(_, m)| m)
+            .max_by(|a, b| a.solve_rate_own_rule.total_cmp(&b.solve_rate_own_rule))
+            .unwrap_or(p);
         lines.push(format!(
-            "solve rate: our best general method `{}` {:.1} %, TRAC-IK's best `{}` {:.1} % (goal at least: {})",
+            "solve rate: our best general method `{}` {:.1} % (by TRAC-IK's own rule {:.1} %), TRAC-IK's best `{}` {:.1} % by our rule, `{}` {:.1} % by its own (goal at least, our rule: {}; its own rule: {})",
             o.method,
             100.0 * o.solve_rate,
+            100.0 * o.solve_rate_own_rule,
             p.method,
             100.0 * p.solve_rate,
+            own.method,
+            100.0 * own.solve_rate_own_rule,
             met(o.solve_rate >= p.solve_rate),
+            met(o.solve_rate_own_rule >= own.solve_rate_own_rule),
         ));
         lines.push(format!(
             "mean time: `{}` {:.1} us, TRAC-IK's fastest `{}` {:.1} us through Python, {:.1} us less the boundary: ratio {:.3} (goal <= 0.1: {}), {:.3} (goal <= 1: {})",
@@ -472,10 +486,11 @@ pub fn goals(r: &RobotReport) -> Vec<String> {
 
 /// The summary table of the report (also in the README, between the markers
 /// `<!-- ik_real_robots summary -->` and `<!-- end -->`, checked equal by a test): per robot,
-/// our best general method, the closed form, TRAC-IK's Speed (its fastest type, through its
-/// Python call) and TRAC-IK's best solve rate over its four types.
+/// our best general method and its mean time over TRAC-IK Speed's (its fastest type,
+/// through its Python call), the closed form, TRAC-IK Speed, and TRAC-IK's best solve rate
+/// over its four types by our rule and by its own ([`MethodRow::solve_rate_own_rule`]).
 pub fn summary_table(reports: &[RobotReport]) -> String {
-    let mut s = String::from("| robot | joints | our best general method | our closed form | TRAC-IK Speed | TRAC-IK's best rate |\n|---|---:|---|---|---|---|\n");
+    let mut s = String::from("| robot | joints | our best general method | its mean time / TRAC-IK Speed's | our closed form | TRAC-IK Speed | TRAC-IK's best rate: our rule / its own rule |\n|---|---:|---|---:|---|---|---|\n");
     let cell = |m: Option<&MethodRow>| {
         m.map_or("none".to_string(), |m| {
             format!(
@@ -487,20 +502,35 @@ pub fn summary_table(reports: &[RobotReport]) -> String {
         })
     };
     for r in reports {
-        let speed = r
+        let peers: Vec<&MethodRow> = r
             .rows
             .iter()
-            .find(|(side, m)| *side == Side::Peer && m.method == "trac_ik_speed")
-            .map(|(_, m)| m);
-        let peer_best = best(&r.rows, Side::Peer).map_or("not run".to_string(), |m| {
-            format!("{:.1} % ({})", 100.0 * m.solve_rate, m.method)
-        });
+            .filter(|(side, _)| *side == Side::Peer)
+            .map(|(_, m)| m)
+            .collect();
+        let speed = peers.iter().find(|m| m.method == "trac_ik_speed").copied();
+        let general = best(&r.rows, Side::General);
+        let ratio = match (general, speed) {
+            (Some(g), Some(p)) => format!("{:.3}", g.mean_us / p.mean_us),
+            _ => "not run".to_string(),
+        };
+        let rate = |f: fn(&MethodRow) -> f64| {
+            peers
+                .iter()
+                .map(|m| 100.0 * f(m))
+                .fold(None, |a: Option<f64>, x| Some(a.map_or(x, |a| a.max(x))))
+        };
+        let peer_best = match (rate(|m| m.solve_rate), rate(|m| m.solve_rate_own_rule)) {
+            (Some(a), Some(b)) => format!("{a:.1} % / {b:.1} %"),
+            _ => "not run".to_string(),
+        };
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} |",
             r.robot.name,
             r.joints,
-            cell(best(&r.rows, Side::General)),
+            cell(general),
+            ratio,
             cell(best(&r.rows, Side::Closed)),
             speed.map_or("not run".to_string(), |m| cell(Some(m))),
             peer_best
@@ -525,16 +555,16 @@ pub fn report_md(reports: &[RobotReport], config: &BenchConfig) -> String {
     );
     let _ = writeln!(
         s,
-        "A success TRAC-IK claims is checked like ours, and a rejected claim is tested against two hypotheses of how TRAC-IK judged it: (1) it stores the limits as 32-bit floats (pytracik reads 2.09439510239 as 2.094395160675049), so an answer clipped to its limits may lie outside the URDF's by that rounding: `within f32 limits` counts the rejected answers inside the limits rounded outwards to f32; (2) it measures the error twist in the target's frame (KDL's `diffRelative`, `[R_d^T (p - p_d); log(R_d^T R)]`), whose components differ from the base frame's although the norms agree: `within in target frame` counts the rejected answers within the tolerance there. A rejection that neither explains would be a wrong answer TRAC-IK reported as a success.\n"
+        "A success TRAC-IK claims is checked like ours, and a rejected claim is tested against two hypotheses of how TRAC-IK judged it. (1) It stores the limits as 32-bit floats (pytracik reads 2.09439510239 as 2.094395160675049), so an answer clipped to its limits may lie outside the URDF's by that rounding. (2) It measures the error twist in the target's frame (KDL's `diffRelative`, `[R_d^T (p - p_d); log(R_d^T R)]`), whose components differ from the base frame's although the norms agree. Together they are TRAC-IK's own rule: within the limits rounded outwards to f32, and within the tolerance in the target's frame. A rejected claim outside the URDF's limits is explained when that rule accepts it; one within them but beyond the tolerance is explained when it is within the tolerance in the target's frame. A rejection that neither explains is a wrong answer TRAC-IK reported as a success. The column `by TRAC-IK's rule` judges every answer, ours too, by TRAC-IK's own rule, so that the comparison can be read by either rule.\n"
     );
     let _ = writeln!(s, "## Summary\n\n{}", summary_table(reports));
     for r in reports {
         let _ = writeln!(s, "## {} ({} joints)\n", r.robot.name, r.joints);
         let _ = writeln!(
             s,
-            "| side | method | solve rate | within limits | false claims | mean | median | p99 | less boundary | iterations |"
+            "| side | method | solve rate | by TRAC-IK's rule | within limits | false claims | mean | median | p99 | less boundary | iterations |"
         );
-        let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+        let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
         let boundary = r.boundary.as_ref().map_or(0.0, |b| b.call_us);
         for (side, m) in &r.rows {
             let less = match side {
@@ -543,10 +573,11 @@ pub fn report_md(reports: &[RobotReport], config: &BenchConfig) -> String {
             };
             let _ = writeln!(
                 s,
-                "| {} | {} | {:.1} % | {:.1} % | {} | {:.1} | {:.1} | {:.1} | {} | {:.1} |",
+                "| {} | {} | {:.1} % | {:.1} % | {:.1} % | {} | {:.1} | {:.1} | {:.1} | {} | {:.1} |",
                 side.as_str(),
                 m.method,
                 100.0 * m.solve_rate,
+                100.0 * m.solve_rate_own_rule,
                 100.0 * m.within_limits_rate,
                 m.false_claims,
                 m.mean_us,
@@ -563,11 +594,11 @@ pub fn report_md(reports: &[RobotReport], config: &BenchConfig) -> String {
         for (side, m) in &r.rows {
             if *side == Side::Peer && m.false_claims > 0 {
                 let a = m.audit;
-                let explained = a.within_f32_limits + a.within_in_target_frame;
+                let explained = a.pass_own_rule + a.within_in_target_frame;
                 let _ = writeln!(
                     s,
-                    "- `{}`: {} claimed successes rejected: {} outside the URDF limits, of which {} within the limits rounded to f32; {} beyond the tolerance in the base frame, of which {} within it in the target's frame; {} explained by neither hypothesis",
-                    m.method, m.false_claims, a.outside_limits, a.within_f32_limits, a.beyond_tolerance, a.within_in_target_frame, m.false_claims - explained
+                    "- `{}`: {} claimed successes rejected: {} outside the URDF limits, of which {} accepted by TRAC-IK's own rule; {} beyond the tolerance in the base frame, of which {} within it in the target's frame; {} explained by neither hypothesis",
+                    m.method, m.false_claims, a.outside_limits, a.pass_own_rule, a.beyond_tolerance, a.within_in_target_frame, m.false_claims - explained
                 );
             }
         }

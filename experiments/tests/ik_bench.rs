@@ -168,3 +168,53 @@ fn a_peer_file_answers_each_target_once() {
         );
     }
 }
+
+/// The audit of rejected claims, on answers built to fall under each hypothesis: (a) joint 1
+/// just past its URDF limit 2.09439510239 but inside its f32 rounding 2.094395160675049, the
+/// pose exact; (b) the base joint turned 1.2e-5 rad on a target whose wrist is tilted 45
+/// degrees, so that the rotation error is (0, 0, 1.2e-5) in the base frame (beyond 1e-5) and
+/// (-0.85, 0, 0.85) 1e-5 in the target's frame (within it); (c) an answer 1e-3 rad off,
+/// which no rule accepts.
+#[test]
+fn each_rejected_claim_is_classified_by_its_hypothesis() {
+    let (_, chain) = iiwa();
+    let target = |q: Vec<f64>| ik_bench::Target {
+        pose: chain.fk_space(&q).unwrap(),
+        q,
+    };
+    let mut qa = vec![0.3, 2.09439513, -0.4, 1.0, 0.2, -0.5, 0.1];
+    let qb = vec![0.0, 0.0, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_4, 0.0];
+    let qc = vec![0.5, -0.6, 0.7, -0.8, 0.9, -1.0, 1.1];
+    let targets = vec![target(qa.clone()), target(qb.clone()), target(qc.clone())];
+    let mut answers = String::from("index,claimed,seconds,q0,q1,q2,q3,q4,q5,q6\n");
+    let mut b = qb.clone();
+    b[0] += 1.2e-5;
+    let mut c = qc.clone();
+    c[3] += 1e-3;
+    for (k, q) in [&qa, &b, &c].iter().enumerate() {
+        let v: Vec<String> = q.iter().map(|x| format!("{x:?}")).collect();
+        answers += &format!("{k},1,0.0001,{}\n", v.join(","));
+    }
+    let r = ik_bench::judge_peer(&chain, &targets, "p", &answers, 1e-5).unwrap();
+    assert_eq!(r.false_claims, 3);
+    assert_eq!((r.audit.outside_limits, r.audit.pass_own_rule), (1, 1));
+    assert_eq!(
+        (r.audit.beyond_tolerance, r.audit.within_in_target_frame),
+        (2, 1)
+    );
+    assert_eq!(r.solve_rate, 0.0);
+    assert!((r.solve_rate_own_rule - 2.0 / 3.0).abs() < 1e-12);
+    // The same answers within the limits and the tolerance: accepted by both rules.
+    qa[1] = 2.0;
+    let targets = vec![target(qa.clone())];
+    let v: Vec<String> = qa.iter().map(|x| format!("{x:?}")).collect();
+    let one = format!(
+        "index,claimed,seconds,q0,q1,q2,q3,q4,q5,q6\n0,1,0.0001,{}\n",
+        v.join(",")
+    );
+    let r = ik_bench::judge_peer(&chain, &targets, "p", &one, 1e-5).unwrap();
+    assert_eq!(
+        (r.false_claims, r.solve_rate, r.solve_rate_own_rule),
+        (0, 1.0, 1.0)
+    );
+}

@@ -40,6 +40,11 @@ fn the_committed_robots_load_and_their_closed_forms_solve_them() {
     );
     for r in &robots {
         let chain = ChainF64::from_urdf_file(&r.urdf, &r.base, &r.tip).unwrap();
+        // The general method's claimed successes are confirmed by the benchmark's own FK and
+        // the limits on every robot (false_claims counts the ones that are not).
+        let targets = ik_bench::targets(&chain, 20, 78).unwrap();
+        let row = &ik_bench::run(&chain, &targets, &config(20, "restarts")).unwrap()[0];
+        assert_eq!(row.false_claims, 0, "{}: {:?}", r.name, row.failures);
         let Some(c) = r.closed_form else { continue };
         let targets = ik_bench::targets(&chain, 40, 77).unwrap();
         let cfg = BenchConfig {
@@ -78,6 +83,10 @@ fn the_report_reads_the_targets_it_wrote_and_refuses_stale_ones() {
     let r = &reports[0];
     let methods: Vec<&str> = r.rows.iter().map(|(_, m)| m.method.as_str()).collect();
     assert_eq!(methods, ["newton", "restarts", "three-joint-leg"]);
+    assert!(r
+        .rows
+        .iter()
+        .all(|(_, m)| m.false_claims == 0 && m.samples == 6));
     assert!(r.rows.iter().all(|(s, _)| *s != Side::Peer) && r.fk.is_none());
     let md = real_robots::report_md(&reports, &cfg);
     assert!(md.contains("TRAC-IK did not run on this robot"), "{md}");
@@ -87,8 +96,8 @@ fn the_report_reads_the_targets_it_wrote_and_refuses_stale_ones() {
 }
 
 /// A peer that answers with the drawn configurations, one nudged past a limit by less than
-/// the limit's f32 rounding, and KDL's FK a nanometre off: the report rejects that one claim,
-/// counts it within the f32 limits, and finds the nanometre.
+/// the limit's f32 rounding (which moves its pose), and KDL's FK a nanometre off: the report
+/// rejects that one claim, explains it by neither hypothesis, and finds the nanometre.
 #[test]
 fn a_peers_answers_are_judged_and_its_rejections_explained() {
     let all = real_robots::robots(ROBOTS.as_ref()).unwrap();
@@ -143,12 +152,13 @@ fn a_peers_answers_are_judged_and_its_rejections_explained() {
     let rep = &reports[0];
     let (side, peer) = rep.rows.last().unwrap();
     assert_eq!(*side, Side::Peer);
-    // Target 0's answer is outside the URDF limit (unless its pose is also off, it is the
-    // only rejection): rejected, and within the f32 limits.
+    // Target 0's answer is outside the URDF limit and, its joint 1 moved, off the pose: a
+    // rejected claim that neither hypothesis explains (TRAC-IK's own rule rejects it too).
     assert_eq!(peer.false_claims, 1);
     assert_eq!(peer.audit.outside_limits, 1);
-    assert_eq!(peer.audit.within_f32_limits, 1);
+    assert_eq!(peer.audit.pass_own_rule, 0);
     assert_eq!(peer.solve_rate, 7.0 / 8.0);
+    assert_eq!(peer.solve_rate_own_rule, 7.0 / 8.0);
     assert!(rep.peer_limits_agree);
     let f = rep.fk.unwrap();
     assert_eq!(f.configurations, 8);
@@ -162,6 +172,24 @@ fn a_peers_answers_are_judged_and_its_rejections_explained() {
     let line = csv.lines().find(|l| l.contains("trac_ik_speed")).unwrap();
     // mean 200 us, boundary 2 us: 198 less the boundary.
     assert!(line.contains(",200.0,200.0,200.0,2.0,198.0,"), "{line}");
+    let md = real_robots::report_md(&reports, &cfg);
+    assert!(md.contains("TRAC-IK read the URDF's limits"), "{md}");
+    // The Panda quirk: a peer that read every limit as [0, 0] is reported as not comparable.
+    let zeros = ["0.0"; 7].join(" ");
+    std::fs::write(
+        dir.join("trac_ik_boundary.csv"),
+        format!(
+            "what,seconds\nmedian fk call through python,2e-06\nlower limits as TRAC-IK reads them,{zeros}\nupper limits as TRAC-IK reads them,{zeros}\n"
+        ),
+    )
+    .unwrap();
+    let reports = real_robots::report(&robots, work.path(), &cfg).unwrap();
+    assert!(!reports[0].peer_limits_agree);
+    let md = real_robots::report_md(&reports, &cfg);
+    assert!(
+        md.contains("not the URDF's") && md.contains("not comparable"),
+        "{md}"
+    );
 }
 
 /// The target frame's error twist: a base-frame offset (1, 1, 0) 1e-5 seen from a target
@@ -234,7 +262,55 @@ fn a_full_pose_target_is_reached_by_every_method() {
         assert_eq!(v["reached"], true, "{method}");
         assert_eq!(v["within_limits"], true, "{method}");
         assert_eq!(v["tolerance"], 1e-5, "{method}");
+        // The printed angles, by this test's own FK and the URDF's limits.
+        let chain = ChainF64::from_urdf_file(
+            format!("{ROBOTS}/kuka_iiwa.urdf"),
+            "lbr_iiwa_link_0",
+            "lbr_iiwa_link_7",
+        )
+        .unwrap();
+        let angles = common::angles_rad(&v);
+        let g = chain.fk_space(&angles).unwrap();
+        let dp = (g.translation() - nalgebra::Vector3::new(0.35, -0.1, 0.65)).norm();
+        let dr = r.inverse().compose(g.rotation()).angle();
+        assert!(dp < 2e-5 && dr < 2e-5, "{method}: {dp:e} m, {dr:e} rad");
+        for (j, x) in chain.joints().iter().zip(&angles) {
+            // Degrees printed to full precision: within the limits up to that rounding.
+            assert!(
+                j.lower - 1e-12 <= *x && *x <= j.upper + 1e-12,
+                "{method}: {x} outside {j:?}"
+            );
+        }
     }
+}
+
+/// A quaternion typed to six decimals (norm 1 + 3e-7) is accepted and normalised; `restarts`
+/// keeps the limits without `--limits`.
+#[test]
+fn a_six_decimal_quaternion_is_accepted_and_restarts_keeps_the_limits() {
+    let chain = ChainF64::from_urdf_file(
+        format!("{ROBOTS}/kuka_iiwa.urdf"),
+        "lbr_iiwa_link_0",
+        "lbr_iiwa_link_7",
+    )
+    .unwrap();
+    let g = chain
+        .fk_space(&[0.4, 0.9, -0.3, -1.1, 0.5, 0.8, -0.2])
+        .unwrap();
+    let p = g.translation();
+    let q = g.rotation().to_unit_quaternion();
+    let pose = format!(
+        "{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
+        p.x, p.y, p.z, q.w, q.i, q.j, q.k
+    );
+    let mut args = vec!["ik".to_string()];
+    args.extend(iiwa_args());
+    args.extend(["--method", "restarts", "--json", "--target-pose", &pose].map(String::from));
+    let (code, out, err) = screwkin(&args);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["limits"], "enforced");
+    assert_eq!(v["reached"], true);
 }
 
 /// Bad poses and URDFs: one line on stderr naming the problem, exit 1, nothing on stdout.
