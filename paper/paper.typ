@@ -330,7 +330,15 @@ sweep), the quadruped leg (PK3, PK2), the humanoid leg and the Robonova leg.
 #let shown = real.filter(r => r.method == "restarts" or r.side == "screwkin closed form" or r.method == "trac_ik_speed")
 #let speed = real.filter(r => r.method == "trac_ik_speed")
 #let rejected = speed.map(r => int(r.false_claims)).sum()
-#let by-f32 = speed.map(r => int(r.of_which_within_f32_limits)).sum()
+#let by-f32 = speed.map(r => int(r.of_which_pass_own_rule)).sum()
+#let robots = real.map(r => r.robot).dedup()
+#let row-of-robot(robot, method) = real.filter(r => r.robot == robot and r.method == method).first()
+#let ratio(robot) = float(row-of-robot(robot, "restarts").mean_us) / float(row-of-robot(robot, "trac_ik_speed").mean_us)
+#let tenth = robots.filter(r => ratio(r) <= 0.1)
+#let faster = robots.filter(r => ratio(r) <= 1.0)
+#let peer-own-best(robot) = calc.max(..real.filter(r => r.robot == robot and r.side == "TRAC-IK through Python").map(r => float(r.solve_rate_own_rule)))
+#let ours-own(robot) = float(row-of-robot(robot, "restarts").solve_rate_own_rule)
+#let own-behind = robots.filter(r => ours-own(r) < peer-own-best(r))
 #let by-frame = speed.map(r => int(r.of_which_within_in_target_frame)).sum()
 #let ours-false = real.filter(r => r.side != "TRAC-IK through Python").map(r => int(r.false_claims)).sum()
 
@@ -352,11 +360,19 @@ sweep), the quadruped leg (PK3, PK2), the humanoid leg and the Robonova leg.
 per solve, one panel per robot: our general methods (blue), our closed forms (green), TRAC-IK's
 solve types (red).])
 
+`restarts` is faster than TRAC-IK Speed through its Python call on #faster.len() of the
+#robots.len() robots. It is within the goal of a tenth of that time on #tenth.len() of them#(if tenth.len() > 0 [ (#tenth.join(", "))]).
+By our rule its solve rate is at least TRAC-IK's best on #robots.filter(r => float(row-of-robot(r, "restarts").solve_rate) >= calc.max(..real.filter(x => x.robot == r and x.side == "TRAC-IK through Python").map(x => float(x.solve_rate)))).len()
+of them. Judged by TRAC-IK's own rule instead, which the next paragraph describes, it falls
+behind TRAC-IK's best on #own-behind.len() of them: each side converges just inside its own
+rule, and a few of its answers lie outside the other's.
+
 Our methods claimed #ours-false successes that forward kinematics or the limits reject. TRAC-IK's
 Speed type claimed #rejected such successes over all robots. Two hypotheses about how it judges
 itself account for them. #by-f32 lie outside the URDF's limits but within the limits rounded to
-32-bit floats, which is how pytracik stores them. #by-frame are beyond the tolerance in the base
-frame but within it in the target's frame, where KDL's `diffRelative` measures the error.
+32-bit floats, which is how pytracik stores them, and within the tolerance in the target's frame.
+#by-frame are beyond the tolerance in the base frame but within it in the target's frame, where
+KDL's `diffRelative` measures the error. #(rejected - by-f32 - by-frame) are explained by neither.
 Our forward kinematics is compared with KDL's on every target's configuration of every robot; the
 largest differences are listed in `ik_real_robots.md`.
 
