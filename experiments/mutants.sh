@@ -41,13 +41,14 @@ tests_for() {
     src/subproblems.rs) echo "--lib --test subproblems --test exact_laws --test invalid_input" ;;
     src/chain.rs) echo "--lib --test chain --test biped_walk --test dual_jacobians --test exact_laws --test field_laws --test invalid_input" ;;
     src/robonova/closed_form.rs) echo "--lib --test no_heap_ik --test baselines --test full_leg --test dual_jacobians --test no_panic" ;;
-    src/ik/closed_form.rs) echo "--lib --test ik_interface --test no_heap_ik --test baselines --test urdf --test no_panic" ;;
+    src/ik/closed_form/mod.rs) echo "--lib --test ik_interface --test no_heap_ik --test baselines --test urdf --test no_panic --test real_robot_closed_forms" ;;
+    src/ik/closed_form/srs.rs|src/ik/closed_form/three_joint.rs) echo "--test real_robot_closed_forms --test no_panic" ;;
     src/robonova/thesis_ik.rs) echo "--test thesis_algorithms --test no_heap_ik --test baselines --test no_panic" ;;
     src/ik/solver.rs|src/ik/method.rs|src/ik/task.rs|src/ik/restarts.rs) echo "--lib --test restarts --test ik_interface --test baselines --test full_leg --test urdf --test ik_harness --test no_panic --test batch" ;;
     src/testing/ik_harness.rs) echo "--test ik_harness --test ik_interface" ;;
     src/backend/scalar.rs|src/backend/dual.rs) echo "--test scalar_defaults --test dual_jacobians --test field_laws --test exact_laws --test chain" ;;
     src/ik/mod.rs) echo "--lib --test ik_interface --test no_heap_ik --test baselines --test ik_harness --test full_leg --test thesis_algorithms --test no_panic --test no_alloc" ;;
-    src/ik/newton.rs) echo "--test ik_interface --test baselines --test full_leg" ;;
+    src/ik/newton.rs) echo "--test ik_interface --test baselines --test full_leg --test restarts" ;;
     # qp.rs's step solver is checked by its own unit test (--lib) and the SQP through these.
     src/ik/qp.rs) echo "--lib --test baselines --test full_leg --test ik_harness --test urdf --test no_panic" ;;
     # dense.rs's solves are checked by its own unit tests (--lib) and through Newton and DLS.
