@@ -43,8 +43,10 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Inverse kinematics of a Robonova-I leg by one of the thesis's methods: the joint
-    /// angles (degrees) that bring the foot to the target (cm).
+    /// Inverse kinematics: of a Robonova-I leg by one of the thesis's methods (the joint
+    /// angles in degrees that bring the foot to the target, cm), or with --urdf of any URDF
+    /// chain to a position or a full pose (--target-pose, --target-xyz-rpy-deg) by the
+    /// general methods or a robot family's closed form.
     Ik {
         /// Which leg: right or left (not with --urdf).
         #[arg(long, default_value = "right", conflicts_with = "urdf")]
@@ -183,9 +185,11 @@ enum Command {
         /// Write the targets only (the first phase).
         #[arg(long)]
         targets_only: bool,
-        /// The folder of the report (ik_real_robots.csv, .md, .svg).
-        #[arg(long, default_value = "experiments/out")]
-        out: PathBuf,
+        /// The folder of the report (ik_real_robots.csv, .md, .svg; the committed report is
+        /// experiments/out, which experiments/ik_real_robots.sh passes). Not needed with
+        /// --targets-only.
+        #[arg(long, required_unless_present = "targets_only")]
+        out: Option<PathBuf>,
     },
     /// Draw a leg figure (3-D view, X-Z and Y-Z projections): one configuration
     /// (--angles-deg) against the home pose, or one IK result before and after
@@ -523,11 +527,13 @@ fn urdf_task(t: &UrdfTarget) -> Result<Task<B>, CliError> {
             // normalised; a larger deviation is refused by the library's check.
             let q = [v[3], v[4], v[5], v[6]];
             let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-            let q = if (n - 1.0).abs() <= 1e-5 {
-                q.map(|x| x / n)
-            } else {
-                q
-            };
+            if (n - 1.0).abs() > 1e-5 {
+                return Err(CliError(format!(
+                    "--target-pose: the quaternion qw,qx,qy,qz = {},{},{},{} has norm {}; give a unit quaternion (norm within 1e-5 of 1)",
+                    v[3], v[4], v[5], v[6], screwkin::error::Readable(n)
+                )));
+            }
+            let q = q.map(|x| x / n);
             let r = so3(
                 "--target-pose",
                 screwkin::lie::SO3::from_quaternion_wxyz(q),
@@ -559,7 +565,8 @@ fn urdf_task(t: &UrdfTarget) -> Result<Task<B>, CliError> {
     if let Some(eps) = t.tolerance {
         if !(eps.is_finite() && eps > 0.0 && eps <= 1.0) {
             return Err(CliError(format!(
-                "--tolerance: {eps} is not a number in (0, 1]"
+                "--tolerance: {} is not a number in (0, 1]",
+                screwkin::error::Readable(eps)
             )));
         }
         task = task.with_tolerance(eps);
@@ -583,7 +590,8 @@ fn urdf_solver(
         }
         if !(ms.is_finite() && ms > 0.0 && ms <= 1e9) {
             return Err(CliError(format!(
-                "--timeout-ms: {ms} is not a number in (0, 1e9]"
+                "--timeout-ms: {} is not a number in (0, 1e9]",
+                screwkin::error::Readable(ms)
             )));
         }
     }
@@ -631,7 +639,16 @@ fn urdf_ik(
         limits,
         ..IkOptions::default()
     };
-    let s = solver.solve(chain, &task, &q0, &options)?;
+    let s = solver
+        .solve(chain, &task, &q0, &options)
+        .map_err(|e| match method {
+            // A closed form's error is about the chain's shape: say whose.
+            IkMethod::Closed(_) | IkMethod::Leg(_) => CliError(format!(
+                "--method {}: this chain does not fit the closed form: {e}",
+                solver.name()
+            )),
+            IkMethod::General(_) => CliError(e.to_string()),
+        })?;
     let values = display_values(chain, &s.angles);
     if json {
         let mut v = serde_json::json!({
@@ -729,6 +746,7 @@ fn ik_bench(
     }
     write("results.csv", bench::results_csv(&rows))?;
     write("failures.csv", bench::failures_csv(&rows))?;
+    write("errors.csv", bench::errors_csv(&rows))?;
     outln!("{}", bench::results_csv(&rows).trim_end());
     Ok(())
 }
@@ -739,7 +757,7 @@ fn ik_real_robots(
     work: &std::path::Path,
     config: &crate::ik_bench::BenchConfig,
     targets_only: bool,
-    out: &std::path::Path,
+    out: Option<&std::path::Path>,
 ) -> Result<(), CliError> {
     use crate::real_robots as rr;
     let list = rr::robots(robots)?;
@@ -752,7 +770,15 @@ fn ik_real_robots(
         );
         return Ok(());
     }
+    let out = out.ok_or_else(|| CliError("--out: give the report's folder".into()))?;
     let reports = rr::report(&list, work, config)?;
+    for r in reports.iter().filter(|r| r.boundary.is_none()) {
+        errln!(
+            "ik-real-robots: no TRAC-IK answers in {}: the report has no peer rows for {}",
+            work.join(&r.robot.name).display(),
+            r.robot.name
+        );
+    }
     std::fs::create_dir_all(out).map_err(|e| CliError(format!("--out {}: {e}", out.display())))?;
     let write = |name: &str, text: String| {
         let path = out.join(name);
@@ -1288,7 +1314,7 @@ where
                 timeout_ms,
                 tolerance,
             };
-            ik_real_robots(&robots, &work, &config, targets_only, &out)
+            ik_real_robots(&robots, &work, &config, targets_only, out.as_deref())
         }
         Command::IkBench {
             urdf,

@@ -246,8 +246,11 @@ pub struct MethodRow {
     pub p99_us: f64,
     /// Iterations per solve, mean.
     pub mean_iterations: f64,
-    /// Each failure: the target's index and the largest component of its error twist.
+    /// Each failure: the target's index and the largest component of its error twist
+    /// (infinite for an error of the method, which [`MethodRow::errors`] gives).
     pub failures: Vec<(usize, f64)>,
+    /// Each error of the method: the target's index and the error's message.
+    pub errors: Vec<(usize, String)>,
     /// Why the claimed successes were rejected.
     pub audit: ClaimAudit,
 }
@@ -304,6 +307,7 @@ struct Tally {
     failures: Vec<(usize, f64)>,
     audit: ClaimAudit,
     solved_own_rule: usize,
+    errors: Vec<(usize, String)>,
 }
 
 impl Tally {
@@ -367,6 +371,7 @@ impl Tally {
             p99_us: quantile(&sorted, 0.99),
             mean_iterations: self.iterations as f64 / n,
             failures: self.failures,
+            errors: self.errors,
             audit: self.audit,
         }
     }
@@ -391,6 +396,24 @@ pub fn run(
     let seed = seed_configuration(chain);
     let options = IkOptions::within_limits();
     let mut rows = Vec::new();
+    // A closed form that does not fit the chain refuses its first target: say so before any
+    // method runs.
+    if let Some(t) = targets.first() {
+        for &method in &config.methods {
+            if let BenchMethod::Closed(_) = method {
+                let task = Task::pose(&t.pose, 1.0).with_tolerance(config.tolerance);
+                if let Err(e) = method
+                    .solver(config.timeout_ms)
+                    .solve(chain, &task, &seed, &options)
+                {
+                    return Err(ExperimentError::Input(format!(
+                        "--methods {}: target 0: {e}",
+                        method.name()
+                    )));
+                }
+            }
+        }
+    }
     for &method in &config.methods {
         let solver = method.solver(config.timeout_ms);
         let mut tally = Tally {
@@ -407,7 +430,18 @@ pub fn run(
                     tally.iterations += s.iterations;
                     (Some(s.angles.as_slice()), s.solved())
                 }
-                Err(_) => (None, false),
+                // A closed form that refuses a target refuses the robot (its geometry):
+                // the run stops with the reason rather than counting every target failed.
+                Err(e) if matches!(method, BenchMethod::Closed(_)) => {
+                    return Err(ExperimentError::Input(format!(
+                        "--methods {}: target {k}: {e}",
+                        method.name()
+                    )));
+                }
+                Err(e) => {
+                    tally.errors.push((k, e.to_string()));
+                    (None, false)
+                }
             };
             tally.add(chain, k, t, angles, claimed, micros);
             if targets.len() >= 10 && (k + 1) % (targets.len() / 10) == 0 {
@@ -517,12 +551,24 @@ pub fn results_csv(rows: &[MethodRow]) -> String {
 }
 
 /// Every failure as CSV (`method,index,worst_error`: the largest component of the final
-/// pose error twist, `inf` for an error of the method).
+/// pose error twist), and every error of a method, which has no answer to measure, apart
+/// (`errors.csv`: `method,index,message`), so that no field is infinite or empty.
 pub fn failures_csv(rows: &[MethodRow]) -> String {
     let mut s = String::from("method,index,worst_error\n");
     for r in rows {
-        for (k, e) in &r.failures {
+        for (k, e) in r.failures.iter().filter(|(_, e)| e.is_finite()) {
             let _ = writeln!(s, "{},{k},{e:e}", r.method);
+        }
+    }
+    s
+}
+
+/// The methods' errors as CSV (`method,index,message`, the message's commas as semicolons).
+pub fn errors_csv(rows: &[MethodRow]) -> String {
+    let mut s = String::from("method,index,message\n");
+    for r in rows {
+        for (k, m) in &r.errors {
+            let _ = writeln!(s, "{},{k},{}", r.method, m.replace(',', ";"));
         }
     }
     s
@@ -537,6 +583,14 @@ pub fn parse_methods(text: &str) -> Result<Vec<BenchMethod>, ExperimentError> {
         .map(|m| m.trim().parse::<BenchMethod>())
         .collect();
     let methods = methods.map_err(|e| ExperimentError::Input(format!("--methods: {e}")))?;
+    for (i, m) in methods.iter().enumerate() {
+        if methods[..i].contains(m) {
+            return Err(ExperimentError::Input(format!(
+                "--methods: {} is given twice",
+                m.name()
+            )));
+        }
+    }
     if methods.is_empty() {
         return Err(ExperimentError::Input("--methods: no method given".into()));
     }
@@ -555,7 +609,9 @@ pub fn check(config: &BenchConfig) -> Result<(), ExperimentError> {
     ] {
         if !(x.is_finite() && x > 0.0 && x <= most) {
             return Err(ExperimentError::Input(format!(
-                "{what}: {x} is not a number in (0, {most}]"
+                "{what}: {} is not a number in (0, {}]",
+                screwkin::error::Readable(x),
+                screwkin::error::Readable(most)
             )));
         }
     }

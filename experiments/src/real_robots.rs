@@ -548,10 +548,15 @@ pub fn report_md(reports: &[RobotReport], config: &BenchConfig) -> String {
         s,
         "![solve rate against mean time per solve, one panel per robot](ik_real_robots.svg)\n"
     );
+    let peer = if reports.iter().any(|r| r.boundary.is_some()) {
+        format!("TRAC-IK (pytracik 0.0.3, through its Python call, timeout {} ms, epsilon {:e}) solves the same targets from the same seed. Times in microseconds on this machine; TRAC-IK's include the Python boundary, whose cost (the median of an FK call) is also taken off in `less boundary`.", config.timeout_ms, config.tolerance)
+    } else {
+        "TRAC-IK's answers were not found (run experiments/ik_real_robots.sh): this report has our methods only. Times in microseconds on this machine.".to_string()
+    };
     let _ = writeln!(
         s,
-        "Written by `experiments/ik_real_robots.sh` (`screwkin ik-real-robots`). TRAC-IK's protocol: {} configurations per robot uniform within the URDF limits (seed {}), forward kinematics to a pose, every method from zeros moved into the limits, the limits respected; success judged here by our forward kinematics: every component of the error twist `[p_d - p; log(R_d R^T)]` (base frame) at most {:e}, every joint within the URDF's limits. TRAC-IK (pytracik 0.0.3, through its Python call, timeout {} ms, epsilon {:e}) solves the same targets from the same seed. Times in microseconds on this machine; TRAC-IK's include the Python boundary, whose cost (the median of an FK call) is also taken off in `less boundary`.\n",
-        config.samples, config.seed, config.tolerance, config.timeout_ms, config.tolerance
+        "Written by `experiments/ik_real_robots.sh` (`screwkin ik-real-robots`). TRAC-IK's protocol: {} configurations per robot uniform within the URDF limits (seed {}), forward kinematics to a pose, every method from zeros moved into the limits, the limits respected; success judged here by our forward kinematics: every component of the error twist `[p_d - p; log(R_d R^T)]` (base frame) at most {:e}, every joint within the URDF's limits. {peer}\n",
+        config.samples, config.seed, config.tolerance
     );
     let _ = writeln!(
         s,

@@ -103,6 +103,15 @@ fn bad_input_is_one_line_and_exit_one() {
         ("--tolerance", "nan", "--tolerance"),
         ("--timeout-ms", "-1", "--timeout-ms"),
         ("--methods", "simplex", "simplex"),
+        ("--methods", "newton,dls,newton", "given twice"),
+        ("--tolerance", "1e300", "1e300 is not"),
+        // The iiwa's wrist axes meet, its sixth joint is not a six-joint leg's ankle: the
+        // closed form refuses the robot, and the run stops saying which method and why.
+        (
+            "--methods",
+            "newton,six-joint-leg",
+            "--methods six-joint-leg: target 0",
+        ),
         ("--tip", "hand", "hand"),
     ] {
         let mut args = vec![

@@ -329,7 +329,9 @@ fn bad_poses_and_urdfs_are_refused_in_one_line() {
             .map(String::from)
             .to_vec()
     };
-    cases.push((pose("0.3,0.2,0.7,1,1,0,0"), "quaternion"));
+    cases.push((pose("0.3,0.2,0.7,1,1,0,0"), "has norm 1.414"));
+    cases.push((pose("0.3,0.2,0.7,1.00002,0,0,0"), "within 1e-5 of 1"));
+    cases.push((pose("0.3,0.2,0.7,0,0,0,0"), "has norm 0"));
     cases.push((pose("0.3,NaN,0.7,1,0,0,0"), "not a finite number"));
     cases.push((pose("0.3,0.2,0.7,1,0,0"), "give 7"));
     cases.push((pose("1e300,0.2,0.7,1,0,0,0"), "domain"));
@@ -357,7 +359,7 @@ fn bad_poses_and_urdfs_are_refused_in_one_line() {
         ]
         .map(String::from)
         .to_vec(),
-        "three-joint leg",
+        "--method three-joint-leg: this chain does not fit the closed form: expected 3 revolute joints",
     ));
     cases.push((
         [
@@ -416,6 +418,48 @@ fn bad_poses_and_urdfs_are_refused_in_one_line() {
             "{args:?}: {err}"
         );
     }
+}
+
+/// `ik-real-robots` without peer answers: the report is written to --out (required), and
+/// stderr says which robots have no peer rows.
+#[test]
+fn the_report_without_peer_answers_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let robots = dir.path().join("robots");
+    std::fs::create_dir(&robots).unwrap();
+    std::fs::copy(format!("{ROBOTS}/a1.urdf"), robots.join("a1.urdf")).unwrap();
+    std::fs::write(
+        robots.join("robots.csv"),
+        "robot,urdf,base,tip,closed_form\nleg,a1.urdf,trunk,FR_toe,three-joint-leg\n",
+    )
+    .unwrap();
+    let work = dir.path().join("work");
+    let base = [
+        "ik-real-robots",
+        "--robots",
+        robots.to_str().unwrap(),
+        "--work",
+        work.to_str().unwrap(),
+        "--samples",
+        "5",
+    ];
+    let mut targets = base.to_vec();
+    targets.push("--targets-only");
+    assert_eq!(screwkin(&targets).0, 0);
+    let (code, _, err) = screwkin(&base);
+    assert_eq!(code, 2, "--out is required: {err}");
+    let out = dir.path().join("out");
+    let mut args = base.to_vec();
+    args.extend(["--out", out.to_str().unwrap()]);
+    let (code, _, err) = screwkin(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("no TRAC-IK answers") && err.contains("leg"),
+        "{err}"
+    );
+    let md = std::fs::read_to_string(out.join("ik_real_robots.md")).unwrap();
+    assert!(md.contains("TRAC-IK's answers were not found"), "{md}");
+    assert!(out.join("ik_real_robots.svg").exists());
 }
 
 /// `ik-real-robots` from an empty folder without the robots: one line, exit 1.

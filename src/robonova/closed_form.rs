@@ -333,6 +333,13 @@ pub fn full_leg<B: Backend<Scalar = f64>>(
     sole: &crate::lie::SO3<B>,
 ) -> Result<Vec<(Vec<f64>, bool)>> {
     check_lengths("the target", &target)?;
+    if chain.dof() != 5 {
+        return Err(Error::WrongCount {
+            what: "revolute joints in the Robonova leg",
+            expected: 5,
+            got: chain.dof(),
+        });
+    }
     // The pitch joints keep the foot in a plane, and theta_4 below adds to theirs, only
     // about one axis direction.
     super::thesis_ik::check_virtual_ankle(chain)?;
