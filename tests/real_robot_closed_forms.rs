@@ -254,3 +254,157 @@ fn an_unreachable_pose_is_reported_as_not_reached() {
         .unwrap();
     assert!(!s.reached && s.angles.iter().all(|x| x.is_finite()));
 }
+
+/// The doctest's arm of the iiwa's shape (shoulder z, y, z at 0.36 m, elbow y at 0.78 m,
+/// wrist z, y, z at 1.18 m) with each joint's limits `limits(j)`.
+fn srs_shaped(limits: impl Fn(usize) -> (f64, f64)) -> ChainF64 {
+    let (zz, yy) = ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0]);
+    let joints = [
+        (zz, 0.0),
+        (yy, 0.36),
+        (zz, 0.5),
+        (yy, 0.78),
+        (zz, 0.9),
+        (yy, 1.18),
+        (zz, 1.2),
+    ]
+    .iter()
+    .enumerate()
+    .map(|(j, &(axis, z))| {
+        JointF64::revolute(&format!("a{j}"), axis, [0.0, 0.0, z], limits(j)).unwrap()
+    })
+    .collect();
+    ChainF64::new(joints, SE3F64::from_translation([0.0, 0.0, 1.26]).unwrap()).unwrap()
+}
+
+/// Every joint but the third held within 0.02 rad of the drawn configuration, so that only
+/// third angles near the drawn one have a branch within the limits.
+///
+/// - With a third joint ranging over 5.8 rad (under a turn) the sweep covers the whole range:
+///   from a seed at 2.5 it finds the drawn -2.0, beyond half a turn.
+/// - With a third joint ranging over 40 rad it sweeps one turn about the seed's angle: from 0.5
+///   it finds a drawn -2.0 below and a drawn 2.0 above (each within half a turn, no other turn
+///   of either in reach).
+#[test]
+fn the_sweep_reaches_far_third_angles_and_one_turn_of_a_wide_joint() {
+    let solve = |q: [f64; 7], third: (f64, f64), seed_3: f64| {
+        let arm = srs_shaped(|j| {
+            if j == 2 {
+                third
+            } else {
+                (q[j] - 0.02, q[j] + 0.02)
+            }
+        });
+        let g = arm.fk_space(&q).unwrap();
+        let mut seed = q;
+        seed[2] = seed_3;
+        let s = SrsArm::default()
+            .solve(
+                &arm,
+                &TaskF64::pose(&g, 1.0),
+                &seed,
+                &IkOptions::within_limits(),
+            )
+            .unwrap();
+        let (dp, dr) = pose_gap(&arm.fk_space(&s.angles).unwrap(), &g);
+        assert!(
+            dp < 1e-9 && dr < 1e-9 && inside(&arm, &s.angles),
+            "{q:?} from {seed_3}: {:?}",
+            s.angles
+        );
+        assert!(
+            (s.angles[2] - q[2]).abs() < 0.2,
+            "{q:?} from {seed_3}: {:?}",
+            s.angles
+        );
+    };
+    let low = [0.4, -0.7, -2.0, 1.2, -0.5, 0.9, 0.3];
+    let high = [0.4, -0.7, 2.0, 1.2, -0.5, 0.9, 0.3];
+    solve(low, (-2.9, 2.9), 2.5);
+    solve(high, (-2.9, 2.9), -2.5);
+    solve(low, (-20.0, 20.0), 0.5);
+    solve(high, (-20.0, 20.0), 0.5);
+}
+
+/// Seeded at the drawn configuration, the sweep's first angle is the drawn third angle, and
+/// of its exact branches within the limits the answer is the one nearest the seed: the
+/// drawn configuration itself.
+#[test]
+fn the_branch_nearest_the_seed_is_the_answer() {
+    let arm = iiwa();
+    for seed in [3u64, 4, 5, 6] {
+        let q = random_configuration(&arm, &mut SplitMix64::new(seed));
+        let g = arm.fk_space(&q).unwrap();
+        let s = SrsArm::default()
+            .solve(
+                &arm,
+                &TaskF64::pose(&g, 1.0),
+                &q,
+                &IkOptions::within_limits(),
+            )
+            .unwrap();
+        assert_eq!(s.iterations, 1);
+        assert!(same_angles(&s.angles, &q, 1e-9), "{:?} for {q:?}", s.angles);
+    }
+}
+
+/// An unreachable pose on an arm whose third joint ranges over 40 rad: the sweep covers one
+/// turn about the seed's angle (361 angles of a degree), then the refinement (at most 3 x 200
+/// more), not the whole range (2292 angles).
+#[test]
+fn a_wide_third_joint_is_swept_over_one_turn() {
+    let arm = srs_shaped(|j| if j == 2 { (-20.0, 20.0) } else { (-2.9, 2.9) });
+    let far = SE3F64::from_translation([3.0, 0.0, 0.5]).unwrap();
+    let s = SrsArm::default()
+        .solve(
+            &arm,
+            &TaskF64::pose(&far, 1.0),
+            &[0.0; 7],
+            &IkOptions::within_limits(),
+        )
+        .unwrap();
+    assert!(!s.reached);
+    assert!((300..=961).contains(&s.iterations), "{}", s.iterations);
+}
+
+/// The review's pose: joints 1, 3 and 5 of the iiwa within 0.01 degrees of -120 or +120, where
+/// the third angles with a branch inside the limits span less than the sweep's degree. The
+/// coarse sweep finds none; the refinement around the angles nearest the limits finds one.
+#[test]
+fn the_refinement_finds_a_pose_between_the_sweeps_angles() {
+    let arm = iiwa();
+    let q: Vec<f64> = [-59.451, -119.992, 3.5, 119.993, 59.323, -119.991, 137.750]
+        .iter()
+        .map(|d: &f64| d.to_radians())
+        .collect();
+    let g = arm.fk_space(&q).unwrap();
+    let task = TaskF64::pose(&g, 1.0);
+    let s = SrsArm::default()
+        .solve(&arm, &task, &[0.0; 7], &IkOptions::within_limits())
+        .unwrap();
+    let (dp, dr) = pose_gap(&arm.fk_space(&s.angles).unwrap(), &g);
+    assert!(
+        dp < 1e-9 && dr < 1e-9 && inside(&arm, &s.angles),
+        "{:?}",
+        s.angles
+    );
+    // More angles were tried than the coarse sweep's 341: the refinement ran.
+    assert!(s.iterations > 341, "{}", s.iterations);
+}
+
+/// The closed forms' names and what they say of the limits (the command line and the
+/// benchmark's rows use the names).
+#[test]
+fn the_closed_forms_are_named() {
+    type B = NalgebraF64;
+    assert_eq!(IkSolver::<B>::name(&SrsArm::default()), "srs-arm");
+    assert_eq!(IkSolver::<B>::name(&ThreeJointLeg), "three-joint-leg");
+    assert_eq!(
+        IkSolver::<B>::limit_handling(&SrsArm::default()),
+        LimitHandling::ClampedAfter
+    );
+    assert_eq!(
+        IkSolver::<B>::limit_handling(&ThreeJointLeg),
+        LimitHandling::ClampedAfter
+    );
+}
