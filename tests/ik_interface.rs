@@ -441,3 +441,21 @@ fn the_task_tolerance_is_kept_through_clamps_and_closed_forms() {
             .reached
     );
 }
+
+/// A solve that creeps ends by the stall window, not by the iteration cap: damped least
+/// squares on a two-link arm (links of 1) towards (2.5, 0, 0), beyond its reach of 2,
+/// improves its error by less than a relative 1e-9 for 10 iterations before its 200th.
+#[test]
+fn a_creeping_solve_ends_by_the_stall_window() {
+    let shoulder = JointF64::revolute("shoulder", [0.0, 0.0, 1.0], [0.0; 3], (-3.0, 3.0)).unwrap();
+    let elbow = JointF64::revolute("elbow", [0.0, 0.0, 1.0], [1.0, 0.0, 0.0], (-3.0, 3.0)).unwrap();
+    let home = SE3F64::from_translation([2.0, 0.0, 0.0]).unwrap();
+    let arm = ChainF64::new(vec![shoulder, elbow], home).unwrap();
+    let task = TaskF64::position([2.5, 0.0, 0.0]);
+    let s = Method::Dls
+        .solve(&arm, &task, &[0.3, 0.4], &IkOptions::default())
+        .unwrap();
+    assert_eq!(s.status, IkStatus::Stalled);
+    assert!(s.iterations < 200, "{}", s.iterations);
+    assert!((s.position_error - 0.5).abs() < 1e-6 && !s.reached);
+}

@@ -408,3 +408,25 @@ fn the_closed_forms_are_named() {
         LimitHandling::ClampedAfter
     );
 }
+
+/// From a seed near the third joint's upper limit, the sweep tries only angles within the
+/// range: of an unreachable pose, the start, 26 whole degrees up (to 2.5 + 26 deg = 2.954 of
+/// 2.967) and 313 down (to 2.5 - 313 deg = -2.963), 340 angles, and no refinement (no
+/// exact branch came near).
+#[test]
+fn the_sweep_tries_the_angles_within_the_range_once() {
+    let arm = iiwa();
+    let far = SE3F64::from_translation([3.0, 0.0, 0.5]).unwrap();
+    let mut seed = [0.0; 7];
+    seed[2] = 2.5;
+    let s = SrsArm::default()
+        .solve(
+            &arm,
+            &TaskF64::pose(&far, 1.0),
+            &seed,
+            &IkOptions::within_limits(),
+        )
+        .unwrap();
+    assert!(!s.reached);
+    assert_eq!(s.iterations, 340);
+}
