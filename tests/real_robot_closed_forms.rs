@@ -349,8 +349,8 @@ fn the_branch_nearest_the_seed_is_the_answer() {
 }
 
 /// An unreachable pose on an arm whose third joint ranges over 40 rad: the sweep covers one
-/// turn about the seed's angle (361 angles of a degree), then the refinement (at most 3 x 200
-/// more), not the whole range (2292 angles).
+/// turn about the seed's angle, 361 angles of a degree (no exact branch, so no refinement),
+/// not the whole range (2292 angles).
 #[test]
 fn a_wide_third_joint_is_swept_over_one_turn() {
     let arm = srs_shaped(|j| if j == 2 { (-20.0, 20.0) } else { (-2.9, 2.9) });
@@ -364,7 +364,7 @@ fn a_wide_third_joint_is_swept_over_one_turn() {
         )
         .unwrap();
     assert!(!s.reached);
-    assert!((300..=961).contains(&s.iterations), "{}", s.iterations);
+    assert_eq!(s.iterations, 361);
 }
 
 /// The review's pose: joints 1, 3 and 5 of the iiwa within 0.01 degrees of -120 or +120, where

@@ -122,7 +122,8 @@ enum Command {
     /// within the limits (seeded), forward kinematics to a target pose, each solved by every
     /// method from zeros moved into the limits. Writes targets.csv (so that a peer solves the
     /// same poses), results.csv (per method: solve rate, rate within limits, false claims,
-    /// mean/median/p99 time in us, iterations) and failures.csv to --out.
+    /// mean/median/p99 time in us, iterations, the audit of rejected claims, the rate by
+    /// TRAC-IK's own rule), failures.csv and errors.csv to --out, after every method has run.
     IkBench {
         /// The URDF file.
         #[arg(long)]
@@ -139,7 +140,8 @@ enum Command {
         /// The seed of the targets.
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// The methods, comma-separated (the library's general methods).
+        /// The methods, comma-separated: the library's general methods and the closed forms
+        /// (srs-arm, three-joint-leg, six-joint-leg, full5).
         #[arg(long, default_value = "newton,dls,qp,restarts")]
         methods: String,
         /// The time budget of `restarts`, ms (TRAC-IK's default 5).
@@ -527,7 +529,8 @@ fn urdf_task(t: &UrdfTarget) -> Result<Task<B>, CliError> {
             // normalised; a larger deviation is refused by the library's check.
             let q = [v[3], v[4], v[5], v[6]];
             let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-            if (n - 1.0).abs() > 1e-5 {
+            // (A margin of a few ulps, so that 1.00001 typed is within 1e-5 as it reads.)
+            if (n - 1.0).abs() > 1e-5 + 4.0 * f64::EPSILON {
                 return Err(CliError(format!(
                     "--target-pose: the quaternion qw,qx,qy,qz = {},{},{},{} has norm {}; give a unit quaternion (norm within 1e-5 of 1)",
                     v[3], v[4], v[5], v[6], screwkin::error::Readable(n)
@@ -642,11 +645,10 @@ fn urdf_ik(
     let s = solver
         .solve(chain, &task, &q0, &options)
         .map_err(|e| match method {
-            // A closed form's error is about the chain's shape: say whose.
-            IkMethod::Closed(_) | IkMethod::Leg(_) => CliError(format!(
-                "--method {}: this chain does not fit the closed form: {e}",
-                solver.name()
-            )),
+            // A closed form's error is about the chain's shape or the task: say whose.
+            IkMethod::Closed(_) | IkMethod::Leg(_) => {
+                CliError(format!("--method {}: {e}", solver.name()))
+            }
             IkMethod::General(_) => CliError(e.to_string()),
         })?;
     let values = display_values(chain, &s.angles);
@@ -727,12 +729,8 @@ fn ik_bench(
         ));
     }
     let targets = bench::targets(&chain, samples, seed)?;
-    std::fs::create_dir_all(out).map_err(|e| CliError(format!("--out {}: {e}", out.display())))?;
-    let write = |name: &str, text: String| {
-        let path = out.join(name);
-        std::fs::write(&path, text).map_err(|e| CliError(format!("{}: {e}", path.display())))
-    };
-    write("targets.csv", bench::targets_csv(&chain, &targets))?;
+    // Every method runs (and a closed form that does not fit is refused) before anything is
+    // written, so that a refused run leaves no partial output.
     let mut rows = bench::run(&chain, &targets, &config)?;
     for file in peers {
         let text = std::fs::read_to_string(file)
@@ -744,6 +742,12 @@ fn ik_bench(
             &chain, &targets, &name, &text, tolerance,
         )?);
     }
+    std::fs::create_dir_all(out).map_err(|e| CliError(format!("--out {}: {e}", out.display())))?;
+    let write = |name: &str, text: String| {
+        let path = out.join(name);
+        std::fs::write(&path, text).map_err(|e| CliError(format!("{}: {e}", path.display())))
+    };
+    write("targets.csv", bench::targets_csv(&chain, &targets))?;
     write("results.csv", bench::results_csv(&rows))?;
     write("failures.csv", bench::failures_csv(&rows))?;
     write("errors.csv", bench::errors_csv(&rows))?;

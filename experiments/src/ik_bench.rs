@@ -337,6 +337,10 @@ impl Tally {
                     .is_ok_and(|pose| target_frame_error(&pose, &target.pose) <= tolerance)
         });
         self.solved_own_rule += usize::from(own_rule);
+        if answer.is_some() && !worst.is_finite() {
+            self.errors
+                .push((k, "forward kinematics refused the answer's angles".into()));
+        }
         if ok && inside {
             self.solved += 1;
         } else {
@@ -563,12 +567,18 @@ pub fn failures_csv(rows: &[MethodRow]) -> String {
     s
 }
 
-/// The methods' errors as CSV (`method,index,message`, the message's commas as semicolons).
+/// The methods' errors as CSV (`method,index,message`; in the message, commas become
+/// semicolons, line breaks spaces and double quotes single ones, so that a row is one line
+/// of plain fields).
 pub fn errors_csv(rows: &[MethodRow]) -> String {
     let mut s = String::from("method,index,message\n");
     for r in rows {
         for (k, m) in &r.errors {
-            let _ = writeln!(s, "{},{k},{}", r.method, m.replace(',', ";"));
+            let m = m
+                .replace(',', ";")
+                .replace(['\n', '\r'], " ")
+                .replace('"', "'");
+            let _ = writeln!(s, "{},{k},{m}", r.method);
         }
     }
     s

@@ -434,17 +434,25 @@ pub fn goals(r: &RobotReport) -> Vec<String> {
             .map(|(_, m)| m)
             .max_by(|a, b| a.solve_rate_own_rule.total_cmp(&b.solve_rate_own_rule))
             .unwrap_or(p);
+        let ours_own = r
+            .rows
+            .iter()
+            .filter(|(s, _)| *s == Side::General)
+            .map(|(_, m)| m)
+            .max_by(|a, b| a.solve_rate_own_rule.total_cmp(&b.solve_rate_own_rule))
+            .unwrap_or(o);
         lines.push(format!(
-            "solve rate: our best general method `{}` {:.1} % (by TRAC-IK's own rule {:.1} %), TRAC-IK's best `{}` {:.1} % by our rule, `{}` {:.1} % by its own (goal at least, our rule: {}; its own rule: {})",
+            "solve rate by our rule: our best general method `{}` {:.1} %, TRAC-IK's best `{}` {:.1} % (goal at least: {}); by TRAC-IK's own rule: ours `{}` {:.1} %, TRAC-IK's `{}` {:.1} % ({})",
             o.method,
             100.0 * o.solve_rate,
-            100.0 * o.solve_rate_own_rule,
             p.method,
             100.0 * p.solve_rate,
+            met(o.solve_rate >= p.solve_rate),
+            ours_own.method,
+            100.0 * ours_own.solve_rate_own_rule,
             own.method,
             100.0 * own.solve_rate_own_rule,
-            met(o.solve_rate >= p.solve_rate),
-            met(o.solve_rate_own_rule >= own.solve_rate_own_rule),
+            met(ours_own.solve_rate_own_rule >= own.solve_rate_own_rule),
         ));
         lines.push(format!(
             "mean time: `{}` {:.1} us, TRAC-IK's fastest `{}` {:.1} us through Python, {:.1} us less the boundary: ratio {:.3} (goal <= 0.1: {}), {:.3} (goal <= 1: {})",
@@ -490,13 +498,25 @@ pub fn goals(r: &RobotReport) -> Vec<String> {
 /// through its Python call), the closed form, TRAC-IK Speed, and TRAC-IK's best solve rate
 /// over its four types by our rule and by its own ([`MethodRow::solve_rate_own_rule`]).
 pub fn summary_table(reports: &[RobotReport]) -> String {
-    let mut s = String::from("| robot | joints | our best general method | its mean time / TRAC-IK Speed's | our closed form | TRAC-IK Speed | TRAC-IK's best rate: our rule / its own rule |\n|---|---:|---|---:|---|---|---|\n");
+    let mut s = String::from("| robot | joints | our best general method: our rule / TRAC-IK's rule | its mean time / TRAC-IK Speed's | our closed form | TRAC-IK Speed | TRAC-IK's best rate: our rule / its own rule |\n|---|---:|---|---:|---|---|---|\n");
     let cell = |m: Option<&MethodRow>| {
         m.map_or("none".to_string(), |m| {
             format!(
                 "{} {:.1} % in {:.0} us",
                 m.method,
                 100.0 * m.solve_rate,
+                m.mean_us
+            )
+        })
+    };
+    // Ours by both rules, as TRAC-IK's best rate is given by both.
+    let both = |m: Option<&MethodRow>| {
+        m.map_or("none".to_string(), |m| {
+            format!(
+                "{} {:.1} % / {:.1} % in {:.0} us",
+                m.method,
+                100.0 * m.solve_rate,
+                100.0 * m.solve_rate_own_rule,
                 m.mean_us
             )
         })
@@ -529,7 +549,7 @@ pub fn summary_table(reports: &[RobotReport]) -> String {
             "| {} | {} | {} | {} | {} | {} | {} |",
             r.robot.name,
             r.joints,
-            cell(general),
+            both(general),
             ratio,
             cell(best(&r.rows, Side::Closed)),
             speed.map_or("not run".to_string(), |m| cell(Some(m))),

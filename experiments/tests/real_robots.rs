@@ -331,6 +331,12 @@ fn bad_poses_and_urdfs_are_refused_in_one_line() {
     };
     cases.push((pose("0.3,0.2,0.7,1,1,0,0"), "has norm 1.414"));
     cases.push((pose("0.3,0.2,0.7,1.00002,0,0,0"), "within 1e-5 of 1"));
+    cases.push((
+        ["--method", "srs-arm", "--target", "0.3,0.2,0.7"]
+            .map(String::from)
+            .to_vec(),
+        "--method srs-arm: the number of pose components",
+    ));
     cases.push((pose("0.3,0.2,0.7,0,0,0,0"), "has norm 0"));
     cases.push((pose("0.3,NaN,0.7,1,0,0,0"), "not a finite number"));
     cases.push((pose("0.3,0.2,0.7,1,0,0"), "give 7"));
@@ -359,7 +365,7 @@ fn bad_poses_and_urdfs_are_refused_in_one_line() {
         ]
         .map(String::from)
         .to_vec(),
-        "--method three-joint-leg: this chain does not fit the closed form: expected 3 revolute joints",
+        "--method three-joint-leg: expected 3 revolute joints",
     ));
     cases.push((
         [
