@@ -39,6 +39,22 @@ fn same_angles(a: &[f64], b: &[f64], tol: f64) -> bool {
     })
 }
 
+/// `SrsArm` within the limits on a pose 3 m away (beyond any arm here), from zeros with the
+/// third angle at `seed_3`.
+fn solve_far(arm: &ChainF64, seed_3: f64) -> IkSolutionF64 {
+    let far = SE3F64::from_translation([3.0, 0.0, 0.5]).unwrap();
+    let mut seed = [0.0; 7];
+    seed[2] = seed_3;
+    SrsArm::default()
+        .solve(
+            arm,
+            &TaskF64::pose(&far, 1.0),
+            &seed,
+            &IkOptions::within_limits(),
+        )
+        .unwrap()
+}
+
 /// Limits checked here, apart from the library: every angle within `[lower, upper]`.
 fn inside(chain: &ChainF64, q: &[f64]) -> bool {
     chain
@@ -231,16 +247,7 @@ fn a_robot_without_the_geometry_is_refused() {
 /// ends, and the answer says it did not reach.
 #[test]
 fn an_unreachable_pose_is_reported_as_not_reached() {
-    let arm = iiwa();
-    let far = SE3F64::from_translation([3.0, 0.0, 0.5]).unwrap();
-    let s = SrsArm::default()
-        .solve(
-            &arm,
-            &TaskF64::pose(&far, 1.0),
-            &[0.0; 7],
-            &IkOptions::within_limits(),
-        )
-        .unwrap();
+    let s = solve_far(&iiwa(), 0.0);
     assert!(!s.reached && !s.solved());
     assert!(s.angles.iter().all(|x| x.is_finite()));
     let leg = a1_front_right();
@@ -354,15 +361,7 @@ fn the_branch_nearest_the_seed_is_the_answer() {
 #[test]
 fn a_wide_third_joint_is_swept_over_one_turn() {
     let arm = srs_shaped(|j| if j == 2 { (-20.0, 20.0) } else { (-2.9, 2.9) });
-    let far = SE3F64::from_translation([3.0, 0.0, 0.5]).unwrap();
-    let s = SrsArm::default()
-        .solve(
-            &arm,
-            &TaskF64::pose(&far, 1.0),
-            &[0.0; 7],
-            &IkOptions::within_limits(),
-        )
-        .unwrap();
+    let s = solve_far(&arm, 0.0);
     assert!(!s.reached);
     assert_eq!(s.iterations, 361);
 }
@@ -415,18 +414,7 @@ fn the_closed_forms_are_named() {
 /// exact branch came near).
 #[test]
 fn the_sweep_tries_the_angles_within_the_range_once() {
-    let arm = iiwa();
-    let far = SE3F64::from_translation([3.0, 0.0, 0.5]).unwrap();
-    let mut seed = [0.0; 7];
-    seed[2] = 2.5;
-    let s = SrsArm::default()
-        .solve(
-            &arm,
-            &TaskF64::pose(&far, 1.0),
-            &seed,
-            &IkOptions::within_limits(),
-        )
-        .unwrap();
+    let s = solve_far(&iiwa(), 2.5);
     assert!(!s.reached);
     assert_eq!(s.iterations, 340);
 }

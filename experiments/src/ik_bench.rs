@@ -480,11 +480,7 @@ pub fn judge_peer(
     let mut count = 0;
     let mut seen = vec![false; targets.len()];
     for line in lines {
-        let v: Vec<f64> = line
-            .split(',')
-            .map(|x| x.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .map_err(|e| bad(format!("{line:?}: {e}")))?;
+        let v = csv_numbers(line).map_err(bad)?;
         if v.len() != 3 + chain.dof() || v.iter().any(|x| !x.is_finite()) {
             return Err(bad(format!(
                 "{line:?}: expected {} finite numbers",
@@ -520,6 +516,14 @@ pub fn judge_peer(
         )));
     }
     Ok(tally.row(name))
+}
+
+/// The numbers of one CSV line, or a message naming the line and the field that is not one.
+pub(crate) fn csv_numbers(line: &str) -> Result<Vec<f64>, String> {
+    line.split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("{line:?}: {e}"))
 }
 
 /// The rows as CSV (`method,samples,solve_rate,within_limits_rate,false_claims,mean_us,

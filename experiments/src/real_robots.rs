@@ -211,11 +211,7 @@ pub fn fk_agreement(
     }
     let (mut n, mut position, mut rotation) = (0, 0.0f64, 0.0f64);
     for line in lines {
-        let v: Vec<f64> = line
-            .split(',')
-            .map(|x| x.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .map_err(|e| bad(format!("{line:?}: {e}")))?;
+        let v = ik_bench::csv_numbers(line).map_err(bad)?;
         if v.len() != 13 || v.iter().any(|x| !x.is_finite()) {
             return Err(bad(format!("{line:?}: expected 13 finite numbers")));
         }
@@ -427,20 +423,16 @@ pub fn goals(r: &RobotReport) -> Vec<String> {
     if let (Some(o), Some(p), Some(f)) = (ours, peer_best, peer_fastest) {
         let boundary = r.boundary.as_ref().map_or(0.0, |b| b.call_us);
         let met = |ok: bool| if ok { "met" } else { "not met" };
-        let own = r
-            .rows
-            .iter()
-            .filter(|(s, _)| *s == Side::Peer)
-            .map(|(_, m)| m)
-            .max_by(|a, b| a.solve_rate_own_rule.total_cmp(&b.solve_rate_own_rule))
-            .unwrap_or(p);
-        let ours_own = r
-            .rows
-            .iter()
-            .filter(|(s, _)| *s == Side::General)
-            .map(|(_, m)| m)
-            .max_by(|a, b| a.solve_rate_own_rule.total_cmp(&b.solve_rate_own_rule))
-            .unwrap_or(o);
+        // The best of a side by TRAC-IK's own rule.
+        let own_best = |side: Side| {
+            r.rows
+                .iter()
+                .filter(|(s, _)| *s == side)
+                .map(|(_, m)| m)
+                .max_by(|a, b| a.solve_rate_own_rule.total_cmp(&b.solve_rate_own_rule))
+        };
+        let own = own_best(Side::Peer).unwrap_or(p);
+        let ours_own = own_best(Side::General).unwrap_or(o);
         lines.push(format!(
             "solve rate by our rule: our best general method `{}` {:.1} %, TRAC-IK's best `{}` {:.1} % (goal at least: {}); by TRAC-IK's own rule: ours `{}` {:.1} %, TRAC-IK's `{}` {:.1} % ({})",
             o.method,
