@@ -1,0 +1,151 @@
+//! Interval arithmetic as a screwkin scalar: [`Iv`], a closed interval of reals with outward
+//! rounding (inari, IEEE 1788-2015), implementing the library's [`Field`] so that the generic
+//! polynomial code (forward kinematics from each joint's cosine and sine,
+//! `Chain::fk_space_cos_sin`; composition and action of SE(3)) runs on it unchanged, as it runs
+//! on exact rationals. Every result encloses the exact result of the same formula on any reals
+//! inside the input intervals: the basis of certified IK (Krawczyk's test) that screwkin's
+//! issue 40 builds.
+//!
+//! ```
+//! use screwkin::backend::Arrays;
+//! use screwkin_interval::Iv;
+//! // The Robonova leg, its joints at the angle whose cosine and sine are 3/5 and 4/5.
+//! let leg = screwkin::robonova::model::robonova_right_leg::<Arrays<Iv>>();
+//! let (c, s) = (Iv::enclose_ratio(3, 5), Iv::enclose_ratio(4, 5));
+//! let g = leg.fk_space_cos_sin(&[(c, s); 5]).unwrap();
+//! // Every entry is a narrow interval that holds the exact value.
+//! assert!(g.rows().iter().flatten().all(|x| x.width() < 1e-12));
+//! ```
+
+use inari::Interval;
+use screwkin::backend::Field;
+use std::iter::Sum;
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A closed interval of reals, `[lo, hi]`, with inari's outwardly rounded arithmetic. The
+/// empty interval is the "not a number" of [`Field::invalid`] (a division by an interval
+/// holding 0 is not empty but unbounded, which [`Field::is_number`] rejects).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Iv(pub Interval);
+
+impl Iv {
+    /// The interval `[lo, hi]`; the empty interval when `lo > hi` or a bound is NaN.
+    pub fn new(lo: f64, hi: f64) -> Self {
+        Iv(Interval::try_from((lo, hi)).unwrap_or(Interval::EMPTY))
+    }
+
+    /// An interval that holds the rational `n / d` (`d != 0`, `|n|, |d| <= 2^53` so that both
+    /// are exact `f64`s): the correctly rounded quotient widened by one ulp each way.
+    pub fn enclose_ratio(n: i64, d: i64) -> Self {
+        let q = n as f64 / d as f64;
+        Iv::new(q.next_down(), q.next_up())
+    }
+
+    /// The lower bound.
+    pub fn lo(self) -> f64 {
+        self.0.inf()
+    }
+
+    /// The upper bound.
+    pub fn hi(self) -> f64 {
+        self.0.sup()
+    }
+
+    /// The width `hi - lo` (rounded up), infinite for an unbounded interval, NaN for the
+    /// empty one.
+    pub fn width(self) -> f64 {
+        self.0.wid()
+    }
+
+    /// Whether `x` lies in the interval.
+    pub fn contains(self, x: f64) -> bool {
+        self.0.contains(x)
+    }
+}
+
+macro_rules! binary {
+    ($tr:ident, $f:ident, $tra:ident, $fa:ident, $op:tt) => {
+        impl $tr for Iv {
+            type Output = Iv;
+            fn $f(self, o: Iv) -> Iv {
+                Iv(self.0 $op o.0)
+            }
+        }
+        impl $tra for Iv {
+            fn $fa(&mut self, o: Iv) {
+                self.0 = self.0 $op o.0;
+            }
+        }
+    };
+}
+binary!(Add, add, AddAssign, add_assign, +);
+binary!(Sub, sub, SubAssign, sub_assign, -);
+binary!(Mul, mul, MulAssign, mul_assign, *);
+binary!(Div, div, DivAssign, div_assign, /);
+
+impl Neg for Iv {
+    type Output = Iv;
+    fn neg(self) -> Iv {
+        Iv(-self.0)
+    }
+}
+
+impl num_traits::Zero for Iv {
+    fn zero() -> Self {
+        Iv::new(0.0, 0.0)
+    }
+    fn is_zero(&self) -> bool {
+        self.0.inf() == 0.0 && self.0.sup() == 0.0
+    }
+}
+
+impl num_traits::One for Iv {
+    fn one() -> Self {
+        Iv::new(1.0, 1.0)
+    }
+}
+
+impl Sum for Iv {
+    fn sum<I: Iterator<Item = Iv>>(iter: I) -> Iv {
+        iter.fold(<Iv as num_traits::Zero>::zero(), |a, b| a + b)
+    }
+}
+
+impl Field for Iv {
+    const NAME: &'static str = "interval";
+
+    /// The point interval `[x, x]` (every finite `f64` is exact); empty for NaN.
+    fn lit(x: f64) -> Self {
+        Iv::new(x, x)
+    }
+
+    /// The empty interval.
+    fn invalid() -> Self {
+        Iv(Interval::EMPTY)
+    }
+
+    /// Whether some value of the interval is within `64 EPSILON` of 0 (the interval's
+    /// magnitude nearest 0, `mig`, is): a unit-circle or unit-norm check on an enclosure
+    /// refuses only a pair that is certainly off, never one whose exact value may be on it.
+    fn is_negligible(self) -> bool {
+        !self.0.is_empty() && self.0.mig() <= 64.0 * f64::EPSILON
+    }
+
+    /// Whether the interval is non-empty and bounded.
+    fn is_number(self) -> bool {
+        self.0.is_common_interval()
+    }
+
+    /// The midpoint (NaN for the empty interval).
+    fn to_f64_approx(self) -> f64 {
+        self.0.mid()
+    }
+
+    fn is_exactly_one(self) -> bool {
+        self.0.inf() == 1.0 && self.0.sup() == 1.0
+    }
+
+    fn is_exactly_zero(self) -> bool {
+        self.0.inf() == 0.0 && self.0.sup() == 0.0
+    }
+}
