@@ -61,6 +61,44 @@ impl Iv {
     pub fn contains(self, x: f64) -> bool {
         self.0.contains(x)
     }
+
+    /// Whether every value of `self` lies in `other`.
+    pub fn subset(self, other: Iv) -> bool {
+        self.0.subset(other.0)
+    }
+
+    /// Enclosures of the cosine and the sine over every angle of the interval (radians), by
+    /// inari's correctly bounded elementary functions: the `(c, s)` pair of a joint whose
+    /// angle is only known to lie in a box, for `Chain::fk_space_cos_sin`.
+    pub fn cos_sin(self) -> (Iv, Iv) {
+        (Iv(self.0.cos()), Iv(self.0.sin()))
+    }
+}
+
+/// An enclosure of the tip pose of an all-revolute chain over the box of configurations
+/// `q_i - r <= theta_i <= q_i + r`: every entry of `g(theta)` for every `theta` in the box
+/// (and its exact value, rounding included) lies in the entry's interval. The chain's
+/// forward kinematics from each joint's cosine and sine (`Chain::fk_space_cos_sin`) on
+/// intervals; the interval of each joint's angle is widened outwards by one ulp each way, so
+/// that it holds the real `q_i +- r`. Errors as `fk_space_cos_sin` does (a wrong count, a
+/// prismatic joint), or when `r` is negative or not finite.
+pub fn fk_box(
+    chain: &screwkin::chain::Chain<screwkin::backend::Arrays<Iv>>,
+    q: &[f64],
+    r: f64,
+) -> screwkin::Result<screwkin::lie::SE3<screwkin::backend::Arrays<Iv>>> {
+    if !(r.is_finite() && r >= 0.0) {
+        return Err(screwkin::Error::OutOfRange {
+            what: "the box's radius",
+            value: r,
+            valid: "finite and >= 0",
+        });
+    }
+    let cs: Vec<(Iv, Iv)> = q
+        .iter()
+        .map(|&x| Iv::new((x - r).next_down(), (x + r).next_up()).cos_sin())
+        .collect();
+    chain.fk_space_cos_sin(&cs)
 }
 
 macro_rules! binary {
