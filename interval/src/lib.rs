@@ -87,17 +87,7 @@ pub fn fk_box(
     q: &[f64],
     r: f64,
 ) -> screwkin::Result<screwkin::lie::SE3<screwkin::backend::Arrays<Iv>>> {
-    if !(r.is_finite() && r >= 0.0) {
-        return Err(screwkin::Error::OutOfRange {
-            what: "the box's radius",
-            value: r,
-            valid: "finite and >= 0",
-        });
-    }
-    let cs: Vec<(Iv, Iv)> = q
-        .iter()
-        .map(|&x| Iv::new((x - r).next_down(), (x + r).next_up()).cos_sin())
-        .collect();
+    let cs = box_cos_sin(q, r, chain.dof())?;
     chain.fk_space_cos_sin(&cs)
 }
 
@@ -186,4 +176,48 @@ impl Field for Iv {
     fn is_exactly_zero(self) -> bool {
         self.0.inf() == 0.0 && self.0.sup() == 0.0
     }
+}
+
+/// Each joint's `(cos, sin)` enclosed over `q_i +- r` (the interval widened outwards by one
+/// ulp each way so that it holds the real bounds), or the error for a bad radius or count.
+fn box_cos_sin(q: &[f64], r: f64, dof: usize) -> screwkin::Result<Vec<(Iv, Iv)>> {
+    if !(r.is_finite() && r >= 0.0) {
+        return Err(screwkin::Error::OutOfRange {
+            what: "the box's radius",
+            value: r,
+            valid: "finite and >= 0",
+        });
+    }
+    if q.len() != dof {
+        return Err(screwkin::Error::WrongCount {
+            what: "joint angles",
+            expected: dof,
+            got: q.len(),
+        });
+    }
+    Ok(q.iter()
+        .map(|&x| Iv::new((x - r).next_down(), (x + r).next_up()).cos_sin())
+        .collect())
+}
+
+/// Enclosures of the space Jacobian's columns over the box `q_i - r <= theta_i <= q_i + r`:
+/// column `i` is `Ad(exp(xi_1 theta_1) ... exp(xi_{i-1} theta_{i-1})) xi_i` (Lynch & Park
+/// 2017, eq. 5.11), in the `[v; w]` order, each exponential from enclosures of its joint's
+/// cosine and sine (`Twist::exp_from_cos_sin`), so that every column of `J_s(theta)` for
+/// every `theta` in the box lies in the enclosure. With [`fk_box`], the interval Jacobian a
+/// Krawczyk test needs. Errors on a bad radius, a wrong count or a prismatic joint.
+pub fn space_jacobian_box(
+    chain: &screwkin::chain::Chain<screwkin::backend::Arrays<Iv>>,
+    q: &[f64],
+    r: f64,
+) -> screwkin::Result<Vec<screwkin::lie::Twist<screwkin::backend::Arrays<Iv>>>> {
+    use screwkin::lie::{SquareMatrix, SE3};
+    let cs = box_cos_sin(q, r, chain.dof())?;
+    let mut prefix = SE3::<screwkin::backend::Arrays<Iv>>::identity();
+    let mut columns = Vec::with_capacity(chain.dof());
+    for (j, &(c, s)) in chain.joints().iter().zip(&cs) {
+        columns.push(prefix.adjoint().apply(&j.twist));
+        prefix = prefix.compose(&j.twist.exp_from_cos_sin(c, s)?);
+    }
+    Ok(columns)
 }

@@ -82,3 +82,38 @@ fn a_bad_radius_is_refused() {
     }
     assert!(fk_box(&chain, &[0.0; 4], 1e-3).is_err());
 }
+
+/// The space Jacobian's enclosure over a box holds the enclosure at every sampled point of
+/// it, and at a point (radius 0) its midpoint agrees with the library's `f64` space
+/// Jacobian (`Chain::space_jacobian`, computed from the angles by libm's sine and cosine and
+/// the prefix products) to 1e-12.
+#[test]
+fn the_jacobian_box_holds_its_points_and_agrees_with_the_library() {
+    use screwkin::lie::TangentVector;
+    use screwkin_interval::space_jacobian_box;
+    let chain = leg();
+    let float = screwkin::robonova::model::robonova_right_leg::<Arrays<f64>>();
+    let mut rng = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    for _ in 0..32 {
+        let q: Vec<f64> = (0..5).map(|_| 1.5 * next()).collect();
+        let r = 1e-4;
+        let outer = space_jacobian_box(&chain, &q, r).unwrap();
+        let p: Vec<f64> = q.iter().map(|x| x + r * next()).collect();
+        let inner = space_jacobian_box(&chain, &p, 0.0).unwrap();
+        let exact = float.space_jacobian(&p).unwrap();
+        for ((o, i), e) in outer.iter().zip(&inner).zip(&exact) {
+            for k in 0..6 {
+                assert!(i.coord(k).subset(o.coord(k)), "{p:?}, column entry {k}");
+                let m = i.coord(k).to_f64_approx();
+                assert!((m - e.coord(k)).abs() < 1e-12, "{m} vs {}", e.coord(k));
+            }
+        }
+    }
+    assert!(space_jacobian_box(&chain, &[0.0; 5], -1.0).is_err());
+}
