@@ -202,9 +202,20 @@ pub fn targets_csv(chain: &Chain<B>, targets: &[Target]) -> String {
 /// `tolerance` on every component of `[p_d - p; log(R_d R^T)]`, and every value within its
 /// joint's limits. Returns the verdict and the largest component of the error twist.
 pub fn judge(chain: &Chain<B>, q: &[f64], target: &SE3<B>, tolerance: f64) -> (bool, bool, f64) {
-    let Ok(pose) = chain.fk_space(q) else {
-        return (false, false, f64::INFINITY);
-    };
+    match chain.fk_space(q) {
+        Ok(pose) => judge_at(chain, q, &pose, target, tolerance),
+        Err(_) => (false, false, f64::INFINITY),
+    }
+}
+
+/// [`judge`] of `q` whose forward kinematics `pose` is already known.
+fn judge_at(
+    chain: &Chain<B>,
+    q: &[f64],
+    pose: &SE3<B>,
+    target: &SE3<B>,
+    tolerance: f64,
+) -> (bool, bool, f64) {
     let dp = target.translation() - pose.translation();
     let dr = target
         .rotation()
@@ -324,17 +335,16 @@ impl Tally {
     ) {
         let tolerance = self.tolerance;
         self.times.push(micros);
-        let (ok, inside, worst) = match answer {
-            Some(q) => judge(chain, q, &target.pose, tolerance),
+        // The answer's forward kinematics, once for both rules.
+        let judged = answer.and_then(|q| chain.fk_space(q).ok().map(|pose| (q, pose)));
+        let (ok, inside, worst) = match &judged {
+            Some((q, pose)) => judge_at(chain, q, pose, &target.pose, tolerance),
             None => (false, false, f64::INFINITY),
         };
         // TRAC-IK's own rule: within the limits rounded outwards to f32, and within the
         // tolerance in the target's frame.
-        let own_rule = answer.is_some_and(|q| {
-            within_f32_limits(chain, q)
-                && chain
-                    .fk_space(q)
-                    .is_ok_and(|pose| target_frame_error(&pose, &target.pose) <= tolerance)
+        let own_rule = judged.as_ref().is_some_and(|(q, pose)| {
+            within_f32_limits(chain, q) && target_frame_error(pose, &target.pose) <= tolerance
         });
         self.solved_own_rule += usize::from(own_rule);
         if answer.is_some() && !worst.is_finite() {

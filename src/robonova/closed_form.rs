@@ -9,7 +9,7 @@ use super::thesis_ik::ankle_target;
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
-use crate::ik::closed_form::{axis, branch_solution, choose_branch_with_pose};
+use crate::ik::closed_form::{axis, branch_solution, choose_branch_with_pose, solve_by_branches};
 use crate::ik::{
     IkOptions, IkSolution, IkSolver, IkStatus, JointValues, LimitHandling, Limits, StackSolution,
     Task,
@@ -434,21 +434,16 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for FullLeg {
         seed: &[f64],
         options: &IkOptions,
     ) -> Result<IkSolution<B>> {
-        options.check_call(chain, task, seed)?;
-        let sole = match &task.orientation {
-            Some((r, _)) => r.clone(),
-            None => chain.home().rotation().clone(),
-        };
-        let t = B::to_array3(&task.position);
-        let branches = full_leg(chain, t, &sole)?;
-        branch_solution(
-            chain,
-            t,
-            branches,
-            Some(sole),
-            options.limits,
-            task.tolerance,
-        )
+        solve_by_branches(chain, task, seed, options, || {
+            let sole = match &task.orientation {
+                Some((r, _)) => r.clone(),
+                None => chain.home().rotation().clone(),
+            };
+            Ok((
+                full_leg(chain, B::to_array3(&task.position), &sole)?,
+                Some(sole),
+            ))
+        })
     }
 }
 

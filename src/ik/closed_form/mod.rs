@@ -63,6 +63,30 @@ pub(crate) fn off_axis<B: Backend<Scalar = f64>>(axis: &RotationAxis<B>, at: &B:
     B::add3(at, &across)
 }
 
+/// A closed form behind the one IK interface: the call's checks
+/// ([`IkOptions::check_call`]), then the branches `branches` computes for the task with the
+/// orientation to judge them by (`None` for a position task), then the branch
+/// [`choose_branch`] picks, evaluated by forward kinematics ([`branch_solution`]). The
+/// `solve` of every closed form but the sweeping [`SrsArm`].
+pub(crate) fn solve_by_branches<B: Backend<Scalar = f64>>(
+    chain: &Chain<B>,
+    task: &Task<B>,
+    seed: &[f64],
+    options: &IkOptions,
+    branches: impl FnOnce() -> Result<(Vec<(Vec<f64>, bool)>, Option<crate::lie::SO3<B>>)>,
+) -> Result<IkSolution<B>> {
+    options.check_call(chain, task, seed)?;
+    let (branches, orientation) = branches()?;
+    branch_solution(
+        chain,
+        B::to_array3(&task.position),
+        branches,
+        orientation,
+        options.limits,
+        task.tolerance,
+    )
+}
+
 /// The target pose of a pose task, or the error that a closed form of a full pose needs
 /// one (a position task gives 3 of the 6 components).
 pub(crate) fn required_pose<B: Backend<Scalar = f64>>(task: &Task<B>) -> Result<SE3<B>> {
@@ -365,17 +389,12 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for SixJointLeg {
         seed: &[f64],
         options: &IkOptions,
     ) -> Result<IkSolution<B>> {
-        options.check_call(chain, task, seed)?;
-        let target = required_pose(task)?;
-        let branches = six_joint_leg(chain, &target)?;
-        let t = B::to_array3(target.translation());
-        branch_solution(
-            chain,
-            t,
-            branches,
-            Some(target.rotation().clone()),
-            options.limits,
-            task.tolerance,
-        )
+        solve_by_branches(chain, task, seed, options, || {
+            let target = required_pose(task)?;
+            Ok((
+                six_joint_leg(chain, &target)?,
+                Some(target.rotation().clone()),
+            ))
+        })
     }
 }

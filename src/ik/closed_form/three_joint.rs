@@ -2,7 +2,7 @@
 //! quadruped leg: hip abduction, thigh, calf, as on the Unitree A1, Laikago and Mini
 //! Cheetah).
 
-use super::{axis, branch_solution, common_point, turn_into_limits};
+use super::{axis, common_point, solve_by_branches, turn_into_limits};
 use crate::backend::Backend;
 use crate::chain::Chain;
 use crate::error::{Error, Result};
@@ -127,17 +127,10 @@ impl<B: Backend<Scalar = f64>> IkSolver<B> for ThreeJointLeg {
         seed: &[f64],
         options: &IkOptions,
     ) -> Result<IkSolution<B>> {
-        options.check_call(chain, task, seed)?;
-        let orientation = task.orientation.as_ref().map(|(r, _)| r.clone());
-        let branches = three_joint_leg(chain, &task.position, orientation.as_ref())?;
-        let t = B::to_array3(&task.position);
-        branch_solution(
-            chain,
-            t,
-            branches,
-            orientation,
-            options.limits,
-            task.tolerance,
-        )
+        solve_by_branches(chain, task, seed, options, || {
+            let orientation = task.orientation.as_ref().map(|(r, _)| r.clone());
+            let branches = three_joint_leg(chain, &task.position, orientation.as_ref())?;
+            Ok((branches, orientation))
+        })
     }
 }
